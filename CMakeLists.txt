@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(SeeGroundInspector VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SG_BUILD_TESTS "Build the test suite" ON)
+option(SG_BUILD_BENCH "Build the benchmarks" ON)
+option(SG_SANITIZE "Build with ASan + UBSan" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(CURL REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# Shaders are embedded so the binary runs from any folder.
+file(GLOB SG_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
+set(SG_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${SG_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SG_EMBEDDED_SHADERS} -DDIR=${CMAKE_SOURCE_DIR}/shaders
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${SG_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders")
+
+file(GLOB_RECURSE SG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
+add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS})
+target_include_directories(seeground_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
+target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
+target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                                                 GLM_FORCE_XYZW_ONLY)
+target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads
+                      PRIVATE PkgConfig::OSMESA CURL::libcurl stb)
+
+# The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
+file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
+add_library(seeground_ui STATIC ${SG_UI_SOURCES})
+target_include_directories(seeground_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui)
+target_link_libraries(seeground_ui PUBLIC seeground_core PRIVATE PkgConfig::GLFW PkgConfig::IMGUI)
+
+file(GLOB SG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(seeground ${SG_APP_SOURCES})
+target_link_libraries(seeground PRIVATE seeground_ui seeground_core)
+
+if(SG_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  file(GLOB SG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(seeground_tests ${SG_TEST_SOURCES})
+  target_link_libraries(seeground_tests PRIVATE seeground_core Catch2::Catch2WithMain PkgConfig::HTTPLIB)
+  target_compile_definitions(seeground_tests PRIVATE
+    SG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SG_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
+  add_dependencies(seeground_tests seeground)
+  catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
+if(SG_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  file(GLOB SG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  if(benchmark_FOUND AND SG_BENCH_SOURCES)
+    add_executable(seeground_bench ${SG_BENCH_SOURCES})
+    target_link_libraries(seeground_bench PRIVATE seeground_core benchmark::benchmark)
+  endif()
+endif()

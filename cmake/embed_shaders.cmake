@@ -1,0 +1,12 @@
+# Writes every shaders/*.glsl into one C++ file: sg::embedded_shader("points.vert.glsl") returns its text.
+file(GLOB files ${DIR}/*.glsl)
+list(SORT files)
+set(body "#include \"render/embedded_shaders.h\"\n#include <cstring>\n#include <stdexcept>\n#include <string>\nnamespace sg {\nnamespace {\nstruct Entry { const char* name; const char* text; };\nconst Entry kShaders[] = {\n")
+foreach(f ${files})
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  string(APPEND body "  {\"${name}\", R\"glsl(${text})glsl\"},\n")
+endforeach()
+string(APPEND body "};\n} // namespace\nconst char* embedded_shader(const char* name) {\n  for (const auto& e : kShaders)\n    if (std::strcmp(e.name, name) == 0) return e.text;\n  throw std::runtime_error(std::string(\"no embedded shader named \") + name);\n}\n} // namespace sg\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)

@@ -1,0 +1,62 @@
+#include "eval/query.h"
+
+#include "util/error.h"
+#include "util/json_file.h"
+
+#include <fstream>
+
+namespace sg {
+
+namespace {
+std::optional<bool> optional_bool(const nlohmann::json& j, const char* key) {
+    auto it = j.find(key);
+    if (it == j.end() || it->is_null()) return std::nullopt;
+    if (it->is_boolean()) return it->get<bool>();
+    if (it->is_number_integer()) return it->get<int>() != 0;
+    return std::nullopt;
+}
+
+LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
+    LabeledQuery q;
+    q.text.id = require_string(j, "id", ctx);
+    q.text.scene_id = require_string(j, "scene_id", ctx);
+    q.text.utterance = require_string(j, "utterance", ctx);
+    q.truth.dataset = j.value("dataset", std::string());
+    q.truth.target_id = require_int(j, "target_id", ctx);
+    q.truth.target_label = j.value("target_label", std::string());
+    if (auto it = j.find("gt_box"); it != j.end()) {
+        if (!it->is_array() || it->size() != 6) throw Error(ctx + ".gt_box", "expected [cx,cy,cz,dx,dy,dz]");
+        float v[6];
+        for (int i = 0; i < 6; ++i) {
+            if (!(*it)[i].is_number()) throw Error(ctx + ".gt_box", "expected numbers");
+            v[i] = (*it)[i].get<float>();
+        }
+        q.truth.gt_box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    }
+    q.truth.unique = optional_bool(j, "unique");
+    q.truth.easy = optional_bool(j, "easy");
+    q.truth.view_dep = optional_bool(j, "view_dep");
+    return q;
+}
+} // namespace
+
+std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) {
+    std::ifstream f(path);
+    if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
+    std::vector<LabeledQuery> out;
+    std::string line;
+    for (size_t n = 1; std::getline(f, line); ++n) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        const std::string ctx = path.string() + ":" + std::to_string(n);
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(line);
+        } catch (const nlohmann::json::parse_error& e) {
+            throw Error(ctx, std::string("invalid JSON: ") + e.what());
+        }
+        out.push_back(query_from_json(j, ctx));
+    }
+    return out;
+}
+
+} // namespace sg

@@ -1,0 +1,37 @@
+#pragma once
+// Queries. The split into QueryText (what an agent may see) and GroundTruth (what only the scorer may
+// see) is deliberate: agents take a QueryText, so they cannot read the answer even by accident.
+#include "scene/box.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+struct QueryText {
+    std::string id;
+    std::string scene_id;
+    std::string utterance;
+};
+
+struct GroundTruth {
+    std::string dataset; // nr3d, sr3d, scanrefer, synth
+    int target_id = -1;
+    std::string target_label;
+    Box gt_box;
+    std::optional<bool> unique;   // ScanRefer
+    std::optional<bool> easy;     // Nr3D / Sr3D
+    std::optional<bool> view_dep; // Nr3D / Sr3D
+};
+
+struct LabeledQuery {
+    QueryText text;
+    GroundTruth truth;
+};
+
+// JSON Lines in the format of shared/datasets/queries; errors name the file and line number.
+std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path);
+
+} // namespace sg

@@ -1,0 +1,42 @@
+#pragma once
+// Scene readers and writers. Every reader throws sg::Error naming the file and what is wrong
+// (PLY: byte offset or line; JSON: the entry index and field).
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace sg {
+
+namespace fs = std::filesystem;
+
+// Any supported input, chosen by what the path is:
+//   folder with points.ply / mesh.ply + objects.json  -> project scene folder
+//   folder with <scan>_vh_clean_2.ply + aggregation    -> ScanNet scan folder
+//   *.ply                                              -> points (or mesh when it has faces), objects from
+//                                                         a per-vertex instance id when present
+//   *.json                                             -> SeeGround OLT: a boxes-only scene
+Scene load_scene(const fs::path& path);
+
+// Raw PLY content: vertices with optional colour and instance id, optional faces.
+struct PlyContent {
+    std::vector<glm::vec3> positions;
+    std::vector<Rgb8> colors;           // empty when the file has no colour
+    std::vector<int32_t> instance_ids;  // empty when the file has no instance/object id
+    std::vector<glm::uvec3> faces;      // polygons are fan-triangulated
+};
+PlyContent read_ply(const fs::path& path);
+
+enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
+void write_ply(const fs::path& path, const PlyContent& content,
+               PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
+
+std::vector<Object> read_olt(const fs::path& path);
+void write_olt(const fs::path& path, const std::vector<Object>& objects);
+
+Scene read_scene_folder(const fs::path& dir);
+Scene read_scannet_folder(const fs::path& dir);
+// points.ply (with instance ids), mesh.ply when present, objects.json.
+void write_scene_folder(const fs::path& dir, const Scene& scene);
+
+} // namespace sg

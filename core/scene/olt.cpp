@@ -1,0 +1,59 @@
+// SeeGround Object Lookup Table: [{"bbox_id": int, "target": str, "bbox_3d": [cx,cy,cz,dx,dy,dz]}, ...]
+#include "scene/io.h"
+#include "util/error.h"
+#include "util/json_file.h"
+
+#include <cmath>
+#include <set>
+
+namespace sg {
+
+namespace {
+Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
+    Object o;
+    o.id = require_int(e, "bbox_id", ctx);
+    o.label = require_string(e, "target", ctx);
+    const auto& b = require_field(e, "bbox_3d", ctx);
+    if (!b.is_array() || b.size() != 6) throw Error(ctx + ".bbox_3d", "expected [cx,cy,cz,dx,dy,dz]");
+    float v[6];
+    for (int i = 0; i < 6; ++i) {
+        if (!b[i].is_number()) throw Error(ctx + ".bbox_3d[" + std::to_string(i) + "]", "expected a number");
+        v[i] = b[i].get<float>();
+        if (!std::isfinite(v[i])) throw Error(ctx + ".bbox_3d[" + std::to_string(i) + "]", "not finite");
+    }
+    for (int i = 3; i < 6; ++i)
+        if (v[i] < 0.0f) throw Error(ctx + ".bbox_3d", "negative box size");
+    o.box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    for (auto it = e.begin(); it != e.end(); ++it)
+        if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d") o.extra[it.key()] = it.value();
+    return o;
+}
+} // namespace
+
+std::vector<Object> read_olt(const fs::path& path) {
+    const auto j = read_json_file(path);
+    if (!j.is_array()) throw Error(path.string(), "expected a JSON list of objects");
+    std::vector<Object> objects;
+    std::set<int> ids;
+    for (size_t i = 0; i < j.size(); ++i) {
+        const std::string ctx = path.string() + "[" + std::to_string(i) + "]";
+        objects.push_back(object_from_json(j[i], ctx));
+        if (!ids.insert(objects.back().id).second)
+            throw Error(ctx + ".bbox_id", "duplicate id " + std::to_string(objects.back().id));
+    }
+    return objects;
+}
+
+void write_olt(const fs::path& path, const std::vector<Object>& objects) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& o : objects) {
+        nlohmann::json e = o.extra.is_object() ? o.extra : nlohmann::json::object();
+        e["bbox_id"] = o.id;
+        e["target"] = o.label;
+        e["bbox_3d"] = {o.box.center.x, o.box.center.y, o.box.center.z, o.box.size.x, o.box.size.y, o.box.size.z};
+        j.push_back(e);
+    }
+    write_text_atomic(path, j.dump(1) + "\n");
+}
+
+} // namespace sg

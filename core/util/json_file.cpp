@@ -1,0 +1,70 @@
+#include "util/json_file.h"
+
+#include "util/error.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace sg {
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+    std::ifstream f(path);
+    if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
+    try {
+        return nlohmann::json::parse(f);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw Error(path.string(), "invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    }
+}
+
+void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    const auto tmp = path.string() + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        if (!f) throw Error(tmp, "cannot open for writing");
+        f << text;
+        f.flush();
+        if (!f) throw Error(tmp, "write failed");
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+const nlohmann::json& require_field(const nlohmann::json& obj, const std::string& field,
+                                    const std::string& context) {
+    if (!obj.is_object()) throw Error(context, "expected an object");
+    auto it = obj.find(field);
+    if (it == obj.end()) throw Error(context + "." + field, "missing");
+    return *it;
+}
+
+double require_number(const nlohmann::json& obj, const std::string& field, const std::string& context) {
+    const auto& v = require_field(obj, field, context);
+    if (!v.is_number()) throw Error(context + "." + field, "expected a number, got " + v.dump());
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw Error(context + "." + field, "not a finite number");
+    return d;
+}
+
+int require_int(const nlohmann::json& obj, const std::string& field, const std::string& context) {
+    const auto& v = require_field(obj, field, context);
+    if (v.is_number_integer()) return v.get<int>();
+    if (v.is_string()) { // some releases store ids as strings
+        try {
+            size_t used = 0;
+            const int i = std::stoi(v.get<std::string>(), &used);
+            if (used == v.get<std::string>().size()) return i;
+        } catch (...) {
+        }
+    }
+    throw Error(context + "." + field, "expected an integer, got " + v.dump());
+}
+
+std::string require_string(const nlohmann::json& obj, const std::string& field, const std::string& context) {
+    const auto& v = require_field(obj, field, context);
+    if (!v.is_string()) throw Error(context + "." + field, "expected a string, got " + v.dump());
+    return v.get<std::string>();
+}
+
+} // namespace sg
