@@ -1,0 +1,60 @@
+#include "args.h"
+
+namespace sg::app {
+
+Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names) {
+    for (size_t i = 0; i < argv.size(); ++i) {
+        const std::string& a = argv[i];
+        if (a.rfind("--", 0) != 0 || a.size() == 2) {
+            positional_.push_back(a);
+            continue;
+        }
+        std::string key = a.substr(2);
+        if (const auto eq = key.find('='); eq != std::string::npos) {
+            options_[key.substr(0, eq)] = key.substr(eq + 1);
+        } else if (flag_names.count(key)) {
+            flags_.insert(key);
+        } else if (i + 1 < argv.size()) {
+            options_[key] = argv[++i];
+        } else {
+            throw Error("--" + key, "expects a value");
+        }
+    }
+}
+
+std::optional<std::string> Args::get(const std::string& name) const {
+    auto it = options_.find(name);
+    if (it == options_.end()) return std::nullopt;
+    return it->second;
+}
+
+std::string Args::get_or(const std::string& name, const std::string& fallback) const {
+    return get(name).value_or(fallback);
+}
+
+double Args::number_or(const std::string& name, double fallback) const {
+    const auto v = get(name);
+    if (!v) return fallback;
+    try {
+        size_t used = 0;
+        const double d = std::stod(*v, &used);
+        if (used == v->size()) return d;
+    } catch (...) {
+    }
+    throw Error("--" + name, "expected a number, got '" + *v + "'");
+}
+
+int Args::int_or(const std::string& name, int fallback) const {
+    const double d = number_or(name, fallback);
+    if (d != double(int(d))) throw Error("--" + name, "expected a whole number");
+    return int(d);
+}
+
+void Args::allow_only(const std::set<std::string>& names) const {
+    for (const auto& [k, v] : options_)
+        if (!names.count(k)) throw Error("--" + k, "unknown option");
+    for (const auto& k : flags_)
+        if (!names.count(k)) throw Error("--" + k, "unknown option");
+}
+
+} // namespace sg::app

@@ -1,0 +1,33 @@
+#pragma once
+// Command-line arguments of one subcommand: positionals, `--key value` / `--key=value` options and
+// `--flag` switches. Which names are flags is declared by the command, so `--flag positional` works.
+#include "util/error.h"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sg::app {
+
+class Args {
+public:
+    Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names);
+
+    [[nodiscard]] const std::vector<std::string>& positional() const { return positional_; }
+    [[nodiscard]] bool flag(const std::string& name) const { return flags_.count(name) > 0; }
+    [[nodiscard]] std::optional<std::string> get(const std::string& name) const;
+    [[nodiscard]] std::string get_or(const std::string& name, const std::string& fallback) const;
+    [[nodiscard]] double number_or(const std::string& name, double fallback) const;
+    [[nodiscard]] int int_or(const std::string& name, int fallback) const;
+    // Throws when an option was given that the command does not know (typos must not pass silently).
+    void allow_only(const std::set<std::string>& names) const;
+
+private:
+    std::vector<std::string> positional_;
+    std::map<std::string, std::string> options_;
+    std::set<std::string> flags_;
+};
+
+} // namespace sg::app
