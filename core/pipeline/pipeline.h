@@ -1,0 +1,88 @@
+#pragma once
+// The whole method in one call: ground(scene, query, agent, options) -> GroundingTrace.
+// The trace holds every intermediate, so the inspector shows exactly what the engine did.
+#include "agent/agent.h"
+#include "render/renderer.h"
+#include "view/strategy.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+enum class Scope { All, CandidatesAndAnchors }; // paper: all; release: candidates + anchors
+
+struct GroundingOptions {
+    ViewStrategy view = ViewStrategy::QueryAligned;
+    ViewOptions view_options;
+    RenderOptions render_options;
+    bool render = true;            // false: no image at all (fast offline evaluation)
+    // Ablations of the paper's Table 3.
+    bool positions_in_text = true; // 3D position
+    bool layout = false;           // render boxes instead of the geometry
+    bool texture = true;           // colour in the render
+    bool fam = true;               // Fusion Alignment: depth-tested markers (off: box centres, no depth test)
+    bool pam = true;               // Perspective Adaptation (off: bird's-eye view)
+    Scope markers = Scope::All;
+    Scope text = Scope::All;
+    float depth_tolerance_m = 0.1f; // a projected point is visible when within this of the depth buffer
+    int min_visible_pixels = 1;     // fewer visible pixels -> no marker, reported hidden
+};
+
+struct Marker {
+    int id = -1;
+    float x = 0.0f, y = 0.0f;  // marker centre in pixels (after nudging)
+    float anchor_x = 0.0f, anchor_y = 0.0f; // centre of the visible part, before nudging
+    int visible_pixels = 0;
+    int projected_pixels = 0;
+    bool is_candidate = false;
+    bool is_anchor = false;
+};
+
+struct StageTimes {
+    double parse_ms = 0, match_ms = 0, view_ms = 0, render_ms = 0, visibility_ms = 0, markers_ms = 0,
+           text_ms = 0, choose_ms = 0, total_ms = 0;
+};
+
+struct GroundingTrace {
+    QueryText query;
+    std::string agent;
+    ParsedQuery parse;
+    std::vector<std::string> target_labels; // scene labels the target phrase matched
+    std::vector<std::string> anchor_labels;
+    std::vector<int> candidate_ids;
+    std::vector<int> anchor_ids;
+    bool pseudo_anchor = false; // anchor point is the centroid of the candidates
+    glm::vec3 anchor_point{0.0f};
+    ViewStrategy view = ViewStrategy::QueryAligned;
+    Camera camera;
+    RenderMode render_mode = RenderMode::Auto;
+    ImageRgb raw_image;      // empty when rendering is off
+    ImageRgb prompted_image; // raw image + markers
+    DepthImage depth;
+    std::vector<Marker> markers;
+    std::vector<int> hidden_ids; // objects in scope with no visible pixel
+    std::string spatial_text;
+    std::vector<Exchange> exchanges;
+    Choice choice;
+    std::optional<int> predicted_id; // set only when the choice names an object of the scene
+    std::optional<Box> predicted_box;
+    std::string error; // why there is no prediction, when there is none
+    StageTimes times;
+
+    // Everything but the images, for result.json and the results files.
+    [[nodiscard]] nlohmann::json to_json() const;
+};
+
+// renderer may be null when options.render is false.
+GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, const GroundingOptions& options,
+                      Renderer* renderer);
+
+// The steps, exposed for tests and the inspector.
+std::vector<std::string> scene_labels(const Scene& scene); // distinct, in first-seen order
+glm::vec3 scene_center(const Scene& scene);                // centre of the bounds
+
+} // namespace sg

@@ -1,0 +1,54 @@
+#pragma once
+// The renderer interface: one scene + one camera -> colour and depth. Backends are chosen by name
+// ("osmesa" headless GL, "gl" for a context the caller made current, "auto" tries them in order).
+#include "render/image.h"
+#include "scene/scene.h"
+#include "view/camera.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace sg {
+
+enum class RenderMode { Auto, Points, Mesh, Boxes };
+RenderMode parse_render_mode(const std::string& name); // auto | points | mesh | boxes
+std::string to_string(RenderMode mode);
+
+struct RenderOptions {
+    RenderMode mode = RenderMode::Auto; // Auto: mesh if present, else points, else boxes
+    float point_px = 3.0f;              // splat diameter in pixels...
+    float point_radius_m = 0.0f;        // ...or a world radius when > 0
+    bool ceiling_cut = true;            // remove everything above top - ceiling_cut_m (closed-room look)
+    float ceiling_cut_m = 0.3f;
+    Rgb8 background{255, 255, 255};
+    bool texture = true;                // false: draw geometry in one flat grey (the "texture" ablation)
+    bool box_wireframe = true;          // edges drawn over solid boxes
+};
+
+struct RenderResult {
+    ImageRgb color;
+    DepthImage depth;
+    Camera camera;
+    RenderMode mode = RenderMode::Points; // what was actually drawn
+    float clip_z = 0.0f;                   // height above which geometry was removed (inf when none)
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    [[nodiscard]] virtual std::string backend() const = 0;
+    virtual RenderResult render(const Scene& scene, const Camera& camera, const RenderOptions& options) = 0;
+};
+
+using GetProcAddress = std::function<void* (const char*)>;
+
+// "auto" | "osmesa": an offscreen OSMesa context owned by the renderer (no X server needed).
+std::unique_ptr<Renderer> make_renderer(const std::string& backend = "auto");
+// A renderer on the caller's current GL context (the GUI's GLFW window).
+std::unique_ptr<Renderer> make_renderer_on_current_context(const GetProcAddress& get_proc);
+
+// Colour used for an object label in box renders and highlights: stable per label.
+Rgb8 label_color(const std::string& label);
+
+} // namespace sg
