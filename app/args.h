@@ -12,7 +12,7 @@
 namespace sg::app {
 
 class Args {
-public:
+  public:
     Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names);
 
     [[nodiscard]] const std::vector<std::string>& positional() const { return positional_; }
@@ -24,7 +24,7 @@ public:
     // Throws when an option was given that the command does not know (typos must not pass silently).
     void allow_only(const std::set<std::string>& names) const;
 
-private:
+  private:
     std::vector<std::string> positional_;
     std::map<std::string, std::string> options_;
     std::set<std::string> flags_;

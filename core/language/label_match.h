@@ -6,6 +6,7 @@
 namespace sg {
 
 // Scene labels the phrase refers to, best first; empty when nothing matches.
-std::vector<std::string> match_labels(const std::string& phrase, const std::vector<std::string>& scene_labels);
+std::vector<std::string> match_labels(const std::string& phrase,
+                                      const std::vector<std::string>& scene_labels);
 
 } // namespace sg

@@ -2,6 +2,7 @@
 // The whole method in one call: ground(scene, query, agent, options) -> GroundingTrace.
 // The trace holds every intermediate, so the inspector shows exactly what the engine did.
 #include "agent/agent.h"
+#include "prompt/markers.h"
 #include "render/renderer.h"
 #include "view/strategy.h"
 
@@ -19,7 +20,7 @@ struct GroundingOptions {
     ViewStrategy view = ViewStrategy::QueryAligned;
     ViewOptions view_options;
     RenderOptions render_options;
-    bool render = true;            // false: no image at all (fast offline evaluation)
+    bool render = true; // false: no image at all (fast offline evaluation)
     // Ablations of the paper's Table 3.
     bool positions_in_text = true; // 3D position
     bool layout = false;           // render boxes instead of the geometry
@@ -29,17 +30,9 @@ struct GroundingOptions {
     Scope markers = Scope::All;
     Scope text = Scope::All;
     float depth_tolerance_m = 0.1f; // a projected point is visible when within this of the depth buffer
-    int min_visible_pixels = 1;     // fewer visible pixels -> no marker, reported hidden
-};
-
-struct Marker {
-    int id = -1;
-    float x = 0.0f, y = 0.0f;  // marker centre in pixels (after nudging)
-    float anchor_x = 0.0f, anchor_y = 0.0f; // centre of the visible part, before nudging
-    int visible_pixels = 0;
-    int projected_pixels = 0;
-    bool is_candidate = false;
-    bool is_anchor = false;
+    // Fewer visible pixels -> no marker, reported hidden. Above 1 because point renders have pinholes
+    // through which a hidden object can show a stray pixel.
+    int min_visible_pixels = 8;
 };
 
 struct StageTimes {
@@ -78,8 +71,8 @@ struct GroundingTrace {
 };
 
 // renderer may be null when options.render is false.
-GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, const GroundingOptions& options,
-                      Renderer* renderer);
+GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent,
+                      const GroundingOptions& options, Renderer* renderer);
 
 // The steps, exposed for tests and the inspector.
 std::vector<std::string> scene_labels(const Scene& scene); // distinct, in first-seen order

@@ -1,0 +1,195 @@
+#include "pipeline/pipeline.h"
+
+#include "language/label_match.h"
+#include "prompt/spatial_text.h"
+#include "prompt/visibility.h"
+#include "util/error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+namespace sg {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::vector<int> ids_with_labels(const Scene& scene, const std::vector<std::string>& labels) {
+    std::vector<int> ids;
+    for (const auto& o : scene.objects)
+        if (std::find(labels.begin(), labels.end(), o.label) != labels.end()) ids.push_back(o.id);
+    return ids;
+}
+
+glm::vec3 mean_centre(const Scene& scene, const std::vector<int>& ids) {
+    glm::vec3 sum(0.0f);
+    int n = 0;
+    for (int id : ids)
+        if (const Object* o = scene.find(id)) {
+            sum += o->box.center;
+            ++n;
+        }
+    return n ? sum / float(n) : scene.bounds().center;
+}
+
+bool contains(const std::vector<int>& v, int id) {
+    return std::find(v.begin(), v.end(), id) != v.end();
+}
+
+// Steps 1-2: parse through the agent, match phrases to labels, candidates and anchors.
+void parse_and_match(const Scene& scene, const QueryText& query, Agent& agent, GroundingTrace& t) {
+    const auto labels = scene_labels(scene);
+    auto t0 = Clock::now();
+    t.parse = agent.parse(query, labels, t.exchanges);
+    t.times.parse_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    t.target_labels = match_labels(t.parse.target, labels);
+    t.candidate_ids = ids_with_labels(scene, t.target_labels);
+    if (t.candidate_ids.empty()) // no target match: every object is a candidate
+        for (const auto& o : scene.objects)
+            t.candidate_ids.push_back(o.id);
+    for (const auto& phrase : t.parse.anchors) {
+        if (phrase == t.parse.target) continue; // "the chair next to the other chair": anchors are candidates
+        for (const auto& l : match_labels(phrase, labels))
+            if (std::find(t.anchor_labels.begin(), t.anchor_labels.end(), l) == t.anchor_labels.end())
+                t.anchor_labels.push_back(l);
+    }
+    t.anchor_ids = ids_with_labels(scene, t.anchor_labels);
+    t.times.match_ms = ms_since(t0);
+}
+
+// Step 3: Perspective Adaptation (or a static strategy).
+void choose_view(const Scene& scene, const GroundingOptions& o, GroundingTrace& t) {
+    const auto t0 = Clock::now();
+    t.pseudo_anchor = t.anchor_ids.empty();
+    t.anchor_point = mean_centre(scene, t.pseudo_anchor ? t.candidate_ids : t.anchor_ids);
+    t.view = o.pam ? o.view : ViewStrategy::BirdsEye;
+    const Box bounds = scene.bounds();
+    t.camera = t.view == ViewStrategy::QueryAligned
+                   ? query_aligned_camera(bounds, scene_center(scene), t.anchor_point, o.view_options)
+                   : static_camera(t.view, bounds, o.view_options);
+    t.times.view_ms = ms_since(t0);
+}
+
+// Steps 4-5: render, depth-tested visibility, markers.
+void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& renderer, GroundingTrace& t) {
+    auto t0 = Clock::now();
+    RenderOptions ro = o.render_options;
+    if (o.layout) ro.mode = RenderMode::Boxes;
+    ro.texture = ro.texture && o.texture;
+    RenderResult r = renderer.render(scene, t.camera, ro);
+    t.render_mode = r.mode;
+    t.raw_image = std::move(r.color);
+    t.depth = std::move(r.depth);
+    t.times.render_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    std::vector<int> scope;
+    for (const auto& obj : scene.objects)
+        if (o.markers == Scope::All || contains(t.candidate_ids, obj.id) || contains(t.anchor_ids, obj.id))
+            scope.push_back(obj.id);
+    VisibilityOptions vo;
+    vo.depth_tolerance_m = o.depth_tolerance_m;
+    vo.clip_z = r.clip_z;
+    vo.depth_test = o.fam;
+    vo.use_box_samples = r.mode == RenderMode::Boxes;
+    const auto visibility = compute_visibility(scene, t.camera, t.depth, scope, vo);
+    t.times.visibility_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    t.markers = place_markers(visibility, t.camera.width, t.camera.height, o.min_visible_pixels);
+    for (auto& m : t.markers) {
+        m.is_candidate = contains(t.candidate_ids, m.id);
+        m.is_anchor = contains(t.anchor_ids, m.id);
+    }
+    for (const auto& v : visibility)
+        if (std::none_of(t.markers.begin(), t.markers.end(), [&](const Marker& m) { return m.id == v.id; }))
+            t.hidden_ids.push_back(v.id);
+    t.prompted_image = t.raw_image;
+    draw_markers(t.prompted_image, t.markers);
+    t.times.markers_ms = ms_since(t0);
+}
+} // namespace
+
+std::vector<std::string> scene_labels(const Scene& scene) {
+    std::vector<std::string> labels;
+    std::set<std::string> seen;
+    for (const auto& o : scene.objects)
+        if (seen.insert(o.label).second) labels.push_back(o.label);
+    return labels;
+}
+
+glm::vec3 scene_center(const Scene& scene) {
+    return scene.bounds().center;
+}
+
+GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, const GroundingOptions& o,
+                      Renderer* renderer) {
+    const auto start = Clock::now();
+    GroundingTrace t;
+    t.query = query;
+    t.agent = agent.name();
+    if (scene.objects.empty()) {
+        t.error = "the scene has no objects to ground";
+        t.times.total_ms = ms_since(start);
+        return t;
+    }
+    parse_and_match(scene, query, agent, t);
+    choose_view(scene, o, t);
+    if (o.render) {
+        if (!renderer) throw Error("ground", "rendering is on but no renderer was given");
+        render_and_mark(scene, o, *renderer, t);
+    }
+
+    auto t0 = Clock::now();
+    SpatialTextOptions so;
+    so.positions = o.positions_in_text;
+    if (o.text == Scope::CandidatesAndAnchors) {
+        so.only_ids = t.candidate_ids;
+        so.only_ids.insert(so.only_ids.end(), t.anchor_ids.begin(), t.anchor_ids.end());
+    }
+    t.spatial_text = spatial_text(scene, so);
+    t.times.text_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    ChoiceContext ctx{query,
+                      scene,
+                      t.parse,
+                      t.candidate_ids,
+                      t.anchor_ids,
+                      t.camera,
+                      o.render ? &t.prompted_image : nullptr,
+                      t.spatial_text,
+                      {}};
+    if (o.render)
+        for (const auto& m : t.markers)
+            ctx.marked_ids.push_back(m.id);
+    else
+        for (const auto& obj : scene.objects)
+            ctx.marked_ids.push_back(obj.id);
+    try {
+        t.choice = agent.choose(ctx, t.exchanges);
+    } catch (const Error& e) {
+        t.error = std::string("agent failed: ") + e.what(); // a recorded failure, the run goes on
+    }
+    t.times.choose_ms = ms_since(t0);
+
+    if (t.choice.id) {
+        if (const Object* obj = scene.find(*t.choice.id)) {
+            t.predicted_id = obj->id;
+            t.predicted_box = obj->box;
+        } else {
+            t.error = "the agent chose id " + std::to_string(*t.choice.id) + ", which is not in the scene";
+        }
+    } else if (t.error.empty()) {
+        t.error = "the agent gave no id" + (t.choice.reason.empty() ? std::string() : ": " + t.choice.reason);
+    }
+    t.times.total_ms = ms_since(start);
+    return t;
+}
+
+} // namespace sg
