@@ -1,5 +1,56 @@
+// `seeground`: one executable, the inspector and every headless command over one engine.
+#include "commands.h"
+#include "util/error.h"
+
 #include <cstdio>
-int main() {
-    std::puts("seeground: under construction");
-    return 0;
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace {
+
+struct Command {
+    const char* name;
+    int (*run)(const sg::app::Argv&);
+    const char* help;
+};
+
+const Command kCommands[] = {
+    {"info", sg::app::cmd_info, "SCENE                      counts, bounds, labels, memory"},
+    {"render", sg::app::cmd_render, "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
+    {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
+    {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
+    {"demo", sg::app::cmd_demo, "[--out DIR]                 ground the default query on the default scene"},
+};
+
+void print_usage() {
+    std::puts("SeeGround Inspector: zero-shot 3D visual grounding\n\nusage: seeground <command> [arguments]\n");
+    for (const auto& c : kCommands) std::printf("  %-9s %s\n", c.name, c.help);
+    std::puts("\n`seeground <command> --help` describes a command's options.");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        print_usage();
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string name = argv[1];
+    const sg::app::Argv args(argv + 2, argv + argc);
+    for (const auto& c : kCommands) {
+        if (name != c.name) continue;
+        try {
+            return c.run(args);
+        } catch (const sg::Error& e) {
+            std::fprintf(stderr, "seeground %s: error: %s\n", c.name, e.what());
+            return 1;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "seeground %s: unexpected error: %s\n", c.name, e.what());
+            return 1;
+        }
+    }
+    std::fprintf(stderr, "seeground: unknown command '%s'\n\n", name.c_str());
+    print_usage();
+    return 2;
 }

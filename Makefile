@@ -1,0 +1,32 @@
+# The two commands of the README: `make demo` and `make test`. Everything else is here for developers.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+.PHONY: deps configure build demo test update-golden bench scenes screenshots test-asan clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || \
+	  (cat $(BUILD).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	@./$(BUILD)/seeground demo --out out/demo
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+# Rewrites tests/golden/*.png on purpose: look at them before committing.
+update-golden: build
+	@SG_UPDATE_GOLDEN=1 ./$(BUILD)/seeground_tests "[snapshot]"
+
+bench: build
+	@./$(BUILD)/seeground_bench
+
+clean:
+	rm -rf $(BUILD) $(BUILD).configure.log out

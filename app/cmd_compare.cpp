@@ -1,0 +1,54 @@
+// seeground compare SCENE "query": every view strategy on one query, side by side in one image.
+#include "agent_args.h"
+#include "commands.h"
+#include "options.h"
+#include "prompt/contact_sheet.h"
+#include "render/renderer.h"
+#include "run_output.h"
+#include "scene/io.h"
+
+#include <cstdio>
+
+namespace sg::app {
+
+int cmd_compare(const Argv& argv) {
+    const Args a(argv, kFlagNames);
+    if (a.flag("help")) {
+        std::printf("usage: seeground compare SCENE \"query\" [--target ID] [--out DIR] [options]\n\n"
+                    "Grounds the query once per view strategy (Center2Corner, Edge2Center, Corner2Center, bird's-eye,\n"
+                    "query-aligned) and writes compare.png; with --target ID each tile is framed green when right.\n\n%s\n%s\n%s",
+                    kGroundingHelp, kAgentHelp, kRenderHelp);
+        return 0;
+    }
+    a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
+                       {"out", "target"}));
+    if (a.positional().size() != 2) throw Error("compare", "expected SCENE and a quoted query");
+    const std::filesystem::path out = a.get_or("out", "out/compare");
+    const Scene scene = load_scene(a.positional()[0]);
+    GroundingOptions options = grounding_options(a);
+    if (!options.render) throw Error("compare", "--no-render leaves nothing to compare");
+    const int target = a.int_or("target", -1);
+    auto agent = make_agent_from_args(a, out);
+    auto renderer = make_renderer();
+    const QueryText query{"cli", scene.name, a.positional()[1]};
+
+    std::vector<Tile> tiles;
+    for (const ViewStrategy s : all_view_strategies()) {
+        options.view = s;
+        const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
+        write_trace_artifacts(t, out / to_string(s));
+        Tile tile;
+        tile.image = t.prompted_image;
+        tile.caption = to_string(s) + ": " + describe_answer(t, scene);
+        tile.subcaption = std::to_string(t.markers.size()) + " markers, " + std::to_string(t.hidden_ids.size()) + " hidden";
+        if (target >= 0) tile.frame = t.predicted_id && *t.predicted_id == target ? 1 : 2;
+        std::printf("%-14s %s\n", to_string(s).c_str(), describe_answer(t, scene).c_str());
+        tiles.push_back(std::move(tile));
+    }
+    const ImageRgb sheet = contact_sheet(tiles, 3, 420);
+    write_png(out / "compare.png", sheet);
+    std::printf("wrote %s\n", (out / "compare.png").c_str());
+    return snapshot_check(a, sheet, out / "compare.png");
+}
+
+} // namespace sg::app

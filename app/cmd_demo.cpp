@@ -1,0 +1,63 @@
+// seeground demo: the default query on the default shipped scene, with the offline agent.
+#include "agent_args.h"
+#include "commands.h"
+#include "eval/query.h"
+#include "options.h"
+#include "render/renderer.h"
+#include "run_output.h"
+#include "scene/io.h"
+#include "scene/procedural.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace sg::app {
+
+namespace {
+std::filesystem::path data_dir() {
+    const char* env = std::getenv("SG_DATA_DIR");
+    return env ? env : SG_DATA_DIR;
+}
+
+// The first shipped scene (sorted by name) with its first query; the procedural room otherwise.
+std::pair<Scene, QueryText> default_scene_and_query() {
+    const auto scenes = data_dir() / "scenes";
+    if (std::filesystem::is_directory(scenes)) {
+        std::vector<std::filesystem::path> dirs;
+        for (const auto& e : std::filesystem::directory_iterator(scenes))
+            if (e.is_directory() && std::filesystem::exists(e.path() / "queries.jsonl")) dirs.push_back(e.path());
+        std::sort(dirs.begin(), dirs.end());
+        if (!dirs.empty()) {
+            const auto queries = read_queries_jsonl(dirs.front() / "queries.jsonl");
+            if (!queries.empty()) return {load_scene(dirs.front()), queries.front().text};
+        }
+    }
+    Scene s = make_procedural_room();
+    return {s, QueryText{"demo", s.name, "the blue chair at the table"}};
+}
+} // namespace
+
+int cmd_demo(const Argv& argv) {
+    const Args a(argv, kFlagNames);
+    if (a.flag("help")) {
+        std::puts("usage: seeground demo [--out DIR]\n\nGrounds the default query on the default shipped scene with the\n"
+                  "offline agent and writes every artifact to DIR (default out/demo).");
+        return 0;
+    }
+    a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames}, {"out"}));
+    const std::filesystem::path out = a.get_or("out", "out/demo");
+    auto [scene, query] = default_scene_and_query();
+    const GroundingOptions options = grounding_options(a);
+    auto agent = make_agent_from_args(a, out);
+    auto renderer = make_renderer();
+    const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
+    write_trace_artifacts(t, out);
+    std::printf("scene:    %s (%zu objects, %zu points)\nquery:    %s\nanswer:   %s\n", scene.name.c_str(),
+                scene.objects.size(), scene.points.size(), query.utterance.c_str(), describe_answer(t, scene).c_str());
+    std::printf("markers:  %zu visible, %zu hidden\nimage:    %s\ntrace:    %s\n", t.markers.size(), t.hidden_ids.size(),
+                std::filesystem::absolute(out / "prompted.png").c_str(),
+                std::filesystem::absolute(out / "result.json").c_str());
+    return 0;
+}
+
+} // namespace sg::app

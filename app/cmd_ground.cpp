@@ -1,0 +1,56 @@
+// seeground ground SCENE "query": the whole method on one query, every artifact written.
+#include "agent_args.h"
+#include "commands.h"
+#include "options.h"
+#include "render/renderer.h"
+#include "run_output.h"
+#include "scene/io.h"
+
+#include <cstdio>
+
+namespace sg::app {
+
+namespace {
+const char* kUsage = R"(usage: seeground ground SCENE "query" [options]
+
+Writes raw.png, prompted.png, depth.png, spatial_text.txt and result.json (parse, candidates, camera,
+markers with visible-pixel counts, every agent exchange, the answer and its box, per-stage times).
+  --out DIR             output folder (default out/ground)
+)";
+} // namespace
+
+int cmd_ground(const Argv& argv) {
+    const Args a(argv, kFlagNames);
+    if (a.flag("help")) {
+        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
+        return 0;
+    }
+    a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames}, {"out"}));
+    if (a.positional().size() != 2) throw Error("ground", "expected SCENE and a quoted query (see --help)");
+    const std::string query_text = a.positional()[1];
+    if (query_text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("ground", "the query is empty");
+    const std::filesystem::path out = a.get_or("out", "out/ground");
+
+    const Scene scene = load_scene(a.positional()[0]);
+    const GroundingOptions options = grounding_options(a);
+    auto agent = make_agent_from_args(a, out);
+    std::unique_ptr<Renderer> renderer;
+    if (options.render) renderer = make_renderer();
+
+    const QueryText query{"cli", scene.name, query_text};
+    const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
+    write_trace_artifacts(t, out);
+    std::printf("query:  %s\nscene:  %s (%zu objects)\nanswer: %s\n", query_text.c_str(), scene.name.c_str(),
+                scene.objects.size(), describe_answer(t, scene).c_str());
+    if (t.predicted_box) {
+        const Box& b = *t.predicted_box;
+        std::printf("box:    centre (%.2f, %.2f, %.2f) size (%.2f, %.2f, %.2f)\n", b.center.x, b.center.y, b.center.z,
+                    b.size.x, b.size.y, b.size.z);
+    }
+    if (!t.prompted_image.empty()) std::printf("image:  %s\n", (out / "prompted.png").c_str());
+    std::printf("trace:  %s (%.1f ms)\n", (out / "result.json").c_str(), t.times.total_ms);
+    int rc = t.prompted_image.empty() ? 0 : snapshot_check(a, t.prompted_image, out / "prompted.png");
+    return rc;
+}
+
+} // namespace sg::app

@@ -1,0 +1,27 @@
+// seeground info SCENE: what a scene holds, as text or JSON.
+#include "commands.h"
+#include "options.h"
+#include "scene/describe.h"
+#include "scene/io.h"
+
+#include <cstdio>
+
+namespace sg::app {
+
+int cmd_info(const Argv& argv) {
+    const Args a(argv, kFlagNames);
+    if (a.flag("help")) {
+        std::puts("usage: seeground info SCENE [--json]\n\nCounts, bounds, labels with counts and memory of a scene.");
+        return 0;
+    }
+    a.allow_only({"help", "json"});
+    if (a.positional().size() != 1) throw Error("info", "expected one SCENE path");
+    const Scene scene = load_scene(a.positional()[0]);
+    if (a.flag("json"))
+        std::printf("%s\n", describe_scene_json(scene).dump(2).c_str());
+    else
+        std::printf("%s", describe_scene(scene).c_str());
+    return 0;
+}
+
+} // namespace sg::app

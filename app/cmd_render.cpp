@@ -1,0 +1,70 @@
+// seeground render SCENE -o out.png: one view of a scene, from an explicit camera or a view strategy.
+#include "commands.h"
+#include "options.h"
+#include "render/renderer.h"
+#include "scene/io.h"
+
+#include <cstdio>
+
+namespace sg::app {
+
+namespace {
+const char* kUsage = R"(usage: seeground render SCENE -o out.png [options]
+
+SCENE is a scene folder, a ScanNet scan folder, a PLY file or an OLT JSON.
+camera (default: --view corner2center):
+  --eye x,y,z --at x,y,z  explicit look-at camera (+z up)
+  --view NAME             bev | center2corner | edge2center | corner2center
+  --corner K              which corner / edge (0-3)
+output:
+  -o, --out PNG           colour image
+  --depth PNG             view depth as a greyscale image
+)";
+} // namespace
+
+int cmd_render(const Argv& argv) {
+    const Args a(argv, kFlagNames);
+    if (a.flag("help")) {
+        std::printf("%s\n%s\n%s", kUsage, kRenderHelp, kSnapshotHelp);
+        return 0;
+    }
+    a.allow_only(names({kRenderOptionNames, kSnapshotOptionNames}, {"eye", "at", "view", "corner", "o", "out", "depth"}));
+    if (a.positional().size() != 1) throw Error("render", "expected one SCENE path (see --help)");
+    const auto out = a.get("o") ? a.get("o") : a.get("out");
+    if (!out) throw Error("render", "missing -o out.png");
+
+    const Scene scene = load_scene(a.positional()[0]);
+    ViewOptions view;
+    RenderOptions render;
+    apply_render_options(a, view, render);
+    view.corner = a.int_or("corner", 0);
+    Camera cam;
+    if (a.get("eye") || a.get("at")) {
+        if (!a.get("eye") || !a.get("at")) throw Error("render", "--eye and --at go together");
+        cam.eye = parse_vec3(*a.get("eye"), "eye");
+        cam.target = parse_vec3(*a.get("at"), "at");
+        cam.fov_y_deg = view.fov_y_deg;
+        cam.width = view.width;
+        cam.height = view.height;
+        cam.far_plane = 4.0f * glm::length(scene.bounds().size) + 10.0f;
+        if (glm::length(glm::cross(cam.target - cam.eye, cam.up)) < 1e-4f) cam.up = {0.0f, 1.0f, 0.0f};
+    } else {
+        const ViewStrategy s = parse_view_strategy(a.get_or("view", "corner2center"));
+        if (s == ViewStrategy::QueryAligned)
+            throw Error("--view", "the query-aligned view needs a query: use `seeground ground`");
+        cam = static_camera(s, scene.bounds(), view);
+    }
+
+    auto renderer = make_renderer();
+    const RenderResult r = renderer->render(scene, cam, render);
+    write_png(*out, r.color);
+    std::printf("wrote %s (%dx%d, %s, %zu points, %zu objects)\n", out->c_str(), r.color.width, r.color.height,
+                to_string(r.mode).c_str(), scene.points.size(), scene.objects.size());
+    if (auto depth = a.get("depth")) {
+        write_png(*depth, depth_to_image(r.depth));
+        std::printf("wrote %s\n", depth->c_str());
+    }
+    return snapshot_check(a, r.color, *out);
+}
+
+} // namespace sg::app

@@ -1,0 +1,32 @@
+#pragma once
+// Options shared by the commands, declared once: each group has its names (for Args::allow_only and
+// --help) and a function that turns parsed arguments into the engine's typed option structs.
+#include "args.h"
+#include "pipeline/pipeline.h"
+#include "render/snapshot.h"
+
+#include <optional>
+#include <set>
+#include <string>
+
+namespace sg::app {
+
+extern const std::set<std::string> kRenderOptionNames;    // --size --fov --mode --point-px ...
+extern const std::set<std::string> kGroundingOptionNames; // --view --agent ablations ...
+extern const std::set<std::string> kSnapshotOptionNames;  // --reference --threshold
+extern const std::set<std::string> kFlagNames;            // every switch without a value
+extern const char* kRenderHelp;
+extern const char* kGroundingHelp;
+extern const char* kSnapshotHelp;
+
+std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
+                            std::initializer_list<std::string> extra = {});
+
+glm::vec3 parse_vec3(const std::string& text, const std::string& option);
+void apply_render_options(const Args& args, ViewOptions& view, RenderOptions& render);
+GroundingOptions grounding_options(const Args& args);
+
+// Runs the --reference check when asked; returns the exit code contribution (0 ok, 1 mismatch).
+int snapshot_check(const Args& args, const ImageRgb& image, const std::filesystem::path& output);
+
+} // namespace sg::app
