@@ -1,0 +1,241 @@
+// PLY reader: the whole file is read in one go and parsed in memory, so a 200k-point binary scan loads
+// in milliseconds. Only vertex and face elements are interpreted; everything else is stepped over.
+#include "scene/io.h"
+#include "scene/ply_cursor.h"
+#include "scene/ply_format.h"
+#include "util/error.h"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <fstream>
+
+namespace sg {
+
+namespace {
+
+using ply::Element;
+using ply::Property;
+using ply::Scalar;
+
+// Names real exporters use for a per-vertex instance / object id (ScanNet tools, Open3D, our own writer).
+constexpr std::array<std::string_view, 5> kInstanceNames = {"instance", "instance_id", "objectId",
+                                                            "object_id", "label_id"};
+
+enum class Role : uint8_t { Skip, X, Y, Z, Red, Green, Blue, Instance };
+
+std::string read_whole_file(const fs::path& path) {
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    if (!f) throw Error(path.string(), fs::exists(path) ? "cannot open" : "no such file or directory");
+    const auto size = static_cast<size_t>(f.tellg());
+    std::string data(size, '\0');
+    f.seekg(0);
+    if (!f.read(data.data(), static_cast<std::streamsize>(size))) throw Error(path.string(), "read failed");
+    return data;
+}
+
+// Colours arrive as uchar, as float 0..1, or occasionally as 16-bit; all end up as 8-bit.
+float color_scale(Scalar type) {
+    if (ply::is_float(type)) return 255.0f;
+    if (type == Scalar::UInt16) return 1.0f / 257.0f;
+    return 1.0f;
+}
+
+int32_t to_instance(double value) {
+    if (!std::isfinite(value) || value < INT32_MIN || value > INT32_MAX) return -1;
+    return static_cast<int32_t>(value);
+}
+
+uint8_t to_color(double value, float scale) {
+    const double v = std::round(value * scale);
+    return static_cast<uint8_t>(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 255.0));
+}
+
+struct VertexLayout {
+    std::vector<Role> roles;
+    std::array<float, 3> color_scale{1.0f, 1.0f, 1.0f};
+    bool has_color = false;
+    bool has_instance = false;
+};
+
+VertexLayout vertex_layout(const Element& e, const std::string& file) {
+    VertexLayout layout;
+    layout.roles.assign(e.properties.size(), Role::Skip);
+    auto assign = [&](std::string_view name, Role role) {
+        const int i = e.find(name);
+        if (i < 0 || e.properties[i].is_list) return -1;
+        layout.roles[i] = role;
+        return i;
+    };
+    const std::array<std::pair<const char*, Role>, 3> axes = {
+        {{"x", Role::X}, {"y", Role::Y}, {"z", Role::Z}}};
+    for (const auto& [axis, role] : axes)
+        if (assign(axis, role) < 0)
+            throw Error(file, "line " + std::to_string(e.line) + ": element 'vertex' has no property '" +
+                                  axis + "' (x, y and z are required)");
+    struct Channel {
+        const char* name;
+        const char* alias; // the spelling of some exporters (e.g. Meshlab)
+        Role role;
+    };
+    const std::array<Channel, 3> channels = {{{"red", "diffuse_red", Role::Red},
+                                              {"green", "diffuse_green", Role::Green},
+                                              {"blue", "diffuse_blue", Role::Blue}}};
+    std::array<int, 3> channel{-1, -1, -1};
+    for (int c = 0; c < 3; ++c) {
+        channel[c] = assign(channels[c].name, channels[c].role);
+        if (channel[c] < 0) channel[c] = assign(channels[c].alias, channels[c].role);
+    }
+    layout.has_color = channel[0] >= 0 && channel[1] >= 0 && channel[2] >= 0;
+    if (!layout.has_color)
+        for (int c : channel)
+            if (c >= 0) layout.roles[c] = Role::Skip; // a lone channel is not a colour
+    for (int c = 0; c < 3 && layout.has_color; ++c)
+        layout.color_scale[c] = color_scale(e.properties[channel[c]].type);
+    for (auto name : kInstanceNames)
+        if (!layout.has_instance) layout.has_instance = assign(name, Role::Instance) >= 0;
+    return layout;
+}
+
+template <class Cursor> void skip_list(Cursor& c, const Property& p) {
+    const double n = c.read(p.count_type);
+    if (n < 0) c.fail("negative list length in property '" + p.name + "'");
+    c.skip_items(p.type, static_cast<size_t>(n));
+}
+
+template <class Cursor>
+void read_vertices(Cursor& c, const Element& e, const std::string& file, PlyContent& out) {
+    const VertexLayout layout = vertex_layout(e, file);
+    const size_t hint = c.capacity_hint(e);
+    out.positions.reserve(hint);
+    if (layout.has_color) out.colors.reserve(hint);
+    if (layout.has_instance) out.instance_ids.reserve(hint);
+    for (size_t i = 0; i < e.count; ++i) {
+        c.begin_record(e, i);
+        glm::vec3 p(0.0f);
+        std::array<double, 3> rgb{0.0, 0.0, 0.0};
+        double instance = -1.0;
+        for (size_t k = 0; k < e.properties.size(); ++k) {
+            const Property& prop = e.properties[k];
+            if (prop.is_list) {
+                skip_list(c, prop);
+                continue;
+            }
+            switch (layout.roles[k]) {
+            case Role::Skip:
+                c.skip_items(prop.type, 1);
+                break;
+            case Role::X:
+                p.x = static_cast<float>(c.read(prop.type));
+                break;
+            case Role::Y:
+                p.y = static_cast<float>(c.read(prop.type));
+                break;
+            case Role::Z:
+                p.z = static_cast<float>(c.read(prop.type));
+                break;
+            case Role::Red:
+                rgb[0] = c.read(prop.type);
+                break;
+            case Role::Green:
+                rgb[1] = c.read(prop.type);
+                break;
+            case Role::Blue:
+                rgb[2] = c.read(prop.type);
+                break;
+            case Role::Instance:
+                instance = c.read(prop.type);
+                break;
+            }
+        }
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            c.fail("vertex " + std::to_string(i) + " has a non-finite coordinate (" + std::to_string(p.x) +
+                   ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+        out.positions.push_back(p);
+        if (layout.has_color)
+            out.colors.emplace_back(to_color(rgb[0], layout.color_scale[0]),
+                                    to_color(rgb[1], layout.color_scale[1]),
+                                    to_color(rgb[2], layout.color_scale[2]));
+        if (layout.has_instance) out.instance_ids.push_back(to_instance(instance));
+    }
+}
+
+template <class Cursor>
+void read_faces(Cursor& c, const Element& e, size_t vertex_count, const std::string& file, PlyContent& out) {
+    int index_property = e.find("vertex_indices");
+    if (index_property < 0) index_property = e.find("vertex_index");
+    if (index_property < 0 || !e.properties[index_property].is_list)
+        throw Error(file, "line " + std::to_string(e.line) +
+                              ": element 'face' has no 'vertex_indices' (or 'vertex_index') list");
+    out.faces.reserve(c.capacity_hint(e));
+    std::vector<uint32_t> polygon;
+    for (size_t f = 0; f < e.count; ++f) {
+        c.begin_record(e, f);
+        for (size_t k = 0; k < e.properties.size(); ++k) {
+            const Property& prop = e.properties[k];
+            if (static_cast<int>(k) != index_property) {
+                prop.is_list ? skip_list(c, prop) : c.skip_items(prop.type, 1);
+                continue;
+            }
+            const double n = c.read(prop.count_type);
+            if (n < 0) c.fail("face " + std::to_string(f) + " has a negative vertex count");
+            polygon.clear();
+            for (size_t v = 0; v < static_cast<size_t>(n); ++v) {
+                const double index = c.read(prop.type);
+                if (index < 0 || index >= static_cast<double>(vertex_count))
+                    c.fail("face " + std::to_string(f) + " has vertex index " +
+                           std::to_string(static_cast<long long>(index)) + ", out of range (the file has " +
+                           std::to_string(vertex_count) + " vertices)");
+                polygon.push_back(static_cast<uint32_t>(index));
+            }
+        }
+        for (size_t v = 1; v + 1 < polygon.size(); ++v)
+            out.faces.emplace_back(polygon[0], polygon[v], polygon[v + 1]);
+    }
+}
+
+template <class Cursor> void skip_element(Cursor& c, const Element& e) {
+    if (c.skip_element(e)) return;
+    for (size_t i = 0; i < e.count; ++i) {
+        c.begin_record(e, i);
+        for (const auto& prop : e.properties)
+            prop.is_list ? skip_list(c, prop) : c.skip_items(prop.type, 1);
+    }
+}
+
+template <class Cursor> PlyContent read_body(Cursor c, const ply::Header& header, const std::string& file) {
+    const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
+                                     [](const Element& e) { return e.name == "vertex"; });
+    if (vertex == header.elements.end()) throw Error(file, "the header declares no 'vertex' element");
+    PlyContent out;
+    for (const auto& e : header.elements) {
+        if (e.name == "vertex")
+            read_vertices(c, e, file, out);
+        else if (e.name == "face")
+            read_faces(c, e, vertex->count, file, out);
+        else
+            skip_element(c, e);
+    }
+    return out; // bytes after the last element are ignored, as other readers do
+}
+
+} // namespace
+
+PlyContent read_ply(const fs::path& path) {
+    const std::string file = path.string();
+    const std::string data = read_whole_file(path);
+    const ply::Header header = ply::parse_header(data, file);
+    switch (header.encoding) {
+    case PlyEncoding::Ascii:
+        return read_body(ply::AsciiCursor(data, header.body_offset, header.body_line, file), header, file);
+    case PlyEncoding::BinaryLittleEndian:
+        return read_body(ply::BinaryCursor<std::endian::little>(data, header.body_offset, file), header,
+                         file);
+    case PlyEncoding::BinaryBigEndian:
+        return read_body(ply::BinaryCursor<std::endian::big>(data, header.body_offset, file), header, file);
+    }
+    throw Error(file, "unknown PLY encoding");
+}
+
+} // namespace sg
