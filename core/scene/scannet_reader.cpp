@@ -1,0 +1,162 @@
+// ScanNet scan folder: the cleaned mesh, its over-segmentation, the object aggregation over segments,
+// and the axis alignment from the scan's .txt metadata, combined into one axis-aligned Scene.
+#include "scene/io.h"
+#include "scene/scene_assembly.h"
+#include "util/error.h"
+#include "util/json_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <unordered_map>
+
+namespace sg {
+
+namespace {
+
+void require_exists(const fs::path& path, const char* what) {
+    if (!fs::exists(path)) throw Error(path.string(), std::string("missing ") + what + " (no such file)");
+}
+
+std::string_view trim(std::string_view s) {
+    const size_t a = s.find_first_not_of(" \t\r");
+    if (a == std::string_view::npos) return {};
+    return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+// Row-major 4x4 from "axisAlignment = m00 m01 ... m33"; identity when the scan has no such line
+// (some ScanNet test scans are released unaligned).
+glm::mat4 read_axis_alignment(const fs::path& txt) {
+    require_exists(txt, "scan metadata");
+    std::ifstream f(txt);
+    if (!f) throw Error(txt.string(), "cannot open");
+    std::string line;
+    for (size_t n = 1; std::getline(f, line); ++n) {
+        const size_t eq = line.find('=');
+        if (eq == std::string::npos || trim(std::string_view(line).substr(0, eq)) != "axisAlignment")
+            continue;
+        const std::string ctx = txt.string() + ": line " + std::to_string(n) + ": axisAlignment";
+        std::string_view rest = std::string_view(line).substr(eq + 1);
+        std::vector<float> values;
+        while (!(rest = trim(rest)).empty()) {
+            const size_t len = std::min(rest.find_first_of(" \t"), rest.size());
+            float v = 0.0f;
+            const auto [end, ec] = std::from_chars(rest.data(), rest.data() + len, v);
+            if (ec != std::errc() || end != rest.data() + len || !std::isfinite(v))
+                throw Error(ctx, "'" + std::string(rest.substr(0, len)) + "' is not a finite number");
+            values.push_back(v);
+            rest.remove_prefix(len);
+        }
+        if (values.size() != 16)
+            throw Error(ctx,
+                        "expected 16 numbers (a row-major 4x4 matrix), got " + std::to_string(values.size()));
+        glm::mat4 m(1.0f);
+        for (int row = 0; row < 4; ++row)
+            for (int col = 0; col < 4; ++col)
+                m[col][row] = values[row * 4 + col]; // glm is column-major
+        return m;
+    }
+    return glm::mat4(1.0f);
+}
+
+std::vector<int64_t> read_segment_indices(const fs::path& path, size_t vertex_count) {
+    require_exists(path, "ScanNet segmentation");
+    const auto j = read_json_file(path);
+    const auto& seg = require_field(j, "segIndices", path.string());
+    if (!seg.is_array()) throw Error(path.string() + ".segIndices", "expected a list of integers");
+    if (seg.size() != vertex_count)
+        throw Error(path.string() + ".segIndices", "has " + std::to_string(seg.size()) +
+                                                       " entries but the mesh has " +
+                                                       std::to_string(vertex_count) + " vertices");
+    std::vector<int64_t> out(seg.size());
+    for (size_t i = 0; i < seg.size(); ++i) {
+        if (!seg[i].is_number_integer())
+            throw Error(path.string() + ".segIndices[" + std::to_string(i) + "]", "expected an integer");
+        out[i] = seg[i].get<int64_t>();
+    }
+    return out;
+}
+
+struct SegGroup {
+    int object_id;
+    std::string label;
+    std::vector<int64_t> segments;
+};
+
+std::vector<SegGroup> read_seg_groups(const fs::path& path) {
+    require_exists(path, "ScanNet aggregation");
+    const auto j = read_json_file(path);
+    const auto& groups = require_field(j, "segGroups", path.string());
+    if (!groups.is_array()) throw Error(path.string() + ".segGroups", "expected a list");
+    std::vector<SegGroup> out;
+    for (size_t i = 0; i < groups.size(); ++i) {
+        const std::string ctx = path.string() + ".segGroups[" + std::to_string(i) + "]";
+        SegGroup g{require_int(groups[i], "objectId", ctx), require_string(groups[i], "label", ctx), {}};
+        const auto& segments = require_field(groups[i], "segments", ctx);
+        if (!segments.is_array()) throw Error(ctx + ".segments", "expected a list of integers");
+        for (const auto& s : segments) {
+            if (!s.is_number_integer()) throw Error(ctx + ".segments", "expected integers, got " + s.dump());
+            g.segments.push_back(s.get<int64_t>());
+        }
+        for (const auto& earlier : out)
+            if (earlier.object_id == g.object_id)
+                throw Error(ctx + ".objectId", "duplicate objectId " + std::to_string(g.object_id));
+        out.push_back(std::move(g));
+    }
+    return out;
+}
+
+} // namespace
+
+Scene read_scannet_folder(const fs::path& dir) {
+    const std::string scan = folder_name(dir);
+    const fs::path mesh_path = dir / (scan + "_vh_clean_2.ply");
+    require_exists(mesh_path, "ScanNet mesh");
+    const fs::path aggregation_path = dir / (scan + ".aggregation.json");
+    const fs::path segs_path = dir / (scan + "_vh_clean_2.0.010000.segs.json");
+    const fs::path txt_path = dir / (scan + ".txt");
+    // Check every companion file before the (slow) mesh parse, so a broken folder fails fast.
+    require_exists(aggregation_path, "ScanNet aggregation");
+    require_exists(segs_path, "ScanNet segmentation");
+    const glm::mat4 align = read_axis_alignment(txt_path);
+
+    PlyContent ply = read_ply(mesh_path);
+    for (auto& p : ply.positions)
+        p = glm::vec3(align * glm::vec4(p, 1.0f));
+    const auto segment_of_vertex = read_segment_indices(segs_path, ply.positions.size());
+    const auto groups = read_seg_groups(aggregation_path);
+
+    Scene scene;
+    scene.name = scan;
+    scene.source = dir.string();
+    scene.points = point_cloud_from(ply);
+    scene.mesh = mesh_from(ply);
+
+    std::unordered_map<int64_t, std::vector<size_t>> groups_of_segment;
+    for (size_t g = 0; g < groups.size(); ++g)
+        for (int64_t s : groups[g].segments)
+            groups_of_segment[s].push_back(g);
+    std::vector<std::vector<uint32_t>> members(groups.size());
+    for (size_t v = 0; v < segment_of_vertex.size(); ++v)
+        if (auto it = groups_of_segment.find(segment_of_vertex[v]); it != groups_of_segment.end())
+            for (size_t g : it->second)
+                members[g].push_back(static_cast<uint32_t>(v));
+
+    for (size_t g = 0; g < groups.size(); ++g) {
+        if (members[g].empty()) { // happens in real scans: annotations on segments the cleaned mesh lost
+            std::cerr << "warning: " << aggregation_path.string() << ": object " << groups[g].object_id
+                      << " (" << groups[g].label << ") has no vertices in the mesh; skipped\n";
+            continue;
+        }
+        Object o;
+        o.id = groups[g].object_id;
+        o.label = groups[g].label;
+        o.box = bounds_of(scene.points.positions, members[g]);
+        o.point_indices = std::move(members[g]);
+        scene.objects.push_back(std::move(o));
+    }
+    return scene;
+}
+
+} // namespace sg
