@@ -5,6 +5,11 @@ namespace sg::app {
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names) {
     for (size_t i = 0; i < argv.size(); ++i) {
         const std::string& a = argv[i];
+        if (a.size() == 2 && a[0] == '-' && a[1] != '-') { // short option: -o out.png
+            if (i + 1 >= argv.size()) throw Error(a, "expects a value");
+            options_[a.substr(1)] = argv[++i];
+            continue;
+        }
         if (a.rfind("--", 0) != 0 || a.size() == 2) {
             positional_.push_back(a);
             continue;

@@ -15,8 +15,10 @@ int cmd_compare(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
         std::printf("usage: seeground compare SCENE \"query\" [--target ID] [--out DIR] [options]\n\n"
-                    "Grounds the query once per view strategy (Center2Corner, Edge2Center, Corner2Center, bird's-eye,\n"
-                    "query-aligned) and writes compare.png; with --target ID each tile is framed green when right.\n\n%s\n%s\n%s",
+                    "Grounds the query once per view strategy (Center2Corner, Edge2Center, Corner2Center, "
+                    "bird's-eye,\n"
+                    "query-aligned) and writes compare.png; with --target ID each tile is framed green when "
+                    "right.\n\n%s\n%s\n%s",
                     kGroundingHelp, kAgentHelp, kRenderHelp);
         return 0;
     }
@@ -40,7 +42,8 @@ int cmd_compare(const Argv& argv) {
         Tile tile;
         tile.image = t.prompted_image;
         tile.caption = to_string(s) + ": " + describe_answer(t, scene);
-        tile.subcaption = std::to_string(t.markers.size()) + " markers, " + std::to_string(t.hidden_ids.size()) + " hidden";
+        tile.subcaption =
+            std::to_string(t.markers.size()) + " markers, " + std::to_string(t.hidden_ids.size()) + " hidden";
         if (target >= 0) tile.frame = t.predicted_id && *t.predicted_id == target ? 1 : 2;
         std::printf("%-14s %s\n", to_string(s).c_str(), describe_answer(t, scene).c_str());
         tiles.push_back(std::move(tile));

@@ -25,7 +25,8 @@ std::pair<Scene, QueryText> default_scene_and_query() {
     if (std::filesystem::is_directory(scenes)) {
         std::vector<std::filesystem::path> dirs;
         for (const auto& e : std::filesystem::directory_iterator(scenes))
-            if (e.is_directory() && std::filesystem::exists(e.path() / "queries.jsonl")) dirs.push_back(e.path());
+            if (e.is_directory() && std::filesystem::exists(e.path() / "queries.jsonl"))
+                dirs.push_back(e.path());
         std::sort(dirs.begin(), dirs.end());
         if (!dirs.empty()) {
             const auto queries = read_queries_jsonl(dirs.front() / "queries.jsonl");
@@ -40,7 +41,8 @@ std::pair<Scene, QueryText> default_scene_and_query() {
 int cmd_demo(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::puts("usage: seeground demo [--out DIR]\n\nGrounds the default query on the default shipped scene with the\n"
+        std::puts("usage: seeground demo [--out DIR]\n\nGrounds the default query on the default shipped "
+                  "scene with the\n"
                   "offline agent and writes every artifact to DIR (default out/demo).");
         return 0;
     }
@@ -53,9 +55,10 @@ int cmd_demo(const Argv& argv) {
     const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
     write_trace_artifacts(t, out);
     std::printf("scene:    %s (%zu objects, %zu points)\nquery:    %s\nanswer:   %s\n", scene.name.c_str(),
-                scene.objects.size(), scene.points.size(), query.utterance.c_str(), describe_answer(t, scene).c_str());
-    std::printf("markers:  %zu visible, %zu hidden\nimage:    %s\ntrace:    %s\n", t.markers.size(), t.hidden_ids.size(),
-                std::filesystem::absolute(out / "prompted.png").c_str(),
+                scene.objects.size(), scene.points.size(), query.utterance.c_str(),
+                describe_answer(t, scene).c_str());
+    std::printf("markers:  %zu visible, %zu hidden\nimage:    %s\ntrace:    %s\n", t.markers.size(),
+                t.hidden_ids.size(), std::filesystem::absolute(out / "prompted.png").c_str(),
                 std::filesystem::absolute(out / "result.json").c_str());
     return 0;
 }

@@ -25,10 +25,12 @@ int cmd_ground(const Argv& argv) {
         std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
         return 0;
     }
-    a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames}, {"out"}));
+    a.allow_only(
+        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames}, {"out"}));
     if (a.positional().size() != 2) throw Error("ground", "expected SCENE and a quoted query (see --help)");
     const std::string query_text = a.positional()[1];
-    if (query_text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("ground", "the query is empty");
+    if (query_text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw Error("ground", "the query is empty");
     const std::filesystem::path out = a.get_or("out", "out/ground");
 
     const Scene scene = load_scene(a.positional()[0]);
@@ -44,8 +46,8 @@ int cmd_ground(const Argv& argv) {
                 scene.objects.size(), describe_answer(t, scene).c_str());
     if (t.predicted_box) {
         const Box& b = *t.predicted_box;
-        std::printf("box:    centre (%.2f, %.2f, %.2f) size (%.2f, %.2f, %.2f)\n", b.center.x, b.center.y, b.center.z,
-                    b.size.x, b.size.y, b.size.z);
+        std::printf("box:    centre (%.2f, %.2f, %.2f) size (%.2f, %.2f, %.2f)\n", b.center.x, b.center.y,
+                    b.center.z, b.size.x, b.size.y, b.size.z);
     }
     if (!t.prompted_image.empty()) std::printf("image:  %s\n", (out / "prompted.png").c_str());
     std::printf("trace:  %s (%.1f ms)\n", (out / "result.json").c_str(), t.times.total_ms);

@@ -11,7 +11,8 @@ namespace sg::app {
 int cmd_info(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::puts("usage: seeground info SCENE [--json]\n\nCounts, bounds, labels with counts and memory of a scene.");
+        std::puts("usage: seeground info SCENE [--json]\n\nCounts, bounds, labels with counts and memory of "
+                  "a scene.");
         return 0;
     }
     a.allow_only({"help", "json"});

@@ -28,7 +28,8 @@ int cmd_render(const Argv& argv) {
         std::printf("%s\n%s\n%s", kUsage, kRenderHelp, kSnapshotHelp);
         return 0;
     }
-    a.allow_only(names({kRenderOptionNames, kSnapshotOptionNames}, {"eye", "at", "view", "corner", "o", "out", "depth"}));
+    a.allow_only(names({kRenderOptionNames, kSnapshotOptionNames},
+                       {"eye", "at", "view", "corner", "o", "out", "depth"}));
     if (a.positional().size() != 1) throw Error("render", "expected one SCENE path (see --help)");
     const auto out = a.get("o") ? a.get("o") : a.get("out");
     if (!out) throw Error("render", "missing -o out.png");
@@ -58,8 +59,8 @@ int cmd_render(const Argv& argv) {
     auto renderer = make_renderer();
     const RenderResult r = renderer->render(scene, cam, render);
     write_png(*out, r.color);
-    std::printf("wrote %s (%dx%d, %s, %zu points, %zu objects)\n", out->c_str(), r.color.width, r.color.height,
-                to_string(r.mode).c_str(), scene.points.size(), scene.objects.size());
+    std::printf("wrote %s (%dx%d, %s, %zu points, %zu objects)\n", out->c_str(), r.color.width,
+                r.color.height, to_string(r.mode).c_str(), scene.points.size(), scene.objects.size());
     if (auto depth = a.get("depth")) {
         write_png(*depth, depth_to_image(r.depth));
         std::printf("wrote %s\n", depth->c_str());

@@ -17,22 +17,26 @@ struct Command {
 
 const Command kCommands[] = {
     {"info", sg::app::cmd_info, "SCENE                      counts, bounds, labels, memory"},
-    {"render", sg::app::cmd_render, "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
+    {"render", sg::app::cmd_render,
+     "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
     {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
     {"demo", sg::app::cmd_demo, "[--out DIR]                 ground the default query on the default scene"},
 };
 
 void print_usage() {
-    std::puts("SeeGround Inspector: zero-shot 3D visual grounding\n\nusage: seeground <command> [arguments]\n");
-    for (const auto& c : kCommands) std::printf("  %-9s %s\n", c.name, c.help);
+    std::puts(
+        "SeeGround Inspector: zero-shot 3D visual grounding\n\nusage: seeground <command> [arguments]\n");
+    for (const auto& c : kCommands)
+        std::printf("  %-9s %s\n", c.name, c.help);
     std::puts("\n`seeground <command> --help` describes a command's options.");
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
+        !std::strcmp(argv[1], "-h")) {
         print_usage();
         return argc < 2 ? 2 : 0;
     }

@@ -5,15 +5,17 @@
 
 namespace sg::app {
 
-const std::set<std::string> kRenderOptionNames = {"size",         "fov",        "mode",     "point-px",
-                                                  "point-radius", "ceiling-cut", "no-ceiling-cut",
-                                                  "background",   "no-texture"};
+const std::set<std::string> kRenderOptionNames = {"size",           "fov",          "mode",
+                                                  "point-px",       "point-radius", "ceiling-cut",
+                                                  "no-ceiling-cut", "background",   "no-texture"};
 const std::set<std::string> kGroundingOptionNames = {
-    "view",       "placement", "agent",   "no-render", "no-positions", "layout", "no-fam", "no-pam", "markers",
-    "text",       "corner",    "back",    "rise",      "eye-height",   "depth-tolerance", "min-visible-px"};
+    "view",   "placement",  "agent",           "no-render",     "no-positions", "layout",
+    "no-fam", "no-pam",     "markers",         "text",          "corner",       "back",
+    "rise",   "eye-height", "depth-tolerance", "min-visible-px"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
-const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render", "no-positions", "layout",
-                                          "no-fam",         "no-pam",     "help",      "json"};
+const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render",
+                                          "no-positions",   "layout",     "no-fam",
+                                          "no-pam",         "help",       "json"};
 
 const char* kRenderHelp = R"(rendering:
   --size W[xH]          image size (default 1000x1000)
@@ -49,7 +51,8 @@ const char* kSnapshotHelp = R"(snapshot checks (for your CI):
 std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
                             std::initializer_list<std::string> extra) {
     std::set<std::string> out(extra);
-    for (const auto& g : groups) out.insert(g.begin(), g.end());
+    for (const auto& g : groups)
+        out.insert(g.begin(), g.end());
     out.insert("help");
     return out;
 }
@@ -69,15 +72,18 @@ void apply_render_options(const Args& a, ViewOptions& view, RenderOptions& rende
         char x = 0;
         std::istringstream in(*s);
         in >> w;
-        if (in >> x) in >> h;
-        else h = w;
+        if (in >> x)
+            in >> h;
+        else
+            h = w;
         if (w < 16 || h < 16 || w > 8192 || h > 8192 || (x && x != 'x'))
             throw Error("--size", "expected W or WxH between 16 and 8192, got '" + *s + "'");
         view.width = w;
         view.height = h;
     }
     view.fov_y_deg = float(a.number_or("fov", view.fov_y_deg));
-    if (view.fov_y_deg <= 1.0f || view.fov_y_deg >= 179.0f) throw Error("--fov", "must be between 1 and 179 degrees");
+    if (view.fov_y_deg <= 1.0f || view.fov_y_deg >= 179.0f)
+        throw Error("--fov", "must be between 1 and 179 degrees");
     render.mode = parse_render_mode(a.get_or("mode", "auto"));
     render.point_px = float(a.number_or("point-px", render.point_px));
     render.point_radius_m = float(a.number_or("point-radius", render.point_radius_m));

@@ -17,5 +17,5 @@ void main() {
     v_view_depth = -view_pos.z;
     v_world_z = a_position.z;
     float size = u_world_radius > 0.0 ? 2.0 * u_world_radius * u_focal_px / max(-view_pos.z, 1e-3) : u_point_px;
-    gl_PointSize = clamp(size, 1.0, 64.0);
+    gl_PointSize = clamp(size, 1.0, 24.0);
 }

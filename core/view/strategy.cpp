@@ -96,7 +96,8 @@ Camera static_camera(ViewStrategy s, const Box& bounds, const ViewOptions& o) {
         cam.target = corners[k];
         break;
     case ViewStrategy::Corner2Center: {
-        const glm::vec3 inward = glm::normalize(floor_centre - corners[k]) * 0.1f;
+        // A step inside the corner so the two walls meeting there do not fill the view.
+        const glm::vec3 inward = (floor_centre - corners[k]) * 0.12f;
         cam.eye = glm::vec3(corners[k].x + inward.x, corners[k].y + inward.y, eye_z);
         cam.target = floor_centre;
         break;
