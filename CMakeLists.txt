@@ -52,6 +52,9 @@ file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
 add_library(seeground_ui STATIC ${SG_UI_SOURCES})
 target_include_directories(seeground_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_link_libraries(seeground_ui PUBLIC seeground_core PRIVATE PkgConfig::GLFW PkgConfig::IMGUI)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/ui/third_party/imgui_impl_opengl3.cpp PROPERTIES
+  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/ui/third_party/sg_imgui_gl_loader.h;-w")
 
 file(GLOB SG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(seeground ${SG_APP_SOURCES})
