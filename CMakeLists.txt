@@ -66,7 +66,8 @@ if(SG_BUILD_TESTS)
   include(Catch)
   file(GLOB SG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(seeground_tests ${SG_TEST_SOURCES})
-  target_link_libraries(seeground_tests PRIVATE seeground_core Catch2::Catch2WithMain PkgConfig::HTTPLIB)
+  target_link_libraries(seeground_tests PRIVATE seeground_core seeground_ui Catch2::Catch2WithMain
+                      PkgConfig::HTTPLIB)
   target_compile_definitions(seeground_tests PRIVATE
     SG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SG_BINARY_DIR="${CMAKE_BINARY_DIR}"
     SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")

@@ -1,0 +1,89 @@
+#include "results/results_file.h"
+
+#include "util/error.h"
+
+#include <fstream>
+
+namespace sg::ui {
+
+namespace {
+std::optional<bool> flag(const nlohmann::json& j, const char* name) {
+    if (!j.contains(name) || !j[name].is_boolean()) return std::nullopt;
+    return j[name].get<bool>();
+}
+std::string text(const nlohmann::json& j, const char* name) {
+    return j.contains(name) && j[name].is_string() ? j[name].get<std::string>() : std::string();
+}
+} // namespace
+
+std::vector<std::string> ResultRow::splits() const {
+    std::vector<std::string> out;
+    if (!dataset.empty()) out.push_back(dataset);
+    if (easy) out.push_back(*easy ? "easy" : "hard");
+    if (view_dep) out.push_back(*view_dep ? "view-dep" : "view-indep");
+    if (unique) out.push_back(*unique ? "unique" : "multiple");
+    if (!split.empty()) out.push_back(split);
+    return out;
+}
+
+ResultRow parse_result_row(const nlohmann::json& j, int line) {
+    if (!j.is_object()) throw Error("line " + std::to_string(line), "expected a JSON object");
+    auto need = [&](const char* name) -> const nlohmann::json& {
+        if (!j.contains(name))
+            throw Error("line " + std::to_string(line), std::string("missing '") + name + "'");
+        return j[name];
+    };
+    ResultRow r;
+    r.line = line;
+    try {
+        r.id = need("id").is_string() ? need("id").get<std::string>() : need("id").dump();
+        r.scene_id = need("scene_id").get<std::string>();
+        r.utterance = need("utterance").get<std::string>();
+        r.target_id = need("target_id").get<int>();
+        const auto& p = need("predicted_id");
+        if (!p.is_null()) r.predicted_id = p.get<int>();
+    } catch (const nlohmann::json::exception& e) {
+        throw Error("line " + std::to_string(line), std::string("bad field: ") + e.what());
+    }
+    if (j.contains("correct") && j["correct"].is_boolean())
+        r.correct = j["correct"].get<bool>();
+    else if (j.contains("id_match") && j["id_match"].is_boolean())
+        r.correct = j["id_match"].get<bool>();
+    else
+        r.correct = r.predicted_id && *r.predicted_id == r.target_id;
+    r.dataset = text(j, "dataset");
+    r.target_label = text(j, "target_label");
+    r.split = text(j, "split");
+    r.easy = flag(j, "easy");
+    r.view_dep = flag(j, "view_dep");
+    r.unique = flag(j, "unique");
+    if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
+    return r;
+}
+
+std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw Error(path.string(), "cannot open the results file");
+    std::vector<std::string> lines;
+    for (std::string s; std::getline(in, s);)
+        lines.push_back(s);
+    std::vector<ResultRow> rows;
+    for (size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(lines[i]);
+        } catch (const nlohmann::json::parse_error&) {
+            if (i + 1 == lines.size() && !rows.empty()) break; // killed mid-write: keep what is complete
+            throw Error(path.string(), "line " + std::to_string(i + 1) + ": not valid JSON");
+        }
+        try {
+            rows.push_back(parse_result_row(j, int(i + 1)));
+        } catch (const Error& e) {
+            throw e.within(path.string());
+        }
+    }
+    return rows;
+}
+
+} // namespace sg::ui

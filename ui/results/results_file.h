@@ -1,0 +1,32 @@
+#pragma once
+// An evaluation results file: JSON Lines, one record per query. Required fields: id, scene_id,
+// utterance, predicted_id (null when there was no answer), target_id, and correct (or id_match, as
+// `seeground eval` writes it). Split flags (easy, view_dep, unique, split), dataset, target_label and
+// the recorded parse are used when present.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg::ui {
+
+struct ResultRow {
+    int line = 0; // 1-based line in the file, for messages
+    std::string id, scene_id, utterance, dataset, target_label;
+    int target_id = -1;
+    std::optional<int> predicted_id;
+    bool correct = false;
+    std::optional<bool> easy, view_dep, unique;
+    std::string split;                                     // free-form "split" field, when the file has one
+    nlohmann::json parse = nullptr;                        // {"target": ..., "anchors": [...]} when recorded
+    [[nodiscard]] std::vector<std::string> splits() const; // e.g. {"nr3d", "hard", "view-dep"}
+};
+
+// Throws sg::Error naming the file, the line and the field. Blank lines are skipped; a half-written
+// last line (a run killed mid-write) is skipped too, since the records before it are still good.
+std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path);
+ResultRow parse_result_row(const nlohmann::json& record, int line);
+
+} // namespace sg::ui

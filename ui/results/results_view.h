@@ -1,0 +1,41 @@
+#pragma once
+// What the Results browser filters by and the numbers its chart shows, kept free of widgets so the
+// tests can check them.
+#include "results/results_file.h"
+#include "results/tags.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sg::ui {
+
+struct ResultFilter {
+    bool wrong_only = false;
+    std::string split; // "" = all, else one of ResultRow::splits()
+    std::string label; // substring of the target label or the utterance, case-insensitive
+    std::string scene; // "" = all scenes
+    std::string tag;   // "" = any, "untagged", or a tag name
+};
+
+std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagStore& tags,
+                                const ResultFilter& filter);
+
+struct SplitAccuracy {
+    std::string split;
+    int total = 0, correct = 0;
+    [[nodiscard]] double percent() const { return total ? 100.0 * correct / total : 0.0; }
+};
+// "all" first, then every split that occurs, in a stable, readable order.
+std::vector<SplitAccuracy> accuracy_by_split(const std::vector<ResultRow>& rows);
+
+struct TagCounts {
+    std::array<int, kAllTags.size()> by_tag{};
+    int untagged_wrong = 0; // wrong answers nobody has tagged yet: the work left
+};
+TagCounts count_tags(const std::vector<ResultRow>& rows, const TagStore& tags);
+
+std::vector<std::string> distinct_scenes(const std::vector<ResultRow>& rows);
+std::vector<std::string> distinct_splits(const std::vector<ResultRow>& rows);
+
+} // namespace sg::ui
