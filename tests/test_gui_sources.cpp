@@ -1,0 +1,52 @@
+// Where the inspector's scenes come from: paths, the default scene, scenes named by results, recents.
+#include "sources/scene_source.h"
+#include "util/error.h"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+using namespace sg;
+using namespace sg::ui;
+namespace fs = std::filesystem;
+
+TEST_CASE("recent list: most recent first, no duplicates, bounded") {
+    std::vector<std::string> r;
+    for (const char* p : {"a", "b", "c", "a"})
+        r = push_recent(r, p, 3);
+    CHECK(r == std::vector<std::string>{"a", "c", "b"});
+    r = push_recent(r, "d", 3);
+    CHECK(r == std::vector<std::string>{"d", "a", "c"});
+    const fs::path f = fs::temp_directory_path() / "sg_gui_recent" / "recent.txt";
+    write_recent(f, r);
+    CHECK(read_recent(f) == r);
+}
+
+TEST_CASE("a scene named by a results row is found under any root, in the forms load_scene reads") {
+    const fs::path root = fs::temp_directory_path() / "sg_gui_find";
+    fs::remove_all(root);
+    fs::create_directories(root / "scene0001_00");
+    std::ofstream(root / "scene0002_00.json") << "[]";
+    CHECK(find_scene("scene0001_00", {"/nonexistent", root}) == (root / "scene0001_00").string());
+    CHECK(find_scene("scene0002_00", {root}) == (root / "scene0002_00.json").string());
+    CHECK(find_scene("scene0001_00", {root / "scene0001_00"}) == (root / "scene0001_00").string());
+    CHECK_FALSE(find_scene("scene0003_00", {root}).has_value());
+    CHECK(find_scene("procedural_room", {}) == std::string(kProceduralPath));
+}
+
+TEST_CASE("the default scene is the first shipped folder with queries, else the procedural room") {
+    const fs::path data = fs::temp_directory_path() / "sg_gui_data";
+    fs::remove_all(data);
+    CHECK(default_scene_path(data) == kProceduralPath);
+    fs::create_directories(data / "scenes" / "b_room");
+    fs::create_directories(data / "scenes" / "a_room"); // no queries.jsonl: not a shipped scene
+    std::ofstream(data / "scenes" / "b_room" / "queries.jsonl") << "";
+    CHECK(default_scene_path(data) == (data / "scenes" / "b_room").string());
+}
+
+TEST_CASE("loading: the procedural room by name, and a missing path names itself") {
+    const LoadedScene s = load_scene_source(kProceduralPath);
+    REQUIRE(s.scene);
+    CHECK(s.scene->objects.size() == 9);
+    CHECK_THROWS_WITH(load_scene_source("/no/such/scene"), Catch::Contains("/no/such/scene"));
+}

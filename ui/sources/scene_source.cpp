@@ -1,0 +1,83 @@
+#include "sources/scene_source.h"
+
+#include "scene/io.h"
+#include "scene/procedural.h"
+#include "util/error.h"
+
+#include <algorithm>
+#include <fstream>
+
+namespace sg::ui {
+
+namespace fs = std::filesystem;
+
+LoadedScene load_scene_source(const std::string& path) {
+    LoadedScene out;
+    out.path = path;
+    if (path == kProceduralPath || path == std::string("procedural:procedural_room")) {
+        out.scene = std::make_shared<const Scene>(make_procedural_room());
+        out.path = kProceduralPath;
+        return out;
+    }
+    if (!fs::exists(path)) throw Error(path, "no such file or folder");
+    out.scene = std::make_shared<const Scene>(load_scene(path));
+    const fs::path queries = fs::is_directory(path) ? fs::path(path) / "queries.jsonl" : fs::path();
+    if (!queries.empty() && fs::exists(queries)) {
+        try {
+            out.queries = read_queries_jsonl(queries);
+        } catch (const Error& e) {
+            out.queries_error = e.what(); // the scene is still worth showing
+        }
+    }
+    return out;
+}
+
+std::string default_scene_path(const fs::path& data_dir) {
+    const fs::path scenes = data_dir / "scenes";
+    std::error_code ec;
+    if (!data_dir.empty() && fs::is_directory(scenes, ec)) {
+        std::vector<fs::path> dirs;
+        for (const auto& e : fs::directory_iterator(scenes, ec))
+            if (e.is_directory() && fs::exists(e.path() / "queries.jsonl")) dirs.push_back(e.path());
+        std::sort(dirs.begin(), dirs.end());
+        if (!dirs.empty()) return dirs.front().string();
+    }
+    return kProceduralPath;
+}
+
+std::optional<std::string> find_scene(const std::string& id, const std::vector<fs::path>& roots) {
+    if (id == "procedural_room") return std::string(kProceduralPath);
+    std::error_code ec;
+    for (const auto& root : roots) {
+        if (root.empty()) continue;
+        if (root.filename() == id && fs::exists(root, ec)) return root.string();
+        for (const fs::path& p : {root / id, root / (id + ".json"), root / (id + ".ply")})
+            if (fs::exists(p, ec)) return p.string();
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string> push_recent(std::vector<std::string> recent, const std::string& path, size_t limit) {
+    recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+    recent.insert(recent.begin(), path);
+    if (recent.size() > limit) recent.resize(limit);
+    return recent;
+}
+
+std::vector<std::string> read_recent(const fs::path& file) {
+    std::vector<std::string> out;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty()) out.push_back(line);
+    return out;
+}
+
+void write_recent(const fs::path& file, const std::vector<std::string>& recent) {
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    std::ofstream out(file, std::ios::trunc);
+    for (const auto& p : recent)
+        out << p << '\n';
+}
+
+} // namespace sg::ui
