@@ -1,0 +1,89 @@
+// The inspector's worker: ground() off the UI thread, one trace per strategy, errors kept as text.
+#include "jobs/grounding_job.h"
+#include "jobs/replay_agent.h"
+#include "scene/procedural.h"
+#include "util/error.h"
+
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+using namespace sg;
+using namespace sg::ui;
+
+namespace {
+RecordedAnswer chair_answer() {
+    RecordedAnswer a;
+    a.has_parse = true;
+    a.target = "chair";
+    a.anchors = {"table"};
+    a.chosen_id = 3;
+    a.source = "test";
+    return a;
+}
+
+JobRequest request(std::vector<ViewStrategy> strategies, bool render) {
+    JobRequest r;
+    r.kind = strategies.size() > 1 ? "compare" : "run";
+    r.scene = std::make_shared<const Scene>(make_procedural_room({.points_per_m2 = 200.0f}));
+    r.query = {"q1", "procedural_room", "the blue chair at the table"};
+    r.options.render = render;
+    r.options.view_options.width = r.options.view_options.height = 96;
+    r.strategies = std::move(strategies);
+    r.make_agent = [] { return std::make_unique<ReplayAgent>(chair_answer()); };
+    return r;
+}
+
+void wait(const GroundingJob& job) {
+    for (int i = 0; i < 3000 && !job.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    REQUIRE(job.finished());
+}
+} // namespace
+
+TEST_CASE("a run job returns the trace ground() made, with the replayed parse and answer") {
+    GroundingJob job(request({ViewStrategy::QueryAligned}, false));
+    wait(job);
+    REQUIRE(job.error().empty());
+    const auto traces = job.traces();
+    REQUIRE(traces.size() == 1);
+    CHECK(traces[0]->agent == "replay");
+    CHECK(traces[0]->predicted_id == 3);
+    CHECK(traces[0]->candidate_ids.size() == 3); // the three chairs
+    CHECK(traces[0]->exchanges.size() == 2);
+}
+
+TEST_CASE("a compare job renders one trace per strategy with its own headless renderer") {
+    GroundingJob job(request(all_view_strategies(), true));
+    wait(job);
+    REQUIRE(job.error().empty());
+    const auto traces = job.traces();
+    REQUIRE(traces.size() == 5);
+    for (size_t i = 0; i < traces.size(); ++i) {
+        CHECK(traces[i]->view == all_view_strategies()[i]);
+        CHECK(traces[i]->prompted_image.width == 96);
+    }
+}
+
+TEST_CASE("an agent that cannot be made fails the job with the reason, not the process") {
+    JobRequest r = request({ViewStrategy::QueryAligned}, false);
+    r.make_agent = []() -> std::unique_ptr<Agent> { throw Error("--agent", "agent 'vlm' is not built in"); };
+    GroundingJob job(std::move(r));
+    wait(job);
+    CHECK_THAT(job.error(), Catch::Contains("not built in"));
+    CHECK(job.traces().empty());
+}
+
+TEST_CASE("a cancelled job stops before its next strategy") {
+    JobRequest r = request(all_view_strategies(), false);
+    auto inner = r.make_agent;
+    r.make_agent = [inner] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100)); // time to cancel before the first run
+        return inner();
+    };
+    GroundingJob job(std::move(r));
+    job.cancel();
+    wait(job);
+    CHECK(job.cancelled());
+    CHECK(job.traces().empty());
+}

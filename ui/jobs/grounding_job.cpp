@@ -1,0 +1,57 @@
+#include "jobs/grounding_job.h"
+
+#include "util/error.h"
+
+namespace sg::ui {
+
+GroundingJob::GroundingJob(JobRequest request)
+    : request_(std::move(request)), start_(std::chrono::steady_clock::now()), thread_([this] { work(); }) {}
+
+GroundingJob::~GroundingJob() {
+    cancel();
+    if (thread_.joinable()) thread_.join();
+}
+
+void GroundingJob::work() {
+    try {
+        auto agent = request_.make_agent();
+        std::unique_ptr<Renderer> renderer;
+        if (request_.options.render)
+            renderer = request_.make_renderer ? request_.make_renderer() : make_renderer();
+        for (const ViewStrategy s : request_.strategies) {
+            if (cancelled_) break;
+            GroundingOptions o = request_.options;
+            o.view = s;
+            auto t = std::make_shared<GroundingTrace>(
+                ground(*request_.scene, request_.query, *agent, o, renderer.get()));
+            const std::lock_guard lock(mutex_);
+            traces_.push_back(std::move(t));
+        }
+    } catch (const std::exception& e) {
+        const std::lock_guard lock(mutex_);
+        error_ = e.what();
+    }
+    {
+        const std::lock_guard lock(mutex_);
+        end_ = std::chrono::steady_clock::now();
+    }
+    finished_ = true;
+}
+
+std::vector<std::shared_ptr<const GroundingTrace>> GroundingJob::traces() const {
+    const std::lock_guard lock(mutex_);
+    return traces_;
+}
+
+std::string GroundingJob::error() const {
+    const std::lock_guard lock(mutex_);
+    return error_;
+}
+
+double GroundingJob::elapsed_s() const {
+    const std::lock_guard lock(mutex_);
+    const auto end = finished_ ? end_ : std::chrono::steady_clock::now();
+    return std::chrono::duration<double>(end - start_).count();
+}
+
+} // namespace sg::ui

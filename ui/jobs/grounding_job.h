@@ -1,0 +1,56 @@
+#pragma once
+// ground() on a worker thread with its own headless (OSMesa) renderer, so the window never waits for
+// a render or a VLM. One job runs one query under one or more view strategies (Compare runs all five).
+// ground() cannot be interrupted, so cancel() stops before the next strategy and marks the job so the
+// inspector drops whatever it still returns; a request already in flight finishes in the background.
+#include "pipeline/pipeline.h"
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace sg::ui {
+
+struct JobRequest {
+    std::string kind; // "run" or "compare": what the inspector does with the traces
+    std::shared_ptr<const Scene> scene;
+    QueryText query;
+    GroundingOptions options;
+    std::vector<ViewStrategy> strategies;                     // one trace per entry, in this order
+    std::function<std::unique_ptr<Agent>()> make_agent;       // called on the worker thread
+    std::function<std::unique_ptr<Renderer>()> make_renderer; // default: make_renderer() (OSMesa)
+};
+
+class GroundingJob {
+  public:
+    explicit GroundingJob(JobRequest request);
+    ~GroundingJob(); // cancels and waits for the thread
+    GroundingJob(const GroundingJob&) = delete;
+    GroundingJob& operator=(const GroundingJob&) = delete;
+
+    void cancel() { cancelled_ = true; }
+    [[nodiscard]] bool cancelled() const { return cancelled_; }
+    [[nodiscard]] bool finished() const { return finished_; }
+    [[nodiscard]] const JobRequest& request() const { return request_; }
+    [[nodiscard]] size_t total() const { return request_.strategies.size(); }
+    [[nodiscard]] std::vector<std::shared_ptr<const GroundingTrace>> traces() const;
+    [[nodiscard]] std::string error() const; // empty unless the job failed (agent, renderer, engine)
+    [[nodiscard]] double elapsed_s() const;
+
+  private:
+    void work();
+    JobRequest request_;
+    std::atomic<bool> cancelled_{false}, finished_{false};
+    mutable std::mutex mutex_;
+    std::vector<std::shared_ptr<const GroundingTrace>> traces_;
+    std::string error_;
+    std::chrono::steady_clock::time_point start_, end_;
+    std::thread thread_; // last: starts after every other member exists
+};
+
+} // namespace sg::ui
