@@ -1,0 +1,98 @@
+// The inspector's view geometry: overlay lines clipped at the near plane and the image edge, the orbit
+// camera, and picking an object from a depth image.
+#include "view3d/orbit_camera.h"
+#include "view3d/overlay_geometry.h"
+#include "view3d/picking.h"
+
+#include <catch2/catch.hpp>
+
+using namespace sg;
+using namespace sg::ui;
+
+namespace {
+Camera looking_along_y() {
+    Camera c;
+    c.eye = {0, -3, 1};
+    c.target = {0, 0, 1};
+    c.width = 400;
+    c.height = 300;
+    return c;
+}
+} // namespace
+
+TEST_CASE("a segment wholly behind the camera draws nothing; one crossing the near plane is cut") {
+    const Camera c = looking_along_y();
+    CHECK_FALSE(project_segment(c, {0, -5, 1}, {1, -4, 1}).has_value());
+    const auto s = project_segment(c, {0, -5, 1}, {0, 2, 1});
+    REQUIRE(s.has_value());
+    // The visible end projects to the image centre; the cut end stays finite.
+    CHECK(s->b.x == Approx(200.0f).margin(0.5f));
+    CHECK(std::isfinite(s->a.x));
+    CHECK(std::isfinite(s->a.y));
+}
+
+TEST_CASE("a box in front of the camera has twelve edges; a frustum has nine lines") {
+    const Camera c = looking_along_y();
+    CHECK(box_outline(c, Box{{0, 0, 1}, {1, 1, 1}}).size() == 12);
+    Camera shown = c;
+    shown.eye = {1, -1, 1.5f};
+    CHECK(frustum_outline(c, shown, 0.5f).size() == 9);
+    const auto top = label_anchor(c, Box{{0, 0, 1}, {1, 1, 1}});
+    REQUIRE(top.has_value());
+    CHECK(top->y < 150.0f); // the top face is above the image centre
+}
+
+TEST_CASE("clip_to_rect keeps the inside part of a segment and rejects one outside") {
+    Segment2 s{{-100, 50}, {300, 50}};
+    REQUIRE(clip_to_rect(s, {0, 0}, {200, 100}));
+    CHECK(s.a.x == Approx(0.0f));
+    CHECK(s.b.x == Approx(200.0f));
+    Segment2 out{{-10, -10}, {-5, -20}};
+    CHECK_FALSE(clip_to_rect(out, {0, 0}, {200, 100}));
+}
+
+TEST_CASE("the orbit camera frames a box, zooms toward it and keeps +z up") {
+    OrbitCamera o;
+    const Box room{{1, 2, 1.3f}, {5, 4, 2.6f}};
+    o.frame(room);
+    const Camera c = o.camera(800, 600);
+    CHECK(glm::length(c.target - room.center) < 1e-4f);
+    CHECK(c.true_up().z > 0.0f);
+    const float d = o.distance();
+    o.zoom(2.0f);
+    CHECK(o.distance() < d);
+    o.frame(Box{{0, 0, 0}, {0.5f, 0.5f, 0.5f}}, true);
+    int steps = 0;
+    while (o.update(0.05f))
+        ++steps;
+    CHECK(steps > 3); // a flight, not a jump
+    CHECK(glm::length(o.target()) < 1e-4f);
+}
+
+TEST_CASE("picking returns the smallest box around the depth-buffer point") {
+    Scene s;
+    s.objects.push_back({1, "sofa", Box{{0, 0, 0.5f}, {2, 1, 1}}, {}});
+    s.objects.push_back({2, "pillow", Box{{0, 0, 0.5f}, {0.4f, 0.4f, 0.4f}}, {}});
+    Camera c = looking_along_y();
+    c.eye = {0, -3, 0.5f};
+    c.target = {0, 0, 0.5f};
+    DepthImage depth;
+    depth.width = c.width;
+    depth.height = c.height;
+    depth.meters.assign(size_t(c.width) * c.height, 0.0f);
+    depth.meters[size_t(150) * c.width + 200] = 3.0f; // the centre pixel sees the point (0, 0, 0.5)
+    CHECK(pick_object(s, c, depth, {200.5f, 150.5f}) == 2);
+    CHECK_FALSE(pick_object(s, c, depth, {10, 10}).has_value()); // background
+}
+
+TEST_CASE("flying to an object in a room keeps the eye inside the room, facing from its middle") {
+    OrbitCamera o;
+    const Box room{{0, 0, 1.3f}, {5, 4, 2.6f}};
+    const Box chair{{0.35f, -1.6f, 0.47f}, {0.45f, 0.45f, 0.95f}}; // near the y = -2 wall
+    o.fly_to_object(chair, room);
+    while (o.update(0.1f)) {
+    }
+    const Camera c = o.camera(800, 600);
+    CHECK(room.contains(c.eye));
+    CHECK(c.eye.y > chair.center.y); // on the room's side of the chair, not behind the wall
+}

@@ -1,0 +1,15 @@
+#pragma once
+// Which object is under a pixel of a rendered view: the depth buffer gives the world point, and the
+// smallest object box holding it wins (a cushion on a sofa, not the sofa).
+#include "render/image.h"
+#include "scene/scene.h"
+#include "view/camera.h"
+
+#include <optional>
+
+namespace sg::ui {
+
+std::optional<int> pick_object(const Scene& scene, const Camera& camera, const DepthImage& depth,
+                               glm::vec2 pixel, float slack_m = 0.03f);
+
+} // namespace sg::ui
