@@ -1,0 +1,31 @@
+#pragma once
+// Small pieces several panels draw the same way: how an object is described, what role it plays in
+// the current trace, and the colour of an answer.
+#include "pipeline/pipeline.h"
+
+#include <imgui.h>
+
+#include <optional>
+#include <string>
+
+namespace sg::ui {
+
+struct Roles {
+    bool candidate = false, anchor = false, predicted = false, truth = false;
+};
+Roles roles_in(const GroundingTrace* trace, std::optional<int> truth, int id);
+
+// nullopt when the truth is unknown (a typed query) or there is no answer to judge.
+std::optional<bool> is_correct(const GroundingTrace& trace, std::optional<int> truth);
+ImU32 answer_color(const GroundingTrace& trace, std::optional<int> truth);
+// "id 3 (chair) - correct" / "no answer: the agent named no object"
+std::string answer_text(const GroundingTrace& trace, const Scene* scene, std::optional<int> truth);
+
+std::string object_label(const Scene& scene, int id); // "id 3 chair" or "id 3" when unknown
+std::string box_text(const Box& box);                 // "centre (x, y, z)  size (w, l, h)"
+
+void help_marker(const char* text); // a (?) that explains itself on hover, as in imgui_demo.cpp
+void legend_item(ImDrawList* list, ImVec2& cursor, ImU32 color, const char* label);
+void colored_dot(ImU32 color, bool filled = true);
+
+} // namespace sg::ui

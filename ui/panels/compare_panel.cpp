@@ -1,0 +1,114 @@
+// Compare: the current query under all five view strategies side by side (the paper's Table 4 for one
+// query), each with its answer, framed green or red when the truth is known. Click a tile to inspect
+// that trace in the Grounding view and the Transcript.
+#include "gl/texture.h"
+#include "panels/common.h"
+#include "panels/panels.h"
+#include "shell/actions.h"
+#include "shell/layout.h"
+#include "shell/theme.h"
+
+#include <array>
+
+namespace sg::ui {
+
+namespace {
+struct ComparePanelState {
+    std::array<Texture, 5> textures;
+    std::array<const GroundingTrace*, 5> uploaded{};
+};
+
+void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<const GroundingTrace>& t,
+          float width) {
+    ImGui::BeginGroup();
+    ImGui::PushID(int(i));
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = width; // the grounding images are square by default; others keep their aspect
+    if (t && !t->prompted_image.empty()) {
+        if (st.uploaded[i] != t.get()) {
+            st.textures[i].upload(t->prompted_image);
+            st.uploaded[i] = t.get();
+        }
+        const float aspect = float(t->prompted_image.height) / float(t->prompted_image.width);
+        if (ImGui::ImageButton(st.textures[i].id(), ImVec2(width, width * aspect), ImVec2(0, 0), ImVec2(1, 1),
+                               0)) {
+            app.trace = t;
+            app.trace_truth = app.compare_truth;
+            ++app.trace_serial;
+        }
+        const auto ok = is_correct(*t, app.compare_truth);
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        if (ok)
+            dl->AddRect(ImVec2(p.x - 2, p.y - 2), ImVec2(p.x + width + 2, p.y + width * aspect + 2),
+                        *ok ? colors::predicted : colors::wrong, 0.0f, 0, 4.0f);
+        if (app.trace == t)
+            dl->AddRect(ImVec2(p.x - 5, p.y - 5), ImVec2(p.x + width + 5, p.y + width * aspect + 5),
+                        colors::selected, 0.0f, 0, 1.5f);
+    } else {
+        ImGui::Dummy(ImVec2(width, h));
+        ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + width, p.y + h), IM_COL32(120, 120, 120, 255));
+    }
+    const ViewStrategy s = all_view_strategies()[i];
+    ImGui::Text("%s", to_string(s).c_str());
+    if (t) {
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+        ImGui::TextColored(to_vec4(answer_color(*t, app.compare_truth)), "%s",
+                           answer_text(*t, app.scene.scene.get(), app.compare_truth).c_str());
+        ImGui::TextDisabled("%zu markers, %zu hidden, %.0f ms", t->markers.size(), t->hidden_ids.size(),
+                            t->times.total_ms);
+        ImGui::PopTextWrapPos();
+    } else {
+        ImGui::TextDisabled(app.job ? "running..." : "not run");
+    }
+    ImGui::PopID();
+    ImGui::EndGroup();
+}
+ComparePanelState& state() {
+    static ComparePanelState st;
+    return st;
+}
+} // namespace
+
+void release_compare_gpu() {
+    for (auto& t : state().textures)
+        t.release();
+    state().uploaded = {};
+}
+
+void compare_panel(AppState& app) {
+    ComparePanelState& st = state();
+    if (!panel_shown(app, kCompareWindow)) return;
+    if (!begin_panel(app, kCompareWindow)) return ImGui::End();
+    ImGui::BeginDisabled(app.job != nullptr || !app.scene.scene);
+    if (ImGui::Button("Compare strategies")) compare_strategies(app);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    const bool live = app.job && app.job->request().kind == "compare";
+    const auto traces = live ? app.job->traces() : app.compare;
+    if (traces.empty() && !live) {
+        ImGui::TextDisabled("runs the query in the Query panel once per view strategy (Ctrl+Shift+Enter)");
+        return ImGui::End();
+    }
+    int right = 0;
+    for (const auto& t : traces)
+        right += is_correct(*t, app.compare_truth).value_or(false);
+    ImGui::Text("\"%s\"", live ? app.form.text.c_str() : app.compare_utterance.c_str());
+    if (app.compare_truth && !live) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("  %d of %zu strategies right", right, traces.size());
+    }
+    const float gap = ImGui::GetStyle().ItemSpacing.x + 6.0f;
+    // Five in a row, as large as the panel allows in both directions (three text lines under each).
+    const float text_h = ImGui::GetTextLineHeightWithSpacing() * 3.2f;
+    const float width = std::max(64.0f, std::min((ImGui::GetContentRegionAvail().x - 4 * gap - 8) / 5.0f,
+                                                 ImGui::GetContentRegionAvail().y - text_h));
+    // Traces arrive in the order of all_view_strategies(), so a running job's partial results fill the
+    // first tiles. (With PAM off every strategy falls back to bird's-eye, which is the ablation's point.)
+    for (size_t i = 0; i < 5; ++i) {
+        if (i) ImGui::SameLine(0, gap);
+        tile(app, st, i, i < traces.size() ? traces[i] : nullptr, width);
+    }
+    ImGui::End();
+}
+
+} // namespace sg::ui

@@ -1,0 +1,35 @@
+#pragma once
+// One function per panel, each a Begin/End pair in the manner of imgui_demo.cpp. Panel-private state
+// (zoom, filters, textures) lives in the panel's own file; what panels share is in AppState.
+#include "shell/app_state.h"
+
+namespace sg::ui {
+
+void scene_panel(AppState& app);
+void view3d_panel(AppState& app);
+void query_panel(AppState& app);
+void grounding_panel(AppState& app);
+void transcript_panel(AppState& app);
+void compare_panel(AppState& app);
+void results_panel(AppState& app);
+void export_panel(AppState& app);
+
+// The 3D view's current camera rendered at another size, with its highlights, for Export.
+ImageRgb render_view3d_image(AppState& app, int width, int height);
+// Frames the 3D view on the whole scene (Home key).
+void reset_view3d(AppState& app);
+void toggle_view3d_ceiling_cut();
+// Export: 0 prompted grounding image, 1 raw, 2 compare grid, 3 the 3D view. Returns what was written;
+// throws sg::Error when there is nothing to export yet.
+ImageRgb export_image(AppState& app, int what, int width, int height);
+std::string export_to(AppState& app, int what, int width, int height, const std::filesystem::path& file);
+// Visible result rows after the Results panel's filters, for stepping with the keyboard.
+const std::vector<size_t>& visible_result_rows();
+void toggle_wrong_only();
+
+// GL objects held by panels are freed while the window's context still exists.
+void release_view3d_gpu();
+void release_grounding_gpu();
+void release_compare_gpu();
+
+} // namespace sg::ui

@@ -1,0 +1,161 @@
+// Query: the sentence, the agent, the view strategy and the paper's ablations. Enter runs ground() on a
+// worker thread (Esc cancels); "Compare" runs all five strategies for the Compare panel.
+#include "panels/common.h"
+#include "panels/panels.h"
+#include "shell/actions.h"
+#include "shell/layout.h"
+#include "shell/theme.h"
+
+#include <imgui_stdlib.h>
+
+#include <cstdlib>
+
+namespace sg::ui {
+
+namespace {
+const char* const kAgents[] = {"offline", "vlm", "replay"};
+const char* const kStrategyLabels[] = {"query-aligned (PAM)", "bird's-eye", "center2corner", "edge2center",
+                                       "corner2center"};
+const ViewStrategy kStrategies[] = {ViewStrategy::QueryAligned, ViewStrategy::BirdsEye,
+                                    ViewStrategy::Center2Corner, ViewStrategy::Edge2Center,
+                                    ViewStrategy::Corner2Center};
+
+void query_line(AppState& app) {
+    if (app.focus_query) {
+        ImGui::SetKeyboardFocusHere();
+        app.focus_query = false;
+    }
+    std::string text = app.form.text;
+    ImGui::SetNextItemWidth(-1);
+    const bool enter =
+        ImGui::InputTextWithHint("##query", "describe an object, e.g. the chair closest to the door", &text,
+                                 ImGuiInputTextFlags_EnterReturnsTrue);
+    if (text != app.form.text) set_query_text(app, text);
+    const bool running = app.job != nullptr;
+    if (enter) run_query(app);
+    ImGui::BeginDisabled(running || !app.scene.scene);
+    if (ImGui::Button("Run")) run_query(app);
+    ImGui::SameLine();
+    if (ImGui::Button("Compare strategies")) compare_strategies(app);
+    ImGui::EndDisabled();
+    if (running) {
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) cancel_job(app);
+        ImGui::SameLine();
+        const auto& job = *app.job;
+        static const char spinner[] = "|/-\\";
+        ImGui::TextColored(to_vec4(colors::anchor), "%c running %zu/%zu  %.1f s",
+                           spinner[int(app.now * 8) % 4], job.traces().size(), job.total(), job.elapsed_s());
+    }
+    if (app.form.truth_id && app.scene.scene)
+        ImGui::TextDisabled("truth: %s (from %s)", object_label(*app.scene.scene, *app.form.truth_id).c_str(),
+                            app.form.truth_source.c_str());
+    else
+        ImGui::TextDisabled("truth unknown (typed query)");
+    if (!app.job_error.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(to_vec4(colors::wrong), "%s", app.job_error.c_str());
+        ImGui::PopTextWrapPos();
+    }
+}
+
+void scene_queries(AppState& app) {
+    const auto& qs = app.scene.queries;
+    if (qs.empty()) return;
+    ImGui::SetNextItemWidth(-1);
+    const std::string preview = std::to_string(qs.size()) + " queries of this scene (queries.jsonl)";
+    if (!ImGui::BeginCombo("##scene_queries", preview.c_str())) return;
+    for (size_t i = 0; i < qs.size(); ++i) {
+        // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105329) on "[" + std::string.
+        std::string item = std::to_string(qs[i].truth.target_id);
+        item.append(": ").append(qs[i].text.utterance);
+        if (ImGui::Selectable(item.c_str(), app.form.query_id == qs[i].text.id)) use_scene_query(app, i);
+    }
+    ImGui::EndCombo();
+}
+
+void agent_settings(AppState& app) {
+    AgentSettings& a = app.form.agent;
+    int agent = a.name == "vlm" ? 1 : a.name == "replay" ? 2 : 0;
+    if (ImGui::Combo("agent", &agent, kAgents, 3)) a.name = kAgents[agent];
+    help_marker(
+        "offline: rules over the object table, no network.\nvlm: an OpenAI-compatible server.\n"
+        "replay: the answer recorded in a results file (or typed below); every other step runs for real.");
+    if (a.name == "vlm") {
+        ImGui::InputText("endpoint", &a.endpoint);
+        ImGui::InputText("model", &a.model);
+        ImGui::InputText("key variable", &a.api_key_env);
+        const bool set = !a.api_key_env.empty() && std::getenv(a.api_key_env.c_str());
+        ImGui::TextDisabled("$%s is %s", a.api_key_env.c_str(), set ? "set" : "not set");
+        help_marker(
+            "The name of the environment variable holding the API key. The key itself is never shown, "
+            "stored or logged by the inspector.");
+    } else if (a.name == "replay") {
+        RecordedAnswer& r = app.form.replay;
+        ImGui::InputText("target", &r.target);
+        int id = r.chosen_id.value_or(-1);
+        if (ImGui::InputInt("answer id", &id)) r.chosen_id = id >= 0 ? std::optional<int>(id) : std::nullopt;
+        r.has_parse = r.has_parse || !r.target.empty();
+        if (r.source.empty()) r.source = "typed";
+        ImGui::TextDisabled("from %s", r.source.c_str());
+    }
+}
+
+void view_settings(GroundingOptions& o) {
+    int s = 0;
+    for (int i = 0; i < 5; ++i)
+        if (kStrategies[i] == o.view) s = i;
+    if (ImGui::Combo("view", &s, kStrategyLabels, 5)) o.view = kStrategies[s];
+    int placement = o.view_options.placement == Placement::Paper ? 0 : 1;
+    if (ImGui::Combo("placement", &placement, "paper\0release\0"))
+        o.view_options.placement = Placement(placement);
+    help_marker("paper: start at the scene centre facing the anchor, step back and up.\n"
+                "release: eye = centre + (centre - anchor), centre raised 1.5 m.");
+    int size = o.view_options.width;
+    if (ImGui::SliderInt("image px", &size, 256, 1600)) o.view_options.width = o.view_options.height = size;
+    ImGui::SliderFloat("fov", &o.view_options.fov_y_deg, 40.0f, 120.0f, "%.0f deg");
+    ImGui::Checkbox("ceiling cut", &o.render_options.ceiling_cut);
+}
+
+void ablations(GroundingOptions& o) {
+    ImGui::TextDisabled("ablations (paper, Table 3)");
+    ImGui::Checkbox("3D position", &o.positions_in_text);
+    help_marker("Sizes and centres in the spatial text. Off: labels only.");
+    ImGui::SameLine();
+    ImGui::Checkbox("texture", &o.texture);
+    help_marker("Colour in the render. Off: flat grey geometry.");
+    ImGui::Checkbox("layout", &o.layout);
+    help_marker("Render object boxes instead of the geometry.");
+    ImGui::SameLine();
+    ImGui::Checkbox("FAM", &o.fam);
+    help_marker("Fusion Alignment: depth-tested markers at the visible part of each object. Off: markers at "
+                "projected box centres, no depth test.");
+    ImGui::SameLine();
+    ImGui::Checkbox("PAM", &o.pam);
+    help_marker("Perspective Adaptation: the query-aligned camera. Off: bird's-eye view.");
+    bool only_cand = o.markers == Scope::CandidatesAndAnchors;
+    if (ImGui::Checkbox("markers: candidates only", &only_cand))
+        o.markers = only_cand ? Scope::CandidatesAndAnchors : Scope::All;
+    bool text_cand = o.text == Scope::CandidatesAndAnchors;
+    if (ImGui::Checkbox("text: candidates only", &text_cand))
+        o.text = text_cand ? Scope::CandidatesAndAnchors : Scope::All;
+}
+} // namespace
+
+void query_panel(AppState& app) {
+    if (!panel_shown(app, kQueryWindow)) return;
+    if (!begin_panel(app, kQueryWindow)) return ImGui::End();
+    query_line(app);
+    scene_queries(app);
+    ImGui::Separator();
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.0f);
+    agent_settings(app);
+    ImGui::Separator();
+    view_settings(app.form.options);
+    ImGui::Separator();
+    ablations(app.form.options);
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+} // namespace sg::ui

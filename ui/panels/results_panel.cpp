@@ -1,0 +1,239 @@
+// Results: an evaluation results file as a browsable list. Filter (wrong only, split, scene, label,
+// tag), step through cases (each loads its scene and re-runs the trace with the chosen agent, or
+// replays the recorded answer), tag error types, and see accuracy per split and the tag distribution.
+#include "panels/common.h"
+#include "panels/panels.h"
+#include "results/results_view.h"
+#include "shell/actions.h"
+#include "shell/layout.h"
+#include "shell/theme.h"
+
+#include <imgui_stdlib.h>
+
+namespace sg::ui {
+
+namespace {
+struct ResultsPanelState {
+    std::string path;
+    ResultFilter filter;
+    std::vector<size_t> visible;
+    bool scroll_to_current = false;
+    int seen_current = -1;
+};
+
+ResultsPanelState& state() {
+    static ResultsPanelState st;
+    return st;
+}
+
+bool combo(const char* label, std::string& value, const std::vector<std::string>& options, const char* any) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, value.empty() ? any : value.c_str())) {
+        if (ImGui::Selectable(any, value.empty())) {
+            value.clear();
+            changed = true;
+        }
+        for (const auto& o : options)
+            if (ImGui::Selectable(o.c_str(), value == o)) {
+                value = o;
+                changed = true;
+            }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void bar(const char* label, float fraction, const std::string& value, ImU32 color) {
+    const float w = ImGui::GetContentRegionAvail().x, lw = ImGui::GetFontSize() * 6.0f;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetTextLineHeight();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddText(p, ImGui::GetColorU32(ImGuiCol_Text), label);
+    const float bw = std::max(0.0f, w - lw - ImGui::GetFontSize() * 5.5f);
+    dl->AddRectFilled(ImVec2(p.x + lw, p.y + 2), ImVec2(p.x + lw + bw, p.y + h - 1),
+                      ImGui::GetColorU32(ImGuiCol_FrameBg), 2);
+    dl->AddRectFilled(ImVec2(p.x + lw, p.y + 2),
+                      ImVec2(p.x + lw + bw * std::clamp(fraction, 0.0f, 1.0f), p.y + h - 1), color, 2);
+    dl->AddText(ImVec2(p.x + lw + bw + 6, p.y), ImGui::GetColorU32(ImGuiCol_Text), value.c_str());
+    ImGui::Dummy(ImVec2(w, h + 2));
+}
+
+void charts(const ResultsSession& rs) {
+    const auto acc = accuracy_by_split(rs.rows);
+    const TagCounts tags = count_tags(rs.rows, rs.tags);
+    if (!ImGui::BeginTable("charts", 2, ImGuiTableFlags_SizingStretchSame)) return;
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("accuracy by split");
+    for (const auto& a : acc) {
+        char v[48];
+        std::snprintf(v, sizeof v, "%.1f%% of %d", a.percent(), a.total);
+        bar(a.split.c_str(), float(a.percent() / 100.0), v, colors::predicted);
+    }
+    ImGui::TableNextColumn();
+    int most = std::max(1, tags.untagged_wrong);
+    for (int n : tags.by_tag)
+        most = std::max(most, n);
+    ImGui::TextDisabled("error types (tagged cases)");
+    for (ErrorTag t : kAllTags) {
+        const int n = tags.by_tag[size_t(t)];
+        bar(to_string(t), float(n) / float(most), std::to_string(n), colors::candidate);
+    }
+    bar("untagged", float(tags.untagged_wrong) / float(most), std::to_string(tags.untagged_wrong) + " wrong",
+        IM_COL32(140, 140, 140, 255));
+    ImGui::EndTable();
+}
+
+void filters(ResultsSession& rs, ResultsPanelState& st) {
+    ImGui::Checkbox("wrong only (W)", &st.filter.wrong_only);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    combo("split", st.filter.split, distinct_splits(rs.rows), "all splits");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    combo("tag", st.filter.tag, {"untagged", "Rel", "Cls", "View", "Loc"}, "any tag");
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+    combo("scene", st.filter.scene, distinct_scenes(rs.rows), "all scenes");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##label", "label or words in the utterance", &st.filter.label);
+    st.visible = filter_rows(rs.rows, rs.tags, st.filter);
+}
+
+void table(AppState& app, ResultsPanelState& st, float height) {
+    ResultsSession& rs = app.results;
+    // One scene for every row (a per-scene results file): the column would only repeat it.
+    const bool scenes = distinct_scenes(rs.rows).size() > 1;
+    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                  ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable |
+                                  ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("rows", scenes ? 6 : 5, flags, ImVec2(0, height))) return;
+    const float em = ImGui::GetFontSize();
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, em * 1.0f);
+    if (scenes) ImGui::TableSetupColumn("scene", ImGuiTableColumnFlags_WidthFixed, em * 7.0f);
+    ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("truth", ImGuiTableColumnFlags_WidthFixed, em * 6.0f);
+    ImGui::TableSetupColumn("pred", ImGuiTableColumnFlags_WidthFixed, em * 2.4f);
+    ImGui::TableSetupColumn("tag", ImGuiTableColumnFlags_WidthFixed, em * 2.6f);
+    ImGui::TableHeadersRow();
+    ImGuiListClipper clipper;
+    clipper.Begin(int(st.visible.size()));
+    if (st.scroll_to_current) {
+        const auto it = std::find(st.visible.begin(), st.visible.end(), size_t(rs.current));
+        const int at = int(it - st.visible.begin());
+        if (it != st.visible.end()) clipper.ForceDisplayRangeByIndices(at, at + 1);
+    }
+    while (clipper.Step())
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            const size_t row = st.visible[size_t(i)];
+            const ResultRow& r = rs.rows[row];
+            ImGui::TableNextRow();
+            ImGui::PushID(int(row));
+            ImGui::TableNextColumn();
+            ImGui::TextColored(to_vec4(r.correct ? colors::predicted : colors::wrong), r.correct ? "+" : "x");
+            ImGui::TableNextColumn();
+            const std::string first = scenes ? r.scene_id : r.utterance;
+            if (ImGui::Selectable(first.c_str(), rs.current == int(row), ImGuiSelectableFlags_SpanAllColumns))
+                select_case(app, int(row));
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", r.id.c_str(), r.utterance.c_str());
+            if (st.scroll_to_current && rs.current == int(row)) {
+                ImGui::SetScrollHereY(0.4f);
+                st.scroll_to_current = false;
+            }
+            if (scenes) {
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(r.utterance.c_str());
+            }
+            ImGui::TableNextColumn();
+            ImGui::Text("%d %s", r.target_id, r.target_label.c_str());
+            ImGui::TableNextColumn();
+            if (r.predicted_id)
+                ImGui::Text("%d", *r.predicted_id);
+            else
+                ImGui::TextDisabled("none");
+            ImGui::TableNextColumn();
+            const auto tag = rs.tags.get(r.id);
+            ImGui::TextUnformatted(tag ? to_string(*tag) : "");
+            ImGui::PopID();
+        }
+    ImGui::EndTable();
+}
+
+void current_case(AppState& app, ResultsPanelState& st) {
+    ResultsSession& rs = app.results;
+    if (ImGui::Button("< Prev (K)")) step_case(app, -1, st.visible);
+    ImGui::SameLine();
+    if (ImGui::Button("Next (J) >")) step_case(app, +1, st.visible);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu shown of %zu", st.visible.size(), rs.rows.size());
+    if (rs.current < 0 || rs.current >= int(rs.rows.size())) return;
+    const ResultRow& r = rs.rows[size_t(rs.current)];
+    ImGui::TextColored(to_vec4(r.correct ? colors::predicted : colors::wrong), "%s  %s",
+                       r.correct ? "correct" : "wrong", r.id.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("line %d", r.line);
+    ImGui::TextWrapped("%s", r.utterance.c_str());
+    ImGui::Text("recorded: predicted %s, truth %d (%s)",
+                r.predicted_id ? std::to_string(*r.predicted_id).c_str() : "none", r.target_id,
+                r.target_label.c_str());
+    const auto tag = rs.tags.get(r.id);
+    ImGui::Text("tag:");
+    int key = 1;
+    for (ErrorTag t : kAllTags) {
+        ImGui::SameLine();
+        const bool on = tag && *tag == t;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, to_vec4(colors::candidate));
+        const std::string label = std::string(to_string(t)) + " (" + std::to_string(key++) + ")";
+        if (ImGui::Button(label.c_str())) tag_case(app, on ? std::nullopt : std::optional<ErrorTag>(t));
+        if (on) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", describe(t));
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("clear (0)")) tag_case(app, std::nullopt);
+    ImGui::TextDisabled("saved to %s", rs.tags.path().filename().string().c_str());
+}
+} // namespace
+
+const std::vector<size_t>& visible_result_rows() {
+    return state().visible;
+}
+
+void toggle_wrong_only() {
+    state().filter.wrong_only = !state().filter.wrong_only;
+}
+
+void results_panel(AppState& app) {
+    ResultsPanelState& st = state();
+    if (!panel_shown(app, kResultsWindow)) return;
+    if (!begin_panel(app, kResultsWindow)) return ImGui::End();
+    ResultsSession& rs = app.results;
+    if (st.path.empty() && !rs.path.empty()) st.path = rs.path.string();
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Open").x - 24);
+    const bool enter =
+        ImGui::InputTextWithHint("##results", "results .jsonl (id, scene_id, utterance, predicted_id, ...)",
+                                 &st.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ImGui::Button("Open") || enter) open_results(app, st.path);
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("scene folder").x - 16);
+    ImGui::InputTextWithHint("scene folder", "where scenes named by scene_id live (optional)",
+                             &rs.scene_root);
+    if (!rs.error.empty()) ImGui::TextColored(to_vec4(colors::wrong), "%s", rs.error.c_str());
+    if (rs.rows.empty()) {
+        ImGui::TextDisabled("Open a results file, or drop one on the window.");
+        return ImGui::End();
+    }
+    charts(rs);
+    ImGui::Separator();
+    filters(rs, st);
+    if (st.seen_current != rs.current) {
+        st.seen_current = rs.current;
+        st.scroll_to_current = true;
+    }
+    const float case_h = ImGui::GetTextLineHeightWithSpacing() * 7.5f;
+    table(app, st, std::max(120.0f, ImGui::GetContentRegionAvail().y - case_h));
+    ImGui::Separator();
+    current_case(app, st);
+    ImGui::End();
+}
+
+} // namespace sg::ui

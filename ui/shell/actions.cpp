@@ -1,0 +1,235 @@
+#include "shell/actions.h"
+
+#include "util/error.h"
+
+#include <algorithm>
+
+namespace sg::ui {
+
+namespace {
+using TraceList = std::vector<std::shared_ptr<const GroundingTrace>>;
+
+std::function<std::unique_ptr<Agent>()> agent_maker(const AppState& app) {
+    const QueryForm& f = app.form;
+    if (f.agent.name == "replay") {
+        RecordedAnswer answer = f.replay;
+        return [answer] { return std::make_unique<ReplayAgent>(answer); };
+    }
+    AgentFactory factory = app.options.make_agent;
+    AgentSettings settings = f.agent;
+    std::optional<RecordedAnswer> fallback = f.fallback;
+    return [factory, settings, fallback]() -> std::unique_ptr<Agent> {
+        try {
+            if (!factory) throw Error("agent", "this inspector was started without agents");
+            return factory(settings);
+        } catch (const Error& e) {
+            if (!fallback) throw;
+            RecordedAnswer a = *fallback;
+            a.source += " (agent '" + settings.name + "' unavailable: " + e.what() + ")";
+            return std::make_unique<ReplayAgent>(a);
+        }
+    };
+}
+
+void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy> strategies) {
+    if (!app.scene.scene) return set_status(app, "open a scene first");
+    if (app.form.text.find_first_not_of(" \t\r\n") == std::string::npos)
+        return set_status(app, "type a query first");
+    cancel_job(app);
+    JobRequest r;
+    r.kind = kind;
+    r.scene = app.scene.scene;
+    r.query = QueryText{app.form.query_id, app.scene.scene->name, app.form.text};
+    r.options = app.form.options;
+    r.strategies = std::move(strategies);
+    r.make_agent = agent_maker(app);
+    app.job_error.clear();
+    app.job_truth = app.form.truth_id;
+    app.job = std::make_unique<GroundingJob>(std::move(r));
+    if (kind == "compare") {
+        app.compare.clear();
+        app.compare_utterance = app.form.text;
+        app.compare_truth = app.form.truth_id;
+    }
+}
+
+void finish_job(AppState& app) {
+    GroundingJob& job = *app.job;
+    const TraceList traces = job.traces();
+    app.job_error = job.error();
+    if (job.request().kind == "compare") {
+        app.compare = traces;
+        // The query-aligned view is the method's own answer: show it in the detail panels.
+        for (const auto& t : traces)
+            if (t->view == ViewStrategy::QueryAligned) app.trace = t;
+    } else if (!traces.empty()) {
+        app.trace = traces.front();
+    }
+    app.trace_truth = app.job_truth;
+    ++app.trace_serial;
+    if (!app.job_error.empty())
+        set_status(app, "grounding failed: " + app.job_error);
+    else if (app.trace)
+        set_status(app, "grounded in " + std::to_string(int(job.elapsed_s() * 1000)) + " ms");
+    app.job.reset();
+}
+
+void install_scene(AppState& app, LoadedScene loaded) {
+    const bool same = app.scene.scene && loaded.path == app.scene.path;
+    app.scene = std::move(loaded);
+    app.scene_error.clear();
+    app.selected_id = -1;
+    if (!same) {
+        app.trace.reset();
+        app.compare.clear();
+        ++app.trace_serial;
+    }
+    app.recent = push_recent(app.recent, app.scene.path);
+    if (!app.options.config_dir.empty()) write_recent(app.options.config_dir / "recent.txt", app.recent);
+    set_status(app, "opened " + app.scene.scene->name + " (" +
+                        std::to_string(app.scene.scene->objects.size()) + " objects)");
+    if (!app.scene.queries_error.empty()) set_status(app, app.scene.queries_error);
+}
+} // namespace
+
+void set_status(AppState& app, const std::string& message) {
+    app.status = message;
+    app.status_time = app.now;
+}
+
+void open_scene(AppState& app, const std::string& path) {
+    if (path.empty()) return;
+    app.loading_path = path;
+    app.scene_error.clear();
+    app.scene_loading = std::async(std::launch::async, [path] { return load_scene_source(path); });
+}
+
+void select_object(AppState& app, int id, bool fly) {
+    app.selected_id = id;
+    if (fly && id >= 0) ++app.fly_serial;
+}
+
+void use_scene_query(AppState& app, size_t index) {
+    if (index >= app.scene.queries.size()) return;
+    const LabeledQuery& q = app.scene.queries[index];
+    app.form.text = q.text.utterance;
+    app.form.query_id = q.text.id;
+    app.form.truth_id = q.truth.target_id;
+    app.form.truth_source = "queries.jsonl";
+}
+
+void set_query_text(AppState& app, const std::string& text) {
+    app.form.text = text;
+    app.form.query_id = "gui";
+    app.form.truth_id.reset();
+    app.form.truth_source.clear();
+}
+
+void run_query(AppState& app) {
+    start_job(app, "run", {app.form.options.view});
+}
+
+void compare_strategies(AppState& app) {
+    start_job(app, "compare", all_view_strategies());
+}
+
+void cancel_job(AppState& app) {
+    if (!app.job) return;
+    app.job->cancel();
+    if (!app.job->finished()) set_status(app, "cancelled; a request in flight finishes in the background");
+    app.retired.push_back(std::move(app.job));
+}
+
+bool busy(const AppState& app) {
+    return app.job || app.scene_loading.valid();
+}
+
+void open_results(AppState& app, const std::filesystem::path& path) {
+    ResultsSession s;
+    s.path = path;
+    s.scene_root = app.results.scene_root;
+    try {
+        s.rows = read_results_jsonl(path);
+        s.tags = TagStore(tags_path_for(path));
+    } catch (const Error& e) {
+        app.results.error = e.what();
+        return set_status(app, e.what());
+    }
+    app.results = std::move(s);
+    set_status(app, "opened " + path.filename().string() + " (" + std::to_string(app.results.rows.size()) +
+                        " results)");
+}
+
+void select_case(AppState& app, int row) {
+    ResultsSession& rs = app.results;
+    if (row < 0 || row >= int(rs.rows.size())) return;
+    rs.current = row;
+    ++app.frame_scene_serial; // a case is about the prediction and the truth: show the room
+    const ResultRow& r = rs.rows[size_t(row)];
+    app.form.text = r.utterance;
+    app.form.query_id = r.id;
+    app.form.truth_id = r.target_id;
+    app.form.truth_source = rs.path.filename().string();
+    RecordedAnswer& a = app.form.replay;
+    a = RecordedAnswer{};
+    a.chosen_id = r.predicted_id;
+    a.source = rs.path.filename().string() + ":" + std::to_string(r.line);
+    if (r.parse.is_object()) {
+        a.has_parse = true;
+        a.target = r.parse.value("target", "");
+        if (r.parse.contains("anchors") && r.parse["anchors"].is_array())
+            for (const auto& s : r.parse["anchors"])
+                if (s.is_string()) a.anchors.push_back(s.get<std::string>());
+    }
+    if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
+    std::vector<std::filesystem::path> roots = {rs.scene_root, rs.path.parent_path(),
+                                                rs.path.parent_path() / "scenes",
+                                                app.options.data_dir / "scenes"};
+    if (!app.scene.path.empty()) roots.push_back(std::filesystem::path(app.scene.path).parent_path());
+    const auto found = find_scene(r.scene_id, roots);
+    if (!found) return set_status(app, "scene " + r.scene_id + " not found: set the scene folder in Results");
+    app.run_after_load = true;
+    open_scene(app, *found);
+}
+
+void step_case(AppState& app, int delta, const std::vector<size_t>& visible) {
+    if (visible.empty()) return;
+    const auto it = std::find(visible.begin(), visible.end(), size_t(std::max(app.results.current, 0)));
+    long pos = it == visible.end() ? (delta > 0 ? -1 : long(visible.size())) : long(it - visible.begin());
+    pos = std::clamp(pos + delta, 0L, long(visible.size()) - 1);
+    select_case(app, int(visible[size_t(pos)]));
+}
+
+void tag_case(AppState& app, std::optional<ErrorTag> tag) {
+    ResultsSession& rs = app.results;
+    if (rs.current < 0 || rs.current >= int(rs.rows.size())) return;
+    try {
+        rs.tags.set(rs.rows[size_t(rs.current)].id, tag);
+    } catch (const Error& e) {
+        set_status(app, e.what());
+    }
+}
+
+void set_workspace(AppState& app, Workspace w) {
+    app.workspace = w;
+    app.layout_pending = true;
+}
+
+void poll(AppState& app) {
+    if (app.scene_loading.valid() &&
+        app.scene_loading.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+        try {
+            install_scene(app, app.scene_loading.get());
+            if (app.run_after_load) run_query(app);
+        } catch (const std::exception& e) {
+            app.scene_loading = {};
+            app.scene_error = e.what();
+            set_status(app, e.what());
+        }
+        app.run_after_load = false;
+    }
+    if (app.job && app.job->finished()) finish_job(app);
+    std::erase_if(app.retired, [](const auto& j) { return j->finished(); });
+}
+
+} // namespace sg::ui

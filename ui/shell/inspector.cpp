@@ -1,0 +1,210 @@
+// The inspector's main loop, after examples/example_glfw_opengl3/main.cpp: a GLFW window with a 3.3
+// core context whose GL table (not gl* by name) serves ImGui's renderer backend, the 3D view's Renderer
+// and the textures. Scripted runs take screenshots of the back buffer before it is presented.
+#include "inspector.h"
+
+#include "gl/texture.h"
+#include "panels/panels.h"
+#include "shell/actions.h"
+#include "shell/chrome.h"
+#include "shell/layout.h"
+#include "shell/script.h"
+#include "shell/theme.h"
+#include "third_party/imgui_impl_opengl3.h"
+#include "util/error.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace sg::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+struct GlfwSession {
+    GlfwSession() {
+        glfwSetErrorCallback(
+            [](int code, const char* what) { std::fprintf(stderr, "GLFW %d: %s\n", code, what); });
+        if (!glfwInit())
+            throw Error("GLFW", "cannot open a window (no display? run it under xvfb-run for headless use)");
+    }
+    ~GlfwSession() { glfwTerminate(); }
+};
+
+GLFWwindow* open_window(const InspectorOptions& o) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* w = glfwCreateWindow(o.width, o.height, "SeeGround Inspector", nullptr, nullptr);
+    if (!w) throw Error("GLFW", "cannot create a window with an OpenGL 3.3 core context");
+    glfwMakeContextCurrent(w);
+    glfwSwapInterval(o.script.empty() ? 1 : 0);
+    return w;
+}
+
+void load_fonts(AppState& app) {
+    ImGuiIO& io = ImGui::GetIO();
+    const char* sans = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    const char* mono = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+    app.fonts.ui = fs::exists(sans) ? io.Fonts->AddFontFromFileTTF(sans, 15.0f) : io.Fonts->AddFontDefault();
+    app.fonts.mono = fs::exists(mono) ? io.Fonts->AddFontFromFileTTF(mono, 14.0f) : nullptr;
+}
+
+void handle_drops(AppState& app) {
+    for (const auto& p : app.dropped) {
+        if (fs::path(p).extension() == ".jsonl") {
+            open_results(app, p);
+            set_workspace(app, Workspace::Results);
+        } else {
+            open_scene(app, p);
+        }
+    }
+    app.dropped.clear();
+}
+
+void draw_frame(AppState& app) {
+    app.log.begin_frame(app.frame);
+    app.animating = false; // the 3D view sets it again while it flies
+    apply_workspace_visibility(app);
+    handle_shortcuts(app);
+    menu_bar(app);
+    scene_panel(app);
+    query_panel(app);
+    view3d_panel(app);
+    grounding_panel(app);
+    transcript_panel(app);
+    compare_panel(app);
+    results_panel(app);
+    export_panel(app);
+    status_bar(app);
+    help_overlay(app);
+    app.layout_pending = false;
+}
+
+void save_screenshot(AppState& app, GLFWwindow* window, const fs::path& file) {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    write_png(file, read_framebuffer(w, h));
+    app.log.screenshot(file.filename().string());
+    std::printf("screenshot %s\n", file.string().c_str());
+}
+
+// One session: everything that holds GL objects is created and released inside the context's life.
+int run(const InspectorOptions& options, GLFWwindow* window) {
+    GlTable table =
+        load_gl_table([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+    set_current_gl(&table);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    const std::string ini = (options.config_dir / "imgui.ini").string();
+    // Scripts must look the same on every machine: no layout carried over from an earlier session.
+    io.IniFilename = options.script.empty() && !options.config_dir.empty() ? ini.c_str() : nullptr;
+
+    AppState app;
+    app.options = options;
+    app.light_theme = options.light_theme;
+    app.get_proc = [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); };
+    app.gl_table = &table;
+    if (!options.config_dir.empty()) app.recent = read_recent(options.config_dir / "recent.txt");
+    load_fonts(app);
+    apply_theme(app.light_theme);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    glfwSetWindowUserPointer(window, &app);
+    glfwSetDropCallback(window, [](GLFWwindow* w, int n, const char** paths) {
+        auto* a = static_cast<AppState*>(glfwGetWindowUserPointer(w));
+        for (int i = 0; i < n; ++i)
+            a->dropped.emplace_back(paths[i]);
+    });
+
+    std::optional<ScriptRunner> script;
+    if (!options.script.empty())
+        script.emplace(options.script,
+                       options.screenshots_dir.empty() ? fs::path("screenshots") : options.screenshots_dir);
+    else
+        open_scene(app, options.scene.empty() ? default_scene_path(options.data_dir) : options.scene);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string failure;
+    while (!glfwWindowShouldClose(window) && !app.quit) {
+        // Idle: no frames, no CPU. Busy: a few frames a second for progress, the cores go to the worker.
+        if (app.animating || (script && !busy(app)))
+            glfwPollEvents();
+        else
+            glfwWaitEventsTimeout(busy(app) ? 0.05 : 0.5);
+        app.now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        poll(app);
+        handle_drops(app);
+        if (script) script->tick(app);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        draw_frame(app);
+        ImGui::Render();
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        auto& g = gl();
+        g.Viewport(0, 0, w, h);
+        g.ClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        g.Clear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (script) {
+            if (auto shot = script->take_screenshot_request()) save_screenshot(app, window, *shot);
+        }
+        glfwSwapBuffers(window);
+        const std::string title =
+            "SeeGround Inspector - " + (app.scene.scene ? app.scene.scene->name : std::string("no scene"));
+        if (app.frame % 30 == 0) glfwSetWindowTitle(window, title.c_str());
+        ++app.frame;
+        if (script && !script->failure().empty()) break;
+        if (script && script->finished()) break;
+        if (script && app.now > options.script_timeout_s) {
+            app.log.error("timed out after " + std::to_string(int(app.now)) + " s in " +
+                          script->current_step());
+            break;
+        }
+    }
+    if (script && !script->failure().empty()) failure = script->failure();
+    if (app.log.has_errors() && failure.empty()) failure = "the script did not finish (see the window log)";
+
+    app.job.reset(); // joins the worker; a cancelled VLM request may hold exit for its timeout
+    app.retired.clear();
+    release_view3d_gpu();
+    release_grounding_gpu();
+    release_compare_gpu();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    set_current_gl(nullptr);
+    app.log.write(options.window_log);
+    if (!failure.empty()) {
+        std::fprintf(stderr, "seeground gui: script failed: %s\n", failure.c_str());
+        return 1;
+    }
+    return 0;
+}
+} // namespace
+
+int run_inspector(const InspectorOptions& options) {
+    GlfwSession session;
+    GLFWwindow* window = open_window(options);
+    int rc = 1;
+    try {
+        rc = run(options, window);
+    } catch (...) {
+        set_current_gl(nullptr);
+        glfwDestroyWindow(window);
+        throw;
+    }
+    glfwDestroyWindow(window);
+    return rc;
+}
+
+} // namespace sg::ui

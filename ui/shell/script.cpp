@@ -1,0 +1,207 @@
+#include "shell/script.h"
+
+#include "panels/panels.h"
+#include "shell/actions.h"
+#include "shell/theme.h"
+#include "util/error.h"
+
+#include <fstream>
+#include <unistd.h>
+
+namespace sg::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr int kSettleFrames = 3; // a new window sizes itself in its first frame and shows in the next
+
+const std::vector<std::string> kOps = {
+    "open_scene",   "select",     "workspace",    "query",        "agent",       "run", "compare",
+    "pick_compare", "image_mode", "hover_marker", "open_results", "select_case", "tag", "reset_view",
+    "theme",        "help",       "export",       "screenshot",   "wait"};
+
+std::optional<RecordedAnswer> fallback_from(const nlohmann::json& args) {
+    if (!args.contains("replay_if_unavailable")) return std::nullopt;
+    const auto& r = args["replay_if_unavailable"];
+    RecordedAnswer a;
+    a.has_parse = r.contains("target");
+    a.target = r.value("target", "");
+    a.anchors = r.value("anchors", std::vector<std::string>{});
+    if (r.contains("id")) a.chosen_id = r["id"].get<int>();
+    a.source = "script";
+    return a;
+}
+} // namespace
+
+ScriptRunner::ScriptRunner(const fs::path& script, fs::path shots)
+    : base_(fs::absolute(script).parent_path()), shots_(std::move(shots)) {
+    std::ifstream in(script);
+    if (!in) throw Error(script.string(), "cannot open the script");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw Error(script.string(), std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.contains("steps") || !j["steps"].is_array())
+        throw Error(script.string(), "expected {\"steps\": [...]}");
+    for (size_t i = 0; i < j["steps"].size(); ++i) {
+        const auto& s = j["steps"][i];
+        const std::string op = s.is_object() ? s.value("do", "") : "";
+        if (std::find(kOps.begin(), kOps.end(), op) == kOps.end())
+            throw Error(script.string(), "steps[" + std::to_string(i) + "]: unknown \"do\": '" + op + "'");
+        steps_.push_back({op, s});
+    }
+}
+
+fs::path ScriptRunner::resolve(const std::string& p) const {
+    return fs::path(p).is_absolute() ? fs::path(p) : base_ / p;
+}
+
+std::string ScriptRunner::current_step() const {
+    if (next_ == 0) return "(none)";
+    return "steps[" + std::to_string(next_ - 1) + "] " + steps_[next_ - 1].op;
+}
+
+void ScriptRunner::fail(AppState& app, const std::string& why) {
+    if (!failure_.empty()) return;
+    failure_ = current_step() + ": " + why;
+    app.log.error(failure_);
+}
+
+std::optional<fs::path> ScriptRunner::take_screenshot_request() {
+    auto s = screenshot_;
+    screenshot_.reset();
+    return s;
+}
+
+void ScriptRunner::start(AppState& app, const Step& st) {
+    const auto& a = st.args;
+    const std::string op = st.op;
+    if (op == "open_scene") {
+        const std::string p = a.value("path", "default");
+        const std::string path =
+            p == "default"
+                ? (app.options.scene.empty() ? default_scene_path(app.options.data_dir) : app.options.scene)
+            : p == kProceduralPath ? p
+                                   : resolve(p).string();
+        app.log.note("scene: " + path);
+        open_scene(app, path);
+    } else if (op == "select") {
+        select_object(app, a.value("id", -1), a.value("fly", true));
+        wait_frames_ = 2; // then done() waits for the 3D view's flight to land
+    } else if (op == "workspace") {
+        const std::string w = a.value("name", "inspect");
+        set_workspace(app, w == "compare"   ? Workspace::Compare
+                           : w == "results" ? Workspace::Results
+                                            : Workspace::Inspect);
+    } else if (op == "query") {
+        // A scene with queries.jsonl uses its own query and truth; other scenes use the given text.
+        const size_t q = a.value("scene_query", size_t(0));
+        if (a.contains("scene_query") && q < app.scene.queries.size()) {
+            use_scene_query(app, q);
+        } else {
+            set_query_text(app, a.value("text", ""));
+        }
+        if (a.contains("truth") && app.form.truth_source.empty()) {
+            app.form.truth_id = a["truth"].get<int>();
+            app.form.truth_source = "script";
+        }
+    } else if (op == "agent") {
+        app.form.agent.name = a.value("name", app.form.agent.name);
+    } else if (op == "run" || op == "compare") {
+        app.form.fallback = fallback_from(a);
+        if (op == "run")
+            run_query(app);
+        else
+            compare_strategies(app);
+    } else if (op == "pick_compare") {
+        const size_t i = a.value("index", 4);
+        if (i >= app.compare.size()) return fail(app, "no compare tile " + std::to_string(i));
+        app.trace = app.compare[i];
+        app.trace_truth = app.compare_truth;
+        ++app.trace_serial;
+    } else if (op == "image_mode") {
+        const std::string m = a.value("mode", "prompted");
+        app.image_mode = m == "raw" ? ImageMode::Raw : m == "depth" ? ImageMode::Depth : ImageMode::Prompted;
+    } else if (op == "hover_marker") {
+        if (a.value("id", nlohmann::json()).is_null())
+            app.forced_hover.reset();
+        else if (a["id"] == "predicted" && app.trace && app.trace->predicted_id)
+            app.forced_hover = *app.trace->predicted_id;
+        else if (a["id"].is_number_integer())
+            app.forced_hover = a["id"].get<int>();
+    } else if (op == "open_results") {
+        fs::path p = resolve(a.value("path", ""));
+        if (a.value("work_copy", true)) {
+            // Tags are written beside the results: tag a copy, never the file in the source tree.
+            const fs::path dir = fs::temp_directory_path() / ("seeground-gui-" + std::to_string(::getpid()));
+            fs::create_directories(dir);
+            fs::copy_file(p, dir / p.filename(), fs::copy_options::overwrite_existing);
+            fs::remove(tags_path_for(dir / p.filename()));
+            p = dir / p.filename();
+        }
+        open_results(app, p);
+        if (!app.results.error.empty()) fail(app, app.results.error);
+    } else if (op == "select_case") {
+        int row = a.value("index", 0);
+        if (a.value("first_wrong", false))
+            for (size_t i = 0; i < app.results.rows.size(); ++i)
+                if (!app.results.rows[i].correct) {
+                    row = int(i);
+                    break;
+                }
+        app.form.fallback = fallback_from(a);
+        select_case(app, row);
+    } else if (op == "reset_view") {
+        reset_view3d(app);
+        wait_frames_ = 2;
+    } else if (op == "tag") {
+        tag_case(app, parse_error_tag(a.value("tag", "")));
+    } else if (op == "theme") {
+        app.light_theme = a.value("name", "dark") == "light";
+        apply_theme(app.light_theme);
+    } else if (op == "help") {
+        app.show_help = a.value("show", true);
+    } else if (op == "export") {
+        try {
+            const fs::path file = shots_ / a.value("file", "export.png");
+            app.log.note("exported " + export_to(app, a.value("what", 0), a.value("width", 1600),
+                                                 a.value("height", 1600), file));
+        } catch (const std::exception& e) {
+            fail(app, e.what());
+        }
+    } else if (op == "screenshot") {
+        screenshot_ = shots_ / a.value("file", "screenshot.png");
+    } else if (op == "wait") {
+        wait_frames_ = a.value("frames", 10);
+    }
+}
+
+bool ScriptRunner::done(const AppState& app, const Step&) const {
+    return !busy(app) && !app.animating && wait_frames_ <= 0;
+}
+
+void ScriptRunner::tick(AppState& app) {
+    if (!failure_.empty()) return;
+    if (active_) {
+        if (wait_frames_ > 0) --wait_frames_;
+        if (!done(app, steps_[next_ - 1])) return;
+        const std::string& op = steps_[next_ - 1].op;
+        if ((op == "run" || op == "compare" || op == "select_case") && !app.job_error.empty())
+            return fail(app, app.job_error);
+        if ((op == "run" || op == "select_case") && !app.trace) return fail(app, "no trace after the run");
+        if (op == "open_scene" && !app.scene_error.empty()) return fail(app, app.scene_error);
+        active_ = false;
+        settle_ = kSettleFrames;
+    }
+    if (settle_ > 0) {
+        --settle_;
+        return;
+    }
+    if (next_ >= steps_.size()) return;
+    active_ = true;
+    start(app, steps_[next_++]);
+}
+
+} // namespace sg::ui

@@ -1,0 +1,52 @@
+#pragma once
+// A scripted sequence of user actions, for screenshots and the CI smoke test. A script is JSON:
+//   {"steps": [{"do": "open_scene", "path": "default"}, {"do": "run"}, {"do": "screenshot",
+//   "file": "02-grounding.png"}, ...]}
+// Each step goes through the same actions a user triggers (shell/actions.h), waits until the
+// inspector is idle again, then lets a few frames pass so windows settle before the next step.
+// Relative paths are relative to the script's folder; "default" is the scene the inspector would open.
+#include "shell/app_state.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg::ui {
+
+class ScriptRunner {
+  public:
+    // Throws sg::Error naming the file and the step when the script is malformed.
+    ScriptRunner(const std::filesystem::path& script, std::filesystem::path screenshots_dir);
+
+    // Once per frame, before the panels are drawn.
+    void tick(AppState& app);
+    // A screenshot the main loop should take of the frame it is about to present.
+    std::optional<std::filesystem::path> take_screenshot_request();
+
+    [[nodiscard]] bool finished() const { return next_ >= steps_.size() && !active_; }
+    [[nodiscard]] const std::string& failure() const { return failure_; }
+    [[nodiscard]] std::string current_step() const;
+
+  private:
+    struct Step {
+        std::string op;
+        nlohmann::json args;
+    };
+    void start(AppState& app, const Step& step);
+    [[nodiscard]] bool done(const AppState& app, const Step& step) const;
+    void fail(AppState& app, const std::string& why);
+    std::filesystem::path resolve(const std::string& path) const;
+
+    std::vector<Step> steps_;
+    std::filesystem::path base_, shots_;
+    size_t next_ = 0;
+    bool active_ = false;
+    int settle_ = 0, wait_frames_ = 0;
+    std::optional<std::filesystem::path> screenshot_;
+    std::string failure_;
+};
+
+} // namespace sg::ui

@@ -1,0 +1,36 @@
+#include "shell/theme.h"
+
+namespace sg::ui {
+
+void apply_theme(bool light) {
+    ImGuiStyle& s = ImGui::GetStyle();
+    s = ImGuiStyle();
+    if (light)
+        ImGui::StyleColorsLight(&s);
+    else
+        ImGui::StyleColorsDark(&s);
+    s.WindowRounding = 3.0f;
+    s.FrameRounding = 3.0f;
+    s.GrabRounding = 3.0f;
+    s.TabRounding = 3.0f;
+    s.WindowPadding = ImVec2(8, 7);
+    s.FramePadding = ImVec2(6, 3);
+    s.ItemSpacing = ImVec2(7, 5);
+    s.WindowTitleAlign = ImVec2(0.0f, 0.5f);
+    s.WindowBorderSize = 1.0f;
+    s.ScrollbarSize = 13.0f;
+    if (light) {
+        s.Colors[ImGuiCol_WindowBg] = ImVec4(0.97f, 0.97f, 0.98f, 1.0f);
+        s.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.78f, 0.84f, 0.94f, 1.0f);
+    } else {
+        s.Colors[ImGuiCol_WindowBg] = ImVec4(0.11f, 0.115f, 0.13f, 1.0f);
+        s.Colors[ImGuiCol_TitleBg] = ImVec4(0.09f, 0.09f, 0.11f, 1.0f);
+        s.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.22f, 0.33f, 1.0f);
+    }
+}
+
+ImVec4 to_vec4(ImU32 c) {
+    return ImGui::ColorConvertU32ToFloat4(c);
+}
+
+} // namespace sg::ui

@@ -1,0 +1,43 @@
+#pragma once
+// What the 3D view outlines: the trace's candidates, anchors and answer, the truth when it was missed,
+// the selected object, and the grounding camera. Drawn live with ImGui and, for Export, into an image.
+#include "pipeline/pipeline.h"
+
+#include <imgui.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg::ui {
+
+struct HighlightBox {
+    Box box;
+    ImU32 color = 0;
+    float thickness = 1.0f;
+    std::string label; // drawn at the top of the box when not empty
+};
+
+struct HighlightSet {
+    std::vector<HighlightBox> boxes; // back to front: later ones draw over earlier ones
+    std::optional<Camera> frustum;   // the camera the agent's image came from
+};
+
+struct HighlightOptions {
+    bool candidates = true, anchors = true, answer = true, frustum = true;
+    bool light_background = false;
+};
+
+HighlightSet collect_highlights(const Scene& scene, const GroundingTrace* trace, std::optional<int> truth,
+                                int selected_id, const HighlightOptions& options);
+
+// Frustum depth that reads well at the scene's scale.
+float frustum_depth(const Scene& scene);
+
+void draw_highlights(ImDrawList* list, ImVec2 origin, const Camera& viewer, const HighlightSet& set,
+                     float frustum_depth_m, ImU32 frustum_color);
+// Same lines into an image (labels are left out: Export is for figures, captions go in the paper).
+void rasterize_highlights(ImageRgb& image, const Camera& viewer, const HighlightSet& set,
+                          float frustum_depth_m, ImU32 frustum_color);
+
+} // namespace sg::ui
