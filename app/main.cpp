@@ -22,11 +22,12 @@ const Command kCommands[] = {
     {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
     {"demo", sg::app::cmd_demo, "[--out DIR]                 ground the default query on the default scene"},
+    {"gui", sg::app::cmd_gui, "[SCENE] [...]               the desktop inspector (also: seeground alone)"},
 };
 
 void print_usage() {
-    std::puts(
-        "SeeGround Inspector: zero-shot 3D visual grounding\n\nusage: seeground <command> [arguments]\n");
+    std::puts("SeeGround Inspector: zero-shot 3D visual grounding\n\nusage: seeground <command> [arguments]  "
+              " (no command: the inspector)\n");
     for (const auto& c : kCommands)
         std::printf("  %-9s %s\n", c.name, c.help);
     std::puts("\n`seeground <command> --help` describes a command's options.");
@@ -35,13 +36,14 @@ void print_usage() {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
-        !std::strcmp(argv[1], "-h")) {
+    if (argc >= 2 &&
+        (!std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
         print_usage();
-        return argc < 2 ? 2 : 0;
+        return 0;
     }
-    const std::string name = argv[1];
-    const sg::app::Argv args(argv + 2, argv + argc);
+    // No subcommand: the inspector, which is what someone double-clicking the binary expects.
+    const std::string name = argc < 2 ? "gui" : argv[1];
+    const sg::app::Argv args(argc < 2 ? argv + argc : argv + 2, argv + argc);
     for (const auto& c : kCommands) {
         if (name != c.name) continue;
         try {

@@ -1,0 +1,88 @@
+// seeground gui [SCENE]: the desktop inspector. Also what `seeground` with no arguments opens.
+// The agents come from the same --agent factory the headless commands use, so the inspector has no
+// agent of its own and picks up every agent this binary is built with.
+#include "agent_args.h"
+#include "commands.h"
+#include "inspector.h"
+#include "options.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace sg::app {
+
+namespace {
+const char* kUsage = R"(usage: seeground gui [SCENE] [options]
+
+Opens the inspector on SCENE (a scene folder, a .ply, a ScanNet scan folder or an OLT .json;
+default: the first shipped scene, else the procedural room). `seeground` alone does the same.
+  --out DIR             where agents keep their transcripts (default out/gui)
+  --size WxH            window size (default 1600x1000)
+  --light               start in the light theme
+  --script FILE         run a scripted sequence (JSON steps) and exit; see scripts/gui-tour.json
+  --screenshots DIR     where the script's screenshots go (default screenshots)
+  --window-log FILE     write which windows were drawn each frame (JSON), for smoke tests
+  --timeout S           fail a script that runs longer than S seconds (default 60)
+)";
+
+std::filesystem::path config_dir() {
+    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+        return std::filesystem::path(x) / "seeground";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::filesystem::path(h) / ".config" / "seeground";
+    return {};
+}
+
+// The UI's agent settings as --agent arguments. Only options this build's agent factory declares are
+// passed, so the inspector keeps working as agents gain or drop settings.
+std::unique_ptr<Agent> make_agent(const ui::AgentSettings& s, const std::filesystem::path& out) {
+    Argv argv = {"--agent", s.name};
+    auto add = [&](const std::string& name, const std::string& value) {
+        if (kAgentOptionNames.count(name) && !value.empty()) {
+            argv.push_back("--" + name);
+            argv.push_back(value);
+        }
+    };
+    if (s.name == "vlm") {
+        add("endpoint", s.endpoint);
+        add("model", s.model);
+        add("api-key-env", s.api_key_env);
+    }
+    return make_agent_from_args(Args(argv, kFlagNames), out);
+}
+} // namespace
+
+int cmd_gui(const Argv& argv) {
+    std::set<std::string> flags = kFlagNames;
+    flags.insert("light");
+    const Args a(argv, flags);
+    if (a.flag("help")) {
+        std::printf("%s", kUsage);
+        return 0;
+    }
+    a.allow_only({"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout"});
+    if (a.positional().size() > 1) throw Error("gui", "expected at most one SCENE (see --help)");
+    ui::InspectorOptions o;
+    if (!a.positional().empty()) o.scene = a.positional()[0];
+    if (auto size = a.get("size")) {
+        char x = 0;
+        std::istringstream in(*size);
+        if (!(in >> o.width >> x >> o.height) || x != 'x' || o.width < 640 || o.height < 400)
+            throw Error("--size", "expected WxH of at least 640x400, got '" + *size + "'");
+    }
+    o.light_theme = a.flag("light");
+    o.script = a.get_or("script", "");
+    o.screenshots_dir = a.get_or("screenshots", "screenshots");
+    o.window_log = a.get_or("window-log", "");
+    o.script_timeout_s = a.number_or("timeout", o.script_timeout_s);
+    // Scripted runs must not read or change the user's recent list and window layout.
+    if (o.script.empty()) o.config_dir = config_dir();
+    const char* data = std::getenv("SG_DATA_DIR");
+    o.data_dir = data ? data : SG_DATA_DIR;
+    const std::filesystem::path out = a.get_or("out", "out/gui");
+    o.make_agent = [out](const ui::AgentSettings& s) { return make_agent(s, out); };
+    return ui::run_inspector(o);
+}
+
+} // namespace sg::app
