@@ -25,6 +25,10 @@ test: build
 update-golden: build
 	@SG_UPDATE_GOLDEN=1 ./$(BUILD)/seeground_tests "[snapshot]"
 
+# Rewrites screenshots/*.png from the inspector's scripted tour (needs xvfb-run).
+screenshots: build
+	@bash scripts/make-screenshots.sh
+
 bench: build
 	@./$(BUILD)/seeground_bench
 

@@ -16,6 +16,7 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <cfloat>
 #include <chrono>
 #include <cstdio>
 
@@ -145,6 +146,11 @@ int run(const InspectorOptions& options, GLFWwindow* window) {
         if (script) script->tick(app);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        if (script) { // the X server's idle pointer must not hover anything into a screenshot
+            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+            for (bool& down : io.MouseDown)
+                down = false;
+        }
         ImGui::NewFrame();
         draw_frame(app);
         ImGui::Render();
