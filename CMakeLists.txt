@@ -51,7 +51,8 @@ target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::gl
 file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
 add_library(seeground_ui STATIC ${SG_UI_SOURCES})
 target_include_directories(seeground_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui)
-target_link_libraries(seeground_ui PUBLIC seeground_core PRIVATE PkgConfig::GLFW PkgConfig::IMGUI)
+# ImGui is public: the ui headers (panels, app state) use its types, and the tests include them.
+target_link_libraries(seeground_ui PUBLIC seeground_core PkgConfig::IMGUI PRIVATE PkgConfig::GLFW)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/ui/third_party/imgui_impl_opengl3.cpp PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
   COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/ui/third_party/sg_imgui_gl_loader.h;-w")

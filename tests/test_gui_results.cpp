@@ -20,7 +20,8 @@ fs::path temp_file(const std::string& name, const std::string& text) {
     return p;
 }
 
-const char* kRows = R"({"id": "a", "scene_id": "s1", "utterance": "the chair", "target_id": 3, "predicted_id": 3, "correct": true, "dataset": "nr3d", "easy": true, "view_dep": false, "target_label": "chair"}
+const char* kRows =
+    R"({"id": "a", "scene_id": "s1", "utterance": "the chair", "target_id": 3, "predicted_id": 3, "correct": true, "dataset": "nr3d", "easy": true, "view_dep": false, "target_label": "chair"}
 {"id": "b", "scene_id": "s1", "utterance": "the left table", "target_id": 1, "predicted_id": 2, "id_match": false, "dataset": "nr3d", "easy": false, "view_dep": true, "target_label": "table", "parse": {"target": "table", "anchors": []}}
 
 {"id": "c", "scene_id": "s2", "utterance": "a bed", "target_id": 5, "predicted_id": null, "dataset": "scanrefer", "unique": true, "target_label": "bed"}
@@ -41,7 +42,8 @@ TEST_CASE("results rows read correct, id_match or a computed match, and a null p
 }
 
 TEST_CASE("a half-written last line is skipped, a bad line elsewhere names the file and line") {
-    const std::string good = R"({"id": "a", "scene_id": "s", "utterance": "u", "target_id": 1, "predicted_id": 1})";
+    const std::string good =
+        R"({"id": "a", "scene_id": "s", "utterance": "u", "target_id": 1, "predicted_id": 1})";
     CHECK(read_results_jsonl(temp_file("cut.jsonl", good + "\n{\"id\": \"b\", \"sce")).size() == 1);
     try {
         read_results_jsonl(temp_file("bad.jsonl", "{oops\n" + good + "\n"));

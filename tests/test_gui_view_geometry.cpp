@@ -20,7 +20,7 @@ Camera looking_along_y() {
 }
 } // namespace
 
-TEST_CASE("a segment wholly behind the camera draws nothing; one crossing the near plane is cut") {
+TEST_CASE("a segment wholly behind the camera draws nothing, one crossing the near plane is cut") {
     const Camera c = looking_along_y();
     CHECK_FALSE(project_segment(c, {0, -5, 1}, {1, -4, 1}).has_value());
     const auto s = project_segment(c, {0, -5, 1}, {0, 2, 1});
@@ -31,7 +31,7 @@ TEST_CASE("a segment wholly behind the camera draws nothing; one crossing the ne
     CHECK(std::isfinite(s->a.y));
 }
 
-TEST_CASE("a box in front of the camera has twelve edges; a frustum has nine lines") {
+TEST_CASE("a box in front of the camera has twelve edges and a frustum has nine lines") {
     const Camera c = looking_along_y();
     CHECK(box_outline(c, Box{{0, 0, 1}, {1, 1, 1}}).size() == 12);
     Camera shown = c;

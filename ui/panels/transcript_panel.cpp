@@ -35,7 +35,8 @@ void mono_block(const AppState& app, const char* id, const std::string& text, fl
     const ImGuiStyle& style = ImGui::GetStyle();
     const float wrap = ImGui::GetContentRegionAvail().x - 2.0f * style.WindowPadding.x - style.ScrollbarSize;
     const float text_h = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
-    const float h = std::min(text_h, lines * ImGui::GetTextLineHeightWithSpacing()) + 2.0f * style.WindowPadding.y;
+    const float h =
+        std::min(text_h, lines * ImGui::GetTextLineHeightWithSpacing()) + 2.0f * style.WindowPadding.y;
     ImGui::BeginChild(id, ImVec2(0, h), true);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(text.c_str());

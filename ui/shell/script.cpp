@@ -54,6 +54,11 @@ ScriptRunner::ScriptRunner(const fs::path& script, fs::path shots)
     }
 }
 
+ScriptRunner::~ScriptRunner() {
+    std::error_code ec;
+    if (!work_dir_.empty()) fs::remove_all(work_dir_, ec);
+}
+
 fs::path ScriptRunner::resolve(const std::string& p) const {
     return fs::path(p).is_absolute() ? fs::path(p) : base_ / p;
 }
@@ -137,6 +142,7 @@ void ScriptRunner::start(AppState& app, const Step& st) {
             // Tags are written beside the results: tag a copy, never the file in the source tree.
             const fs::path dir = fs::temp_directory_path() / ("seeground-gui-" + std::to_string(::getpid()));
             fs::create_directories(dir);
+            work_dir_ = dir;
             fs::copy_file(p, dir / p.filename(), fs::copy_options::overwrite_existing);
             fs::remove(tags_path_for(dir / p.filename()));
             p = dir / p.filename();

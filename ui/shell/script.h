@@ -20,6 +20,10 @@ class ScriptRunner {
   public:
     // Throws sg::Error naming the file and the step when the script is malformed.
     ScriptRunner(const std::filesystem::path& script, std::filesystem::path screenshots_dir);
+    ~ScriptRunner(); // removes the work copies it made
+    ScriptRunner(const ScriptRunner&) = delete;
+    ScriptRunner& operator=(const ScriptRunner&) = delete;
+    [[nodiscard]] size_t size() const { return steps_.size(); }
 
     // Once per frame, before the panels are drawn.
     void tick(AppState& app);
@@ -41,7 +45,7 @@ class ScriptRunner {
     std::filesystem::path resolve(const std::string& path) const;
 
     std::vector<Step> steps_;
-    std::filesystem::path base_, shots_;
+    std::filesystem::path base_, shots_, work_dir_;
     size_t next_ = 0;
     bool active_ = false;
     int settle_ = 0, wait_frames_ = 0;
