@@ -60,10 +60,11 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
     const fs::path out = fs::path(SG_BINARY_DIR) / "gui_smoke";
     fs::remove_all(out);
     fs::create_directories(out);
-    const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1600x1000x24' '" + std::string(SG_SEEGROUND_EXE) +
-                            "' gui --script '" + std::string(SG_SOURCE_DIR) + "/scripts/gui-tour.json' --screenshots '" +
-                            out.string() + "' --window-log '" + (out / "windows.json").string() + "' > '" +
-                            (out / "output.txt").string() + "' 2>&1";
+    const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1600x1000x24' '" +
+                            std::string(SG_SEEGROUND_EXE) + "' gui --script '" + std::string(SG_SOURCE_DIR) +
+                            "/scripts/gui-tour.json' --screenshots '" + out.string() + "' --window-log '" +
+                            (out / "windows.json").string() + "' > '" + (out / "output.txt").string() +
+                            "' 2>&1";
     const int rc = std::system(cmd.c_str());
     INFO("command: " << cmd << "\n(see " << (out / "output.txt").string() << ")");
     REQUIRE(rc == 0);
@@ -75,10 +76,16 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
 
     // file -> windows that must have drawn in that frame, and the region that must show content
     const std::vector<std::tuple<std::string, std::set<std::string>, Region>> expected = {
-        {"01-scene.png", {"Scene", "Query", "3D view", "Grounding view", "Transcript"}, {0.2f, 0.08f, 0.6f, 0.6f}},
-        {"02-grounding.png", {"Scene", "Query", "3D view", "Grounding view", "Transcript"}, {0.62f, 0.1f, 1.0f, 0.6f}},
+        {"01-scene.png",
+         {"Scene", "Query", "3D view", "Grounding view", "Transcript"},
+         {0.2f, 0.08f, 0.6f, 0.6f}},
+        {"02-grounding.png",
+         {"Scene", "Query", "3D view", "Grounding view", "Transcript"},
+         {0.62f, 0.1f, 1.0f, 0.6f}},
         {"03-compare.png", {"Compare", "3D view", "Transcript", "Query"}, {0.2f, 0.06f, 1.0f, 0.3f}},
-        {"04-results.png", {"Results", "Grounding view", "3D view", "Query", "Transcript"}, {0.0f, 0.1f, 0.4f, 0.5f}},
+        {"04-results.png",
+         {"Results", "Grounding view", "3D view", "Query", "Transcript"},
+         {0.0f, 0.1f, 0.4f, 0.5f}},
         {"05-help-light.png", {"Help", "Scene", "3D view"}, {0.3f, 0.25f, 0.7f, 0.75f}},
     };
     for (const auto& [file, windows, region] : expected) {
@@ -99,4 +106,9 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
     const ImageRgb grid = read_png(out / "06-export-compare-grid.png");
     CHECK(grid.width > 1000);
     CHECK(luminance_stddev(grid) > 15.0);
+    // And the 3D view re-rendered at the size asked for, on the window's own GL context.
+    const ImageRgb view = read_png(out / "07-export-3d-view.png");
+    CHECK(view.width == 1200);
+    CHECK(view.height == 900);
+    CHECK(luminance_stddev(view) > 15.0);
 }

@@ -27,6 +27,7 @@ struct View3dState {
     bool dirty = true;
     int mode = 0; // auto, points, mesh, boxes
     bool ceiling_cut = true;
+    float point_px = 3.0f;
     HighlightOptions show;
     ImVec2 press_pos{};
     bool light = false;
@@ -41,6 +42,7 @@ RenderOptions render_options(const View3dState& st) {
     RenderOptions o;
     o.mode = RenderMode(st.mode);
     o.ceiling_cut = st.ceiling_cut;
+    o.point_px = st.point_px;
     o.background = st.light ? Rgb8(236, 238, 242) : Rgb8(34, 36, 42);
     return o;
 }
@@ -60,7 +62,8 @@ RenderResult render_view(AppState& app, View3dState& st, const Scene& scene, con
 
 // Keeps a toolbar on one line while it fits and wraps it when the window is narrow.
 void same_line_if_fits(const char* next_label) {
-    const float w = ImGui::CalcTextSize(next_label).x + ImGui::GetFrameHeight() + 3 * ImGui::GetStyle().ItemSpacing.x;
+    const float w =
+        ImGui::CalcTextSize(next_label).x + ImGui::GetFrameHeight() + 3 * ImGui::GetStyle().ItemSpacing.x;
     const float right = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
     if (right + w < ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
 }
@@ -69,6 +72,10 @@ void toolbar(AppState& app, View3dState& st) {
     static const char* modes[] = {"auto", "points", "mesh", "boxes"};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.5f);
     if (ImGui::Combo("##mode", &st.mode, modes, 4)) st.dirty = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.0f);
+    if (ImGui::DragFloat("##pt", &st.point_px, 0.1f, 1.0f, 12.0f, "%.0f px")) st.dirty = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("point size (point clouds)");
     same_line_if_fits("ceiling cut");
     if (ImGui::Checkbox("ceiling cut", &st.ceiling_cut)) st.dirty = true;
     same_line_if_fits("candidates");

@@ -185,6 +185,7 @@ int run(const InspectorOptions& options, GLFWwindow* window) {
     release_view3d_gpu();
     release_grounding_gpu();
     release_compare_gpu();
+    set_current_gl(&table); // a renderer leaves its own (now destroyed) table current when it goes
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
