@@ -33,8 +33,8 @@ int cmd_ground(const Argv& argv) {
         throw Error("ground", "the query is empty");
     const std::filesystem::path out = a.get_or("out", "out/ground");
 
-    const Scene scene = load_scene(a.positional()[0]);
     const GroundingOptions options = grounding_options(a);
+    const Scene scene = load_scene(a.positional()[0]);
     auto agent = make_agent_from_args(a, out);
     std::unique_ptr<Renderer> renderer;
     if (options.render) renderer = make_renderer();

@@ -34,11 +34,12 @@ int cmd_render(const Argv& argv) {
     const auto out = a.get("o") ? a.get("o") : a.get("out");
     if (!out) throw Error("render", "missing -o out.png");
 
-    const Scene scene = load_scene(a.positional()[0]);
+    // Options first: a typo should be reported before a large scene is loaded.
     ViewOptions view;
     RenderOptions render;
     apply_render_options(a, view, render);
     view.corner = a.int_or("corner", 0);
+    const Scene scene = load_scene(a.positional()[0]);
     Camera cam;
     if (a.get("eye") || a.get("at")) {
         if (!a.get("eye") || !a.get("at")) throw Error("render", "--eye and --at go together");

@@ -160,7 +160,8 @@ TEST_CASE("no anchor: the camera faces the centroid of the candidates", "[pipeli
     CHECK(agent.seen_marked_ids.size() == s.objects.size());
 }
 
-TEST_CASE("an unknown target makes every object a candidate and a bad id is a recorded failure", "[pipeline]") {
+TEST_CASE("an unknown target makes every object a candidate and a bad id is a recorded failure",
+          "[pipeline]") {
     const Scene s = make_procedural_room();
     test::ScriptedAgent agent;
     agent.parse_answer.target = "spaceship";
