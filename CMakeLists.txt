@@ -23,6 +23,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(CURL REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -45,7 +46,7 @@ target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                  GLM_FORCE_XYZW_ONLY)
 target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads
-                      PRIVATE PkgConfig::OSMESA CURL::libcurl stb)
+                      PRIVATE PkgConfig::OSMESA CURL::libcurl stb ZLIB::ZLIB)
 
 # The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
 file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
