@@ -226,28 +226,31 @@ std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>&
         const glm::vec2 A = xy(ab.first->box), B = xy(ab.second->box);
         const float len = glm::length(B - A);
         if (len < 1.0f) continue;
+        // How far the segment between the anchors passes from the footprint (0 when it crosses it),
+        // and where along the segment the object's centre projects.
         auto between = [&](const QueryObject& o) {
-            const glm::vec2 p = xy(o.box);
-            const float s = glm::dot(p - A, B - A) / (len * len);
-            const float dist = glm::length(p - (A + s * (B - A)));
+            const glm::vec2 lo = glm::vec2(o.box.min()), hi = glm::vec2(o.box.max());
+            float dist = 1e9f;
+            for (int k = 0; k <= 64; ++k) {
+                const glm::vec2 q = A + (B - A) * (float(k) / 64.0f);
+                dist = std::min(dist, glm::length(glm::max(glm::max(lo - q, q - hi), glm::vec2(0.0f))));
+            }
+            const float s = glm::dot(xy(o.box) - A, B - A) / (len * len);
             return std::pair<float, float>(s, dist);
         };
         for (const auto& [label, same] : ix.by_label) {
             if (label == ab.first->label || label == ab.second->label) continue;
             const QueryObject* winner = nullptr;
-            int inside = 0;
             float best = 1e9f, runner = 1e9f;
             for (auto* o : same) {
                 const auto [s, dist] = between(*o);
-                if (s <= 0.15f || s >= 0.85f) continue;
-                ++inside;
-                if (dist < best)
-                    runner = best, best = dist, winner = o;
+                const float d = (s <= 0.1f || s >= 0.9f) ? 1e9f : dist;
+                if (d < best)
+                    runner = best, best = d, winner = o;
                 else
-                    runner = std::min(runner, dist);
+                    runner = std::min(runner, d);
             }
-            if (!winner || best > std::min(0.8f, 0.3f * len)) continue;
-            if (inside > 1 && runner < best + 0.5f) continue;
+            if (!winner || best > 0.15f || runner < best + 0.5f) continue;
             add(out, "between", winner->id, "the " + label + " between " + phrase);
         }
     }
