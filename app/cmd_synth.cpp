@@ -31,11 +31,13 @@ struct ShippedScene {
 const ShippedScene kShipped[] = {
     {"synth_bedroom_01", "bedroom", 101}, {"synth_bedroom_02", "bedroom", 102},
     {"synth_living_01", "living", 201},   {"synth_living_02", "living", 202},
-    {"synth_kitchen_01", "kitchen", 301}, {"synth_office_01", "office", 401},
+    {"synth_kitchen_01", "kitchen", 301}, {"synth_kitchen_02", "kitchen", 302},
+    {"synth_office_01", "office", 401},   {"synth_office_02", "office", 402},
     {"synth_meeting_01", "meeting", 501}, {"synth_bathroom_01", "bathroom", 601},
 };
 // Shipped density: the whole set must stay under 20 MB in the repository.
-constexpr double kShippedDensity = 0.02;
+constexpr double kShippedDensity = 0.03;
+constexpr double kShippedShellScale = 0.4; // bare floor and walls need fewer points than furniture
 constexpr float kShippedClusterCm = 1.5f;
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -89,6 +91,7 @@ int cmd_synth(const Argv& argv) {
         opt.libraries = {"blendswap-cc-0"};
         if (!args.get("density")) opt.density_per_cm2 = kShippedDensity;
         if (!args.get("cluster-cm")) opt.bake.cluster_cell = kShippedClusterCm / 100.0f;
+        opt.shell_density_scale = kShippedShellScale;
         const auto libs = open_libraries(opt.furniture_dir, opt.libraries);
         nlohmann::ordered_json index;
         index["generator"] = "seeground synth --all";

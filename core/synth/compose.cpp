@@ -8,6 +8,7 @@
 #include "util/error.h"
 #include "util/json_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -26,13 +27,15 @@ nlohmann::ordered_json meta_json(const SynthOptions& opt, const std::string& id,
     m["scene_id"] = id;
     m["room_type"] = s.room.type;
     m["seed"] = opt.seed;
-    m["room"] = {{"width", s.room.width}, {"depth", s.room.depth}, {"height", s.room.height}};
+    auto cm = [](float v) { return std::round(double(v) * 100.0) / 100.0; }; // no float noise in the file
+    m["room"] = {{"width", cm(s.room.width)}, {"depth", cm(s.room.depth)}, {"height", cm(s.room.height)}};
     m["furniture_package"] = {{"name", "sweethome3d-furniture"}, {"version", opt.package_version}};
     m["libraries"] = nlohmann::ordered_json::array();
     for (const auto& l : libs)
         m["libraries"].push_back(
             {{"key", l.key}, {"name", l.name}, {"version", l.version}, {"license", l.license}});
     m["density_pts_per_cm2"] = opt.density_per_cm2;
+    m["shell_density_scale"] = opt.shell_density_scale;
     m["min_points_per_object"] = opt.min_points_per_object;
     m["mesh"] = {{"max_textured_edge_m", opt.bake.max_textured_edge},
                  {"cluster_cell_m", opt.bake.cluster_cell}};
@@ -109,7 +112,7 @@ SynthScene compose_scene(const SynthOptions& opt, const std::vector<Library>& li
     const double density = opt.density_per_cm2 * 1e4;
     Rng shell_paint = shell_rng.fork(99);
     for (const auto& inst : shell_instances(out.room, shell_paint)) {
-        sample_surface(inst, density, sample_rng, sc.points);
+        sample_surface(inst, density * opt.shell_density_scale, sample_rng, sc.points);
         bake_mesh(inst, opt.bake, *sc.mesh);
     }
     std::vector<QueryObject> qobjs;

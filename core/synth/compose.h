@@ -17,7 +17,8 @@ struct SynthOptions {
     uint64_t seed = 1;
     std::string scene_id; // default: synth_<room>_<seed>
     double density_per_cm2 = 1.0;
-    int min_points_per_object = 200; // small things (a cup) still get a visible cluster
+    double shell_density_scale = 1.0; // floor and walls at this fraction of the density (size budget)
+    int min_points_per_object = 200;  // small things (a cup) still get a visible cluster
     std::vector<std::string> libraries{"blendswap-cc-0"};
     std::filesystem::path furniture_dir = "/usr/share/sweethome3d/furniture";
     int queries = 30;

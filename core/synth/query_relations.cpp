@@ -85,9 +85,12 @@ std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>&
                                                  const QueryMargins& m) {
     std::vector<QueryCandidate> out;
     const Index ix(objects);
-    std::vector<const QueryObject*> anchors; // unique-class objects: "the door" names exactly one
+    // Anchors: unique-class objects ("the door" names exactly one) big enough to be landmarks; "the
+    // chair closest to the cup" is not how people locate a chair.
+    std::vector<const QueryObject*> anchors;
     for (const auto& o : objects)
-        if (ix.unique(o.label)) anchors.push_back(&o);
+        if (ix.unique(o.label) && std::max({o.box.size.x, o.box.size.y, o.box.size.z}) >= 0.4f)
+            anchors.push_back(&o);
 
     for (const auto& [label, same] : ix.by_label) {
         if (same.size() == 1) {
@@ -239,7 +242,11 @@ std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>&
             return std::pair<float, float>(s, dist);
         };
         for (const auto& [label, same] : ix.by_label) {
-            if (label == ab.first->label || label == ab.second->label) continue;
+            // A unique class needs no relation to be found, but "the bed between the two nightstands" is
+            // how people say it, so the pair-of-a-class form keeps unique targets.
+            const bool pair_of_class = ab.first->label == ab.second->label;
+            if ((same.size() < 2 && !pair_of_class) || label == ab.first->label || label == ab.second->label)
+                continue;
             const QueryObject* winner = nullptr;
             float best = 1e9f, runner = 1e9f;
             for (auto* o : same) {

@@ -2,7 +2,9 @@
 // The composer's only source of randomness. std::mt19937 + std::uniform_*_distribution are not
 // specified bit-for-bit across standard libraries, so the same seed could give another room elsewhere;
 // splitmix64 and the conversions below are fully specified here.
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sg::synth {
@@ -29,10 +31,19 @@ class Rng {
         for (size_t i = v.size(); i > 1; --i)
             std::swap(v[i - 1], v[size_t(below(i))]);
     }
-    // An independent stream, so adding draws in one part of the composer does not shift another.
-    Rng fork(uint64_t salt) { return Rng(next() ^ (salt * 0xD1B54A32D192ED03ull)); }
+    // An independent stream, so adding draws in one part of the composer does not shift another. The
+    // child state goes through a second, different mixer: seeding splitmix with its own output xor a
+    // constant gave visibly correlated streams for neighbouring seeds (201 and 202 drew the same room).
+    Rng fork(uint64_t salt) { return Rng(fmix64(next() ^ fmix64(salt + 1))); }
 
   private:
+    static uint64_t fmix64(uint64_t k) { // MurmurHash3 finaliser
+        k ^= k >> 33;
+        k *= 0xFF51AFD7ED558CCDull;
+        k ^= k >> 33;
+        k *= 0xC4CEB9FE1A85EC53ull;
+        return k ^ (k >> 33);
+    }
     uint64_t state_;
 };
 
