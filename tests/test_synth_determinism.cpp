@@ -38,7 +38,7 @@ SynthOptions tiny_options(uint64_t seed) {
 }
 } // namespace
 
-TEST_CASE("same seed gives byte-identical scene files; another seed another scene", "[synth][determinism]") {
+TEST_CASE("same seed gives byte-identical scene files, another seed another scene", "[synth][determinism]") {
     const fs::path lib_dir = scratch("lib");
     synth_test::write_tiny_library(lib_dir);
     const auto libs = open_libraries(lib_dir, {"tiny"});

@@ -13,7 +13,7 @@ Piece block(const std::string& label, glm::vec3 lo, glm::vec3 hi) {
 }
 } // namespace
 
-TEST_CASE("boxes overlap only when interiors intersect; touching is allowed", "[synth][layout]") {
+TEST_CASE("boxes overlap only when interiors intersect, touching is allowed", "[synth][layout]") {
     const sg::Box a{{0, 0, 0.5f}, {1, 1, 1}};
     CHECK(boxes_overlap(a, sg::Box{{0.5f, 0.5f, 0.5f}, {1, 1, 1}}));
     CHECK_FALSE(boxes_overlap(a, sg::Box{{1, 0, 0.5f}, {1, 1, 1}}));           // side by side

@@ -78,7 +78,7 @@ TEST_CASE("model: scaled to the catalog size in the +z-up frame with the front f
                       Catch::Contains("missing.obj"));
 }
 
-TEST_CASE("textures: sampled colours reach points and baked vertices; corrupt texture is an error",
+TEST_CASE("textures: sampled colours reach points and baked vertices, corrupt texture is an error",
           "[synth][model]") {
     const std::string obj = synth_test::box_obj("m.mtl", "t");
     const std::string ppm = synth_test::tiny_ppm();

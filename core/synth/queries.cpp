@@ -76,19 +76,24 @@ generate_queries(const std::string& scene_id, const std::vector<QueryObject>& ob
     std::vector<const QueryCandidate*> chosen;
     std::set<std::string> seen;
     std::map<std::string, size_t> taken, cursor;
-    for (bool progress = true; progress && int(chosen.size()) < count;) {
-        progress = false;
-        for (const auto& t : types) {
-            if (int(chosen.size()) >= count) break;
-            auto& v = by_type[t];
-            while (cursor[t] < v.size()) {
-                const QueryCandidate* c = v[cursor[t]++];
-                if (cap.count(t) && taken[t] >= cap[t]) break;
-                if (!seen.insert(c->utterance).second) continue;
-                chosen.push_back(c);
-                ++taken[t];
-                progress = true;
-                break;
+    // A second pass with looser caps fills up scenes whose relations are few (a small bathroom).
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1)
+            for (const auto& t : types)
+                if (t != "unique") cap[t] = std::max<size_t>(cap[t], size_t(count) / 2);
+        for (bool progress = true; progress && int(chosen.size()) < count;) {
+            progress = false;
+            for (const auto& t : types) {
+                if (int(chosen.size()) >= count) break;
+                auto& v = by_type[t];
+                while (cursor[t] < v.size() && taken[t] < cap[t]) {
+                    const QueryCandidate* c = v[cursor[t]++];
+                    if (!seen.insert(c->utterance).second) continue;
+                    chosen.push_back(c);
+                    ++taken[t];
+                    progress = true;
+                    break;
+                }
             }
         }
     }

@@ -171,17 +171,26 @@ void living(Planner& P) {
         // The TV faces the sofa from the opposite wall.
         const int opposite = (s.wall + 2) % 4;
         const float t = s.wall % 2 == 0 ? s.box.center.x : s.box.center.y;
-        if (auto shelf = P.pick("shelf", flat_top)) {
-            std::optional<int> sh;
-            for (float dt : {0.0f, 0.4f, -0.4f, 0.8f, -0.8f})
-                if ((sh = P.track(P.L.against_wall(*shelf, opposite, t + dt)))) break;
-            if (sh) {
-                P.on(*sh, "tv", max_size(shelf->model->size.x * 100, 40, 80));
-                if (auto sp = P.pick("speaker"))
-                    for (int side : {-1, 1})
-                        P.track(P.L.beside(*sh, *sp, side, 0.1f));
+        // The TV stand goes opposite the sofa, shifted along the wall until the TV on it clears the
+        // windows (a TV must not stand in front of one).
+        auto shelf = P.pick("shelf", flat_top);
+        auto tv = P.pick("tv", max_size(shelf ? shelf->model->size.x * 100 : 0, 40, 80));
+        int stand = -1; // a plain int: GCC 12 warns falsely about an optional reset in the loop
+        for (float dt : {0.0f, 0.4f, -0.4f, 0.8f, -0.8f, 1.2f, -1.2f}) {
+            if (!shelf) break;
+            const size_t mark = P.L.items().size();
+            const auto id = P.L.against_wall(*shelf, opposite, t + dt);
+            if (!id) continue;
+            if (!tv || P.L.on_top(*id, *tv, P.rng)) {
+                stand = *id;
+                break;
             }
+            P.L.truncate(mark);
         }
+        if (stand >= 0)
+            if (auto sp = P.pick("speaker"))
+                for (int side : {-1, 1})
+                    P.L.beside(stand, *sp, side, 0.1f);
     }
     P.wall("bookshelf");
     if (P.rng.chance(0.5)) P.wall("bookshelf");
@@ -303,7 +312,12 @@ void bathroom(Planner& P) {
     auto basin = P.wall(P.rng.chance(0.5) ? "bathroom vanity" : "sink",
                         [](const CatalogEntry& e) { return e.category == "Bathroom"; });
     P.corner("shower");
-    P.wall("towel");
+    // Towels in two colours: classes with distractors are what the relational queries need.
+    if (auto towel = P.pick("towel")) {
+        std::vector<std::string> used;
+        for (int i = 0; i < P.rng.range(2, 3); ++i)
+            P.L.along_walls(i == 0 ? *towel : P.variant(*towel, used), P.rng);
+    }
     P.wall("towel rack");
     auto cab = P.wall("cabinet", both(max_size(70, 65, 100), flat_top));
     for (auto support : {basin, cab})
@@ -312,6 +326,7 @@ void bathroom(Planner& P) {
             if (P.rng.chance(0.6)) P.on(*support, "bottle");
         }
     if (cab) P.on(*cab, "plant", max_size(30, 30, 40));
+    P.corner("plant", max_size(70, 70, 120));
     P.corner("trash can");
     P.radiator_under_window();
     P.fill_to(10);
