@@ -53,6 +53,11 @@ TEST_CASE("same seed gives byte-identical scene files, another seed another scen
     }
     CHECK(slurp(out / "a" / "points.ply") != slurp(out / "c" / "points.ply"));
     CHECK_FALSE(fs::exists(out / "a.partial"));
+    // A folder that is not a scene is never replaced (it would be deleted).
+    synth_test::write_bytes(out / "keep" / "notes.txt", {'x'});
+    CHECK_THROWS_WITH(write_synth_scene(out / "keep", compose_scene(tiny_options(42), libs)),
+                      Catch::Contains("refusing"));
+    CHECK(fs::exists(out / "keep" / "notes.txt"));
 }
 
 TEST_CASE("a tiny library makes a complete bedroom: objects, points per object, no overlaps",

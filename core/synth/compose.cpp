@@ -143,6 +143,9 @@ SynthScene compose_scene(const SynthOptions& opt, const std::vector<Library>& li
 }
 
 void write_synth_scene(const fs::path& dir, const SynthScene& s) {
+    // Replacing means deleting: only ever an empty folder or one this command wrote before.
+    if (fs::exists(dir) && (!fs::is_directory(dir) || (!fs::is_empty(dir) && !fs::exists(dir / "meta.json"))))
+        throw Error(dir.string(), "exists and is not a synth scene folder; refusing to replace it");
     // Everything goes to a sibling folder first, so a failure never leaves a half-written scene.
     const fs::path tmp = dir.string() + ".partial";
     fs::remove_all(tmp);

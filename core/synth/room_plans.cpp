@@ -1,5 +1,6 @@
 #include "synth/room_plans.h"
 
+#include "synth/planner.h"
 #include "synth/shell.h"
 #include "util/error.h"
 
@@ -8,105 +9,6 @@
 namespace sg::synth {
 
 namespace {
-using Filter = PieceSource::Filter;
-
-// Items put on a piece rest on its box top; a piece whose catalog says items rest lower (a seat, a
-// shelf inside a hutch) cannot carry them without interpenetration.
-bool flat_top(const CatalogEntry& e) {
-    return !e.drop_on_top_cm || *e.drop_on_top_cm >= 0.95f * e.size_cm.z;
-}
-Filter max_size(float w, float d, float h) {
-    return [=](const CatalogEntry& e) { return e.size_cm.x <= w && e.size_cm.y <= d && e.size_cm.z <= h; };
-}
-Filter both(Filter a, Filter b) {
-    return [=](const CatalogEntry& e) { return a(e) && b(e); };
-}
-
-// A per-plan helper bundling the layout, the source and the rng, with the moves the plans repeat.
-struct Planner {
-    Layout& L;
-    PieceSource& src;
-    Rng& rng;
-
-    std::optional<Piece> pick(const std::string& label, const Filter& f = {}) {
-        return src.pick(label, rng, f);
-    }
-    std::optional<int> track(std::optional<int> id) { return id; }
-    // Furniture placed so far (the door and windows are not furniture).
-    [[nodiscard]] int count() const {
-        int n = 0;
-        for (const auto& it : L.items())
-            n += it.piece.label != "door" && it.piece.label != "window";
-        return n;
-    }
-    [[nodiscard]] int count(const std::string& label) const {
-        int n = 0;
-        for (const auto& it : L.items())
-            n += it.piece.label == label;
-        return n;
-    }
-    // The same model again, recoloured in a colour not used yet for it, so instances differ.
-    Piece variant(const Piece& p, std::vector<std::string>& used) {
-        std::vector<std::string> options;
-        for (const auto& n : tint_names())
-            if (std::find(used.begin(), used.end(), n) == used.end()) options.push_back(n);
-        if (options.empty()) return p;
-        const std::string n = rng.pick(options);
-        used.push_back(n);
-        return tinted(p, n);
-    }
-    std::optional<int> wall(const std::string& label, const Filter& f = {}, std::vector<int> walls = {}) {
-        if (auto p = pick(label, f)) return track(L.along_walls(*p, rng, walls));
-        return std::nullopt;
-    }
-    std::optional<int> corner(const std::string& label, const Filter& f = {}) {
-        if (auto p = pick(label, f)) {
-            if (auto id = L.in_corner(*p, rng)) return track(id);
-            return track(L.along_walls(*p, rng));
-        }
-        return std::nullopt;
-    }
-    std::optional<int> on(int support, const std::string& label, const Filter& f = {}) {
-        if (auto p = pick(label, f)) return track(L.on_top(support, *p, rng));
-        return std::nullopt;
-    }
-    void radiator_under_window() {
-        for (const auto& o : L.room().openings)
-            if (o.label == "window")
-                if (auto p = pick("radiator", max_size((o.t1 - o.t0) * 100 + 20, 45, o.z0 * 100 - 5))) {
-                    if (track(L.below_opening(o, *p))) return;
-                }
-    }
-    // Chairs around a table: one model, some of them recoloured.
-    void chairs_around(int table, const std::string& label, int max_chairs, const Filter& f = {}) {
-        auto base = pick(label, f);
-        if (!base) return;
-        std::vector<std::string> used;
-        const Piece second = variant(*base, used);
-        const bool two_models = rng.chance(0.4);
-        auto other = two_models ? pick(label, f) : std::nullopt;
-        int n = 0;
-        auto next = [&]() -> Piece {
-            ++n;
-            if (other && n % 2 == 0) return *other;
-            return n == 2 || (n > 2 && rng.chance(0.3)) ? variant(*base, used) : (n == 3 ? second : *base);
-        };
-        L.around_table(table, next, max_chairs, float(rng.uniform(0.06, 0.14)), rng);
-    }
-    void fill_to(int target) {
-        static const std::vector<std::string> fillers = {"plant",     "trash can", "cabinet", "shelf",
-                                                         "bookshelf", "armchair",  "speaker", "fan"};
-        for (int tries = 0; count() < target && tries < 40; ++tries) {
-            const std::string& label = rng.pick(fillers);
-            if (count(label) >= 2) continue;
-            if (rng.chance(0.5))
-                wall(label, max_size(110, 50, 200));
-            else
-                corner(label, max_size(110, 60, 200));
-        }
-    }
-};
-
 void bedroom(Planner& P) {
     auto bed = P.pick("bed", max_size(210, 235, 120));
     auto ns = P.pick("nightstand", both(max_size(60, 60, 70), flat_top));
@@ -135,8 +37,7 @@ void bedroom(Planner& P) {
     P.wall(P.rng.chance(0.6) ? "wardrobe" : "cabinet", max_size(210, 70, 240));
     if (P.rng.chance(0.6)) {
         if (auto desk = P.wall("desk", both(max_size(170, 85, 80), flat_top))) {
-            if (auto c = P.pick("chair"))
-                P.track(P.L.in_front(*desk, *c, float(P.rng.uniform(0.05, 0.15)), true));
+            if (auto c = P.pick("chair")) P.L.in_front(*desk, *c, float(P.rng.uniform(0.05, 0.15)), true);
             if (P.rng.chance(0.6)) P.on(*desk, "lamp", max_size(40, 40, 60));
         }
     }
@@ -152,13 +53,13 @@ void bedroom(Planner& P) {
 void living(Planner& P) {
     auto sofa_piece = P.pick("sofa", max_size(240, 100, 100));
     std::optional<int> sofa;
-    if (sofa_piece) sofa = P.track(P.L.along_walls(*sofa_piece, P.rng, {}, 200));
+    if (sofa_piece) sofa = P.L.along_walls(*sofa_piece, P.rng, {}, 200);
     if (sofa) {
         const Placed s = P.L.item(*sofa);
         const float w = std::min(120.0f, s.piece.model->size.x * 100 * 0.55f);
         if (auto ct =
                 P.src.pick("table", P.rng, max_size(240, 130, 80), glm::vec3(w, 60, 42), "coffee table"))
-            if (auto ct_id = P.track(P.L.in_front(*sofa, *ct, float(P.rng.uniform(0.35, 0.5)), false))) {
+            if (auto ct_id = (P.L.in_front(*sofa, *ct, float(P.rng.uniform(0.35, 0.5)), false))) {
                 if (auto arm = P.pick("armchair", max_size(100, 100, 100))) {
                     std::vector<std::string> used;
                     const Piece second = P.rng.chance(0.6) ? P.variant(*arm, used) : *arm;
@@ -227,11 +128,10 @@ void kitchen(Planner& P) {
         const Piece& p = put_sink ? *sink : *lower;
         const float w = p.model->size.x;
         if (t + w > len - 0.02f) break;
-        if (auto id = P.track(P.L.against_wall(p, run_wall, t + w / 2))) {
+        if (auto id = (P.L.against_wall(p, run_wall, t + w / 2))) {
             run.push_back(*id);
             sink_done |= put_sink;
-            if (upper && !put_sink && P.rng.chance(0.7))
-                P.track(P.L.against_wall(*upper, run_wall, t + w / 2));
+            if (upper && !put_sink && P.rng.chance(0.7)) P.L.against_wall(*upper, run_wall, t + w / 2);
             t += w;
         } else {
             t += 0.1f;
@@ -266,11 +166,11 @@ void office(Planner& P) {
     std::vector<std::string> desk_colors, chair_colors;
     for (int i = 0; desk && i < desks; ++i) {
         const Piece d = i == 0 ? *desk : P.variant(*desk, desk_colors);
-        auto id = P.track(P.L.along_walls(d, P.rng, {}, 120));
+        auto id = P.L.along_walls(d, P.rng, {}, 120);
         if (!id) continue;
-        if (chair) P.track(P.L.in_front(*id, i % 2 ? P.variant(*chair, chair_colors) : *chair, 0.08f, true));
+        if (chair) P.L.in_front(*id, i % 2 ? P.variant(*chair, chair_colors) : *chair, 0.08f, true);
         Rng mrng = P.rng.fork(uint64_t(i) + 17);
-        P.track(P.L.on_top(*id, procedural_piece("monitor", monitor_model(mrng)), P.rng));
+        P.L.on_top(*id, procedural_piece("monitor", monitor_model(mrng)), P.rng);
         if (P.rng.chance(0.5)) P.on(*id, "lamp", max_size(40, 40, 60));
     }
     P.wall("bookshelf");
@@ -288,13 +188,13 @@ void meeting(Planner& P) {
     auto table =
         P.pick("table", [](const CatalogEntry& e) { return e.size_cm.x >= 180 && e.size_cm.z < 80; });
     if (table) {
-        std::optional<int> id = P.track(P.L.add(*table, 0, {r.width / 2, r.depth / 2, 0.0f}));
-        if (!id) id = P.track(P.L.free_spot(*table, P.rng, 0.8f));
+        std::optional<int> id = P.L.add(*table, 0, {r.width / 2, r.depth / 2, 0.0f});
+        if (!id) id = P.L.free_spot(*table, P.rng, 0.8f);
         if (id) P.chairs_around(*id, "chair", P.rng.range(6, 8), max_size(60, 65, 110));
     }
     P.wall("whiteboard");
     if (auto shelf = P.pick("shelf", flat_top))
-        if (auto sh = P.track(P.L.along_walls(*shelf, P.rng)))
+        if (auto sh = (P.L.along_walls(*shelf, P.rng)))
             P.on(*sh, "tv", max_size(shelf->model->size.x * 100, 40, 80));
     P.corner("plant");
     P.corner("plant");
@@ -308,7 +208,7 @@ void bathroom(Planner& P) {
     std::optional<int> toilet = P.wall("toilet");
     if (toilet)
         if (auto tp = P.pick("toilet paper dispenser"))
-            P.track(P.L.beside(*toilet, *tp, P.rng.chance(0.5) ? -1 : 1, 0.15f));
+            P.L.beside(*toilet, *tp, P.rng.chance(0.5) ? -1 : 1, 0.15f);
     auto basin = P.wall(P.rng.chance(0.5) ? "bathroom vanity" : "sink",
                         [](const CatalogEntry& e) { return e.category == "Bathroom"; });
     P.corner("shower");
