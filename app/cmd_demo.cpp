@@ -7,6 +7,7 @@
 #include "run_output.h"
 #include "scene/io.h"
 #include "scene/procedural.h"
+#include "util/json_file.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -19,18 +20,16 @@ std::filesystem::path data_dir() {
     return env ? env : SG_DATA_DIR;
 }
 
-// The first shipped scene (sorted by name) with its first query; the procedural room otherwise.
+// The first scene of data/scenes/index.json with its first query; the procedural room when nothing is shipped.
 std::pair<Scene, QueryText> default_scene_and_query() {
     const auto scenes = data_dir() / "scenes";
-    if (std::filesystem::is_directory(scenes)) {
-        std::vector<std::filesystem::path> dirs;
-        for (const auto& e : std::filesystem::directory_iterator(scenes))
-            if (e.is_directory() && std::filesystem::exists(e.path() / "queries.jsonl"))
-                dirs.push_back(e.path());
-        std::sort(dirs.begin(), dirs.end());
-        if (!dirs.empty()) {
-            const auto queries = read_queries_jsonl(dirs.front() / "queries.jsonl");
-            if (!queries.empty()) return {load_scene(dirs.front()), queries.front().text};
+    if (std::filesystem::exists(scenes / "index.json")) {
+        const auto index = read_json_file(scenes / "index.json");
+        const auto& list = require_field(index, "scenes", (scenes / "index.json").string());
+        if (list.is_array() && !list.empty()) {
+            const auto dir = scenes / require_string(list[0], "path", (scenes / "index.json").string() + ".scenes[0]");
+            const auto queries = read_queries_jsonl(dir / "queries.jsonl");
+            if (!queries.empty()) return {load_scene(dir), queries.front().text};
         }
     }
     Scene s = make_procedural_room();
