@@ -41,7 +41,7 @@ double gap_ms(const sgtest::Received& a, const sgtest::Received& b) {
 
 } // namespace
 
-TEST_CASE("chat client: request shape, image bytes and key placement", "[vlm][client]") {
+TEST_CASE("chat client: request shape / image bytes and key placement", "[vlm][client]") {
     ::setenv("SEEGROUND_API_KEY", kSentinelKey, 1);
     TestServer server([](const auto&, auto& res, int) {
         res.set_content(completion("Predicted ID: 4"), "application/json");
@@ -140,7 +140,7 @@ TEST_CASE("chat client: downscaled JPEG images and array content answers", "[vlm
     CHECK(std::abs(int(decoded.at(10, 10)[0]) - 128) <= 3);
 }
 
-TEST_CASE("chat client: 429 waits for Retry-After, capped", "[vlm][client]") {
+TEST_CASE("chat client: 429 waits for Retry-After / capped", "[vlm][client]") {
     TestServer server([](const auto&, auto& res, int i) {
         if (i == 0 || i == 2) {
             res.status = 429;
@@ -234,7 +234,7 @@ TEST_CASE("chat client: other 4xx fail at once with the server's message", "[vlm
     ::unsetenv("SEEGROUND_API_KEY");
 }
 
-TEST_CASE("chat client: a slow server times out, is retried, and the wait is bounded", "[vlm][client]") {
+TEST_CASE("chat client: a slow server times out / is retried / and the wait is bounded", "[vlm][client]") {
     TestServer* self = nullptr;
     TestServer server([&self](const auto&, auto& res, int) {
         self->wait(1500ms);
@@ -264,7 +264,7 @@ TEST_CASE("chat client: a slow server times out, is retried, and the wait is bou
     CHECK(server.count() == 2);
 }
 
-TEST_CASE("chat client: a dropped connection is retried; a refused one fails cleanly", "[vlm][client]") {
+TEST_CASE("chat client: a dropped connection is retried - a refused one fails cleanly", "[vlm][client]") {
     TestServer server([](const auto&, httplib::Response& res, int i) {
         if (i == 0) {
             // Promise 1000 bytes, send 10, then hang up.
@@ -300,16 +300,14 @@ TEST_CASE("chat client: an oversized response is cut off with a clear error", "[
             res.set_content(std::string(300 * 1024, 'x'), "application/json");
             return;
         }
-        // Endless chunked stream: only the client's abort can end it (or a 64 MiB safety stop). Random
-        // bytes, so gzip cannot shrink them and `sent` tracks what really went down the wire.
+        // Endless chunked stream: only the client's abort can end it (or a 64 MiB safety stop). Fresh
+        // random bytes in every chunk, or the server's brotli would shrink the stream to nothing and
+        // never touch the socket, and `sent` would not track the wire.
         res.set_chunked_content_provider("application/json", [&](size_t, httplib::DataSink& sink) {
-            static const std::string chunk = [] {
-                std::mt19937 rng(3);
-                std::string c(64 * 1024, ' ');
-                for (char& ch : c)
-                    ch = char('!' + rng() % 90);
-                return c;
-            }();
+            thread_local std::mt19937 rng(3);
+            std::string chunk(64 * 1024, ' ');
+            for (char& ch : chunk)
+                ch = char('!' + rng() % 90);
             if (self->stopping() || sent > (64u << 20)) return false;
             if (!sink.write(chunk.data(), chunk.size())) return false;
             sent += chunk.size();
@@ -331,7 +329,7 @@ TEST_CASE("chat client: an oversized response is cut off with a clear error", "[
         }
     }
     CHECK(server.count() == 2);
-    CHECK(sent.load() < size_t(16) << 20);
+    CHECK(sent.load() < size_t(4) << 20); // the hang-up was noticed within a chunk or two
 }
 
 TEST_CASE("chat client: an unreadable 200 body is an error naming the request", "[vlm][client]") {

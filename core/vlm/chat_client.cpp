@@ -195,7 +195,8 @@ ChatClient::Transfer ChatClient::perform(const std::string& body) {
     curl_easy_setopt(h, CURLOPT_POSTFIELDSIZE_LARGE, curl_off_t(body.size()));
     curl_easy_setopt(h, CURLOPT_CONNECTTIMEOUT_MS, config_.connect_timeout_ms);
     curl_easy_setopt(h, CURLOPT_TIMEOUT_MS, config_.request_timeout_ms);
-    curl_easy_setopt(h, CURLOPT_ACCEPT_ENCODING, ""); // the limit below applies to decoded bytes
+    // No Accept-Encoding: answers are a few KB, and uncompressed the size limit bounds what is on the
+    // wire and in memory alike (no decompression bombs to think about).
     curl_easy_setopt(h, CURLOPT_MAXFILESIZE_LARGE, curl_off_t(config_.max_response_bytes));
     curl_easy_setopt(h, CURLOPT_WRITEFUNCTION, on_body);
     curl_easy_setopt(h, CURLOPT_WRITEDATA, &sink);
@@ -211,7 +212,12 @@ ChatClient::Transfer ChatClient::perform(const std::string& body) {
     t.curl_error = errbuf[0] ? errbuf : curl_easy_strerror(t.code);
     curl_easy_setopt(h, CURLOPT_ERRORBUFFER, nullptr);
     curl_slist_free_all(headers);
-    return_handle(h);
+    // After a failed transfer the connection may still be open with a server streaming into it (an
+    // aborted oversized body); only cleanup guarantees it is closed rather than parked for reuse.
+    if (t.code == CURLE_OK)
+        return_handle(h);
+    else
+        curl_easy_cleanup(h);
     return t;
 }
 
