@@ -1,0 +1,185 @@
+#include "agent/vlm_agent.h"
+
+#include "vlm/answer_parse.h"
+
+#include <algorithm>
+#include <set>
+
+namespace sg {
+
+namespace {
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+    std::string out;
+    for (const auto& s : items)
+        out += (out.empty() ? "" : sep) + s;
+    return out;
+}
+
+std::string join_ids(const std::vector<int>& ids) {
+    std::vector<std::string> s;
+    for (int id : ids)
+        s.push_back(std::to_string(id));
+    return join(s, ", ");
+}
+
+std::string unique_labels(const std::vector<std::string>& labels) {
+    const std::set<std::string> unique(labels.begin(), labels.end());
+    return join(std::vector<std::string>(unique.begin(), unique.end()), ", ");
+}
+
+nlohmann::json attempts_json(const std::vector<AttemptRecord>& attempts) {
+    auto out = nlohmann::json::array();
+    for (const auto& a : attempts)
+        out.push_back(to_json(a));
+    return out;
+}
+
+} // namespace
+
+VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool)
+    : config_(std::move(config)), pool_(std::move(pool)) {
+    const auto prompts = (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
+    parse_prompt_ = PromptTemplate::load(prompts / "parse.txt", {"query", "labels"});
+    choose_prompt_ =
+        PromptTemplate::load(prompts / "choose.txt", {"query", "labels", "spatial_text", "marker_ids",
+                                                      "target", "anchors", "problem"});
+    for (const auto* t : {&*parse_prompt_, &*choose_prompt_})
+        if (!t->has_section("user")) throw Error(t->origin(), "no [user] section");
+    if (config_.corrective_turns > 0 && !choose_prompt_->has_section("correction"))
+        throw Error(choose_prompt_->origin(), "no [correction] section, but corrective_turns > 0");
+    client_ = std::make_unique<ChatClient>(config_.chat);
+    if (!config_.cache_dir.empty() && config_.cache_mode != CacheMode::Off)
+        cache_.emplace(config_.cache_dir, config_.cache_mode);
+    else if (config_.cache_mode == CacheMode::Replay)
+        throw Error("vlm agent", "replay mode needs a cache folder");
+    if (!config_.transcript_path.empty()) transcript_ = std::make_unique<Transcript>(config_.transcript_path);
+}
+
+ChatRequest VlmAgent::prompt(const PromptTemplate& templ,
+                             const std::map<std::string, std::string>& values) const {
+    ChatRequest request;
+    if (templ.has_section("system"))
+        request.messages.push_back(ChatMessage::text("system", templ.fill("system", values)));
+    request.messages.push_back(ChatMessage::text("user", templ.fill("user", values)));
+    return request;
+}
+
+ChatResponse VlmAgent::fetch(const ChatRequest& request) {
+    auto run = [&] { return cache_ ? cache_->complete(*client_, request) : client_->complete(request); };
+    if (!pool_) return run();
+    return pool_->submit(client_->config().endpoint(), run).get();
+}
+
+ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id, int turn,
+                           const ChatRequest& request, std::vector<Exchange>& log) {
+    Exchange ex;
+    ex.stage = stage;
+    ex.request = messages_to_text(request.messages);
+    ex.meta["turn"] = turn;
+    ex.meta["model"] = config_.chat.model;
+    TranscriptEntry entry{stage,
+                          query_id,
+                          turn,
+                          client_->config().endpoint(),
+                          config_.chat.model,
+                          client_->parameters(),
+                          &request,
+                          nullptr,
+                          "",
+                          {}};
+    try {
+        ChatResponse r = fetch(request);
+        ex.response = r.text;
+        ex.latency_ms = r.latency_ms;
+        ex.attempts = int(r.attempts.size());
+        ex.meta["tokens"] = to_json(r.usage);
+        ex.meta["cache_hit"] = r.cache_hit;
+        ex.meta["attempt_log"] = attempts_json(r.attempts);
+        ex.meta["finish_reason"] = r.finish_reason;
+        entry.response = &r;
+        if (transcript_) transcript_->append(entry);
+        log.push_back(std::move(ex));
+        return r;
+    } catch (const Error& e) {
+        const auto* chat_error = dynamic_cast<const ChatError*>(&e);
+        entry.error = e.what();
+        if (chat_error) entry.failed_attempts = chat_error->attempts();
+        ex.attempts = int(entry.failed_attempts.size());
+        ex.meta["error"] = entry.error;
+        ex.meta["cache_hit"] = false;
+        ex.meta["attempt_log"] = attempts_json(entry.failed_attempts);
+        for (const auto& a : entry.failed_attempts)
+            ex.latency_ms += a.wait_before_ms + a.latency_ms;
+        log.push_back(std::move(ex));
+        if (transcript_) transcript_->append(entry);
+        throw;
+    }
+}
+
+ParsedQuery VlmAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
+                            std::vector<Exchange>& log) {
+    const ChatRequest request =
+        prompt(*parse_prompt_, {{"query", query.utterance}, {"labels", unique_labels(scene_labels)}});
+    const ChatResponse r = ask("parse", query.id, 0, request, log);
+    const TargetAnchor answer = parse_target_anchor(r.text);
+    ParsedQuery parsed;
+    parsed.target = answer.target;
+    parsed.anchors = answer.anchors;
+    parsed.details["answer"] = answer.raw;
+    auto& meta = log.back().meta;
+    meta["target"] = answer.target;
+    meta["anchors"] = answer.anchors;
+    if (answer.target.empty()) meta["parse_error"] = "no {\"Target\", \"Anchor\"} object in the answer";
+    return parsed;
+}
+
+Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log) {
+    // Only marked objects can be pointed at in the picture; without markers any scene object will do.
+    std::vector<int> valid = context.marked_ids;
+    if (valid.empty())
+        for (const auto& o : context.scene.objects)
+            valid.push_back(o.id);
+    std::vector<std::string> labels;
+    for (const auto& o : context.scene.objects)
+        labels.push_back(o.label);
+    std::map<std::string, std::string> values = {{"query", context.query.utterance},
+                                                 {"labels", unique_labels(labels)},
+                                                 {"spatial_text", context.spatial_text},
+                                                 {"marker_ids", join_ids(valid)},
+                                                 {"target", context.parse.target},
+                                                 {"anchors", join(context.parse.anchors, ", ")},
+                                                 {"problem", ""}};
+    ChatRequest request = prompt(*choose_prompt_, values);
+    if (context.image) {
+        auto image = std::make_shared<const EncodedImage>(encode_prompt_image(*context.image, config_.image));
+        auto& parts = request.messages.back().content;
+        parts.insert(parts.begin(), ContentPart{"", image}); // picture first, then the question about it
+    }
+    for (int turn = 0;; ++turn) {
+        const ChatResponse r = ask("choose", context.query.id, turn, request, log);
+        const PredictedId answer = parse_predicted_id(r.text);
+        auto& meta = log.back().meta;
+        meta["predicted_id"] = answer.id ? nlohmann::json(*answer.id) : nlohmann::json();
+        if (answer.id && std::find(valid.begin(), valid.end(), *answer.id) != valid.end()) {
+            meta["accepted"] = true;
+            return Choice{answer.id, answer.reason};
+        }
+        meta["accepted"] = false;
+        const std::string problem =
+            answer.id ? "ID " + std::to_string(*answer.id) + " is not one of the marked objects."
+                      : "Your answer has no line of the form \"Predicted ID: <id>\".";
+        meta["problem"] = problem;
+        if (turn >= config_.corrective_turns) {
+            const std::string reason = "no valid id after " + std::to_string(turn) +
+                                       " corrective turn(s): " + problem +
+                                       (answer.reason.empty() ? "" : " Last reason: " + answer.reason);
+            return Choice{std::nullopt, reason};
+        }
+        values["problem"] = problem;
+        request.messages.push_back(ChatMessage::text("assistant", r.text));
+        request.messages.push_back(ChatMessage::text("user", choose_prompt_->fill("correction", values)));
+    }
+}
+
+} // namespace sg

@@ -1,0 +1,60 @@
+#pragma once
+// The SeeGround agent proper: a 2D vision-language model behind an OpenAI-compatible server answers
+// parse (target and anchors of the query) from text, and choose (which marked object) from the
+// prompted image plus the spatial text. Every exchange is logged, cached and transcribed.
+#include "agent/agent.h"
+#include "vlm/chat_client.h"
+#include "vlm/prompt_template.h"
+#include "vlm/request_pool.h"
+#include "vlm/response_cache.h"
+#include "vlm/transcript.h"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+struct VlmAgentConfig {
+    ChatConfig chat;
+    ImageEncoding image;
+    std::filesystem::path data_dir;  // empty: default_data_dir(); templates in <data_dir>/prompts
+    std::filesystem::path cache_dir; // empty: no cache
+    CacheMode cache_mode = CacheMode::Normal;
+    std::filesystem::path transcript_path; // empty: no transcript
+    int corrective_turns = 1;              // follow-ups after an unusable id before giving up
+};
+
+class VlmAgent : public Agent {
+  public:
+    // Loads and checks the templates now, so a broken prompt fails before any request is made.
+    // With a pool, requests wait for its limits (shared by every agent using it).
+    explicit VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool = nullptr);
+
+    [[nodiscard]] std::string name() const override { return "vlm:" + config_.chat.model; }
+    // Request failures (after retries) and replay-cache misses are logged, then rethrown as sg::Error;
+    // an unreadable answer is not a failure: it gives an empty target or a Choice without id.
+    ParsedQuery parse(const QueryText& query, const std::vector<std::string>& scene_labels,
+                      std::vector<Exchange>& log) override;
+    Choice choose(const ChoiceContext& context, std::vector<Exchange>& log) override;
+
+    [[nodiscard]] const VlmAgentConfig& config() const { return config_; }
+
+  private:
+    ChatResponse ask(const std::string& stage, const std::string& query_id, int turn,
+                     const ChatRequest& request, std::vector<Exchange>& log);
+    ChatResponse fetch(const ChatRequest& request);
+    ChatRequest prompt(const PromptTemplate& templ, const std::map<std::string, std::string>& values) const;
+
+    VlmAgentConfig config_;
+    std::unique_ptr<ChatClient> client_;
+    std::optional<ResponseCache> cache_;
+    std::unique_ptr<Transcript> transcript_;
+    std::optional<PromptTemplate> parse_prompt_;
+    std::optional<PromptTemplate> choose_prompt_;
+    std::shared_ptr<RequestPool> pool_;
+};
+
+} // namespace sg
