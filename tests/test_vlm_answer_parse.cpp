@@ -97,3 +97,13 @@ TEST_CASE("lenient json leaves valid JSON alone", "[vlm][answer]") {
     CHECK((*j)["b"].size() == 4);
     CHECK_FALSE(parse_lenient_json("{\"a\": "));
 }
+
+TEST_CASE("answer parsers survive huge and pathological answers", "[vlm][answer]") {
+    // std::regex recursion grows with match length: long runs must not reach the stack limit.
+    const std::string spaces(200'000, ' ');
+    CHECK_FALSE(parse_predicted_id("ID" + spaces + "5").id.has_value());
+    CHECK(parse_predicted_id(spaces + "Predicted ID: 5" + spaces).id == 5);
+    CHECK(parse_target_anchor("Target:" + spaces + "x").target == "x");
+    CHECK(parse_target_anchor(std::string(50000, '{')).target.empty());
+    CHECK(parse_target_anchor("Target: " + std::string(200000, 'a')).target.size() == 200000);
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <regex>
+#include <sstream>
 
 namespace sg {
 
@@ -222,26 +223,37 @@ TargetAnchor parse_target_anchor(const std::string& text) {
     for (const auto& c : candidates)
         if (auto j = parse_lenient_json(c))
             if (auto r = read_target_anchor(*j)) return *r;
-    // Last resort: "Target: chair" / "Anchor: table, door" lines.
-    static const std::regex line_re(R"((?:^|\n)[\s*_#>-]*(target|anchors?)[\s*_]*[:=][\s*_]*([^\n]*))",
-                                    std::regex::icase);
+    // Last resort: "Target: chair" / "**Anchor**: table, door" lines.
     nlohmann::json obj = nlohmann::json::object();
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), line_re); it != std::sregex_iterator();
-         ++it) {
-        const std::string key = lower((*it)[1].str());
-        if (!obj.contains(key)) obj[key] = trim((*it)[2].str(), " \t\r\n*_\"'`.");
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const std::string head = trim(line, " \t\r*_#>-");
+        const std::string low = lower(head);
+        std::string key;
+        for (const char* k : {"anchors", "anchor", "target"})
+            if (low.rfind(k, 0) == 0) {
+                key = k;
+                break;
+            }
+        if (key.empty()) continue;
+        const size_t sep = head.find_first_not_of(" \t*_", key.size());
+        if (sep == std::string::npos || (head[sep] != ':' && head[sep] != '=')) continue;
+        if (key == "anchors") key = "anchor";
+        if (!obj.contains(key)) obj[key] = trim(std::string_view(head).substr(sep + 1), " \t\r*_\"'`.");
     }
     if (auto r = read_target_anchor(obj)) return *r;
     return {};
 }
 
 PredictedId parse_predicted_id(const std::string& text) {
+    // Repetitions are bounded: libstdc++ std::regex recurses once per repeated character, and an
+    // answer may be megabytes of whitespace.
     static const std::regex predicted_re(
-        R"(predicted[\s_-]*(?:object[\s_-]*)?id[\s*_"'`]*(?:[:=]|is\b)?[\s*_"'`#\[(]*(\d+))",
+        R"(predicted[\s_-]{0,3}(?:object[\s_-]{0,3})?id[\s*_"'`]{0,8}(?:[:=]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12}))",
         std::regex::icase);
-    static const std::regex plain_re(R"(\bid[\s*_"'`]*(?:[:=#]|is\b)?[\s*_"'`#\[(]*(\d+))",
+    static const std::regex plain_re(R"(\bid[\s*_"'`]{0,8}(?:[:=#]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12}))",
                                      std::regex::icase);
-    static const std::regex reason_re(R"(reason(?:ing)?[\s*_]*[:=-])", std::regex::icase);
+    static const std::regex reason_re(R"(reason(?:ing)?[\s*_]{0,8}[:=-])", std::regex::icase);
 
     PredictedId r;
     std::smatch found;

@@ -57,7 +57,7 @@ size_t on_header(char* data, size_t size, size_t count, void* user) {
     if (line.size() > name.size()) {
         bool match = true;
         for (size_t i = 0; i < name.size() && match; ++i)
-            match = std::tolower(line[i]) == name[i];
+            match = std::tolower(static_cast<unsigned char>(line[i])) == name[i];
         if (match) *retry_after = line.substr(name.size());
     }
     return size * count;
