@@ -1,16 +1,79 @@
 #include "agent_args.h"
 
+#include "agent/vlm_agent.h"
 #include "util/error.h"
+
+#include <cstdlib>
 
 namespace sg::app {
 
-const std::set<std::string> kAgentOptionNames = {"agent"};
-const char* kAgentHelp = "agents:\n  --agent NAME          offline (default) | vlm\n";
+const std::set<std::string> kAgentOptionNames = {
+    "agent",        "vlm-url",        "model",   "api-key-env",     "temperature", "max-tokens",
+    "seed",         "timeout",        "retries", "cache",           "no-cache",    "replay",
+    "image-format", "image-max-side", "prompts", "corrective-turns"};
 
-// Interim: the agents land from their own branches next; until then every name is refused clearly.
-std::unique_ptr<Agent> make_agent_from_args(const Args& args, const std::filesystem::path&) {
-    throw Error("--agent",
-                "agent '" + args.get_or("agent", "offline") + "' is not built into this binary yet");
+const char* kAgentHelp = R"(agents:
+  --agent NAME          offline (default: no network, no model) | vlm (any OpenAI-compatible server)
+  --vlm-url URL         base URL (default http://127.0.0.1:8000/v1: vLLM; Ollama http://127.0.0.1:11434/v1)
+  --model NAME          model name as the server knows it (required for vlm)
+  --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY, then OPENAI_API_KEY)
+  --temperature T --max-tokens N --seed N
+  --timeout S           per-request timeout in seconds (default 120); --retries N attempts (default 4)
+  --cache DIR           response cache (default ~/.cache/seeground/vlm); --no-cache; --replay (cache only)
+  --image-format F      png (default) | jpeg;  --image-max-side N  downscale the image sent
+  --prompts DIR         folder with parse.txt and choose.txt (default data/prompts)
+  --corrective-turns N  follow-ups after an id that is not on the image (default 1)
+)";
+
+namespace {
+std::filesystem::path default_cache_dir() {
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::filesystem::path(x) / "seeground" / "vlm";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::filesystem::path(h) / ".cache" / "seeground" / "vlm";
+    return ".cache/seeground/vlm";
+}
+
+std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path& out_dir) {
+    VlmAgentConfig c;
+    c.chat.base_url = a.get_or("vlm-url", c.chat.base_url);
+    c.chat.model = a.get_or("model", "");
+    if (c.chat.model.empty())
+        throw Error("--model", "the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
+    if (auto env = a.get("api-key-env")) c.chat.api_key_env = *env;
+    c.chat.temperature = a.number_or("temperature", c.chat.temperature);
+    c.chat.max_tokens = a.int_or("max-tokens", c.chat.max_tokens);
+    if (a.get("seed")) c.chat.seed = a.int_or("seed", 0);
+    c.chat.request_timeout_ms =
+        long(1000.0 * a.number_or("timeout", double(c.chat.request_timeout_ms) / 1000.0));
+    c.chat.max_attempts = a.int_or("retries", c.chat.max_attempts);
+    const std::string format = a.get_or("image-format", "png");
+    if (format != "png" && format != "jpeg")
+        throw Error("--image-format", "expected png or jpeg, got '" + format + "'");
+    c.image.format = format == "png" ? ImageFormat::Png : ImageFormat::Jpeg;
+    c.image.max_side = a.int_or("image-max-side", 0);
+    if (auto p = a.get("prompts")) c.prompts_dir = *p;
+    c.corrective_turns = a.int_or("corrective-turns", c.corrective_turns);
+    c.cache_mode = a.flag("no-cache") ? CacheMode::Off
+                   : a.flag("replay") ? CacheMode::Replay
+                                      : CacheMode::Normal;
+    if (c.cache_mode != CacheMode::Off) c.cache_dir = a.get_or("cache", default_cache_dir().string());
+    c.transcript_path = out_dir / "transcript.jsonl";
+    auto agent = std::make_unique<VlmAgent>(c); // loads and checks the templates
+    // The exact templates used travel with the run's output, so a result can be traced to its prompt.
+    const auto used = c.prompts_dir.empty() ? default_data_dir() / "prompts" : c.prompts_dir;
+    std::filesystem::create_directories(out_dir / "prompts");
+    for (const char* f : {"parse.txt", "choose.txt"})
+        std::filesystem::copy_file(used / f, out_dir / "prompts" / f,
+                                   std::filesystem::copy_options::overwrite_existing);
+    return agent;
+}
+} // namespace
+
+std::unique_ptr<Agent> make_agent_from_args(const Args& a, const std::filesystem::path& out_dir) {
+    const std::string name = a.get_or("agent", "offline");
+    if (name == "vlm") return make_vlm_agent(a, out_dir);
+    throw Error("--agent", "agent '" + name + "' is not built into this binary yet (available: vlm)");
 }
 
 } // namespace sg::app

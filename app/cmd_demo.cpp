@@ -20,14 +20,16 @@ std::filesystem::path data_dir() {
     return env ? env : SG_DATA_DIR;
 }
 
-// The first scene of data/scenes/index.json with its first query; the procedural room when nothing is shipped.
+// The first scene of data/scenes/index.json with its first query; the procedural room when nothing is
+// shipped.
 std::pair<Scene, QueryText> default_scene_and_query() {
     const auto scenes = data_dir() / "scenes";
     if (std::filesystem::exists(scenes / "index.json")) {
         const auto index = read_json_file(scenes / "index.json");
         const auto& list = require_field(index, "scenes", (scenes / "index.json").string());
         if (list.is_array() && !list.empty()) {
-            const auto dir = scenes / require_string(list[0], "path", (scenes / "index.json").string() + ".scenes[0]");
+            const auto dir =
+                scenes / require_string(list[0], "path", (scenes / "index.json").string() + ".scenes[0]");
             const auto queries = read_queries_jsonl(dir / "queries.jsonl");
             if (!queries.empty()) return {load_scene(dir), queries.front().text};
         }

@@ -21,7 +21,10 @@ const Command kCommands[] = {
      "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
     {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
-    {"synth", sg::app::cmd_synth, "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
+    {"synth", sg::app::cmd_synth,
+     "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
+    {"vlm-check", sg::app::cmd_vlm_check,
+     "--vlm-url URL --model M  send one prompted image, print answer, latency, tokens"},
     {"demo", sg::app::cmd_demo, "[--out DIR]                 ground the default query on the default scene"},
 };
 

@@ -13,9 +13,9 @@ const std::set<std::string> kGroundingOptionNames = {
     "no-fam", "no-pam",     "markers",         "text",          "corner",       "back",
     "rise",   "eye-height", "depth-tolerance", "min-visible-px"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
-const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render",
-                                          "no-positions",   "layout",     "no-fam",
-                                          "no-pam",         "help",       "json"};
+const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render", "no-positions",
+                                          "layout",         "no-fam",     "no-pam",    "help",
+                                          "json",           "no-cache",   "replay"};
 
 const char* kRenderHelp = R"(rendering:
   --size W[xH]          image size (default 1000x1000)

@@ -12,8 +12,9 @@ struct CliResult {
     std::string output; // stdout and stderr together
 };
 
-inline CliResult run_cli(const std::string& arguments) {
-    const std::string cmd = std::string(SG_SEEGROUND_EXE) + " " + arguments + " 2>&1";
+// env: "NAME=value ..." assignments placed before the command.
+inline CliResult run_cli_env(const std::string& env, const std::string& arguments) {
+    const std::string cmd = env + " " + std::string(SG_SEEGROUND_EXE) + " " + arguments + " 2>&1";
     CliResult r;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) return r;
@@ -24,6 +25,10 @@ inline CliResult run_cli(const std::string& arguments) {
     const int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+inline CliResult run_cli(const std::string& arguments) {
+    return run_cli_env("", arguments);
 }
 
 } // namespace sg::test

@@ -39,7 +39,8 @@ nlohmann::json attempts_json(const std::vector<AttemptRecord>& attempts) {
 
 VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool)
     : config_(std::move(config)), pool_(std::move(pool)) {
-    const auto prompts = (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
+    const auto prompts = !config_.prompts_dir.empty() ? config_.prompts_dir
+                         : (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
     parse_prompt_ = PromptTemplate::load(prompts / "parse.txt", {"query", "labels"});
     choose_prompt_ =
         PromptTemplate::load(prompts / "choose.txt", {"query", "labels", "spatial_text", "marker_ids",

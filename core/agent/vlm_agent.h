@@ -21,6 +21,7 @@ struct VlmAgentConfig {
     ChatConfig chat;
     ImageEncoding image;
     std::filesystem::path data_dir;  // empty: default_data_dir(); templates in <data_dir>/prompts
+    std::filesystem::path prompts_dir; // overrides <data_dir>/prompts when set
     std::filesystem::path cache_dir; // empty: no cache
     CacheMode cache_mode = CacheMode::Normal;
     std::filesystem::path transcript_path; // empty: no transcript

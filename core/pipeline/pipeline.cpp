@@ -138,7 +138,13 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, 
         t.times.total_ms = ms_since(start);
         return t;
     }
-    parse_and_match(scene, query, agent, t);
+    try {
+        parse_and_match(scene, query, agent, t);
+    } catch (const Error& e) {
+        t.error = std::string("agent failed to parse the query: ") + e.what(); // recorded; the run goes on
+        t.times.total_ms = ms_since(start);
+        return t;
+    }
     choose_view(scene, o, t);
     if (o.render) {
         if (!renderer) throw Error("ground", "rendering is on but no renderer was given");

@@ -1,5 +1,6 @@
 #include "util/json_file.h"
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 #include <cmath>
@@ -19,16 +20,8 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
 }
 
 void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    const auto tmp = path.string() + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary);
-        if (!f) throw Error(tmp, "cannot open for writing");
-        f << text;
-        f.flush();
-        if (!f) throw Error(tmp, "write failed");
-    }
-    std::filesystem::rename(tmp, path);
+    // Per-writer temporary names: two threads or processes writing the same file must not share one.
+    write_file_atomic_shared(path, text);
 }
 
 const nlohmann::json& require_field(const nlohmann::json& obj, const std::string& field,
