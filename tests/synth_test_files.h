@@ -94,6 +94,7 @@ struct TinyEntry {
     std::string name, category;
     float w, d, h;
     float elevation = 0;
+    bool door_or_window = false;
 };
 
 // A furniture library with enough classes for a bedroom; entry "Broken chair" has a bad OBJ index.
@@ -113,6 +114,7 @@ inline std::filesystem::path write_tiny_library(const std::filesystem::path& dir
         {"Shelves", "Living room", 79, 39, 79},
         {"Radiator", "Miscellaneous", 80, 10, 50},
         {"Armchair", "Living room", 80, 80, 80},
+        {"Window", "Doors and windows", 100, 20, 120, 0, true},
     };
     std::vector<std::pair<std::string, std::string>> files;
     std::string props =
@@ -123,7 +125,8 @@ inline std::filesystem::path write_tiny_library(const std::filesystem::path& dir
         props += "id#" + n + "=Tiny#m" + n + "\nname#" + n + "=" + e.name + "\ncategory#" + n + "=" +
                  e.category + "\nwidth#" + n + "=" + std::to_string(e.w) + "\ndepth#" + n + "=" +
                  std::to_string(e.d) + "\nheight#" + n + "=" + std::to_string(e.h) + "\nmodel#" + n + "=/" +
-                 folder + "m.obj\ncreator#" + n + "=Test\ndoorOrWindow#" + n + "=false\n";
+                 folder + "m.obj\ncreator#" + n + "=Test\ndoorOrWindow#" + n +
+                 (e.door_or_window ? "=true\n" : "=false\n");
         const bool textured = i % 3 == 0;
         std::string obj = box_obj("m.mtl", "mat");
         if (e.name == "Broken chair") obj += "f 1 2 99\n";

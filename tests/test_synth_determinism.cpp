@@ -78,6 +78,12 @@ TEST_CASE("a tiny library makes a complete bedroom: objects, points per object, 
         if (o.label != "door" && o.label != "window") CHECK(o.extra["model"] != "Broken chair");
     }
     CHECK(has_bed);
+    // The library has a window: the openings use it, resized to the hole; the door stays procedural.
+    for (const auto& o : s.scene.objects) {
+        if (o.label == "window")
+            CHECK_THAT(o.extra["model"].get<std::string>(), Catch::StartsWith("Window (resized"));
+        if (o.label == "door") CHECK(o.extra["model"] == "procedural door");
+    }
     const sg::Box b = s.scene.bounds();
     CHECK(b.min().z == Approx(0.0f).margin(1e-4));
     CHECK(b.max().z == Approx(2.6f).margin(1e-4));

@@ -111,3 +111,8 @@ TEST_CASE("textures: sampled colours reach points and baked vertices, corrupt te
     tex = "\x89PNG\r\n\x1a\n-not-really-a-png-"; // damaged image
     CHECK_THROWS_WITH(build_model("m/m.obj", read, {1, 1, 1}, std::nullopt), Catch::Contains("tex.ppm"));
 }
+
+TEST_CASE("obj: degenerate two-corner faces are ignored, as Sweet Home 3D does", "[synth][obj]") {
+    const ObjData o = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\nf 1 2 3\n", "d.obj");
+    CHECK(o.triangles.size() == 1);
+}

@@ -96,3 +96,22 @@ TEST_CASE("every generated query is unambiguous under its own check and well-for
     CHECK(plural("bookshelf") == "bookshelves");
     CHECK(plural("bench") == "benches");
 }
+
+TEST_CASE("front and behind from a stated viewpoint", "[synth][queries]") {
+    // The door is in the south wall facing +y: a viewer facing it looks -y, so "behind the table"
+    // is the chair south of it (farther from the viewer), "in front of" the one north of it.
+    const std::vector<QueryObject> o = {
+        obj(0, "door", {2, 0.03f, 1}, {0.9f, 0.05f, 2}, 2),
+        obj(1, "table", {2, 2.5f, 0.37f}, {1.2f, 0.8f, 0.74f}),
+        obj(2, "chair", {2, 1.6f, 0.4f}, {0.5f, 0.5f, 0.8f}),
+        obj(3, "chair", {2, 3.4f, 0.4f}, {0.5f, 0.5f, 0.8f}),
+        obj(4, "chair", {0.5f, 2.5f, 0.4f}, {0.5f, 0.5f, 0.8f}),
+    };
+    const auto q = all_query_candidates(o);
+    CHECK(has(q, "facing the door, the chair behind the table", 2));
+    CHECK(has(q, "facing the door, the chair in front of the table", 3));
+    // A second chair just beside the first makes "behind the table" ambiguous.
+    auto crowded = o;
+    crowded.push_back(obj(5, "chair", {2.45f, 1.6f, 0.4f}, {0.4f, 0.4f, 0.8f}));
+    CHECK_FALSE(has_text(all_query_candidates(crowded), "facing the door, the chair behind the table"));
+}

@@ -117,4 +117,14 @@ std::optional<std::string> furniture_label(const CatalogEntry& e) {
     return std::nullopt;
 }
 
+std::optional<std::string> opening_kind(const CatalogEntry& e) {
+    if (!e.door_or_window) return std::nullopt;
+    const std::string name = lower(e.name);
+    for (const char* skip : {"garage", "gate", "service hatch", "round", "half", "arched", "triangle"})
+        if (name.find(skip) != std::string::npos) return std::nullopt; // shapes a rectangle hole does not fit
+    if (name.find("window") != std::string::npos) return std::string("window");
+    if (name.find("door") != std::string::npos) return std::string("door");
+    return std::nullopt;
+}
+
 } // namespace sg::synth

@@ -10,4 +10,7 @@ namespace sg::synth {
 
 std::optional<std::string> furniture_label(const CatalogEntry& e);
 
+// "door" or "window" for a catalog door or window the room shell can set into a wall opening.
+std::optional<std::string> opening_kind(const CatalogEntry& e);
+
 } // namespace sg::synth

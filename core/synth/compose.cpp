@@ -94,7 +94,7 @@ SynthScene compose_scene(const SynthOptions& opt, const std::vector<Library>& li
     for (uint64_t attempt = 0; attempt < 6 && best_count < kMinPieces; ++attempt) {
         Layout layout(out.room);
         Rng srng = shell_rng.fork(attempt), frng = furnish_rng.fork(attempt);
-        place_openings(layout, srng);
+        place_openings(layout, srng, &src);
         const int n = furnish(layout, src, frng);
         if (n > best_count) best.emplace(layout), best_count = n;
     }

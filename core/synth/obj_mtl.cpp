@@ -111,7 +111,6 @@ ObjData parse_obj(const std::string& text, const std::string& name) {
             if (t.size() < 4) throw Error(ctx, "normal needs x y z");
             ++obj.normal_count;
         } else if (k == "f") {
-            if (t.size() < 4) throw Error(ctx, "face needs at least 3 vertices");
             poly.clear();
             for (size_t i = 1; i < t.size(); ++i) {
                 const std::string_view c = t[i];
@@ -128,7 +127,8 @@ ObjData parse_obj(const std::string& text, const std::string& name) {
                 }
                 poly.push_back({v, vt});
             }
-            // Fan triangulation: furniture polygons are convex in practice.
+            // Fan triangulation (furniture polygons are convex in practice); a face of fewer than three
+            // corners is degenerate: exporters write them and Sweet Home 3D ignores them, so do we.
             for (size_t i = 1; i + 1 < poly.size(); ++i) {
                 ObjTriangle tri;
                 const std::array<size_t, 3> c{0, i, i + 1};

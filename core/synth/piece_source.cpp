@@ -30,7 +30,10 @@ const std::vector<std::string>& tint_names() {
 PieceSource::PieceSource(const std::vector<Library>& libs) {
     for (const auto& lib : libs)
         for (const auto& e : lib.entries)
-            if (auto label = furniture_label(e)) candidates_[*label].push_back({&lib, &e});
+            if (auto label = furniture_label(e))
+                candidates_[*label].push_back({&lib, &e});
+            else if (auto kind = opening_kind(e))
+                candidates_[opening_key(*kind)].push_back({&lib, &e});
 }
 
 std::optional<Piece> PieceSource::pick(const std::string& label, Rng& rng, const Filter& filter,

@@ -34,6 +34,11 @@ class PieceSource {
     std::set<std::string> warnings_;
 };
 
+// Catalog doors and windows are kept apart from furniture classes under this key.
+inline std::string opening_key(const std::string& kind) {
+    return "@opening:" + kind;
+}
+
 // The same model with its largest material recoloured; `name` is a colour name ("red").
 Piece tinted(const Piece& p, const std::string& name);
 // Colour names tinted() knows, in a fixed order.

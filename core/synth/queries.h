@@ -23,8 +23,9 @@ struct QueryObject {
 };
 
 struct QueryCandidate {
-    std::string type; // unique, color, closest, farthest, left_right, front, behind, on, under, above,
-                      // below, between, largest, smallest, tallest, shortest, ordinal
+    std::string type; // unique, color, closest, farthest, left_right, front, behind, view_front,
+                      // view_behind, on, under, above, below, between, largest, smallest, tallest,
+                      // shortest, ordinal
     int target = -1;
     std::string utterance;
 };
@@ -39,11 +40,20 @@ struct QueryMargins {
 };
 
 bool has_front(const std::string& label);
+// Things people stand in front of and face when they say "facing the ...".
+bool facing_anchor(const std::string& label);
+// A landmark: a unique-class object big enough to locate others by ("the cup" is not one).
+bool landmark(const QueryObject& o, const std::vector<QueryObject>& all);
 std::string plural(const std::string& label);
 
 // Every verified query of the scene, in a fixed order.
 std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>& objects,
                                                  const QueryMargins& m = {});
+
+// "facing the window, the chair behind the table": front / behind as seen by a viewer facing a
+// landmark, relative to a second one. Appends to out (part of all_query_candidates).
+void viewpoint_candidates(const std::vector<QueryObject>& objects, const QueryMargins& m,
+                          std::vector<QueryCandidate>& out);
 
 // Up to `count` queries spread over the types, as JSON Lines records of core/eval/query.h.
 std::vector<nlohmann::ordered_json>

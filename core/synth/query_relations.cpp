@@ -31,15 +31,6 @@ float footprint_overlap(const Box& a, const Box& b) {
     return area > 0 ? ox * oy / area : 0.0f;
 }
 
-// Things people stand in front of and face when they say "facing the ...".
-bool facing_anchor(const std::string& l) {
-    static const std::set<std::string> big = {
-        "bed",          "sofa",      "desk",    "tv",    "wardrobe", "door",  "window",          "whiteboard",
-        "refrigerator", "bookshelf", "cabinet", "piano", "toilet",   "shelf", "bathroom vanity", "oven",
-        "sink"};
-    return big.count(l) > 0;
-}
-
 struct Index {
     const std::vector<QueryObject>& objs;
     std::map<std::string, std::vector<const QueryObject*>> by_label;
@@ -80,6 +71,21 @@ const QueryObject* clear_min(const std::vector<const QueryObject*>& set, Score s
     return s[0].second;
 }
 } // namespace
+
+// Things people stand in front of and face when they say "facing the ...".
+bool facing_anchor(const std::string& l) {
+    static const std::set<std::string> big = {
+        "bed",          "sofa",      "desk",    "tv",    "wardrobe", "door",  "window",          "whiteboard",
+        "refrigerator", "bookshelf", "cabinet", "piano", "toilet",   "shelf", "bathroom vanity", "oven",
+        "sink"};
+    return big.count(l) > 0;
+}
+
+bool landmark(const QueryObject& o, const std::vector<QueryObject>& all) {
+    const auto same =
+        std::count_if(all.begin(), all.end(), [&](const QueryObject& x) { return x.label == o.label; });
+    return same == 1 && std::max({o.box.size.x, o.box.size.y, o.box.size.z}) >= 0.4f;
+}
 
 std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>& objects,
                                                  const QueryMargins& m) {
@@ -261,6 +267,7 @@ std::vector<QueryCandidate> all_query_candidates(const std::vector<QueryObject>&
             add(out, "between", winner->id, "the " + label + " between " + phrase);
         }
     }
+    viewpoint_candidates(objects, m, out);
     return out;
 }
 

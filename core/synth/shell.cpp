@@ -113,12 +113,18 @@ void add_openings(Room& room, Rng& rng, int windows) {
     }
 }
 
-void place_openings(Layout& layout, Rng& rng) {
+void place_openings(Layout& layout, Rng& rng, PieceSource* src) {
     const Room& room = layout.room();
     for (const auto& o : room.openings) {
         const bool door = o.label == "door";
-        Piece p = procedural_piece(o.label, door ? door_model(rng) : window_model(o.t1 - o.t0, o.z1 - o.z0));
-        layout.against_wall(p, o.wall, (o.t0 + o.t1) * 0.5f, o.z0);
+        // Catalog pieces are made to sit in a wall; 12 cm deep they stand just proud of our wall plane.
+        const glm::vec3 size_cm = glm::vec3(o.t1 - o.t0, 0.12f, o.z1 - o.z0) * 100.0f;
+        std::optional<Piece> p;
+        if (src && src->has(opening_key(o.label)))
+            p = src->pick(opening_key(o.label), rng, {}, size_cm, o.label);
+        if (!p)
+            p = procedural_piece(o.label, door ? door_model(rng) : window_model(o.t1 - o.t0, o.z1 - o.z0));
+        layout.against_wall(*p, o.wall, (o.t0 + o.t1) * 0.5f, o.z0);
         // Clear space in front: the door's swing, and no tall piece hiding a window.
         const float depth = door ? 1.0f : 0.45f;
         const glm::vec3 a = wall_point(room, o.wall, o.t0 - 0.1f, door ? 0.0f : o.z0 + 0.02f);

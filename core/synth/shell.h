@@ -2,7 +2,7 @@
 // The room shell: a door and windows cut into four walls, a floor, and the procedural pieces the
 // CC-0 catalog lacks (door, window, computer monitor). Floor and walls go into the mesh and the
 // points but are not objects, as in ScanNet's object tables.
-#include "synth/layout.h"
+#include "synth/piece_source.h"
 
 namespace sg::synth {
 
@@ -10,7 +10,9 @@ namespace sg::synth {
 void add_openings(Room& room, Rng& rng, int windows);
 
 // Places the door and window pieces in their openings and keeps the space in front of them clear.
-void place_openings(Layout& layout, Rng& rng);
+// A catalog door or window (from a library that has one) is resized to the opening; without one,
+// a procedural door or window in plausible colours stands in.
+void place_openings(Layout& layout, Rng& rng, PieceSource* src = nullptr);
 
 // Floor and walls (with holes where the openings are), in world coordinates.
 std::vector<Instance> shell_instances(const Room& room, Rng& rng);
