@@ -30,3 +30,9 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log out
+
+# Regenerates the shipped scenes from Debian's sweethome3d-furniture (BlendSwap CC-0 models only).
+scenes: build
+	@bash scripts/install-deps.sh --scenes
+	@./$(BUILD)/seeground synth --all --out data/scenes
+	@./$(BUILD)/seeground sheet data/scenes -o screenshots/scenes.png

@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
     {"synth", sg::app::cmd_synth,
      "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
+    {"sheet", sg::app::cmd_sheet, "SCENE... -o sheet.png       one captioned view per scene"},
     {"vlm-check", sg::app::cmd_vlm_check,
      "--vlm-url URL --model M  send one prompted image, print answer, latency, tokens"},
     {"demo", sg::app::cmd_demo, "[--out DIR]                 ground the default query on the default scene"},
