@@ -1,0 +1,96 @@
+#include "language/mentions.h"
+
+#include "language/stemmer.h"
+#include "language/vocabulary.h"
+
+#include <algorithm>
+#include <set>
+
+namespace sg {
+
+bool is_color_word(const std::string& w) {
+    static const std::set<std::string> kColors = {"white", "black", "brown",  "gray",   "grey",     "blue",
+                                                  "red",   "green", "yellow", "orange", "purple",   "pink",
+                                                  "beige", "tan",   "silver", "gold",   "golden",   "maroon",
+                                                  "teal",  "cream", "violet", "navy",   "turquoise"};
+    return kColors.count(w) > 0;
+}
+
+namespace {
+std::string span_key(const std::vector<Token>& tokens, size_t b, size_t e) {
+    std::string k;
+    for (size_t i = b; i < e; ++i)
+        k += tokens[i].stem;
+    return k;
+}
+
+bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i)
+        if (tokens[i].is_punctuation()) return true;
+    return false;
+}
+
+// "light brown", "dark grey" are colours, not a light and a mention of grey.
+bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
+    const auto& w = tokens[i].text;
+    return (w == "light" || w == "dark") && i + 1 < tokens.size() && is_color_word(tokens[i + 1].text);
+}
+} // namespace
+
+std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
+                                   const std::vector<std::string>& scene_labels) {
+    const Vocabulary& vocab = Vocabulary::builtin();
+    std::set<std::string> label_keys;
+    size_t longest = vocab.longest_form_words();
+    for (const auto& l : scene_labels) {
+        const std::string s = stem_phrase(l);
+        label_keys.insert(compact_key(s));
+        longest = std::max(longest, size_t(std::count(s.begin(), s.end(), ' ') + 1));
+    }
+    std::vector<Mention> out;
+    for (size_t i = 0; i < tokens.size();) {
+        if (tokens[i].is_punctuation() || is_shade_modifier(tokens, i)) {
+            ++i;
+            continue;
+        }
+        if (tokens[i].text == "one" || tokens[i].text == "ones") {
+            Mention m;
+            m.begin = i;
+            m.end = i + 1;
+            m.text = tokens[i].text;
+            m.key = "one";
+            m.pronoun = true;
+            out.push_back(m);
+            ++i;
+            continue;
+        }
+        size_t matched = 0;
+        Mention best;
+        for (size_t len = std::min(longest, tokens.size() - i); len >= 1; --len) {
+            if (crosses_punctuation(tokens, i, i + len)) continue;
+            const std::string key = span_key(tokens, i, i + len);
+            const bool is_label = label_keys.count(key) > 0;
+            auto concepts = vocab.find(key);
+            if (!is_label && concepts.empty()) continue;
+            best.begin = i;
+            best.end = i + len;
+            best.text = join_text(tokens, i, i + len);
+            best.key = key;
+            best.concepts = concepts;
+            best.is_scene_label = is_label;
+            best.structural = !is_label && std::all_of(concepts.begin(), concepts.end(),
+                                                       [&](int c) { return vocab.concept_at(c).structural; });
+            matched = len;
+            break;
+        }
+        if (matched == 0) {
+            ++i;
+            continue;
+        }
+        out.push_back(best);
+        i += matched;
+    }
+    return out;
+}
+
+} // namespace sg

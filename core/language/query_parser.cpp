@@ -1,0 +1,64 @@
+#include "language/query_parser.h"
+
+#include "language/parse_state.h"
+
+#include <set>
+
+namespace sg {
+
+bool is_anchor_barrier(const std::string& w) {
+    static const std::set<std::string> kBarrier = {
+        "is",    "are",   "was",  "were",    "be",   "that",  "which", "who", "whose", "where",
+        "when",  "while", "and",  "but",     "or",   "it",    "its",   "you", "your",  "if",
+        "there", "then",  "so",   "because", "has",  "have",  "with",  "as",  "than",  "not",
+        "she",   "he",    "they", "them",    "this", "these", "also",  "can", "would", "will"};
+    return kBarrier.count(w) > 0;
+}
+
+int anchor_after(const ParseState& st, size_t pos, size_t max_words) {
+    for (size_t i = pos; i < st.tokens.size() && i < pos + max_words; ++i) {
+        if (st.tokens[i].is_punctuation()) return -1;
+        if (const int m = st.mention_at(i); m >= 0) return m;
+        if (st.trigger_at(i) >= 0 || is_anchor_barrier(st.word(i))) return -1;
+    }
+    return -1;
+}
+
+QueryStructure parse_query(const std::string& utterance, const std::vector<std::string>& scene_labels) {
+    ParseState st;
+    st.tokens = tokenize(utterance);
+    st.mentions = find_mentions(st.tokens, scene_labels);
+    std::vector<bool> in_mention(st.tokens.size(), false);
+    for (const auto& m : st.mentions)
+        if (!m.pronoun && !m.structural)
+            for (size_t i = m.begin; i < m.end; ++i)
+                in_mention[i] = true;
+    st.triggers = find_triggers(st.tokens, in_mention);
+    // "click on the chair": the "on" belongs to the instruction, not to the chair.
+    std::erase_if(st.triggers, [&](const Trigger& t) {
+        static const std::set<std::string> kVerbs = {"click", "select", "choose", "pick", "tap", "press"};
+        return t.begin > 0 && kVerbs.count(st.tokens[t.begin - 1].text) > 0;
+    });
+    st.sentence_of.assign(st.tokens.size(), 0);
+    int sentence = 0;
+    for (size_t i = 0; i < st.tokens.size(); ++i) {
+        st.sentence_of[i] = sentence;
+        const auto& w = st.tokens[i].text;
+        if (w == "." || w == "?" || w == "!" || w == ";") ++sentence;
+    }
+    st.in_viewpoint.assign(st.tokens.size(), false);
+
+    detect_viewpoint(st);
+    choose_target(st);
+
+    QueryStructure q;
+    for (const auto& m : st.mentions)
+        if (!m.pronoun) q.mentions.push_back(m.text);
+    if (st.target_mention >= 0) q.target.phrase = st.mentions[size_t(st.target_mention)].text;
+    q.target_reason = st.target_reason;
+    q.viewpoint = st.viewpoint;
+    q.relations = bind_relations(st, q.target);
+    return q;
+}
+
+} // namespace sg

@@ -1,0 +1,80 @@
+#pragma once
+// What the offline parser understood from an utterance, independent of any scene geometry: the
+// target phrase with its attributes, the relations it must satisfy, and the viewpoint the speaker
+// assumed. It round-trips through JSON because the engine hands it back to the agent's choose().
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+enum class RelationKind {
+    Near,
+    Closest,
+    Farthest,
+    Opposite, // distance, measured as the gap between boxes
+    Left,
+    Right,
+    Front,
+    Behind, // in the viewer's frame
+    On,
+    Above,
+    Under,
+    Inside,
+    Between,
+    Facing, // contact / vertical / containment
+    Largest,
+    Smallest,
+    Tallest,
+    Shortest,
+    Longest,
+    Highest,
+    Lowest, // superlatives over the candidates
+    Corner,
+    RoomCenter,
+    Middle,
+    NearWall, // places in the room; Middle = among the candidates
+};
+
+std::string to_string(RelationKind kind);
+std::optional<RelationKind> relation_kind_from_string(const std::string& name);
+
+struct Relation {
+    RelationKind kind = RelationKind::Near;
+    std::vector<std::string> anchors; // object phrases; empty for unary relations ("on the left")
+    bool negated = false;             // "not the one by the door"
+    bool reversed = false;            // the anchor is the subject: "with a lamp on it"
+    int ordinal = 0;                  // 1-based rank for "second from the left"; 0 = best only
+    float strength = 1.0f;            // 1 for explicit relations, less for adjectives ("big")
+    std::string text;                 // the words it came from, for the log
+};
+
+struct TargetPhrase {
+    std::string phrase;                      // the object words, e.g. "night stands"
+    std::vector<std::string> colors;         // "brown", "dark"
+    std::vector<std::string> shapes;         // "round", "square", "rectangular"
+    std::vector<std::string> negated_colors; // "not the white one"
+};
+
+enum class ViewpointKind { None, Facing, StandingAt };
+
+struct Viewpoint {
+    ViewpointKind kind = ViewpointKind::None;
+    std::string anchor; // what the viewer faces (Facing) or stands at (StandingAt); may be empty
+    std::string text;
+};
+
+struct QueryStructure {
+    TargetPhrase target;
+    std::vector<Relation> relations;
+    Viewpoint viewpoint;
+    std::vector<std::string> mentions; // every object phrase found, in order (for the log)
+    std::string target_reason;         // why this mention was taken as the target
+
+    [[nodiscard]] nlohmann::json to_json() const;
+    static QueryStructure from_json(const nlohmann::json& j);
+};
+
+} // namespace sg

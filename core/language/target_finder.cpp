@@ -1,0 +1,105 @@
+// Which mention is the target. Usually the first object named, but not the one after "facing" /
+// "looking at" (the viewpoint), not one that a relation word introduces ("next to the bed is the
+// nightstand"), and "it is the X" / "choose the X" point at X even when it comes later.
+#include "language/parse_state.h"
+
+#include <set>
+
+namespace sg {
+
+namespace {
+// Does a relation word introduce mention m ("next to [the bed]")? Then m is an anchor.
+bool is_introduced_anchor(const ParseState& st, int m) {
+    for (const auto& t : st.triggers) {
+        if (t.arity != Arity::Binary || t.end > st.mentions[size_t(m)].begin) continue;
+        if (anchor_after(st, t.end) != m) continue;
+        // "the closest chair to the door": the chair is what is closest, the door the anchor.
+        const std::string& next = st.word(st.mentions[size_t(m)].end);
+        const bool superlative_subject =
+            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) &&
+            (next == "to" || next == "from");
+        if (!superlative_subject) return true;
+    }
+    return false;
+}
+
+// "it is the X", "select the X", "the correct X": the mention the marker points at, or -1.
+int marked_mention(const ParseState& st) {
+    static const std::set<std::string> kVerbs = {"select",   "choose", "pick",    "click",
+                                                 "find",     "locate", "correct", "want",
+                                                 "identify", "target", "selected"};
+    for (size_t i = 0; i < st.tokens.size(); ++i) {
+        if (st.in_viewpoint[i]) continue;
+        size_t start = 0;
+        const std::string& w = st.word(i);
+        if ((w == "it" || w == "this" || w == "that") && st.word(i + 1) == "is")
+            start = i + 2;
+        else if (w == "look" && st.word(i + 1) == "for")
+            start = i + 2;
+        else if (kVerbs.count(w))
+            start = i + 1;
+        else
+            continue;
+        for (size_t j = start; j < st.tokens.size() && j < start + 5; ++j) {
+            if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0) break;
+            const int m = st.mention_at(j);
+            if (m >= 0 && m != st.viewpoint_mention && !st.mentions[size_t(m)].structural) return m;
+            const std::string& x = st.word(j);
+            if (x == "is" || x == "that" || x == "which") break;
+        }
+    }
+    return -1;
+}
+
+// "one" stands for an object named elsewhere: "one of the chairs", the thing faced, or the first object.
+int resolve_pronoun(const ParseState& st, int m, int fallback) {
+    const auto& p = st.mentions[size_t(m)];
+    if (st.word(p.end) == "of") {
+        const int next = anchor_after(st, p.end, 5);
+        if (next >= 0 && st.is_object(st.mentions[size_t(next)])) return next;
+    }
+    if (st.viewpoint_mention >= 0) return st.viewpoint_mention;
+    return fallback;
+}
+} // namespace
+
+void choose_target(ParseState& st) {
+    int first_free = -1, first_object = -1;
+    for (size_t k = 0; k < st.mentions.size(); ++k) {
+        const auto& m = st.mentions[k];
+        if (!st.is_object(m) || int(k) == st.viewpoint_mention) continue;
+        if (first_object < 0) first_object = int(k);
+        if (first_free < 0 && !is_introduced_anchor(st, int(k))) first_free = int(k);
+    }
+    const int fallback = first_free >= 0     ? first_free
+                         : first_object >= 0 ? first_object
+                                             : st.viewpoint_mention;
+
+    if (const int marked = marked_mention(st); marked >= 0) {
+        st.target_mention =
+            st.mentions[size_t(marked)].pronoun ? resolve_pronoun(st, marked, fallback) : marked;
+        st.target_reason = "named after '" + st.word(st.mentions[size_t(marked)].begin - 1) + "'";
+        if (st.target_mention >= 0) return;
+    }
+    // The first object or pronoun that no relation word introduces.
+    for (size_t k = 0; k < st.mentions.size(); ++k) {
+        const auto& m = st.mentions[k];
+        if (m.structural || int(k) == st.viewpoint_mention || is_introduced_anchor(st, int(k))) continue;
+        if (m.pronoun) {
+            st.target_mention = resolve_pronoun(st, int(k), fallback);
+            st.target_reason =
+                "'one' refers to " +
+                (st.target_mention >= 0 ? st.mentions[size_t(st.target_mention)].text : "nothing");
+        } else {
+            st.target_mention = int(k);
+            st.target_reason = "first object named";
+        }
+        if (st.target_mention >= 0) return;
+    }
+    st.target_mention = fallback;
+    st.target_reason = fallback < 0                       ? "no object named"
+                       : fallback == st.viewpoint_mention ? "only the viewed object is named"
+                                                          : "first object named";
+}
+
+} // namespace sg
