@@ -25,8 +25,8 @@ struct Exchange {
 };
 
 struct ParsedQuery {
-    std::string target;               // target phrase, e.g. "chair"
-    std::vector<std::string> anchors; // anchor phrases, may be empty
+    std::string target;                                // target phrase, e.g. "chair"
+    std::vector<std::string> anchors;                  // anchor phrases, may be empty
     nlohmann::json details = nlohmann::json::object(); // agent-specific: relations, attributes
 };
 
@@ -34,12 +34,12 @@ struct ChoiceContext {
     const QueryText& query;
     const Scene& scene;
     const ParsedQuery& parse;
-    std::vector<int> candidate_ids; // objects whose label matched the target (all objects if none)
-    std::vector<int> anchor_ids;    // objects whose label matched an anchor
-    Camera camera;                  // the view the image was rendered from
+    std::vector<int> candidate_ids;  // objects whose label matched the target (all objects if none)
+    std::vector<int> anchor_ids;     // objects whose label matched an anchor
+    Camera camera;                   // the view the image was rendered from
     const ImageRgb* image = nullptr; // prompted image; null when rendering is switched off
     std::string spatial_text;
-    std::vector<int> marked_ids;    // objects that received a visible marker
+    std::vector<int> marked_ids; // objects that received a visible marker
 };
 
 struct Choice {
@@ -48,7 +48,7 @@ struct Choice {
 };
 
 class Agent {
-public:
+  public:
     virtual ~Agent() = default;
     [[nodiscard]] virtual std::string name() const = 0;
     virtual ParsedQuery parse(const QueryText& query, const std::vector<std::string>& scene_labels,

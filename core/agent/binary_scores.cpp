@@ -1,0 +1,138 @@
+// Relations between a candidate and anchor objects. Each pair gets a fit in [0, 1]; a candidate
+// takes its best anchor (any of the three doors will do for "next to the door").
+#include "agent/relation_scores.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sg::relation_detail {
+
+namespace {
+using K = RelationKind;
+
+float sigmoid(float x) {
+    return 1.0f / (1.0f + std::exp(-x));
+}
+
+// The "next to" distance: the gap between the boxes, with a little of the centre distance so that
+// among several touching objects the one that sits closest still wins.
+float proximity_distance(const Box& a, const Box& b) {
+    return gap(a, b) + 0.25f * glm::length(a.center - b.center);
+}
+
+float horizontal_centre_distance(const Box& a, const Box& b) {
+    return glm::length(glm::vec2(a.center.x - b.center.x, a.center.y - b.center.y));
+}
+
+// How well `s` (the subject) relates to `ref` by a directional or vertical relation.
+float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v) {
+    const float near = std::exp(-gap(s, ref) / 1.0f);
+    switch (kind) {
+    case K::Left:
+        return sigmoid(-(v.lateral(s.center) - v.lateral(ref.center)) / 0.15f) * near;
+    case K::Right:
+        return sigmoid((v.lateral(s.center) - v.lateral(ref.center)) / 0.15f) * near;
+    case K::Front:
+        return sigmoid(-(v.depth(s.center) - v.depth(ref.center)) / 0.15f) * near;
+    case K::Behind:
+        return sigmoid((v.depth(s.center) - v.depth(ref.center)) / 0.15f) * near;
+    case K::On: {
+        const float overlap = footprint_overlap(ref, s);
+        const float dz = s.min().z - ref.max().z;
+        const float resting =
+            s.center.z > ref.center.z ? std::exp(-std::max(0.0f, std::abs(dz) - 0.1f) / 0.3f) : 0.05f;
+        return (0.1f + 0.9f * overlap) * resting * std::exp(-footprint_gap(s, ref) / 0.3f);
+    }
+    case K::Above: {
+        const float higher = sigmoid((s.min().z - ref.max().z + 0.1f) / 0.1f);
+        const float overlap = footprint_overlap(ref, s);
+        return higher * (0.4f + 0.6f * overlap) * std::exp(-footprint_gap(s, ref) / 0.5f);
+    }
+    case K::Under: {
+        const float lower = sigmoid((ref.center.z - s.center.z) / 0.1f);
+        const float overlap = footprint_overlap(ref, s);
+        return lower * (0.3f + 0.7f * overlap) * std::exp(-footprint_gap(s, ref) / 0.4f);
+    }
+    case K::Inside: {
+        const glm::vec3 lo = glm::max(s.min(), ref.min()), hi = glm::min(s.max(), ref.max());
+        const glm::vec3 d = glm::max(hi - lo, glm::vec3(0.0f));
+        const float inside = d.x * d.y * d.z / std::max(s.volume(), 1e-6f);
+        return 0.2f * near + 0.8f * std::min(1.0f, inside);
+    }
+    default:
+        return 0.0f;
+    }
+}
+
+// Distance from the candidate to the segment joining two anchors, in the floor plane.
+float between_fit(const Box& c, const Box& a, const Box& b) {
+    const glm::vec2 p(c.center.x, c.center.y), pa(a.center.x, a.center.y), pb(b.center.x, b.center.y);
+    const glm::vec2 ab = pb - pa;
+    const float len2 = glm::dot(ab, ab);
+    if (len2 < 1e-4f) return 0.0f;
+    const float t = glm::dot(p - pa, ab) / len2;
+    const glm::vec2 foot = pa + std::clamp(t, 0.0f, 1.0f) * ab;
+    const float off = glm::length(p - foot);
+    const float outside = t < 0.0f ? -t : (t > 1.0f ? t - 1.0f : 0.0f);
+    return std::exp(-off / 0.5f) * std::exp(-outside * std::sqrt(len2) / 0.3f);
+}
+
+std::vector<float> score_between(const Relation& r, const RelationInput& in) {
+    std::vector<float> out;
+    for (const Object* c : in.candidates) {
+        float best = 0.0f;
+        for (size_t i = 0; i < in.anchors.size(); ++i)
+            for (size_t j = i + 1; j < in.anchors.size(); ++j) {
+                const Object* a = in.anchors[i];
+                const Object* b = in.anchors[j];
+                if (a == c || b == c) continue;
+                // Two named anchors ("between the bed and the desk") pair across, not within.
+                if (r.anchors.size() == 2 && a->label == b->label && in.anchors.size() > 2) continue;
+                best = std::max(best, between_fit(c->box, a->box, b->box));
+            }
+        out.push_back(best);
+    }
+    return normalise_max(out);
+}
+} // namespace
+
+std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
+    const float inf = std::numeric_limits<float>::max();
+    if (r.kind == K::Between) return score_between(r, in);
+    const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
+                             r.kind == K::Farthest || r.kind == K::Opposite;
+    std::vector<float> values;
+    bool any = false;
+    for (const Object* c : in.candidates) {
+        float v = by_distance ? inf : 0.0f;
+        for (const Object* a : in.anchors) {
+            if (a == c) continue;
+            any = true;
+            if (r.kind == K::Farthest || r.kind == K::Opposite)
+                v = std::min(v, horizontal_centre_distance(c->box, a->box));
+            else if (by_distance)
+                v = std::min(v, proximity_distance(c->box, a->box));
+            else if (r.reversed)
+                v = std::max(v, pair_fit(r.kind, a->box, c->box, in.viewer));
+            else
+                v = std::max(v, pair_fit(r.kind, c->box, a->box, in.viewer));
+        }
+        values.push_back(v);
+    }
+    if (!any) return {};
+    if (!by_distance) return normalise_max(values);
+    // Candidates with no anchor but themselves (same-class anchor of one) fall to the back.
+    float worst = 0.0f;
+    for (float v : values)
+        if (v < inf) worst = std::max(worst, v);
+    for (auto& v : values)
+        if (v == inf) v = worst + 1.0f;
+    if (r.kind == K::Farthest || r.kind == K::Opposite)
+        return r.ordinal > 0 ? pick_rank(std::vector<float>(values.begin(), values.end()),
+                                         int(values.size()) + 1 - r.ordinal)
+                             : prefer_high(values, 1.0f);
+    return r.ordinal > 0 ? pick_rank(values, r.ordinal) : prefer_low(values, 0.4f);
+}
+
+} // namespace sg::relation_detail

@@ -1,0 +1,129 @@
+#include "agent/candidate_ranking.h"
+
+#include <cstdio>
+
+namespace sg {
+
+float relation_weight(RelationKind kind) {
+    using K = RelationKind;
+    switch (kind) {
+    case K::Near:
+        return 1.0f;
+    case K::Closest:
+        return 1.2f;
+    case K::Farthest:
+        return 1.2f;
+    case K::Opposite:
+        return 0.6f;
+    case K::Left:
+    case K::Right:
+        return 1.0f;
+    case K::Front:
+    case K::Behind:
+        return 0.8f;
+    case K::On:
+        return 1.0f;
+    case K::Above:
+    case K::Under:
+        return 0.8f;
+    case K::Inside:
+        return 0.6f;
+    case K::Between:
+        return 1.0f;
+    case K::Facing:
+        return 0.5f;
+    case K::Largest:
+    case K::Smallest:
+    case K::Tallest:
+    case K::Shortest:
+    case K::Longest:
+        return 0.7f;
+    case K::Highest:
+    case K::Lowest:
+        return 0.6f;
+    case K::Corner:
+        return 0.7f;
+    case K::RoomCenter:
+        return 0.6f;
+    case K::Middle:
+        return 0.7f;
+    case K::NearWall:
+        return 0.5f;
+    }
+    return 0.5f;
+}
+
+Ranking rank_candidates(const std::vector<const Object*>& candidates, const std::vector<float>& label_scores,
+                        std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores) {
+    Ranking r;
+    r.evidence = std::move(evidence);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        CandidateScore c;
+        c.id = candidates[i]->id;
+        c.label = candidates[i]->label;
+        c.label_score = i < label_scores.size() ? label_scores[i] : 0.0f;
+        c.total = kLabelWeight * c.label_score + (i < attribute_scores.size() ? attribute_scores[i] : 0.0f);
+        for (const auto& e : r.evidence)
+            if (i < e.scores.size()) c.total += e.weight * e.scores[i];
+        r.candidates.push_back(c);
+        // Ties keep the earlier candidate, so the answer never depends on floating-point noise order.
+        if (r.best < 0 || c.total > r.candidates[size_t(r.best)].total + 1e-6f) r.best = int(i);
+    }
+    return r;
+}
+
+nlohmann::json to_json(const Ranking& r) {
+    nlohmann::json rel = nlohmann::json::array();
+    for (const auto& e : r.evidence) {
+        nlohmann::json scores = nlohmann::json::object();
+        for (size_t i = 0; i < e.scores.size() && i < r.candidates.size(); ++i)
+            scores[std::to_string(r.candidates[i].id)] = e.scores[i];
+        rel.push_back({{"kind", to_string(e.relation.kind)},
+                       {"anchors", e.relation.anchors},
+                       {"anchor_ids", e.anchor_ids},
+                       {"negated", e.relation.negated},
+                       {"reversed", e.relation.reversed},
+                       {"ordinal", e.relation.ordinal},
+                       {"weight", e.weight},
+                       {"scores", scores},
+                       {"note", e.note}});
+    }
+    nlohmann::json cands = nlohmann::json::array();
+    for (const auto& c : r.candidates)
+        cands.push_back(
+            {{"id", c.id}, {"label", c.label}, {"label_score", c.label_score}, {"total", c.total}});
+    return {{"relations", rel},
+            {"candidates", cands},
+            {"chosen", r.best >= 0 ? nlohmann::json(r.candidates[size_t(r.best)].id) : nlohmann::json()}};
+}
+
+std::string describe(const Ranking& r) {
+    std::string s;
+    char buf[256];
+    for (const auto& e : r.evidence) {
+        std::string anchors;
+        for (const auto& a : e.relation.anchors)
+            anchors += (anchors.empty() ? "" : ", ") + a;
+        std::snprintf(buf, sizeof buf, "%s%s%s(%s) x%.2f%s%s\n", e.relation.negated ? "not " : "",
+                      e.relation.reversed ? "reversed " : "", to_string(e.relation.kind).c_str(),
+                      anchors.c_str(), e.weight, e.note.empty() ? "" : ": ", e.note.c_str());
+        s += buf;
+    }
+    for (size_t i = 0; i < r.candidates.size(); ++i) {
+        const auto& c = r.candidates[i];
+        std::snprintf(buf, sizeof buf, "%s id %d %s: label %.2f", int(i) == r.best ? "*" : " ", c.id,
+                      c.label.c_str(), c.label_score);
+        s += buf;
+        for (const auto& e : r.evidence)
+            if (i < e.scores.size()) {
+                std::snprintf(buf, sizeof buf, ", %s %.2f", to_string(e.relation.kind).c_str(), e.scores[i]);
+                s += buf;
+            }
+        std::snprintf(buf, sizeof buf, " -> %.2f\n", c.total);
+        s += buf;
+    }
+    if (r.best >= 0) s += "Predicted ID: " + std::to_string(r.candidates[size_t(r.best)].id) + "\n";
+    return s;
+}
+
+} // namespace sg

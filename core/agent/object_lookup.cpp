@@ -1,0 +1,31 @@
+#include "agent/object_lookup.h"
+
+#include "language/label_match.h"
+
+#include <algorithm>
+
+namespace sg {
+
+std::vector<std::string> distinct_labels(const Scene& scene) {
+    std::vector<std::string> out;
+    for (const auto& o : scene.objects)
+        if (std::find(out.begin(), out.end(), o.label) == out.end()) out.push_back(o.label);
+    return out;
+}
+
+std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
+                                         const std::string& phrase) {
+    const auto scored = score_labels(phrase, labels);
+    std::vector<const Object*> out;
+    if (scored.empty()) return out;
+    const float cut = scored.front().score - 0.12f;
+    for (const auto& o : scene.objects)
+        for (const auto& s : scored)
+            if (s.label == o.label && s.score >= cut) {
+                out.push_back(&o);
+                break;
+            }
+    return out;
+}
+
+} // namespace sg

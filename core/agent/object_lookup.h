@@ -1,0 +1,17 @@
+#pragma once
+// Finding the objects a phrase names in a scene, for relation anchors: only the best-matching labels
+// count, so "the door" is the doors and not also the door frames.
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace sg {
+
+std::vector<std::string> distinct_labels(const Scene& scene); // first-seen order
+
+// Objects whose label is among the best matches of `phrase` (within a small margin of the best score).
+std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
+                                         const std::string& phrase);
+
+} // namespace sg

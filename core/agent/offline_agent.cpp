@@ -1,0 +1,191 @@
+#include "agent/offline_agent.h"
+
+#include "agent/attributes.h"
+#include "agent/candidate_ranking.h"
+#include "agent/object_lookup.h"
+#include "agent/viewer.h"
+#include "language/label_match.h"
+#include "language/query_parser.h"
+#include "view/strategy.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace sg {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool same_class(const std::string& a, const std::string& b, const std::vector<std::string>& labels) {
+    if (a.empty() || b.empty()) return false;
+    const auto la = match_labels(a, labels), lb = match_labels(b, labels);
+    return !la.empty() && !lb.empty() && la.front() == lb.front();
+}
+
+std::string summarise(const QueryStructure& s) {
+    std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
+    out += " (" + s.target_reason + ")\n";
+    if (s.viewpoint.kind != ViewpointKind::None)
+        out += std::string("viewpoint: ") +
+               (s.viewpoint.kind == ViewpointKind::Facing ? "facing " : "standing at ") + s.viewpoint.anchor +
+               "\n";
+    for (const auto& r : s.relations) {
+        out += "relation: " + std::string(r.negated ? "not " : "") + (r.reversed ? "reversed " : "") +
+               to_string(r.kind);
+        for (const auto& a : r.anchors)
+            out += " [" + a + "]";
+        if (r.ordinal) out += " #" + std::to_string(r.ordinal);
+        out += "  <- \"" + r.text + "\"\n";
+    }
+    return out;
+}
+
+glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
+    glm::vec3 m(0.0f);
+    for (const Object* o : objects)
+        m += o->box.center;
+    return objects.empty() ? m : m / float(objects.size());
+}
+
+ViewerFrame pick_viewer(const ChoiceContext& ctx, const QueryStructure& s,
+                        const std::vector<std::string>& labels,
+                        const std::vector<const Object*>& candidates) {
+    const Box room = ctx.scene.bounds();
+    if (s.viewpoint.kind == ViewpointKind::None || s.viewpoint.anchor.empty())
+        return ViewerFrame::from_camera(ctx.camera, "engine camera");
+    auto seen = same_class(s.viewpoint.anchor, s.target.phrase, labels)
+                    ? candidates
+                    : objects_named(ctx.scene, labels, s.viewpoint.anchor);
+    if (seen.empty()) return ViewerFrame::from_camera(ctx.camera, "engine camera");
+    const glm::vec3 at = mean_centre(seen);
+    if (s.viewpoint.kind == ViewpointKind::StandingAt) {
+        glm::vec3 look = room.center;
+        if (glm::length(glm::vec2(look - at)) > 0.3f)
+            return ViewerFrame::standing_at(at, look, "standing at " + s.viewpoint.anchor);
+        return ViewerFrame::from_camera(ctx.camera, "engine camera");
+    }
+    const Camera cam = query_aligned_camera(room, room.center, at, ViewOptions{});
+    return ViewerFrame::from_camera(cam, "facing " + s.viewpoint.anchor);
+}
+} // namespace
+
+std::vector<std::string> engine_anchors(const QueryStructure& s, const std::vector<std::string>& labels) {
+    auto spell = [&](const std::string& a) {
+        return same_class(a, s.target.phrase, labels) ? s.target.phrase : a;
+    };
+    std::vector<std::string> out;
+    auto add = [&](const std::string& a) {
+        const std::string x = spell(a);
+        if (!x.empty() && std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+    };
+    if (s.viewpoint.kind != ViewpointKind::None && !s.viewpoint.anchor.empty()) {
+        add(s.viewpoint.anchor);
+        return out;
+    }
+    for (const auto& r : s.relations)
+        if (r.kind == RelationKind::Left || r.kind == RelationKind::Right || r.kind == RelationKind::Front ||
+            r.kind == RelationKind::Behind)
+            for (const auto& a : r.anchors)
+                add(a);
+    if (!out.empty()) return out;
+    for (const auto& r : s.relations)
+        for (const auto& a : r.anchors)
+            add(a);
+    return out;
+}
+
+ParsedQuery OfflineAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
+                                std::vector<Exchange>& log) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const QueryStructure s = parse_query(query.utterance, scene_labels);
+    ParsedQuery p;
+    p.target = s.target.phrase;
+    p.anchors = engine_anchors(s, scene_labels);
+    p.details = s.to_json();
+
+    Exchange e;
+    e.stage = "parse";
+    e.request = query.utterance;
+    e.response = summarise(s);
+    e.meta["structure"] = p.details;
+    nlohmann::json target_labels = nlohmann::json::array();
+    for (const auto& l : score_labels(p.target, scene_labels))
+        target_labels.push_back({{"label", l.label}, {"score", l.score}});
+    e.meta["target_labels"] = target_labels;
+    e.meta["engine_anchors"] = p.anchors;
+    e.latency_ms = ms_since(t0);
+    log.push_back(std::move(e));
+    return p;
+}
+
+Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto labels = distinct_labels(ctx.scene);
+    // Another agent's parse carries no relations: read the utterance again then.
+    const QueryStructure s = ctx.parse.details.contains("relations")
+                                 ? QueryStructure::from_json(ctx.parse.details)
+                                 : parse_query(ctx.query.utterance, labels);
+    std::vector<const Object*> candidates;
+    for (int id : ctx.candidate_ids)
+        if (const Object* o = ctx.scene.find(id)) candidates.push_back(o);
+    if (candidates.empty())
+        for (const auto& o : ctx.scene.objects)
+            candidates.push_back(&o);
+
+    Exchange e;
+    e.stage = "choose";
+    e.request = ctx.query.utterance;
+    if (candidates.empty()) {
+        e.response = "no objects in the scene";
+        log.push_back(std::move(e));
+        return {std::nullopt, "the scene has no objects"};
+    }
+
+    std::vector<float> label_scores(candidates.size(), 0.0f);
+    const auto scored = score_labels(s.target.phrase, labels);
+    for (size_t i = 0; i < candidates.size(); ++i)
+        for (const auto& l : scored)
+            if (l.label == candidates[i]->label) label_scores[i] = l.score;
+
+    const ViewerFrame viewer = pick_viewer(ctx, s, labels, candidates);
+    const Box room = ctx.scene.bounds();
+    std::vector<RelationEvidence> evidence;
+    for (const auto& r : s.relations) {
+        RelationEvidence ev;
+        ev.relation = r;
+        std::vector<const Object*> anchors;
+        for (const auto& phrase : r.anchors)
+            for (const Object* o : objects_named(ctx.scene, labels, phrase))
+                if (std::find(anchors.begin(), anchors.end(), o) == anchors.end()) anchors.push_back(o);
+        for (const Object* o : anchors)
+            ev.anchor_ids.push_back(o->id);
+        if (!r.anchors.empty() && anchors.empty()) {
+            ev.note = "nothing in the scene is called that";
+        } else {
+            ev.scores = score_relation(r, RelationInput{candidates, anchors, viewer, room});
+            if (ev.scores.empty()) ev.note = "cannot be judged here";
+            if (r.negated)
+                for (auto& x : ev.scores)
+                    x = 1.0f - x;
+            ev.weight = relation_weight(r.kind) * r.strength;
+        }
+        evidence.push_back(std::move(ev));
+    }
+    const AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
+    const Ranking ranking = rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores);
+
+    e.response = describe(ranking);
+    e.meta = to_json(ranking);
+    e.meta["viewer"] = {{"source", viewer.source},
+                        {"eye", {viewer.eye.x, viewer.eye.y, viewer.eye.z}},
+                        {"forward", {viewer.forward.x, viewer.forward.y}}};
+    e.meta["colors_known"] = attrs.colors_known;
+    e.latency_ms = ms_since(t0);
+    log.push_back(std::move(e));
+    const auto& best = ranking.candidates[size_t(ranking.best)];
+    return {best.id, best.label + " " + std::to_string(best.id) + " scored " + std::to_string(best.total)};
+}
+
+} // namespace sg

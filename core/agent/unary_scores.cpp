@@ -1,0 +1,94 @@
+// Relations that compare the candidates with each other (leftmost, largest, in the middle) or with
+// the room (in the corner, against the wall, in the centre of the room).
+#include "agent/relation_scores.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sg::relation_detail {
+
+namespace {
+using K = RelationKind;
+
+float wall_distance(const Box& b, const Box& room) {
+    const glm::vec3 lo = room.min(), hi = room.max();
+    const float dx = std::max(0.0f, std::min(b.min().x - lo.x, hi.x - b.max().x));
+    const float dy = std::max(0.0f, std::min(b.min().y - lo.y, hi.y - b.max().y));
+    return std::min(dx, dy);
+}
+
+float corner_distance(const Box& b, const Box& room) {
+    const glm::vec3 lo = room.min(), hi = room.max();
+    const float dx = std::max(0.0f, std::min(b.min().x - lo.x, hi.x - b.max().x));
+    const float dy = std::max(0.0f, std::min(b.min().y - lo.y, hi.y - b.max().y));
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+float floor_distance(const glm::vec3& a, const glm::vec3& b) {
+    return glm::length(glm::vec2(a.x - b.x, a.y - b.y));
+}
+
+// Ordinals count from the named side: "second from the left" is rank 2 of the bearings ascending.
+std::vector<float> low_or_rank(const std::vector<float>& v, int ordinal, float tau) {
+    return ordinal > 0 ? pick_rank(v, ordinal) : prefer_low(v, tau);
+}
+
+} // namespace
+
+std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
+    std::vector<float> v;
+    const auto each = [&](auto f) {
+        v.clear();
+        for (const Object* c : in.candidates)
+            v.push_back(f(c->box));
+        return v;
+    };
+    switch (r.kind) {
+    case K::Left:
+        return low_or_rank(each([&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal, 0.15f);
+    case K::Right:
+        return low_or_rank(each([&](const Box& b) { return -in.viewer.bearing(b.center); }), r.ordinal,
+                           0.15f);
+    case K::Front:
+        return low_or_rank(each([&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal, 0.5f);
+    case K::Behind:
+        return low_or_rank(each([&](const Box& b) { return -in.viewer.depth(b.center); }), r.ordinal, 0.5f);
+    case K::Largest:
+        return low_or_rank(each([](const Box& b) { return -std::log(std::max(b.volume(), 1e-6f)); }),
+                           r.ordinal, 0.3f);
+    case K::Smallest:
+        return low_or_rank(each([](const Box& b) { return std::log(std::max(b.volume(), 1e-6f)); }),
+                           r.ordinal, 0.3f);
+    case K::Tallest:
+        return low_or_rank(each([](const Box& b) { return -b.size.z; }), r.ordinal, 0.1f);
+    case K::Shortest:
+        return low_or_rank(each([](const Box& b) { return b.size.z; }), r.ordinal, 0.1f);
+    case K::Longest:
+        return low_or_rank(each([](const Box& b) { return -std::max(b.size.x, b.size.y); }), r.ordinal, 0.2f);
+    case K::Highest:
+        return low_or_rank(each([](const Box& b) { return -b.center.z; }), r.ordinal, 0.2f);
+    case K::Lowest:
+        return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, 0.2f);
+    case K::Corner:
+        return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), 0.4f);
+    case K::NearWall:
+        return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), 0.3f);
+    case K::RoomCenter:
+        return prefer_low(each([&](const Box& b) { return floor_distance(b.center, in.room.center); }), 0.5f);
+    case K::Middle: {
+        glm::vec3 mean(0.0f);
+        for (const Object* c : in.candidates)
+            mean += c->box.center;
+        mean /= float(in.candidates.size());
+        return prefer_low(each([&](const Box& b) {
+                              return floor_distance(b.center, mean) +
+                                     0.3f * floor_distance(b.center, in.room.center);
+                          }),
+                          0.3f);
+    }
+    default:
+        return {};
+    }
+}
+
+} // namespace sg::relation_detail

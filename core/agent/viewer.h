@@ -1,0 +1,31 @@
+#pragma once
+// Where the speaker stands. View-dependent words ("left", "behind") are judged in this frame: by
+// default the query-aligned camera the engine rendered from (the paper's viewpoint: from the room
+// centre towards the anchor); "with your back to the door" moves the viewer to the door instead.
+#include "scene/box.h"
+#include "view/camera.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace sg {
+
+struct ViewerFrame {
+    glm::vec3 eye{0.0f};
+    glm::vec3 right{1.0f, 0.0f, 0.0f};   // horizontal
+    glm::vec3 forward{0.0f, 1.0f, 0.0f}; // horizontal
+    std::string source;                  // "engine camera", "standing at door", ...
+
+    static ViewerFrame from_camera(const Camera& camera, std::string source);
+    // Viewer at `position`, looking horizontally towards `look_at`.
+    static ViewerFrame standing_at(const glm::vec3& position, const glm::vec3& look_at, std::string source);
+
+    // Signed sideways offset (metres, + to the right) and depth (metres along the view) of a point.
+    [[nodiscard]] float lateral(const glm::vec3& p) const { return glm::dot(p - eye, right); }
+    [[nodiscard]] float depth(const glm::vec3& p) const { return glm::dot(p - eye, forward); }
+    // Bearing in radians, + to the right: what "further left in the picture" means.
+    [[nodiscard]] float bearing(const glm::vec3& p) const;
+};
+
+} // namespace sg
