@@ -1,0 +1,103 @@
+#include "eval/metrics.h"
+
+#include <cstdio>
+
+namespace sg {
+
+namespace {
+void count(SplitCount& s, bool hit) {
+    ++s.total;
+    s.hits += hit ? 1 : 0;
+}
+
+nlohmann::json split_json(const SplitCount& s) {
+    return {{"total", s.total}, {"hits", s.hits}, {"percent", s.percent()}};
+}
+
+std::string cell(const SplitCount& s) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%6.1f (%d)", s.percent(), s.total);
+    return buf;
+}
+} // namespace
+
+nlohmann::json Prediction::to_json() const {
+    nlohmann::json j = {
+        {"id", query_id}, {"scene_id", scene_id}, {"iou", iou}, {"id_match", id_match}, {"ms", ms}};
+    j["predicted_id"] = predicted_id ? nlohmann::json(*predicted_id) : nlohmann::json();
+    if (predicted_box) {
+        const Box& b = *predicted_box;
+        j["predicted_box"] = {b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z};
+    } else {
+        j["predicted_box"] = nullptr;
+    }
+    return j;
+}
+
+Prediction score_prediction(const QueryText& query, const GroundTruth& truth, std::optional<int> predicted_id,
+                            std::optional<Box> predicted_box) {
+    Prediction p;
+    p.query_id = query.id;
+    p.scene_id = query.scene_id;
+    p.predicted_id = predicted_id;
+    p.predicted_box = predicted_box;
+    p.id_match = predicted_id && *predicted_id == truth.target_id;
+    p.iou = predicted_box ? iou(*predicted_box, truth.gt_box) : 0.0f;
+    return p;
+}
+
+void AccuracyTable::add(const GroundTruth& t, const Prediction& p) {
+    if (t.dataset == "scanrefer") {
+        const bool unique = t.unique.value_or(false);
+        const bool h25 = p.iou >= 0.25f, h50 = p.iou >= 0.5f;
+        count(scanrefer_.overall25, h25);
+        count(scanrefer_.overall50, h50);
+        count(unique ? scanrefer_.unique25 : scanrefer_.multiple25, h25);
+        count(unique ? scanrefer_.unique50 : scanrefer_.multiple50, h50);
+        return;
+    }
+    if (t.dataset != "nr3d" && t.dataset != "sr3d") return;
+    const bool hit = match_ == Nr3dMatch::ById ? p.id_match : p.iou >= 0.5f;
+    count(nr3d_.overall, hit);
+    count(t.easy.value_or(false) ? nr3d_.easy : nr3d_.hard, hit);
+    count(t.view_dep.value_or(false) ? nr3d_.view_dep : nr3d_.view_indep, hit);
+}
+
+std::string AccuracyTable::format() const {
+    std::string s;
+    if (has_nr3d()) {
+        s += "Nr3D accuracy % (n)      overall        easy        hard    view-dep  view-indep\n";
+        s += "                     " + cell(nr3d_.overall) + " " + cell(nr3d_.easy) + " " + cell(nr3d_.hard) +
+             " " + cell(nr3d_.view_dep) + " " + cell(nr3d_.view_indep) + "\n";
+    }
+    if (has_scanrefer()) {
+        s += "ScanRefer % (n)          overall      unique    multiple\n";
+        s += "  Acc@0.25           " + cell(scanrefer_.overall25) + " " + cell(scanrefer_.unique25) + " " +
+             cell(scanrefer_.multiple25) + "\n";
+        s += "  Acc@0.5            " + cell(scanrefer_.overall50) + " " + cell(scanrefer_.unique50) + " " +
+             cell(scanrefer_.multiple50) + "\n";
+    }
+    return s;
+}
+
+nlohmann::json AccuracyTable::to_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    if (has_nr3d())
+        j["nr3d"] = {{"overall", split_json(nr3d_.overall)},
+                     {"easy", split_json(nr3d_.easy)},
+                     {"hard", split_json(nr3d_.hard)},
+                     {"view_dep", split_json(nr3d_.view_dep)},
+                     {"view_indep", split_json(nr3d_.view_indep)}};
+    if (has_scanrefer())
+        j["scanrefer"] = {{"acc25",
+                           {{"overall", split_json(scanrefer_.overall25)},
+                            {"unique", split_json(scanrefer_.unique25)},
+                            {"multiple", split_json(scanrefer_.multiple25)}}},
+                          {"acc50",
+                           {{"overall", split_json(scanrefer_.overall50)},
+                            {"unique", split_json(scanrefer_.unique50)},
+                            {"multiple", split_json(scanrefer_.multiple50)}}}};
+    return j;
+}
+
+} // namespace sg
