@@ -13,6 +13,19 @@ std::vector<std::string> distinct_labels(const Scene& scene) {
     return out;
 }
 
+bool same_class(const std::string& a, const std::string& b, const std::vector<std::string>& labels) {
+    if (a.empty() || b.empty()) return false;
+    const auto la = match_labels(a, labels), lb = match_labels(b, labels);
+    return !la.empty() && !lb.empty() && la.front() == lb.front();
+}
+
+glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
+    glm::vec3 m(0.0f);
+    for (const Object* o : objects)
+        m += o->box.center;
+    return objects.empty() ? m : m / float(objects.size());
+}
+
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
                                          const std::string& phrase) {
     const auto scored = score_labels(phrase, labels);

@@ -10,6 +10,11 @@ namespace sg {
 
 std::vector<std::string> distinct_labels(const Scene& scene); // first-seen order
 
+// Do two phrases name the same kind of object here ("couches" / "sofa")? Compares their best labels.
+bool same_class(const std::string& a, const std::string& b, const std::vector<std::string>& labels);
+
+glm::vec3 mean_centre(const std::vector<const Object*>& objects);
+
 // Objects whose label is among the best matches of `phrase` (within a small margin of the best score).
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
                                          const std::string& phrase);

@@ -18,19 +18,28 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool same_class(const std::string& a, const std::string& b, const std::vector<std::string>& labels) {
-    if (a.empty() || b.empty()) return false;
-    const auto la = match_labels(a, labels), lb = match_labels(b, labels);
-    return !la.empty() && !lb.empty() && la.front() == lb.front();
+// "on the left bed": of the beds, keep the one the side / size words pick.
+std::vector<const Object*> select_anchors(const Relation& r, std::vector<const Object*> anchors,
+                                          const ViewerFrame& viewer, const Box& room) {
+    if (r.anchor_selectors.empty() || anchors.size() < 2) return anchors;
+    std::vector<float> total(anchors.size(), 0.0f);
+    const std::vector<const Object*> none;
+    for (RelationKind k : r.anchor_selectors) {
+        Relation pick;
+        pick.kind = k;
+        const auto s = score_relation(pick, RelationInput{anchors, none, viewer, room});
+        for (size_t i = 0; i < s.size(); ++i)
+            total[i] += s[i];
+    }
+    const size_t best = size_t(std::max_element(total.begin(), total.end()) - total.begin());
+    return {anchors[best]};
 }
 
 std::string summarise(const QueryStructure& s) {
     std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
     out += " (" + s.target_reason + ")\n";
-    if (s.viewpoint.kind != ViewpointKind::None)
-        out += std::string("viewpoint: ") +
-               (s.viewpoint.kind == ViewpointKind::Facing ? "facing " : "standing at ") + s.viewpoint.anchor +
-               "\n";
+    if (!s.viewpoint.standing_at.empty()) out += "viewer stands at: " + s.viewpoint.standing_at + "\n";
+    if (!s.viewpoint.facing.empty()) out += "viewer faces: " + s.viewpoint.facing + "\n";
     for (const auto& r : s.relations) {
         out += "relation: " + std::string(r.negated ? "not " : "") + (r.reversed ? "reversed " : "") +
                to_string(r.kind);
@@ -49,26 +58,6 @@ glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
     return objects.empty() ? m : m / float(objects.size());
 }
 
-ViewerFrame pick_viewer(const ChoiceContext& ctx, const QueryStructure& s,
-                        const std::vector<std::string>& labels,
-                        const std::vector<const Object*>& candidates) {
-    const Box room = ctx.scene.bounds();
-    if (s.viewpoint.kind == ViewpointKind::None || s.viewpoint.anchor.empty())
-        return ViewerFrame::from_camera(ctx.camera, "engine camera");
-    auto seen = same_class(s.viewpoint.anchor, s.target.phrase, labels)
-                    ? candidates
-                    : objects_named(ctx.scene, labels, s.viewpoint.anchor);
-    if (seen.empty()) return ViewerFrame::from_camera(ctx.camera, "engine camera");
-    const glm::vec3 at = mean_centre(seen);
-    if (s.viewpoint.kind == ViewpointKind::StandingAt) {
-        glm::vec3 look = room.center;
-        if (glm::length(glm::vec2(look - at)) > 0.3f)
-            return ViewerFrame::standing_at(at, look, "standing at " + s.viewpoint.anchor);
-        return ViewerFrame::from_camera(ctx.camera, "engine camera");
-    }
-    const Camera cam = query_aligned_camera(room, room.center, at, ViewOptions{});
-    return ViewerFrame::from_camera(cam, "facing " + s.viewpoint.anchor);
-}
 } // namespace
 
 std::vector<std::string> engine_anchors(const QueryStructure& s, const std::vector<std::string>& labels) {
@@ -80,8 +69,8 @@ std::vector<std::string> engine_anchors(const QueryStructure& s, const std::vect
         const std::string x = spell(a);
         if (!x.empty() && std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
     };
-    if (s.viewpoint.kind != ViewpointKind::None && !s.viewpoint.anchor.empty()) {
-        add(s.viewpoint.anchor);
+    if (!s.viewpoint.empty()) {
+        add(s.viewpoint.facing.empty() ? s.viewpoint.standing_at : s.viewpoint.facing);
         return out;
     }
     for (const auto& r : s.relations)
@@ -149,7 +138,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
         for (const auto& l : scored)
             if (l.label == candidates[i]->label) label_scores[i] = l.score;
 
-    const ViewerFrame viewer = pick_viewer(ctx, s, labels, candidates);
+    const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
     const Box room = ctx.scene.bounds();
     std::vector<RelationEvidence> evidence;
     for (const auto& r : s.relations) {
@@ -159,6 +148,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
         for (const auto& phrase : r.anchors)
             for (const Object* o : objects_named(ctx.scene, labels, phrase))
                 if (std::find(anchors.begin(), anchors.end(), o) == anchors.end()) anchors.push_back(o);
+        anchors = select_anchors(r, anchors, viewer, room);
         for (const Object* o : anchors)
             ev.anchor_ids.push_back(o->id);
         if (!r.anchors.empty() && anchors.empty()) {

@@ -1,5 +1,8 @@
 #include "agent/viewer.h"
 
+#include "agent/object_lookup.h"
+#include "view/strategy.h"
+
 #include <cmath>
 
 namespace sg {
@@ -33,6 +36,31 @@ float ViewerFrame::bearing(const glm::vec3& p) const {
     const float z = depth(p);
     const float x = lateral(p);
     return std::atan2(x, std::max(z, 0.05f));
+}
+
+ViewerFrame viewer_for(const QueryStructure& q, const Scene& scene, const std::vector<std::string>& labels,
+                       const std::vector<const Object*>& candidates, const Camera& engine_camera) {
+    const auto objects_of = [&](const std::string& phrase) {
+        if (phrase.empty()) return std::vector<const Object*>{};
+        return same_class(phrase, q.target.phrase, labels) ? candidates
+                                                           : objects_named(scene, labels, phrase);
+    };
+    const auto faced = objects_of(q.viewpoint.facing);
+    const auto stood = objects_of(q.viewpoint.standing_at);
+    const Box room = scene.bounds();
+    if (!stood.empty()) {
+        const glm::vec3 at = mean_centre(stood);
+        const glm::vec3 look = faced.empty() ? room.center : mean_centre(faced);
+        if (glm::length(glm::vec2(look - at)) > 0.3f)
+            return ViewerFrame::standing_at(at, look,
+                                            "standing at " + q.viewpoint.standing_at +
+                                                (faced.empty() ? "" : ", facing " + q.viewpoint.facing));
+    }
+    if (!faced.empty()) {
+        const Camera cam = query_aligned_camera(room, room.center, mean_centre(faced), ViewOptions{});
+        return ViewerFrame::from_camera(cam, "facing " + q.viewpoint.facing);
+    }
+    return ViewerFrame::from_camera(engine_camera, "engine camera");
 }
 
 } // namespace sg

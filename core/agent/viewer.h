@@ -2,7 +2,8 @@
 // Where the speaker stands. View-dependent words ("left", "behind") are judged in this frame: by
 // default the query-aligned camera the engine rendered from (the paper's viewpoint: from the room
 // centre towards the anchor); "with your back to the door" moves the viewer to the door instead.
-#include "scene/box.h"
+#include "language/query_structure.h"
+#include "scene/scene.h"
 #include "view/camera.h"
 
 #include <glm/glm.hpp>
@@ -27,5 +28,13 @@ struct ViewerFrame {
     // Bearing in radians, + to the right: what "further left in the picture" means.
     [[nodiscard]] float bearing(const glm::vec3& p) const;
 };
+
+// The frame the query's view words are judged in. No viewpoint: the engine's camera. Facing X: the
+// query-aligned camera towards X (what the engine renders when X is the anchor). Standing at Y: at Y,
+// facing X when one is named, else the room centre. A viewpoint of the target's own class ("facing the
+// couches, the one on the left") faces the candidates' centroid.
+ViewerFrame viewer_for(const QueryStructure& query, const Scene& scene,
+                       const std::vector<std::string>& labels, const std::vector<const Object*>& candidates,
+                       const Camera& engine_camera);
 
 } // namespace sg

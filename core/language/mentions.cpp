@@ -83,14 +83,22 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
             matched = len;
             break;
         }
-        if (matched == 0) {
+        // "closet to the door" is a typo of "closest to", not a closet.
+        if (matched == 0 || (best.key == "closet" && i + 1 < tokens.size() && tokens[i + 1].text == "to")) {
             ++i;
             continue;
         }
         out.push_back(best);
         i += matched;
     }
-    return out;
+    // A room word right before an object only says which one: "the bathroom door", "the wall shelf".
+    std::vector<Mention> kept;
+    for (size_t k = 0; k < out.size(); ++k) {
+        const bool modifier = out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end &&
+                              !out[k + 1].structural && !out[k + 1].pronoun;
+        if (!modifier) kept.push_back(out[k]);
+    }
+    return kept;
 }
 
 } // namespace sg

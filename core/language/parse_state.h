@@ -17,10 +17,15 @@ struct ParseState {
     std::vector<Trigger> triggers;
     std::vector<int> sentence_of;   // sentence index of every token
     std::vector<bool> in_viewpoint; // tokens of the "when facing the bed" clause
-    int viewpoint_mention = -1;     // index into mentions
+    int viewpoint_mention = -1;     // the object faced (or stood at, when nothing is faced)
+    int standing_mention = -1;      // the object stood at, when something else is faced
     Viewpoint viewpoint;
     int target_mention = -1;
     std::string target_reason;
+    const std::vector<std::string>* scene_labels = nullptr;
+
+    // Does the mention match any label of the scene?
+    [[nodiscard]] bool names_scene_object(const Mention& m) const;
 
     [[nodiscard]] const std::string& word(size_t i) const {
         static const std::string empty;
@@ -30,6 +35,9 @@ struct ParseState {
         return a < sentence_of.size() && b < sentence_of.size() && sentence_of[a] == sentence_of[b];
     }
     [[nodiscard]] bool is_object(const Mention& m) const { return !m.structural && !m.pronoun; }
+    [[nodiscard]] bool is_viewpoint(int m) const {
+        return m >= 0 && (m == viewpoint_mention || m == standing_mention);
+    }
     // Index of the mention that starts at token i, or -1.
     [[nodiscard]] int mention_at(size_t i) const {
         for (size_t k = 0; k < mentions.size(); ++k)

@@ -1,5 +1,6 @@
 #include "language/query_parser.h"
 
+#include "language/label_match.h"
 #include "language/parse_state.h"
 
 #include <set>
@@ -19,13 +20,49 @@ int anchor_after(const ParseState& st, size_t pos, size_t max_words) {
     for (size_t i = pos; i < st.tokens.size() && i < pos + max_words; ++i) {
         if (st.tokens[i].is_punctuation()) return -1;
         if (const int m = st.mention_at(i); m >= 0) return m;
-        if (st.trigger_at(i) >= 0 || is_anchor_barrier(st.word(i))) return -1;
+        // Adjectives that are also relation words ("next to the [tall] desk") do not end the search.
+        if (const int t = st.trigger_at(i); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary)
+            return -1;
+        if (is_anchor_barrier(st.word(i))) return -1;
     }
     return -1;
 }
 
+namespace {
+// "on the left bed" is "on [the left bed]", not "on the left" of the target: split the phrase into
+// the preposition (a relation to the bed) and the side word (which picks one of the beds).
+void split_side_before_object(ParseState& st) {
+    std::vector<Trigger> out;
+    for (const auto& t : st.triggers) {
+        const size_t n = t.end - t.begin;
+        const bool side = (t.kind == RelationKind::Left || t.kind == RelationKind::Right) && n == 3 &&
+                          (st.word(t.begin + 1) == "the" || st.word(t.begin + 1) == "your");
+        size_t after = t.end;
+        while (st.word(after) == "hand" || st.word(after) == "most")
+            ++after;
+        const int m = side ? st.mention_at(after) : -1;
+        if (m < 0 || !st.is_object(st.mentions[size_t(m)])) {
+            out.push_back(t);
+            continue;
+        }
+        const std::string& prep = st.word(t.begin);
+        const RelationKind k = prep == "on"   ? RelationKind::On
+                               : prep == "in" ? RelationKind::Inside
+                                              : RelationKind::Near;
+        out.push_back({t.begin, t.begin + 1, k, Arity::Binary, 1.0f, false});
+        out.push_back({t.begin + 2, t.begin + 3, t.kind, Arity::Unary, 1.0f, true});
+    }
+    st.triggers = std::move(out);
+}
+} // namespace
+
+bool ParseState::names_scene_object(const Mention& m) const {
+    return m.is_scene_label || (scene_labels && !score_labels(m.text, *scene_labels).empty());
+}
+
 QueryStructure parse_query(const std::string& utterance, const std::vector<std::string>& scene_labels) {
     ParseState st;
+    st.scene_labels = &scene_labels;
     st.tokens = tokenize(utterance);
     st.mentions = find_mentions(st.tokens, scene_labels);
     std::vector<bool> in_mention(st.tokens.size(), false);
@@ -39,6 +76,7 @@ QueryStructure parse_query(const std::string& utterance, const std::vector<std::
         static const std::set<std::string> kVerbs = {"click", "select", "choose", "pick", "tap", "press"};
         return t.begin > 0 && kVerbs.count(st.tokens[t.begin - 1].text) > 0;
     });
+    split_side_before_object(st);
     st.sentence_of.assign(st.tokens.size(), 0);
     int sentence = 0;
     for (size_t i = 0; i < st.tokens.size(); ++i) {

@@ -34,16 +34,16 @@ constexpr std::array<std::pair<RelationKind, const char*>, 25> kNames{{
     {RelationKind::NearWall, "near_wall"},
 }};
 
-const char* viewpoint_name(ViewpointKind k) {
-    switch (k) {
-    case ViewpointKind::Facing:
-        return "facing";
-    case ViewpointKind::StandingAt:
-        return "standing_at";
-    case ViewpointKind::None:
-        break;
-    }
-    return "none";
+} // namespace
+
+std::string to_string(RelationKind kind);
+
+namespace {
+nlohmann::json selectors_json(const std::vector<RelationKind>& kinds) {
+    nlohmann::json j = nlohmann::json::array();
+    for (auto k : kinds)
+        j.push_back(to_string(k));
+    return j;
 }
 } // namespace
 
@@ -68,7 +68,8 @@ nlohmann::json QueryStructure::to_json() const {
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
-                       {"text", r.text}});
+                       {"text", r.text},
+                       {"anchor_selectors", selectors_json(r.anchor_selectors)}});
     return {
         {"target",
          {{"phrase", target.phrase},
@@ -77,7 +78,7 @@ nlohmann::json QueryStructure::to_json() const {
           {"negated_colors", target.negated_colors}}},
         {"relations", rel},
         {"viewpoint",
-         {{"kind", viewpoint_name(viewpoint.kind)}, {"anchor", viewpoint.anchor}, {"text", viewpoint.text}}},
+         {{"facing", viewpoint.facing}, {"standing_at", viewpoint.standing_at}, {"text", viewpoint.text}}},
         {"mentions", mentions},
         {"target_reason", target_reason}};
 }
@@ -111,14 +112,13 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);
             rel.text = r.value("text", std::string());
+            for (const auto& name : strings(r, "anchor_selectors"))
+                if (const auto k = relation_kind_from_string(name)) rel.anchor_selectors.push_back(*k);
             q.relations.push_back(rel);
         }
     if (auto v = j.find("viewpoint"); v != j.end() && v->is_object()) {
-        const std::string k = v->value("kind", std::string("none"));
-        q.viewpoint.kind = k == "facing"        ? ViewpointKind::Facing
-                           : k == "standing_at" ? ViewpointKind::StandingAt
-                                                : ViewpointKind::None;
-        q.viewpoint.anchor = v->value("anchor", std::string());
+        q.viewpoint.facing = v->value("facing", std::string());
+        q.viewpoint.standing_at = v->value("standing_at", std::string());
         q.viewpoint.text = v->value("text", std::string());
     }
     q.mentions = strings(j, "mentions");

@@ -49,6 +49,8 @@ struct Relation {
     int ordinal = 0;                  // 1-based rank for "second from the left"; 0 = best only
     float strength = 1.0f;            // 1 for explicit relations, less for adjectives ("big")
     std::string text;                 // the words it came from, for the log
+    // Words that pick one of several anchors: "on the [left] bed", "next to the [big] table".
+    std::vector<RelationKind> anchor_selectors;
 };
 
 struct TargetPhrase {
@@ -58,12 +60,13 @@ struct TargetPhrase {
     std::vector<std::string> negated_colors; // "not the white one"
 };
 
-enum class ViewpointKind { None, Facing, StandingAt };
-
+// Where the speaker imagines standing and what they face: "standing on the rug facing the doors".
+// Either may be empty; with neither, the engine's query-aligned camera is the viewer.
 struct Viewpoint {
-    ViewpointKind kind = ViewpointKind::None;
-    std::string anchor; // what the viewer faces (Facing) or stands at (StandingAt); may be empty
+    std::string facing;      // "facing the bed", "looking at the tv", "from the foot of the bed"
+    std::string standing_at; // "standing at the door", "sitting on the couch", "when you enter" (door)
     std::string text;
+    [[nodiscard]] bool empty() const { return facing.empty() && standing_at.empty(); }
 };
 
 struct QueryStructure {

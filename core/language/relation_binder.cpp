@@ -6,6 +6,7 @@
 #include "language/vocabulary.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace sg {
@@ -34,6 +35,7 @@ class Binder {
     }
 
     std::vector<Relation> run() {
+        collect_selectors();
         for (size_t k = 0; k < st_.triggers.size(); ++k)
             bind(st_.triggers[k]);
         bind_ordinal_from_anchor();
@@ -53,6 +55,7 @@ class Binder {
     const Mention* target_ = nullptr;
     std::vector<Relation> out_;
     std::set<size_t> used_ordinals_;
+    std::map<int, std::vector<K>> selectors_; // mention -> words that pick among its objects
 
     [[nodiscard]] bool is_target(int m) const { return m >= 0 && &st_.mentions[size_t(m)] == target_; }
     [[nodiscard]] bool same_as_target(int m) const {
@@ -114,7 +117,7 @@ class Binder {
         for (size_t k = 0; k < st_.mentions.size(); ++k) {
             const auto& m = st_.mentions[k];
             if (m.end > pos || !st_.same_sentence(m.begin, pos) || !st_.is_object(m) || is_target(int(k)) ||
-                int(k) == st_.viewpoint_mention)
+                st_.is_viewpoint(int(k)))
                 continue;
             best = int(k);
         }
@@ -122,16 +125,24 @@ class Binder {
     }
 
     // "the chair near the big table": "big" describes the table, not the target.
-    [[nodiscard]] bool modifies_other_object(const Trigger& t) const {
+    // Returns that object's mention, or -1.
+    [[nodiscard]] int modified_object(const Trigger& t) const {
         for (size_t i = t.end; i < st_.tokens.size() && i < t.end + 3; ++i) {
             const int m = st_.mention_at(i);
-            if (m >= 0) return st_.is_object(st_.mentions[size_t(m)]) && !is_target(m) && !same_as_target(m);
+            if (m >= 0)
+                return st_.is_object(st_.mentions[size_t(m)]) && !is_target(m) && !same_as_target(m) ? m : -1;
             const std::string& w = st_.word(i);
             if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
-                w != "light")
-                return false;
+                w != "light" && w != "hand" && w != "most")
+                return -1;
         }
-        return false;
+        return -1;
+    }
+
+    void collect_selectors() {
+        for (const auto& t : st_.triggers)
+            if (t.arity == Arity::Unary && is_size_or_height_kind(t.kind))
+                if (const int m = modified_object(t); m >= 0) selectors_[m].push_back(t.kind);
     }
 
     void add(K kind, std::vector<std::string> anchors, const Trigger& t, bool negated, bool reversed,
@@ -212,7 +223,7 @@ class Binder {
         if (t.kind == K::Middle || t.kind == K::Corner) return bind_middle(t, negated);
 
         if (t.arity == Arity::Unary) {
-            if (is_size_or_height_kind(t.kind) && modifies_other_object(t)) return;
+            if (is_size_or_height_kind(t.kind) && modified_object(t) >= 0) return;
             // "to its right", "with two tables in front": the other object is the subject.
             const std::string& before = t.begin > 0 ? st_.word(t.begin - 1) : std::string();
             if (is_view_kind(t.kind) && (before == "its" || before == "their")) {
@@ -249,6 +260,8 @@ class Binder {
                 if (phrase_of(b) != anchors[0]) anchors.push_back(phrase_of(b));
         }
         add(t.kind, anchors, t, negated, false, ordinal_before(t.begin), t.strength);
+        if (auto it = selectors_.find(a); it != selectors_.end() && anchors.size() == 1)
+            out_.back().anchor_selectors = it->second;
     }
 
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.

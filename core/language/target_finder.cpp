@@ -34,6 +34,8 @@ int marked_mention(const ParseState& st) {
         const std::string& w = st.word(i);
         if ((w == "it" || w == "this" || w == "that") && st.word(i + 1) == "is")
             start = i + 2;
+        else if (w == "its" && (st.word(i + 1) == "the" || st.word(i + 1) == "a")) // "its the"
+            start = i + 1;
         else if (w == "look" && st.word(i + 1) == "for")
             start = i + 2;
         else if (kVerbs.count(w))
@@ -43,7 +45,7 @@ int marked_mention(const ParseState& st) {
         for (size_t j = start; j < st.tokens.size() && j < start + 5; ++j) {
             if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0) break;
             const int m = st.mention_at(j);
-            if (m >= 0 && m != st.viewpoint_mention && !st.mentions[size_t(m)].structural) return m;
+            if (m >= 0 && !st.is_viewpoint(m) && !st.mentions[size_t(m)].structural) return m;
             const std::string& x = st.word(j);
             if (x == "is" || x == "that" || x == "which") break;
         }
@@ -58,16 +60,19 @@ int resolve_pronoun(const ParseState& st, int m, int fallback) {
         const int next = anchor_after(st, p.end, 5);
         if (next >= 0 && st.is_object(st.mentions[size_t(next)])) return next;
     }
+    // "there are five pillows, select the one in front": an object named before it, not the one faced.
+    if (fallback >= 0 && st.mentions[size_t(fallback)].end <= p.begin) return fallback;
     if (st.viewpoint_mention >= 0) return st.viewpoint_mention;
     return fallback;
 }
 } // namespace
 
-void choose_target(ParseState& st) {
+namespace {
+int pick_target(ParseState& st) {
     int first_free = -1, first_object = -1;
     for (size_t k = 0; k < st.mentions.size(); ++k) {
         const auto& m = st.mentions[k];
-        if (!st.is_object(m) || int(k) == st.viewpoint_mention) continue;
+        if (!st.is_object(m) || st.is_viewpoint(int(k))) continue;
         if (first_object < 0) first_object = int(k);
         if (first_free < 0 && !is_introduced_anchor(st, int(k))) first_free = int(k);
     }
@@ -76,30 +81,42 @@ void choose_target(ParseState& st) {
                                              : st.viewpoint_mention;
 
     if (const int marked = marked_mention(st); marked >= 0) {
-        st.target_mention =
-            st.mentions[size_t(marked)].pronoun ? resolve_pronoun(st, marked, fallback) : marked;
+        const int t = st.mentions[size_t(marked)].pronoun ? resolve_pronoun(st, marked, fallback) : marked;
         st.target_reason = "named after '" + st.word(st.mentions[size_t(marked)].begin - 1) + "'";
-        if (st.target_mention >= 0) return;
+        if (t >= 0) return t;
     }
     // The first object or pronoun that no relation word introduces.
     for (size_t k = 0; k < st.mentions.size(); ++k) {
         const auto& m = st.mentions[k];
-        if (m.structural || int(k) == st.viewpoint_mention || is_introduced_anchor(st, int(k))) continue;
+        if (m.structural || st.is_viewpoint(int(k)) || is_introduced_anchor(st, int(k))) continue;
         if (m.pronoun) {
-            st.target_mention = resolve_pronoun(st, int(k), fallback);
-            st.target_reason =
-                "'one' refers to " +
-                (st.target_mention >= 0 ? st.mentions[size_t(st.target_mention)].text : "nothing");
-        } else {
-            st.target_mention = int(k);
-            st.target_reason = "first object named";
+            const int t = resolve_pronoun(st, int(k), fallback);
+            st.target_reason = "'one' refers to " + (t >= 0 ? st.mentions[size_t(t)].text : "nothing");
+            if (t >= 0) return t;
+            continue;
         }
-        if (st.target_mention >= 0) return;
+        st.target_reason = "first object named";
+        return int(k);
     }
-    st.target_mention = fallback;
     st.target_reason = fallback < 0                       ? "no object named"
                        : fallback == st.viewpoint_mention ? "only the viewed object is named"
                                                           : "first object named";
+    return fallback;
+}
+} // namespace
+
+void choose_target(ParseState& st) {
+    st.target_mention = pick_target(st);
+    if (st.target_mention < 0 || st.names_scene_object(st.mentions[size_t(st.target_mention)])) return;
+    // The phrase names nothing in this scene: the next object that does is the better guess.
+    for (size_t k = 0; k < st.mentions.size(); ++k)
+        if (st.is_object(st.mentions[k]) && !st.is_viewpoint(int(k)) &&
+            st.names_scene_object(st.mentions[k])) {
+            st.target_reason =
+                "'" + st.mentions[size_t(st.target_mention)].text + "' names nothing here; next object named";
+            st.target_mention = int(k);
+            return;
+        }
 }
 
 } // namespace sg

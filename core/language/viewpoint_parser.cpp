@@ -1,7 +1,8 @@
 // Finding the speaker's assumed viewpoint: "facing the bed, ...", "if you look at the tv ...",
-// "with your back to the door ...", "when you enter the room ...". The view-dependent relations of
-// the query are judged from there.
+// "with your back to the door ...", "when you enter the room ...", "standing on the rug facing the
+// doors ...". The view-dependent relations of the query are judged from there.
 #include "language/parse_state.h"
+#include "language/vocabulary.h"
 
 #include <set>
 #include <sstream>
@@ -9,53 +10,72 @@
 namespace sg {
 
 namespace {
+enum class CueKind { Facing, StandingAt, FromStart };
+
 struct Cue {
     std::vector<std::string> words;
-    ViewpointKind kind;
+    CueKind kind;
 };
 
 std::vector<Cue> build_cues() {
-    const std::pair<const char*, ViewpointKind> rows[] = {
-        {"facing", ViewpointKind::Facing},
-        {"face", ViewpointKind::Facing},
-        {"faced", ViewpointKind::Facing},
-        {"facing towards", ViewpointKind::Facing},
-        {"facing toward", ViewpointKind::Facing},
-        {"looking at", ViewpointKind::Facing},
-        {"look at", ViewpointKind::Facing},
-        {"looking toward", ViewpointKind::Facing},
-        {"looking towards", ViewpointKind::Facing},
-        {"look toward", ViewpointKind::Facing},
-        {"look towards", ViewpointKind::Facing},
-        {"looking into", ViewpointKind::Facing},
-        {"staring at", ViewpointKind::Facing},
-        {"looking in the direction of", ViewpointKind::Facing},
-        {"viewing", ViewpointKind::Facing},
-        {"standing at", ViewpointKind::StandingAt},
-        {"standing in", ViewpointKind::StandingAt},
-        {"standing by", ViewpointKind::StandingAt},
-        {"standing near", ViewpointKind::StandingAt},
-        {"standing next to", ViewpointKind::StandingAt},
-        {"standing in front of", ViewpointKind::StandingAt},
-        {"stand at", ViewpointKind::StandingAt},
-        {"stand in", ViewpointKind::StandingAt},
-        {"stand by", ViewpointKind::StandingAt},
-        {"stand in front of", ViewpointKind::StandingAt},
-        {"with your back to", ViewpointKind::StandingAt},
-        {"with your back against", ViewpointKind::StandingAt},
-        {"your back to", ViewpointKind::StandingAt},
-        {"your back against", ViewpointKind::StandingAt},
-        {"back is to", ViewpointKind::StandingAt},
-        {"entering", ViewpointKind::StandingAt},
-        {"enter", ViewpointKind::StandingAt},
-        {"walk in", ViewpointKind::StandingAt},
-        {"walking in", ViewpointKind::StandingAt},
-        {"walk into", ViewpointKind::StandingAt},
-        {"walking into", ViewpointKind::StandingAt},
-        {"come in", ViewpointKind::StandingAt},
-        {"coming in", ViewpointKind::StandingAt},
-        {"walk through", ViewpointKind::StandingAt},
-        {"walking through", ViewpointKind::StandingAt},
+    using C = CueKind;
+    const std::pair<const char*, CueKind> rows[] = {
+        {"facing", C::Facing},
+        {"face", C::Facing},
+        {"faced", C::Facing},
+        {"facing towards", C::Facing},
+        {"facing toward", C::Facing},
+        {"looking at", C::Facing},
+        {"look at", C::Facing},
+        {"looking toward", C::Facing},
+        {"looking towards", C::Facing},
+        {"look toward", C::Facing},
+        {"look towards", C::Facing},
+        {"looking into", C::Facing},
+        {"staring at", C::Facing},
+        {"looking in the direction of", C::Facing},
+        {"viewing", C::Facing},
+        {"at the foot of", C::Facing},
+        {"from the foot of", C::Facing},
+        {"standing at", C::StandingAt},
+        {"standing in", C::StandingAt},
+        {"standing by", C::StandingAt},
+        {"standing on", C::StandingAt},
+        {"standing near", C::StandingAt},
+        {"standing next to", C::StandingAt},
+        {"standing in front of", C::StandingAt},
+        {"stand at", C::StandingAt},
+        {"stand in", C::StandingAt},
+        {"stand on", C::StandingAt},
+        {"stand by", C::StandingAt},
+        {"stand in front of", C::StandingAt},
+        {"sitting on", C::StandingAt},
+        {"sitting at", C::StandingAt},
+        {"sitting in", C::StandingAt},
+        {"sit on", C::StandingAt},
+        {"sit at", C::StandingAt},
+        {"sit in", C::StandingAt},
+        {"sat on", C::StandingAt},
+        {"sat at", C::StandingAt},
+        {"sat in", C::StandingAt},
+        {"lying on", C::StandingAt},
+        {"laying on", C::StandingAt},
+        {"with your back to", C::StandingAt},
+        {"with your back against", C::StandingAt},
+        {"your back to", C::StandingAt},
+        {"your back against", C::StandingAt},
+        {"back is to", C::StandingAt},
+        {"entering", C::StandingAt},
+        {"enter", C::StandingAt},
+        {"walk in", C::StandingAt},
+        {"walking in", C::StandingAt},
+        {"walk into", C::StandingAt},
+        {"walking into", C::StandingAt},
+        {"come in", C::StandingAt},
+        {"coming in", C::StandingAt},
+        {"walk through", C::StandingAt},
+        {"walking through", C::StandingAt},
+        {"from", C::FromStart},
     };
     std::vector<Cue> out;
     for (const auto& [text, kind] : rows) {
@@ -68,6 +88,10 @@ std::vector<Cue> build_cues() {
     return out;
 }
 
+bool starts_sentence(const ParseState& st, size_t i) {
+    return i == 0 || st.tokens[i - 1].is_punctuation() || !st.same_sentence(i - 1, i);
+}
+
 // A cue opens a viewpoint clause when it starts a sentence or follows "when", "if you are", ...;
 // "the chair facing the window" is a relation of the chair instead.
 bool opens_clause(const ParseState& st, size_t i) {
@@ -75,11 +99,18 @@ bool opens_clause(const ParseState& st, size_t i) {
                                                    "and",   "then",  "standing", "stand", "sitting", "we",
                                                    "i",     "am",    "now",      "again", "first",   "before",
                                                    "after", "youre", "once",     "from",  "just",    "be"};
-    if (i == 0 || st.tokens[i - 1].is_punctuation() || !st.same_sentence(i - 1, i)) return true;
-    if (kOpeners.count(st.word(i - 1))) return true;
+    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1))) return true;
     for (const auto& m : st.mentions)
         if (m.end <= i && st.same_sentence(m.begin, i) && st.is_object(m)) return false;
     return true;
+}
+
+bool is_part_word(const Mention& m) {
+    return !m.concepts.empty() && Vocabulary::builtin().concept_at(m.concepts[0]).name == "side";
+}
+
+bool is_instruction_verb(const std::string& w) {
+    return w == "pick" || w == "choose" || w == "select" || w == "click" || w == "find" || w == "locate";
 }
 
 bool matches(const ParseState& st, size_t i, const Cue& c) {
@@ -88,45 +119,85 @@ bool matches(const ParseState& st, size_t i, const Cue& c) {
         if (st.word(i + k) != c.words[k]) return false;
     return true;
 }
+
+// The object the cue is about, looking past "the foot of", "the wall of", "the middle of the room".
+// Returns -1 for none; sets `part_of` when the viewer is at a part of it ("the foot of the bed").
+int cue_anchor(const ParseState& st, size_t i, size_t cue_end, bool& part_of, size_t& end) {
+    end = cue_end;
+    for (size_t j = cue_end; j < st.tokens.size() && j < cue_end + 8 && st.same_sentence(i, j); ++j) {
+        const std::string& w = st.word(j);
+        if (w == "foot" || w == "end" || w == "head") part_of = true;
+        const int m = st.mention_at(j);
+        if (m >= 0 && st.is_object(st.mentions[size_t(m)])) {
+            end = st.mentions[size_t(m)].end;
+            return m;
+        }
+        if (m >= 0 && st.mentions[size_t(m)].structural) {
+            const auto& sm = st.mentions[size_t(m)];
+            end = sm.end;
+            if (is_part_word(sm)) part_of = true;
+            // "facing the wall": a part of the room, no object; "the wall of bookshelves": go on.
+            if (!is_part_word(sm) && st.word(sm.end) != "of") return -1;
+            j = sm.end - 1;
+            continue;
+        }
+        if (st.tokens[j].is_punctuation() || is_anchor_barrier(w) || is_instruction_verb(w)) break;
+        if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary &&
+                                            w != "of" && w != "at" && w != "in" && w != "by" && w != "from" &&
+                                            w != "on")
+            break;
+    }
+    return -1;
+}
 } // namespace
 
 void detect_viewpoint(ParseState& st) {
     static const std::vector<Cue> cues = build_cues();
+    bool have_facing = false, have_standing = false;
     for (size_t i = 0; i < st.tokens.size(); ++i) {
         const Cue* best = nullptr;
         for (const auto& c : cues)
             if (matches(st, i, c) && (!best || c.words.size() > best->words.size())) best = &c;
-        if (!best || !opens_clause(st, i)) continue;
+        if (!best || st.in_viewpoint[i]) continue;
+        if (best->kind == CueKind::FromStart ? !starts_sentence(st, i) : !opens_clause(st, i)) continue;
         const size_t cue_end = i + best->words.size();
-        // The anchor: the next object, looking past "the foot of", "the middle of the room", ...
-        int anchor = -1;
-        bool from_its_end = false;
-        for (size_t j = cue_end; j < st.tokens.size() && j < cue_end + 8 && st.same_sentence(i, j); ++j) {
-            const std::string& w = st.word(j);
-            if (w == "foot" || w == "end" || w == "head" || w == "side") from_its_end = true;
-            const int m = st.mention_at(j);
-            if (m >= 0 && st.is_object(st.mentions[size_t(m)])) {
-                anchor = m;
-                break;
-            }
-            if (m >= 0 && st.mentions[size_t(m)].structural) continue;
-            if (st.tokens[j].is_punctuation() || w == "and" || w == "it" || w == "is") break;
-        }
-        ViewpointKind kind = best->kind;
-        if (kind == ViewpointKind::StandingAt && from_its_end) kind = ViewpointKind::Facing;
+        bool part_of = false;
+        size_t end = cue_end;
+        const int anchor = cue_anchor(st, i, cue_end, part_of, end);
+        bool facing = best->kind == CueKind::Facing;
+        // Standing at the foot of the bed, one faces the bed.
+        if (best->kind != CueKind::Facing && part_of) facing = true;
+        const std::string& first = best->words[0];
         const std::string& last = best->words.back();
         const bool entering =
-            best->words[0].rfind("ent", 0) == 0 ||
+            first.rfind("ent", 0) == 0 ||
             (best->words.size() == 2 && (last == "in" || last == "into" || last == "through"));
-        if (anchor < 0 && !(entering && kind == ViewpointKind::StandingAt)) continue;
-        const size_t end = anchor >= 0 ? st.mentions[size_t(anchor)].end : cue_end;
+        if (anchor < 0 && !(entering && !facing)) {
+            if (facing && end > cue_end) { // faced a wall: no object, but those words are not the target's
+                for (size_t j = i; j < end; ++j)
+                    st.in_viewpoint[j] = true;
+            }
+            continue;
+        }
+        if (facing ? have_facing : have_standing) continue; // a later "look at the X" names the target
         for (size_t j = i; j < end; ++j)
             st.in_viewpoint[j] = true;
-        st.viewpoint.kind = kind;
-        st.viewpoint.anchor = anchor >= 0 ? st.mentions[size_t(anchor)].text : "door";
-        st.viewpoint.text = join_text(st.tokens, i, end);
-        st.viewpoint_mention = anchor;
-        return; // the first viewpoint decides; a later "look at the X" names the target instead
+        const std::string phrase = anchor >= 0 ? st.mentions[size_t(anchor)].text : "door";
+        if (facing) {
+            have_facing = true;
+            st.viewpoint.facing = phrase;
+            if (st.viewpoint_mention >= 0 && st.standing_mention < 0)
+                st.standing_mention = st.viewpoint_mention;
+            st.viewpoint_mention = anchor;
+        } else {
+            have_standing = true;
+            st.viewpoint.standing_at = phrase;
+            if (st.viewpoint_mention < 0)
+                st.viewpoint_mention = anchor;
+            else
+                st.standing_mention = anchor;
+        }
+        st.viewpoint.text += (st.viewpoint.text.empty() ? "" : " / ") + join_text(st.tokens, i, end);
     }
 }
 
