@@ -33,7 +33,16 @@ bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
 // "light brown", "dark grey" are colours, not a light and a mention of grey.
 bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
     const auto& w = tokens[i].text;
-    return (w == "light" || w == "dark") && i + 1 < tokens.size() && is_color_word(tokens[i + 1].text);
+    if ((w != "light" && w != "dark") || i + 1 >= tokens.size()) return false;
+    const auto& next = tokens[i + 1].text;
+    return is_color_word(next) || next == "colored" || next == "coloured" || next == "toned" ||
+           next == "wood";
+}
+bool is_can_noun_context(const std::string& prev) {
+    static const std::set<std::string> kBefore = {
+        "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
+        "metal", "plastic", "round", "square", "other", "trash", "garbage", "waste",  "recycling", "another"};
+    return kBefore.count(prev) > 0 || is_color_word(prev);
 }
 } // namespace
 
@@ -82,6 +91,15 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
                                                        [&](int c) { return vocab.concept_at(c).structural; });
             matched = len;
             break;
+        }
+        // "the small can": a trash can; "you can see" is a verb.
+        if (matched == 0 && tokens[i].text == "can" && i > 0 && is_can_noun_context(tokens[i - 1].text)) {
+            best.begin = i;
+            best.end = i + 1;
+            best.text = "can";
+            best.key = "can";
+            best.concepts = vocab.find("trash can");
+            matched = 1;
         }
         // "closet to the door" is a typo of "closest to", not a closet.
         if (matched == 0 || (best.key == "closet" && i + 1 < tokens.size() && tokens[i + 1].text == "to")) {

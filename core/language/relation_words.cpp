@@ -89,7 +89,7 @@ std::vector<Pattern> build_patterns() {
         {"far away from", K::Farthest, B, 1, true},
         {"away from", K::Farthest, B, 1, true},
         {"most far from", K::Farthest, B, 1, true},
-        {"far", K::Farthest, B, 0.8f, true},
+        {"far", K::Farthest, U, 0.8f, true},
         {"across from", K::Opposite, B, 1, false},
         {"across", K::Opposite, B, 1, false},
         {"opposite", K::Opposite, B, 1, false},

@@ -14,16 +14,36 @@ bool is_introduced_anchor(const ParseState& st, int m) {
         if (t.arity != Arity::Binary || t.end > st.mentions[size_t(m)].begin) continue;
         if (anchor_after(st, t.end) != m) continue;
         // "the closest chair to the door": the chair is what is closest, the door the anchor.
-        const std::string& next = st.word(st.mentions[size_t(m)].end);
+        // "the nearest chair" alone: the chair is still the subject.
+        const std::string& last = st.word(t.end - 1);
         const bool superlative_subject =
-            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) &&
-            (next == "to" || next == "from");
+            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) && last != "to" &&
+            last != "from" && last != "of";
         if (!superlative_subject) return true;
     }
     return false;
 }
 
 // "it is the X", "select the X", "the correct X": the mention the marker points at, or -1.
+// "there is a shirt on top of [this chair]": the demonstrative names the target wherever it stands.
+int demonstrative_mention(const ParseState& st) {
+    for (size_t i = 0; i + 1 < st.tokens.size(); ++i) {
+        const std::string& w = st.word(i);
+        if ((w != "this" && w != "these") || st.in_viewpoint[i] || i == 0 ||
+            st.tokens[i - 1].is_punctuation())
+            continue; // sentence-initial "this chair is ..." is the plain first mention anyway
+        for (size_t j = i + 1; j < st.tokens.size() && j < i + 4; ++j) {
+            const int m = st.mention_at(j);
+            if (m >= 0) {
+                if (st.is_object(st.mentions[size_t(m)]) && !st.is_viewpoint(m)) return m;
+                break;
+            }
+            if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0 || st.word(j) == "is") break;
+        }
+    }
+    return -1;
+}
+
 int marked_mention(const ParseState& st) {
     static const std::set<std::string> kVerbs = {"select",   "choose", "pick",    "click",
                                                  "find",     "locate", "correct", "want",
@@ -32,7 +52,7 @@ int marked_mention(const ParseState& st) {
         if (st.in_viewpoint[i]) continue;
         size_t start = 0;
         const std::string& w = st.word(i);
-        if ((w == "it" || w == "this" || w == "that") && st.word(i + 1) == "is")
+        if ((w == "it" || w == "this") && st.word(i + 1) == "is")
             start = i + 2;
         else if (w == "its" && (st.word(i + 1) == "the" || st.word(i + 1) == "a")) // "its the"
             start = i + 1;
@@ -43,14 +63,25 @@ int marked_mention(const ParseState& st) {
         else
             continue;
         for (size_t j = start; j < st.tokens.size() && j < start + 5; ++j) {
-            if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0) break;
+            if (st.tokens[j].is_punctuation()) break;
             const int m = st.mention_at(j);
             if (m >= 0 && !st.is_viewpoint(m) && !st.mentions[size_t(m)].structural) return m;
+            // "it is the farthest end table": adjectives may stand between, relations may not.
+            if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary) {
+                const std::string& last = st.word(st.triggers[size_t(t)].end - 1);
+                if (!st.triggers[size_t(t)].superlative || last == "to" || last == "from" || last == "of")
+                    break;
+            }
             const std::string& x = st.word(j);
             if (x == "is" || x == "that" || x == "which") break;
         }
     }
     return -1;
+}
+
+bool is_count_word(const std::string& w) {
+    return w == "two" || w == "three" || w == "four" || w == "five" || w == "six" || w == "several" ||
+           w == "multiple" || w == "many" || w == "2" || w == "3" || w == "4" || w == "5";
 }
 
 // "one" stands for an object named elsewhere: "one of the chairs", the thing faced, or the first object.
@@ -59,6 +90,14 @@ int resolve_pronoun(const ParseState& st, int m, int fallback) {
     if (st.word(p.end) == "of") {
         const int next = anchor_after(st, p.end, 5);
         if (next >= 0 && st.is_object(st.mentions[size_t(next)])) return next;
+    }
+    // "the desk with three computers under it, the one in the middle": the counted group.
+    for (int k = m - 1; k >= 0; --k) {
+        const auto& prev = st.mentions[size_t(k)];
+        if (!st.is_object(prev) || st.is_viewpoint(k)) continue;
+        const std::string& w = prev.begin > 0 ? st.word(prev.begin - 1) : std::string();
+        const std::string& w2 = prev.begin > 1 ? st.word(prev.begin - 2) : std::string();
+        if (is_count_word(w) || is_count_word(w2)) return k;
     }
     // "there are five pillows, select the one in front": an object named before it, not the one faced.
     if (fallback >= 0 && st.mentions[size_t(fallback)].end <= p.begin) return fallback;
@@ -80,6 +119,10 @@ int pick_target(ParseState& st) {
                          : first_object >= 0 ? first_object
                                              : st.viewpoint_mention;
 
+    if (const int shown = demonstrative_mention(st); shown >= 0) {
+        st.target_reason = "named after 'this'";
+        return shown;
+    }
     if (const int marked = marked_mention(st); marked >= 0) {
         const int t = st.mentions[size_t(marked)].pronoun ? resolve_pronoun(st, marked, fallback) : marked;
         st.target_reason = "named after '" + st.word(st.mentions[size_t(marked)].begin - 1) + "'";

@@ -197,6 +197,20 @@ void detect_viewpoint(ParseState& st) {
             else
                 st.standing_mention = anchor;
         }
+        // "looking at the window from the door": the viewer stands at the door.
+        if (facing && !have_standing && st.word(end) == "from") {
+            bool part = false;
+            size_t from_end = end + 1;
+            const int at = cue_anchor(st, end, end + 1, part, from_end);
+            if (at >= 0) {
+                have_standing = true;
+                st.viewpoint.standing_at = st.mentions[size_t(at)].text;
+                st.standing_mention = at;
+                for (size_t j = end; j < from_end; ++j)
+                    st.in_viewpoint[j] = true;
+                end = from_end;
+            }
+        }
         st.viewpoint.text += (st.viewpoint.text.empty() ? "" : " / ") + join_text(st.tokens, i, end);
     }
 }
