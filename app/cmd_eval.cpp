@@ -1,4 +1,5 @@
-// `seeground eval --queries FILE --olt DIR [--limit N] [--out results.jsonl] [--match id|iou] [--resume]`
+// `seeground eval --queries FILE --olt DIR [--limit N] [--out results.jsonl] [--match id|iou] [--resume]
+//                 [--agent-options scoring.json]`
 // Runs the offline agent over a query file against boxes-only scenes (DIR/<scene_id>.json, loaded
 // once each), writes one JSON line per query as it finishes and prints the accuracy by split.
 #include "commands.h"
@@ -9,6 +10,7 @@
 #include "eval/offline_harness.h"
 #include "eval/query.h"
 #include "scene/io.h"
+#include "util/json_file.h"
 
 #include <chrono>
 #include <cstdio>
@@ -59,7 +61,7 @@ nlohmann::json record(const LabeledQuery& q, const HarnessTrace& t, const Predic
 
 int cmd_eval(const Argv& argv) {
     const Args args(argv, {"resume"});
-    args.allow_only({"queries", "olt", "limit", "out", "match", "resume"});
+    args.allow_only({"queries", "olt", "limit", "out", "match", "resume", "agent-options"});
     const auto queries_path = args.get("queries");
     const auto olt_dir = args.get("olt");
     if (!queries_path || !olt_dir)
@@ -81,7 +83,9 @@ int cmd_eval(const Argv& argv) {
         if (!out) throw Error(*out_path, "cannot write");
     }
 
-    OfflineAgent agent;
+    ScoringParams params;
+    if (const auto file = args.get("agent-options")) params = ScoringParams::from_json(read_json_file(*file));
+    OfflineAgent agent(params);
     AccuracyTable table(match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou);
     std::map<std::string, Scene> scenes;
     size_t skipped = 0;

@@ -17,8 +17,8 @@ float sigmoid(float x) {
 
 // The "next to" distance: the gap between the boxes, with a little of the centre distance so that
 // among several touching objects the one that sits closest still wins.
-float proximity_distance(const Box& a, const Box& b) {
-    return gap(a, b) + 0.25f * glm::length(a.center - b.center);
+float proximity_distance(const Box& a, const Box& b, float centre_share) {
+    return gap(a, b) + centre_share * glm::length(a.center - b.center);
 }
 
 float horizontal_centre_distance(const Box& a, const Box& b) {
@@ -26,17 +26,17 @@ float horizontal_centre_distance(const Box& a, const Box& b) {
 }
 
 // How well `s` (the subject) relates to `ref` by a directional or vertical relation.
-float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v) {
-    const float near = std::exp(-gap(s, ref) / 1.0f);
+float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    const float near = std::exp(-gap(s, ref) / p.side_near_tau);
     switch (kind) {
     case K::Left:
-        return sigmoid(-(v.lateral(s.center) - v.lateral(ref.center)) / 0.15f) * near;
+        return sigmoid(-(v.lateral(s.center) - v.lateral(ref.center)) / p.side_tau) * near;
     case K::Right:
-        return sigmoid((v.lateral(s.center) - v.lateral(ref.center)) / 0.15f) * near;
+        return sigmoid((v.lateral(s.center) - v.lateral(ref.center)) / p.side_tau) * near;
     case K::Front:
-        return sigmoid(-(v.depth(s.center) - v.depth(ref.center)) / 0.15f) * near;
+        return sigmoid(-(v.depth(s.center) - v.depth(ref.center)) / p.side_tau) * near;
     case K::Behind:
-        return sigmoid((v.depth(s.center) - v.depth(ref.center)) / 0.15f) * near;
+        return sigmoid((v.depth(s.center) - v.depth(ref.center)) / p.side_tau) * near;
     case K::On: {
         const float overlap = footprint_overlap(ref, s);
         const float dz = s.min().z - ref.max().z;
@@ -112,11 +112,11 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
             if (r.kind == K::Farthest || r.kind == K::Opposite)
                 v = std::min(v, horizontal_centre_distance(c->box, a->box));
             else if (by_distance)
-                v = std::min(v, proximity_distance(c->box, a->box));
+                v = std::min(v, proximity_distance(c->box, a->box, in.params.centre_share));
             else if (r.reversed)
-                v = std::max(v, pair_fit(r.kind, a->box, c->box, in.viewer));
+                v = std::max(v, pair_fit(r.kind, a->box, c->box, in.viewer, in.params));
             else
-                v = std::max(v, pair_fit(r.kind, c->box, a->box, in.viewer));
+                v = std::max(v, pair_fit(r.kind, c->box, a->box, in.viewer, in.params));
         }
         values.push_back(v);
     }
@@ -131,8 +131,8 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     if (r.kind == K::Farthest || r.kind == K::Opposite)
         return r.ordinal > 0 ? pick_rank(std::vector<float>(values.begin(), values.end()),
                                          int(values.size()) + 1 - r.ordinal)
-                             : prefer_high(values, 1.0f);
-    return r.ordinal > 0 ? pick_rank(values, r.ordinal) : prefer_low(values, 0.4f);
+                             : prefer_high(values, in.params.far_tau);
+    return r.ordinal > 0 ? pick_rank(values, r.ordinal) : prefer_low(values, in.params.near_tau);
 }
 
 } // namespace sg::relation_detail

@@ -4,57 +4,9 @@
 
 namespace sg {
 
-float relation_weight(RelationKind kind) {
-    using K = RelationKind;
-    switch (kind) {
-    case K::Near:
-        return 1.0f;
-    case K::Closest:
-        return 1.2f;
-    case K::Farthest:
-        return 1.2f;
-    case K::Opposite:
-        return 0.6f;
-    case K::Left:
-    case K::Right:
-        return 1.0f;
-    case K::Front:
-    case K::Behind:
-        return 0.8f;
-    case K::On:
-        return 1.0f;
-    case K::Above:
-    case K::Under:
-        return 0.8f;
-    case K::Inside:
-        return 0.6f;
-    case K::Between:
-        return 1.0f;
-    case K::Facing:
-        return 0.5f;
-    case K::Largest:
-    case K::Smallest:
-    case K::Tallest:
-    case K::Shortest:
-    case K::Longest:
-        return 0.7f;
-    case K::Highest:
-    case K::Lowest:
-        return 0.6f;
-    case K::Corner:
-        return 0.7f;
-    case K::RoomCenter:
-        return 0.6f;
-    case K::Middle:
-        return 0.7f;
-    case K::NearWall:
-        return 0.5f;
-    }
-    return 0.5f;
-}
-
 Ranking rank_candidates(const std::vector<const Object*>& candidates, const std::vector<float>& label_scores,
-                        std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores) {
+                        std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores,
+                        float label_weight) {
     Ranking r;
     r.evidence = std::move(evidence);
     for (size_t i = 0; i < candidates.size(); ++i) {
@@ -62,7 +14,7 @@ Ranking rank_candidates(const std::vector<const Object*>& candidates, const std:
         c.id = candidates[i]->id;
         c.label = candidates[i]->label;
         c.label_score = i < label_scores.size() ? label_scores[i] : 0.0f;
-        c.total = kLabelWeight * c.label_score + (i < attribute_scores.size() ? attribute_scores[i] : 0.0f);
+        c.total = label_weight * c.label_score + (i < attribute_scores.size() ? attribute_scores[i] : 0.0f);
         for (const auto& e : r.evidence)
             if (i < e.scores.size()) c.total += e.weight * e.scores[i];
         r.candidates.push_back(c);

@@ -34,12 +34,9 @@ struct Ranking {
     int best = -1; // index into candidates
 };
 
-// How much one relation kind counts when it is matched (tuned on the dev split, per kind, never per query).
-float relation_weight(RelationKind kind);
-constexpr float kLabelWeight = 2.0f;
-
 Ranking rank_candidates(const std::vector<const Object*>& candidates, const std::vector<float>& label_scores,
-                        std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores);
+                        std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores,
+                        float label_weight);
 
 nlohmann::json to_json(const Ranking& ranking);
 std::string describe(const Ranking& ranking); // the readable table of the choose exchange

@@ -27,11 +27,11 @@ glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
 }
 
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
-                                         const std::string& phrase) {
+                                         const std::string& phrase, float margin) {
     const auto scored = score_labels(phrase, labels);
     std::vector<const Object*> out;
     if (scored.empty()) return out;
-    const float cut = scored.front().score - 0.12f;
+    const float cut = scored.front().score - margin;
     for (const auto& o : scene.objects)
         for (const auto& s : scored)
             if (s.label == o.label && s.score >= cut) {

@@ -17,6 +17,6 @@ glm::vec3 mean_centre(const std::vector<const Object*>& objects);
 
 // Objects whose label is among the best matches of `phrase` (within a small margin of the best score).
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
-                                         const std::string& phrase);
+                                         const std::string& phrase, float margin = 0.12f);
 
 } // namespace sg

@@ -20,14 +20,15 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 // "on the left bed": of the beds, keep the one the side / size words pick.
 std::vector<const Object*> select_anchors(const Relation& r, std::vector<const Object*> anchors,
-                                          const ViewerFrame& viewer, const Box& room) {
+                                          const ViewerFrame& viewer, const Box& room,
+                                          const ScoringParams& params) {
     if (r.anchor_selectors.empty() || anchors.size() < 2) return anchors;
     std::vector<float> total(anchors.size(), 0.0f);
     const std::vector<const Object*> none;
     for (RelationKind k : r.anchor_selectors) {
         Relation pick;
         pick.kind = k;
-        const auto s = score_relation(pick, RelationInput{anchors, none, viewer, room});
+        const auto s = score_relation(pick, RelationInput{anchors, none, viewer, room, params});
         for (size_t i = 0; i < s.size(); ++i)
             total[i] += s[i];
     }
@@ -146,25 +147,26 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
         ev.relation = r;
         std::vector<const Object*> anchors;
         for (const auto& phrase : r.anchors)
-            for (const Object* o : objects_named(ctx.scene, labels, phrase))
+            for (const Object* o : objects_named(ctx.scene, labels, phrase, params_.anchor_margin))
                 if (std::find(anchors.begin(), anchors.end(), o) == anchors.end()) anchors.push_back(o);
-        anchors = select_anchors(r, anchors, viewer, room);
+        anchors = select_anchors(r, anchors, viewer, room, params_);
         for (const Object* o : anchors)
             ev.anchor_ids.push_back(o->id);
         if (!r.anchors.empty() && anchors.empty()) {
             ev.note = "nothing in the scene is called that";
         } else {
-            ev.scores = score_relation(r, RelationInput{candidates, anchors, viewer, room});
+            ev.scores = score_relation(r, RelationInput{candidates, anchors, viewer, room, params_});
             if (ev.scores.empty()) ev.note = "cannot be judged here";
             if (r.negated)
                 for (auto& x : ev.scores)
                     x = 1.0f - x;
-            ev.weight = relation_weight(r.kind) * r.strength;
+            ev.weight = params_.weight(r.kind) * r.strength;
         }
         evidence.push_back(std::move(ev));
     }
     const AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
-    const Ranking ranking = rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores);
+    const Ranking ranking =
+        rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores, params_.label_weight);
 
     e.response = describe(ranking);
     e.meta = to_json(ranking);

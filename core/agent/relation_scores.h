@@ -2,6 +2,7 @@
 // How well each candidate satisfies one relation, from boxes alone: a score in [0, 1] per candidate,
 // 1 for the candidate that fits best. Distances are gaps between boxes (touching = 0), view words are
 // judged in the viewer's frame, superlatives compare the candidates with each other.
+#include "agent/scoring_params.h"
 #include "agent/viewer.h"
 #include "language/query_structure.h"
 #include "scene/scene.h"
@@ -15,6 +16,7 @@ struct RelationInput {
     const std::vector<const Object*>& anchors; // this relation's anchors; a candidate never anchors itself
     const ViewerFrame& viewer;
     const Box& room; // bounds of the scene: walls, corners and centre
+    const ScoringParams& params;
 };
 
 // Scores before negation; empty when the relation cannot be judged (no anchor, nothing to compare).

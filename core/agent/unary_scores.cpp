@@ -36,6 +36,7 @@ std::vector<float> low_or_rank(const std::vector<float>& v, int ordinal, float t
 } // namespace
 
 std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
+    const ScoringParams& p = in.params;
     std::vector<float> v;
     const auto each = [&](auto f) {
         v.clear();
@@ -43,48 +44,53 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
             v.push_back(f(c->box));
         return v;
     };
+    const auto log_volume = [](const Box& b) { return std::log(std::max(b.volume(), 1e-6f)); };
     switch (r.kind) {
     case K::Left:
-        return low_or_rank(each([&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal, 0.15f);
+        return low_or_rank(each([&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal,
+                           p.bearing_tau);
     case K::Right:
         return low_or_rank(each([&](const Box& b) { return -in.viewer.bearing(b.center); }), r.ordinal,
-                           0.15f);
+                           p.bearing_tau);
     case K::Front:
-        return low_or_rank(each([&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal, 0.5f);
+        return low_or_rank(each([&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal,
+                           p.depth_tau);
     case K::Behind:
-        return low_or_rank(each([&](const Box& b) { return -in.viewer.depth(b.center); }), r.ordinal, 0.5f);
+        return low_or_rank(each([&](const Box& b) { return -in.viewer.depth(b.center); }), r.ordinal,
+                           p.depth_tau);
     case K::Largest:
-        return low_or_rank(each([](const Box& b) { return -std::log(std::max(b.volume(), 1e-6f)); }),
-                           r.ordinal, 0.3f);
+        return low_or_rank(each([&](const Box& b) { return -log_volume(b); }), r.ordinal, p.size_tau);
     case K::Smallest:
-        return low_or_rank(each([](const Box& b) { return std::log(std::max(b.volume(), 1e-6f)); }),
-                           r.ordinal, 0.3f);
+        return low_or_rank(each([&](const Box& b) { return log_volume(b); }), r.ordinal, p.size_tau);
     case K::Tallest:
-        return low_or_rank(each([](const Box& b) { return -b.size.z; }), r.ordinal, 0.1f);
+        return low_or_rank(each([](const Box& b) { return -b.size.z; }), r.ordinal, p.height_tau);
     case K::Shortest:
-        return low_or_rank(each([](const Box& b) { return b.size.z; }), r.ordinal, 0.1f);
+        return low_or_rank(each([](const Box& b) { return b.size.z; }), r.ordinal, p.height_tau);
     case K::Longest:
-        return low_or_rank(each([](const Box& b) { return -std::max(b.size.x, b.size.y); }), r.ordinal, 0.2f);
+        return low_or_rank(each([](const Box& b) { return -std::max(b.size.x, b.size.y); }), r.ordinal,
+                           2.0f * p.height_tau);
     case K::Highest:
-        return low_or_rank(each([](const Box& b) { return -b.center.z; }), r.ordinal, 0.2f);
+        return low_or_rank(each([](const Box& b) { return -b.center.z; }), r.ordinal, p.level_tau);
     case K::Lowest:
-        return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, 0.2f);
+        return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, p.level_tau);
     case K::Corner:
-        return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), 0.4f);
+        return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), p.corner_tau);
     case K::NearWall:
-        return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), 0.3f);
+        return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), p.wall_tau);
     case K::RoomCenter:
-        return prefer_low(each([&](const Box& b) { return floor_distance(b.center, in.room.center); }), 0.5f);
+        return prefer_low(each([&](const Box& b) { return floor_distance(b.center, in.room.center); }),
+                          p.room_centre_tau);
     case K::Middle: {
         glm::vec3 mean(0.0f);
         for (const Object* c : in.candidates)
             mean += c->box.center;
         mean /= float(in.candidates.size());
+        // Among the candidates first; the room centre breaks the tie between two.
         return prefer_low(each([&](const Box& b) {
                               return floor_distance(b.center, mean) +
                                      0.3f * floor_distance(b.center, in.room.center);
                           }),
-                          0.3f);
+                          p.middle_tau);
     }
     default:
         return {};

@@ -1,0 +1,40 @@
+#pragma once
+// Every number the offline agent's scoring uses, in one place: how much each relation kind counts and
+// how sharply each measurement separates candidates. The defaults were tuned on the dev split (per
+// relation kind, never per query); a JSON object with any subset of the fields overrides them, which
+// is how `seeground eval --agent-options FILE` explores alternatives.
+#include "language/query_structure.h"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <string>
+
+namespace sg {
+
+struct ScoringParams {
+    float label_weight = 2.0f;             // per unit of label-match score (1.0 exact ... 0.55 related)
+    std::map<RelationKind, float> weights; // relation kind -> weight; missing kinds use default_weight
+    float default_weight = 0.7f;
+
+    float near_tau = 0.4f;      // metres: how fast "next to" fades with the gap
+    float centre_share = 0.25f; // share of centre distance added to the gap for "next to"
+    float far_tau = 1.0f;       // metres, "farthest"
+    float side_tau = 0.15f;     // metres of sideways / depth offset for "left of X", "in front of X"
+    float side_near_tau = 1.0f; // metres: "left of X" also wants to be near X
+    float bearing_tau = 0.15f;  // radians, "the one on the left"
+    float depth_tau = 0.5f;     // metres, "the front one"
+    float size_tau = 0.3f;      // log-volume, "the big one"
+    float height_tau = 0.1f;    // metres, "the tall one"
+    float level_tau = 0.2f;     // metres, "the top one"
+    float corner_tau = 0.4f, wall_tau = 0.3f, room_centre_tau = 0.5f, middle_tau = 0.3f;
+    float anchor_margin = 0.12f; // anchors: labels within this of the best label score count
+
+    ScoringParams();
+    [[nodiscard]] float weight(RelationKind kind) const;
+    [[nodiscard]] nlohmann::json to_json() const;
+    // Defaults, with the fields present in `overrides` replaced; unknown fields throw sg::Error.
+    static ScoringParams from_json(const nlohmann::json& overrides);
+};
+
+} // namespace sg
