@@ -1,5 +1,6 @@
 #include "agent_args.h"
 
+#include "agent/offline_agent.h"
 #include "agent/vlm_agent.h"
 #include "util/error.h"
 
@@ -72,8 +73,9 @@ std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path
 
 std::unique_ptr<Agent> make_agent_from_args(const Args& a, const std::filesystem::path& out_dir) {
     const std::string name = a.get_or("agent", "offline");
+    if (name == "offline") return std::make_unique<OfflineAgent>();
     if (name == "vlm") return make_vlm_agent(a, out_dir);
-    throw Error("--agent", "agent '" + name + "' is not built into this binary yet (available: vlm)");
+    throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
 }
 
 } // namespace sg::app

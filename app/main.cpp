@@ -21,6 +21,8 @@ const Command kCommands[] = {
      "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
     {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
+    {"eval", sg::app::cmd_eval,
+     "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
     {"synth", sg::app::cmd_synth,
      "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
     {"sheet", sg::app::cmd_sheet, "SCENE... -o sheet.png       one captioned view per scene"},
