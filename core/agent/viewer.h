@@ -1,0 +1,40 @@
+#pragma once
+// Where the speaker stands. View-dependent words ("left", "behind") are judged in this frame: by
+// default the query-aligned camera the engine rendered from (the paper's viewpoint: from the room
+// centre towards the anchor); "with your back to the door" moves the viewer to the door instead.
+#include "language/query_structure.h"
+#include "scene/scene.h"
+#include "view/camera.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace sg {
+
+struct ViewerFrame {
+    glm::vec3 eye{0.0f};
+    glm::vec3 right{1.0f, 0.0f, 0.0f};   // horizontal
+    glm::vec3 forward{0.0f, 1.0f, 0.0f}; // horizontal
+    std::string source;                  // "engine camera", "standing at door", ...
+
+    static ViewerFrame from_camera(const Camera& camera, std::string source);
+    // Viewer at `position`, looking horizontally towards `look_at`.
+    static ViewerFrame standing_at(const glm::vec3& position, const glm::vec3& look_at, std::string source);
+
+    // Signed sideways offset (metres, + to the right) and depth (metres along the view) of a point.
+    [[nodiscard]] float lateral(const glm::vec3& p) const { return glm::dot(p - eye, right); }
+    [[nodiscard]] float depth(const glm::vec3& p) const { return glm::dot(p - eye, forward); }
+    // Bearing in radians, + to the right: what "further left in the picture" means.
+    [[nodiscard]] float bearing(const glm::vec3& p) const;
+};
+
+// The frame the query's view words are judged in. No viewpoint: the engine's camera. Facing X: the
+// query-aligned camera towards X (what the engine renders when X is the anchor). Standing at Y: at Y,
+// facing X when one is named, else the room centre. A viewpoint of the target's own class ("facing the
+// couches, the one on the left") faces the candidates' centroid.
+ViewerFrame viewer_for(const QueryStructure& query, const Scene& scene,
+                       const std::vector<std::string>& labels, const std::vector<const Object*>& candidates,
+                       const Camera& engine_camera);
+
+} // namespace sg

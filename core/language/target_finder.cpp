@@ -1,0 +1,165 @@
+// Which mention is the target. Usually the first object named, but not the one after "facing" /
+// "looking at" (the viewpoint), not one that a relation word introduces ("next to the bed is the
+// nightstand"), and "it is the X" / "choose the X" point at X even when it comes later.
+#include "language/parse_state.h"
+
+#include <set>
+
+namespace sg {
+
+namespace {
+// Does a relation word introduce mention m ("next to [the bed]")? Then m is an anchor.
+bool is_introduced_anchor(const ParseState& st, int m) {
+    for (const auto& t : st.triggers) {
+        if (t.arity != Arity::Binary || t.end > st.mentions[size_t(m)].begin) continue;
+        if (anchor_after(st, t.end) != m) continue;
+        // "the closest chair to the door": the chair is what is closest, the door the anchor.
+        // "the nearest chair" alone: the chair is still the subject.
+        const std::string& last = st.word(t.end - 1);
+        const bool superlative_subject =
+            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) && last != "to" &&
+            last != "from" && last != "of";
+        if (!superlative_subject) return true;
+    }
+    return false;
+}
+
+// "it is the X", "select the X", "the correct X": the mention the marker points at, or -1.
+// "there is a shirt on top of [this chair]": the demonstrative names the target wherever it stands.
+int demonstrative_mention(const ParseState& st) {
+    for (size_t i = 0; i + 1 < st.tokens.size(); ++i) {
+        const std::string& w = st.word(i);
+        if ((w != "this" && w != "these") || st.in_viewpoint[i] || i == 0 ||
+            st.tokens[i - 1].is_punctuation())
+            continue; // sentence-initial "this chair is ..." is the plain first mention anyway
+        for (size_t j = i + 1; j < st.tokens.size() && j < i + 4; ++j) {
+            const int m = st.mention_at(j);
+            if (m >= 0) {
+                if (st.is_object(st.mentions[size_t(m)]) && !st.is_viewpoint(m)) return m;
+                break;
+            }
+            if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0 || st.word(j) == "is") break;
+        }
+    }
+    return -1;
+}
+
+int marked_mention(const ParseState& st) {
+    static const std::set<std::string> kVerbs = {"select",   "choose", "pick",    "click",
+                                                 "find",     "locate", "correct", "want",
+                                                 "identify", "target", "selected"};
+    for (size_t i = 0; i < st.tokens.size(); ++i) {
+        if (st.in_viewpoint[i]) continue;
+        size_t start = 0;
+        const std::string& w = st.word(i);
+        if ((w == "it" || w == "this") && st.word(i + 1) == "is")
+            start = i + 2;
+        else if (w == "its" && (st.word(i + 1) == "the" || st.word(i + 1) == "a")) // "its the"
+            start = i + 1;
+        else if (w == "look" && st.word(i + 1) == "for")
+            start = i + 2;
+        else if (kVerbs.count(w))
+            start = i + 1;
+        else
+            continue;
+        for (size_t j = start; j < st.tokens.size() && j < start + 5; ++j) {
+            if (st.tokens[j].is_punctuation()) break;
+            const int m = st.mention_at(j);
+            if (m >= 0 && !st.is_viewpoint(m) && !st.mentions[size_t(m)].structural) return m;
+            // "it is the farthest end table": adjectives may stand between, relations may not.
+            if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary) {
+                const std::string& last = st.word(st.triggers[size_t(t)].end - 1);
+                if (!st.triggers[size_t(t)].superlative || last == "to" || last == "from" || last == "of")
+                    break;
+            }
+            const std::string& x = st.word(j);
+            if (x == "is" || x == "that" || x == "which") break;
+        }
+    }
+    return -1;
+}
+
+bool is_count_word(const std::string& w) {
+    return w == "two" || w == "three" || w == "four" || w == "five" || w == "six" || w == "several" ||
+           w == "multiple" || w == "many" || w == "2" || w == "3" || w == "4" || w == "5";
+}
+
+// "one" stands for an object named elsewhere: "one of the chairs", the thing faced, or the first object.
+int resolve_pronoun(const ParseState& st, int m, int fallback) {
+    const auto& p = st.mentions[size_t(m)];
+    if (st.word(p.end) == "of") {
+        const int next = anchor_after(st, p.end, 5);
+        if (next >= 0 && st.is_object(st.mentions[size_t(next)])) return next;
+    }
+    // "the desk with three computers under it, the one in the middle": the counted group.
+    for (int k = m - 1; k >= 0; --k) {
+        const auto& prev = st.mentions[size_t(k)];
+        if (!st.is_object(prev) || st.is_viewpoint(k)) continue;
+        const std::string& w = prev.begin > 0 ? st.word(prev.begin - 1) : std::string();
+        const std::string& w2 = prev.begin > 1 ? st.word(prev.begin - 2) : std::string();
+        if (is_count_word(w) || is_count_word(w2)) return k;
+    }
+    // "there are five pillows, select the one in front": an object named before it, not the one faced.
+    if (fallback >= 0 && st.mentions[size_t(fallback)].end <= p.begin) return fallback;
+    if (st.viewpoint_mention >= 0) return st.viewpoint_mention;
+    return fallback;
+}
+} // namespace
+
+namespace {
+int pick_target(ParseState& st) {
+    int first_free = -1, first_object = -1;
+    for (size_t k = 0; k < st.mentions.size(); ++k) {
+        const auto& m = st.mentions[k];
+        if (!st.is_object(m) || st.is_viewpoint(int(k))) continue;
+        if (first_object < 0) first_object = int(k);
+        if (first_free < 0 && !is_introduced_anchor(st, int(k))) first_free = int(k);
+    }
+    const int fallback = first_free >= 0     ? first_free
+                         : first_object >= 0 ? first_object
+                                             : st.viewpoint_mention;
+
+    if (const int shown = demonstrative_mention(st); shown >= 0) {
+        st.target_reason = "named after 'this'";
+        return shown;
+    }
+    if (const int marked = marked_mention(st); marked >= 0) {
+        const int t = st.mentions[size_t(marked)].pronoun ? resolve_pronoun(st, marked, fallback) : marked;
+        st.target_reason = "named after '" + st.word(st.mentions[size_t(marked)].begin - 1) + "'";
+        if (t >= 0) return t;
+    }
+    // The first object or pronoun that no relation word introduces.
+    for (size_t k = 0; k < st.mentions.size(); ++k) {
+        const auto& m = st.mentions[k];
+        if (m.structural || st.is_viewpoint(int(k)) || is_introduced_anchor(st, int(k))) continue;
+        if (m.pronoun) {
+            const int t = resolve_pronoun(st, int(k), fallback);
+            st.target_reason = "'one' refers to " + (t >= 0 ? st.mentions[size_t(t)].text : "nothing");
+            if (t >= 0) return t;
+            continue;
+        }
+        st.target_reason = "first object named";
+        return int(k);
+    }
+    st.target_reason = fallback < 0                       ? "no object named"
+                       : fallback == st.viewpoint_mention ? "only the viewed object is named"
+                                                          : "first object named";
+    return fallback;
+}
+} // namespace
+
+void choose_target(ParseState& st) {
+    st.target_mention = pick_target(st);
+    if (st.target_mention < 0 || st.names_scene_object(st.mentions[size_t(st.target_mention)])) return;
+    // The phrase names nothing in this scene: the next object that does is the better guess.
+    for (size_t k = 0; k < st.mentions.size(); ++k)
+        if (st.is_object(st.mentions[k]) && !st.is_viewpoint(int(k)) &&
+            st.names_scene_object(st.mentions[k])) {
+            st.target_reason =
+                "'" + st.mentions[size_t(st.target_mention)].text + "' names nothing here; next object named";
+            st.target_mention = int(k);
+            return;
+        }
+}
+
+} // namespace sg
