@@ -1,6 +1,7 @@
 // The GL renderer: points, meshes and layout boxes into an offscreen framebuffer with a colour and a
 // float view-depth attachment, read back to the CPU. Same code on an OSMesa or a GLFW context.
 #include "render/box_geometry.h"
+#include "render/gl_backend.h"
 #include "render/gl_program.h"
 #include "render/osmesa_context.h"
 #include "render/renderer.h"
@@ -95,7 +96,7 @@ class GlRenderer final : public Renderer {
         auto& g = gl();
         RenderResult result;
         result.camera = camera;
-        result.mode = resolve_mode(scene, options.mode);
+        result.mode = resolve_render_mode(scene, options.mode);
         const Box bounds = scene.bounds();
         const bool cut = options.ceiling_cut && result.mode != RenderMode::Boxes;
         result.clip_z = cut ? bounds.max().z - options.ceiling_cut_m : std::numeric_limits<float>::infinity();
@@ -135,17 +136,6 @@ class GlRenderer final : public Renderer {
     void activate() {
         if (owned_) owned_->make_current();
         set_current_gl(owned_ ? &owned_->table() : &table_);
-    }
-
-    static RenderMode resolve_mode(const Scene& s, RenderMode m) {
-        const bool has_mesh = s.mesh && !s.mesh->empty();
-        if (m == RenderMode::Auto)
-            return has_mesh ? RenderMode::Mesh : !s.points.empty() ? RenderMode::Points : RenderMode::Boxes;
-        if (m == RenderMode::Mesh && !has_mesh)
-            throw Error(s.source.empty() ? s.name : s.source, "has no mesh to render (try --mode points)");
-        if (m == RenderMode::Points && s.points.empty())
-            throw Error(s.source.empty() ? s.name : s.source, "has no points to render (try --mode boxes)");
-        return m;
     }
 
     void upload_if_needed(const Scene& s) {
@@ -278,9 +268,7 @@ class GlRenderer final : public Renderer {
 
 } // namespace
 
-std::unique_ptr<Renderer> make_renderer(const std::string& backend) {
-    if (backend != "auto" && backend != "osmesa")
-        throw Error("--backend", "unknown renderer backend '" + backend + "' (expected auto or osmesa)");
+std::unique_ptr<Renderer> make_osmesa_renderer() {
     auto ctx = std::make_unique<OsmesaContext>();
     GlTable t = ctx->table();
     return std::make_unique<GlRenderer>(std::move(ctx), t);

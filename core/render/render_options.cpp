@@ -29,6 +29,17 @@ std::string to_string(RenderMode mode) {
     return "auto";
 }
 
+RenderMode resolve_render_mode(const Scene& s, RenderMode m) {
+    const bool has_mesh = s.mesh && !s.mesh->empty();
+    if (m == RenderMode::Auto)
+        return has_mesh ? RenderMode::Mesh : !s.points.empty() ? RenderMode::Points : RenderMode::Boxes;
+    if (m == RenderMode::Mesh && !has_mesh)
+        throw Error(s.source.empty() ? s.name : s.source, "has no mesh to render (try --mode points)");
+    if (m == RenderMode::Points && s.points.empty())
+        throw Error(s.source.empty() ? s.name : s.source, "has no points to render (try --mode boxes)");
+    return m;
+}
+
 Rgb8 label_color(const std::string& label) {
     // FNV-1a of the label picks a hue; saturation and value stay in a pleasant, readable band.
     uint32_t h = 2166136261u;

@@ -14,6 +14,9 @@ namespace sg {
 enum class RenderMode { Auto, Points, Mesh, Boxes };
 RenderMode parse_render_mode(const std::string& name); // auto | points | mesh | boxes
 std::string to_string(RenderMode mode);
+// What a backend draws for `mode` (Auto: mesh if present, else points, else boxes); throws sg::Error when
+// the scene lacks the geometry asked for.
+RenderMode resolve_render_mode(const Scene& scene, RenderMode mode);
 
 struct RenderOptions {
     RenderMode mode = RenderMode::Auto; // Auto: mesh if present, else points, else boxes
