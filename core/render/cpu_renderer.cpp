@@ -1,0 +1,171 @@
+// The "cpu" backend: same inputs and outputs as the GL backend (core/render/gl_renderer.cpp). Each frame
+// is a few parallel passes on a persistent thread pool: prepare the primitives (project, clip, sort into
+// bands of rows), then draw every band start to end on one thread, straight into the result's arrays.
+#include "render/cpu_renderer.h"
+
+#include "render/box_geometry.h"
+#include "render/cpu_lines.h"
+#include "render/cpu_triangles.h"
+
+#include <limits>
+
+namespace sg {
+
+namespace {
+
+class CpuRenderer final : public Renderer {
+  public:
+    explicit CpuRenderer(const CpuRendererOptions& o) : pool_(o.threads) {
+        points_.strategy = o.point_strategy;
+    }
+
+    [[nodiscard]] std::string backend() const override { return "cpu"; }
+
+    RenderResult render(const Scene& scene, const Camera& camera, const RenderOptions& options) override {
+        RenderResult result;
+        result.camera = camera;
+        result.mode = resolve_render_mode(scene, options.mode);
+        const bool cut = options.ceiling_cut && result.mode != RenderMode::Boxes;
+        result.clip_z = cut ? top_z(scene) - options.ceiling_cut_m : std::numeric_limits<float>::infinity();
+
+        const int w = camera.width, h = camera.height;
+        result.color = ImageRgb(w, h, 0); // every pixel is written by its band
+        result.depth.width = w;
+        result.depth.height = h;
+        result.depth.meters.assign(size_t(w) * h, 0.0f);
+        cpu::Frame f;
+        f.width = w;
+        f.height = h;
+        f.color = result.color.pixels.data();
+        f.depth = f.test = result.depth.meters.data();
+        f.background = options.background;
+
+        const glm::mat4 view = camera.view(), proj = camera.projection();
+        const float clip = cut ? result.clip_z : 1e30f;
+        faces_ = {};
+        edges_ = {};
+        switch (result.mode) {
+        case RenderMode::Points:
+            points_.prepare(scene.points, point_params(camera, view, proj, options, clip), f, pool_);
+            break;
+        case RenderMode::Mesh: {
+            const Mesh& m = *scene.mesh;
+            triangles_.prepare(
+                {m.positions.data(), m.colors.data(), m.positions.size(), m.faces.data(), m.faces.size()},
+                triangle_params(camera, view, proj, options, clip, false), f, pool_);
+            break;
+        }
+        default:
+            // Faces are tested with polygon offset (so their own edges win) but report their true depth,
+            // so the tested depth lives in a buffer of its own.
+            test_.assign(size_t(w) * h, 0.0f);
+            f.test = test_.data();
+            faces_ = box_faces(scene.objects);
+            triangles_.prepare({faces_.positions.data(), faces_.colors.data(), faces_.positions.size(),
+                                nullptr, faces_.positions.size() / 3},
+                               triangle_params(camera, view, proj, options, 1e30f, true), f, pool_);
+            if (options.box_wireframe) {
+                edges_ = box_edges(scene.objects);
+                lines_.prepare(edges_.positions.data(), edges_.colors.data(), edges_.positions.size(),
+                               line_params(camera, view, proj, options), f);
+            }
+            break;
+        }
+
+        const RenderMode mode = result.mode;
+        const bool edges = !edges_.positions.empty();
+        pool_.parallel_for(size_t(f.bands()), [&](size_t i) {
+            thread_local std::vector<uint32_t> rgb; // per thread, so it stays in that core's cache
+            const int b = int(i);
+            const cpu::Band band = cpu::begin_band(f, b, rgb);
+            if (mode == RenderMode::Points) {
+                points_.draw_band(b, band);
+            } else {
+                triangles_.draw_band(b, band);
+                if (edges) lines_.draw_band(b, band);
+            }
+            cpu::end_band(f, band);
+        });
+        return result;
+    }
+
+  private:
+    // Scene::bounds().max().z, on all threads: a serial scan of 1M points costs ~1 ms a frame.
+    float top_z(const Scene& s) {
+        const glm::vec3* pts[2] = {s.points.positions.data(), s.mesh ? s.mesh->positions.data() : nullptr};
+        const size_t counts[2] = {s.points.size(), s.mesh ? s.mesh->positions.size() : 0};
+        if (counts[0] + counts[1] == 0) return s.bounds().max().z; // boxes only
+        constexpr size_t kChunks = 16;
+        float top[2][kChunks];
+        pool_.parallel_for(2 * kChunks, [&](size_t task) {
+            const size_t a = task / kChunks, c = task % kChunks, n = counts[a];
+            float m = -std::numeric_limits<float>::max();
+            for (size_t i = n * c / kChunks, end = n * (c + 1) / kChunks; i < end; ++i)
+                m = std::max(m, pts[a][i].z);
+            top[a][c] = m;
+        });
+        float m = -std::numeric_limits<float>::max();
+        for (const auto& arr : top)
+            for (float v : arr)
+                m = std::max(m, v);
+        return m;
+    }
+
+    static cpu::PointParams point_params(const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
+                                         const RenderOptions& o, float clip) {
+        cpu::PointParams p;
+        p.view = view;
+        p.p00 = proj[0][0];
+        p.p11 = proj[1][1];
+        p.near_plane = cam.near_plane;
+        p.far_plane = cam.far_plane;
+        p.size_px = o.point_px;
+        p.world_radius = o.point_radius_m;
+        p.focal_px = cam.focal_px();
+        p.clip_z = clip;
+        p.texture = o.texture;
+        return p;
+    }
+
+    static cpu::TriangleParams triangle_params(const Camera& cam, const glm::mat4& view,
+                                               const glm::mat4& proj, const RenderOptions& o, float clip,
+                                               bool offset) {
+        cpu::TriangleParams p;
+        p.view = view;
+        p.p00 = proj[0][0];
+        p.p11 = proj[1][1];
+        p.near_plane = cam.near_plane;
+        p.far_plane = cam.far_plane;
+        p.clip_z = clip;
+        p.texture = o.texture;
+        p.polygon_offset = offset;
+        return p;
+    }
+
+    static cpu::LineParams line_params(const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
+                                       const RenderOptions& o) {
+        cpu::LineParams p;
+        p.view = view;
+        p.p00 = proj[0][0];
+        p.p11 = proj[1][1];
+        p.near_plane = cam.near_plane;
+        p.far_plane = cam.far_plane;
+        p.texture = o.texture;
+        return p;
+    }
+
+    ThreadPool pool_;
+    cpu::PointSplatter points_;
+    cpu::TriangleRaster triangles_;
+    cpu::LineRaster lines_;
+    ColoredVertices faces_, edges_; // box geometry of the frame being drawn
+    std::vector<float> test_;
+};
+
+} // namespace
+
+std::unique_ptr<Renderer> make_cpu_renderer(const CpuRendererOptions& options) {
+    return std::make_unique<CpuRenderer>(options);
+}
+
+} // namespace sg

@@ -1,0 +1,19 @@
+#pragma once
+// The CPU backend ("cpu"): points, meshes and layout boxes rasterised on all cores without GL.
+// make_renderer("cpu") gives the defaults; this header is for benchmarks and tests that pick the
+// thread count or the point work split.
+#include "render/cpu_points.h"
+#include "render/renderer.h"
+
+#include <memory>
+
+namespace sg {
+
+struct CpuRendererOptions {
+    unsigned threads = 0; // 0: one per hardware thread
+    cpu::PointStrategy point_strategy = cpu::PointStrategy::Bands;
+};
+
+std::unique_ptr<Renderer> make_cpu_renderer(const CpuRendererOptions& options = {});
+
+} // namespace sg
