@@ -26,7 +26,7 @@ update-golden: build
 	@SG_UPDATE_GOLDEN=1 ./$(BUILD)/seeground_tests "[snapshot]"
 
 bench: build
-	@./$(BUILD)/seeground_bench
+	@bench/run_bench.sh $(BUILD)/seeground_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log out

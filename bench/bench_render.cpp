@@ -1,13 +1,21 @@
 // Rendering and loading benchmarks (issue [perf] sets the targets; no timing lives in the tests).
-// 1000 x 1000 colour + depth, 3-pixel splats, scenes of N random points on the surfaces of a room.
+// 1000 x 1000 colour + depth, 3-pixel splats, scenes of N random points on the surfaces of a room;
+// a ScanNet-size mesh (the room tessellated to 300k faces); the room's layout boxes. Every render is
+// timed on each backend: "osmesa" (GL on llvmpipe), "cpu" (the default CPU split), and CPU variants
+// that document the design choices ("cpu-chunks": per-thread frame buffers merged, "cpu-1t": one thread).
+// bench/run_bench.sh turns a run into the table of bench/RESULTS.md.
+#include "render/cpu_renderer.h"
 #include "render/renderer.h"
 #include "scene/io.h"
 #include "scene/procedural.h"
+#include "scene/procedural_mesh.h"
 #include "view/strategy.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 
 using namespace sg;
 
@@ -27,29 +35,97 @@ Camera bench_camera(const Scene& s) {
     return query_aligned_camera(s.bounds(), s.bounds().center, s.find(1)->box.center, ViewOptions{});
 }
 
-void BM_RenderPoints(benchmark::State& state) {
-    const Scene s = room_with_points(size_t(state.range(0)));
-    auto r = make_renderer();
+std::unique_ptr<Renderer> make_backend(const std::string& name) {
+    CpuRendererOptions o;
+    if (name == "cpu-chunks") o.point_strategy = cpu::PointStrategy::ChunkBuffers;
+    if (name == "cpu-1t") o.threads = 1;
+    if (name.starts_with("cpu")) return make_cpu_renderer(o);
+    return make_renderer(name);
+}
+
+// Scenes are built once per process: the 1M-point room takes longer to make than to render.
+const Scene& cached(const std::string& key, Scene (*make)(size_t), size_t n) {
+    static std::map<std::string, Scene> scenes;
+    auto it = scenes.find(key);
+    if (it == scenes.end()) it = scenes.emplace(key, make(n)).first;
+    return it->second;
+}
+
+void render_loop(benchmark::State& state, const Scene& s, const std::string& backend, RenderMode mode) {
+    auto r = make_backend(backend);
     const Camera cam = bench_camera(s);
     RenderOptions o;
-    o.mode = RenderMode::Points;
+    o.mode = mode;
     r->render(s, cam, o); // upload once, as an evaluation over one scene does
-    for (auto _ : state) benchmark::DoNotOptimize(r->render(s, cam, o));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(r->render(s, cam, o));
+}
+
+void BM_Points(benchmark::State& state, std::string backend, size_t n) {
+    const Scene& s = cached("points" + std::to_string(n), room_with_points, n);
+    render_loop(state, s, backend, RenderMode::Points);
     state.counters["points"] = double(s.points.size());
 }
-BENCHMARK(BM_RenderPoints)->Arg(40000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Mesh(benchmark::State& state, std::string backend) {
+    const Scene& s = cached("mesh", make_tessellated_room, 300000);
+    render_loop(state, s, backend, RenderMode::Mesh);
+    state.counters["vertices"] = double(s.mesh->positions.size());
+    state.counters["faces"] = double(s.mesh->faces.size());
+}
+
+Scene boxes_only(size_t) {
+    Scene s = make_procedural_room();
+    s.points = {};
+    s.mesh.reset();
+    return s;
+}
+
+void BM_Boxes(benchmark::State& state, std::string backend) {
+    render_loop(state, cached("boxes", boxes_only, 0), backend, RenderMode::Boxes);
+}
 
 void BM_LoadPly200k(benchmark::State& state) {
-    const Scene s = room_with_points(200000);
+    const Scene& s = cached("points200000", room_with_points, 200000);
     const auto path = std::filesystem::temp_directory_path() / "sg_bench_200k.ply";
     PlyContent c;
     c.positions = s.points.positions;
     c.colors = s.points.colors;
     write_ply(path, c);
-    for (auto _ : state) benchmark::DoNotOptimize(read_ply(path));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(read_ply(path));
     std::filesystem::remove(path);
 }
-BENCHMARK(BM_LoadPly200k)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Wall time in milliseconds (what a caller waits for, threads included), with min and max over the
+// repetitions next to the mean and median that --benchmark_repetitions reports.
+void timed(benchmark::internal::Benchmark* b) {
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+    b->ComputeStatistics("min",
+                         [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+    b->ComputeStatistics("max",
+                         [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+}
+
+void register_all() {
+    for (const char* b : {"osmesa", "cpu", "cpu-chunks", "cpu-1t"})
+        for (size_t n : {40000, 200000, 1000000})
+            timed(benchmark::RegisterBenchmark(("points/" + std::string(b) + "/" + std::to_string(n)).c_str(),
+                                               BM_Points, std::string(b), n));
+    for (const char* b : {"osmesa", "cpu", "cpu-1t"}) {
+        timed(benchmark::RegisterBenchmark(("mesh_scannet/" + std::string(b)).c_str(), BM_Mesh,
+                                           std::string(b)));
+        timed(benchmark::RegisterBenchmark(("boxes/" + std::string(b)).c_str(), BM_Boxes, std::string(b)));
+    }
+    timed(benchmark::RegisterBenchmark("load_ply/200000", BM_LoadPly200k));
+}
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
