@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace sg;
 
@@ -229,6 +230,24 @@ TEST_CASE("cpu splats: a pixel is covered when its centre is in the disc, ties g
         CHECK((p[0] == 255 && p[2] == 0)); // the first of two equal depths stays, as with GL_LESS
         CHECK(r.depth.at(int(c.x), int(c.y)) == Approx(2.0f));
     }
+}
+
+TEST_CASE("backends by name: auto picks cpu, osmesa stays available, the environment can override",
+          "[render][cpu]") {
+    CHECK(make_renderer("cpu")->backend() == "cpu");
+    CHECK(make_renderer("osmesa")->backend() == "osmesa");
+    const char* before = std::getenv("SG_RENDER_BACKEND");
+    const std::string saved = before ? before : "";
+    unsetenv("SG_RENDER_BACKEND");
+    CHECK(make_renderer()->backend() == "cpu");
+    setenv("SG_RENDER_BACKEND", "osmesa", 1);
+    CHECK(make_renderer("auto")->backend() == "osmesa");
+    CHECK(make_renderer("cpu")->backend() == "cpu"); // a name asked for is not overridden
+    if (before)
+        setenv("SG_RENDER_BACKEND", saved.c_str(), 1);
+    else
+        unsetenv("SG_RENDER_BACKEND");
+    CHECK_THROWS_WITH(make_renderer("vulkan"), Catch::Contains("expected auto, cpu or osmesa"));
 }
 
 TEST_CASE("cpu backend reports missing geometry like GL", "[render][cpu][errors]") {

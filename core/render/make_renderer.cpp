@@ -3,12 +3,20 @@
 #include "render/gl_backend.h"
 #include "util/error.h"
 
+#include <cstdlib>
+
 namespace sg {
 
 std::unique_ptr<Renderer> make_renderer(const std::string& backend) {
-    if (backend == "cpu") return make_cpu_renderer();
-    if (backend == "auto" || backend == "osmesa") return make_osmesa_renderer();
-    throw Error("--backend", "unknown renderer backend '" + backend + "' (expected auto, cpu or osmesa)");
+    std::string name = backend, origin = "--backend";
+    if (name == "auto")
+        if (const char* env = std::getenv("SG_RENDER_BACKEND"); env && *env) {
+            name = env;
+            origin = "SG_RENDER_BACKEND";
+        }
+    if (name == "auto" || name == "cpu") return make_cpu_renderer();
+    if (name == "osmesa") return make_osmesa_renderer();
+    throw Error(origin, "unknown renderer backend '" + name + "' (expected auto, cpu or osmesa)");
 }
 
 } // namespace sg

@@ -1,6 +1,12 @@
 #pragma once
-// The renderer interface: one scene + one camera -> colour and depth. Backends are chosen by name
-// ("osmesa" headless GL, "gl" for a context the caller made current, "auto" tries them in order).
+// The renderer interface: one scene + one camera -> colour and depth. Backends are chosen by name:
+//   "cpu"    the CPU rasteriser (render/cpu_renderer.h): every core, no GL, no context;
+//   "osmesa" GL on an offscreen OSMesa context owned by the renderer (Mesa's llvmpipe, no X server);
+//   "gl"     GL on a context the caller made current (the GUI's window): make_renderer_on_current_context;
+//   "auto"   $SG_RENDER_BACKEND when set, else "cpu". The chain was chosen by measurement: on the 2-core
+//            reference machine cpu beats osmesa for points at every size, meshes and boxes
+//            (bench/RESULTS.md), and its images agree with GL's within the snapshot tolerance
+//            (tests/test_cpu_renderer.cpp). cpu needs nothing at run time, so nothing follows it.
 #include "render/image.h"
 #include "scene/scene.h"
 #include "view/camera.h"
@@ -46,7 +52,7 @@ class Renderer {
 
 using GetProcAddress = std::function<void*(const char*)>;
 
-// "auto" | "osmesa": an offscreen OSMesa context owned by the renderer (no X server needed).
+// "auto" | "cpu" | "osmesa" (see the top of this file); throws sg::Error for any other name.
 std::unique_ptr<Renderer> make_renderer(const std::string& backend = "auto");
 // A renderer on the caller's current GL context (the GUI's GLFW window).
 std::unique_ptr<Renderer> make_renderer_on_current_context(const GetProcAddress& get_proc);
