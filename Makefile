@@ -30,7 +30,7 @@ screenshots: build
 	@bash scripts/make-screenshots.sh
 
 bench: build
-	@./$(BUILD)/seeground_bench
+	@bench/run_bench.sh $(BUILD)/seeground_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log out
