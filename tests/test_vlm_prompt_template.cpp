@@ -38,6 +38,6 @@ TEST_CASE("the shipped prompts load with the agent's placeholders", "[vlm][promp
     CHECK(choose.has_section("correction"));
     CHECK_THAT(choose.fill("user", {{"query", "q"}, {"spatial_text", "ST"}, {"marker_ids", "1, 2"}}),
                Contains("Predicted ID") && Contains("ST") && Contains("1, 2"));
-    // An override folder is honoured and checked like the default one.
+    // The agent passes its own placeholder set: anything beyond it is refused.
     CHECK_THROWS_WITH(PromptTemplate::load(dir / "choose.txt", {"query"}), Contains("choose.txt"));
 }

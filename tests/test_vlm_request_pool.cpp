@@ -19,7 +19,7 @@ ChatConfig config_for(const TestServer& server) {
 }
 } // namespace
 
-TEST_CASE("request pool: requests really overlap / never beyond the limit", "[vlm][pool]") {
+TEST_CASE("request pool: requests really overlap but never beyond the limit", "[vlm][pool]") {
     TestServer* self = nullptr;
     TestServer server([&self](const httplib::Request& req, auto& res, int) {
         self->wait(150ms);
@@ -46,7 +46,7 @@ TEST_CASE("request pool: requests really overlap / never beyond the limit", "[vl
     CHECK(elapsed < 8 * 150.0 * 0.6);
 }
 
-TEST_CASE("request pool: a per-endpoint limit holds one endpoint back / not the others", "[vlm][pool]") {
+TEST_CASE("request pool: a per-endpoint limit holds back one endpoint but not the others", "[vlm][pool]") {
     TestServer* a_self = nullptr;
     TestServer* b_self = nullptr;
     TestServer a([&a_self](const auto&, auto& res, int) {
@@ -75,7 +75,7 @@ TEST_CASE("request pool: a per-endpoint limit holds one endpoint back / not the 
     CHECK(b.count() == 4);
 }
 
-TEST_CASE("request pool: exceptions travel through the future - queued work finishes on destruction",
+TEST_CASE("request pool: exceptions travel through the future and queued work finishes on destruction",
           "[vlm][pool]") {
     std::atomic<int> done{0};
     std::future<int> failing;

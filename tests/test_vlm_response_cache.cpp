@@ -32,7 +32,7 @@ ChatRequest request_with_image(uint8_t fill) {
 
 } // namespace
 
-TEST_CASE("cache key: every ingredient matters / the API key does not enter", "[vlm][cache]") {
+TEST_CASE("cache key: every ingredient matters but the API key stays out", "[vlm][cache]") {
     ::setenv("SEEGROUND_API_KEY", kSentinelKey, 1);
     ChatConfig c;
     c.model = "m";
@@ -91,7 +91,8 @@ TEST_CASE("cache: a second run sends nothing and answers the same", "[vlm][cache
     ::unsetenv("SEEGROUND_API_KEY");
 }
 
-TEST_CASE("cache: a replay miss is an error naming the key - a replay hit needs no server", "[vlm][cache]") {
+TEST_CASE("cache: a replay miss is an error naming the key and a replay hit needs no server",
+          "[vlm][cache]") {
     TempDir dir("replay");
     ChatConfig c;
     c.base_url = "http://127.0.0.1:" + std::to_string(sgtest::unused_port()) + "/v1";

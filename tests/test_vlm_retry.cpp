@@ -4,7 +4,7 @@
 
 using namespace sg;
 
-TEST_CASE("retry policy: statuses / Retry-After and backoff", "[vlm][retry]") {
+TEST_CASE("retry policy: statuses and Retry-After and backoff", "[vlm][retry]") {
     CHECK(retryable_http_status(429));
     CHECK(retryable_http_status(500));
     CHECK(retryable_http_status(503));

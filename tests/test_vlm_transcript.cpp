@@ -18,7 +18,7 @@ std::vector<nlohmann::json> read_lines(const std::filesystem::path& path) {
 }
 } // namespace
 
-TEST_CASE("transcript: one line per exchange / images stored once by hash", "[vlm][transcript]") {
+TEST_CASE("transcript: one line per exchange with images stored once by hash", "[vlm][transcript]") {
     TempDir dir("transcript");
     auto image = std::make_shared<const EncodedImage>(encode_prompt_image(ImageRgb(6, 4, 77), {}));
     ChatRequest request{{ChatMessage::text("system", "s"), ChatMessage::text("user", "pick one")}};
