@@ -26,9 +26,7 @@ TEST_CASE("chat client: 429 waits for Retry-After up to the cap", "[vlm][client]
         res.set_content(completion("ok"), "application/json");
     });
     auto config = fast_config(server);
-    config.retry_after_max_ms = 300;
     config.max_attempts = 2;
-
     config.retry_after_max_ms = 5000;
     ChatClient honouring(config);
     const auto r = honouring.complete(text_request("a"));

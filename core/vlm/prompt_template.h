@@ -32,7 +32,7 @@ class PromptTemplate {
     std::map<std::string, std::string> sections_;
 };
 
-// Placeholder names used in text, in order of first use.
+// The placeholder names a text uses.
 std::set<std::string> placeholders_in(const std::string& text);
 
 } // namespace sg
