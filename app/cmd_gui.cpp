@@ -45,9 +45,12 @@ std::unique_ptr<Agent> make_agent(const ui::AgentSettings& s, const std::filesys
         }
     };
     if (s.name == "vlm") {
-        add("endpoint", s.endpoint);
+        add("vlm-url", s.endpoint);
         add("model", s.model);
         add("api-key-env", s.api_key_env);
+        // A rerun of a case costs nothing when its answer is cached; "replay" guarantees no request at all.
+        if (s.cache == "off" && kAgentOptionNames.count("no-cache")) argv.push_back("--no-cache");
+        if (s.cache == "replay" && kAgentOptionNames.count("replay")) argv.push_back("--replay");
     }
     return make_agent_from_args(Args(argv, kFlagNames), out);
 }

@@ -14,9 +14,10 @@ namespace sg::ui {
 // What the Query panel lets a user choose about the agent.
 struct AgentSettings {
     std::string name = "offline"; // offline | vlm (made by the app) | replay (a recorded answer)
-    std::string endpoint = "http://localhost:8000/v1";
-    std::string model = "Qwen/Qwen2-VL-72B-Instruct";
-    std::string api_key_env = "OPENAI_API_KEY"; // the variable's name: the key itself never enters the UI
+    std::string endpoint = "http://127.0.0.1:8000/v1"; // vLLM's default; Ollama: http://127.0.0.1:11434/v1
+    std::string model = "Qwen2-VL-72B-Instruct";
+    std::string api_key_env = "SEEGROUND_API_KEY"; // the variable's name: the key itself never enters the UI
+    std::string cache = "normal";                  // normal | off | replay (answers from the cache only)
 };
 
 // Called on a worker thread; throws sg::Error when the agent cannot be made (shown to the user).

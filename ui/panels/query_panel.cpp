@@ -90,6 +90,11 @@ void agent_settings(AppState& app) {
         help_marker(
             "The name of the environment variable holding the API key. The key itself is never shown, "
             "stored or logged by the inspector.");
+        int cache = a.cache == "off" ? 1 : a.cache == "replay" ? 2 : 0;
+        if (ImGui::Combo("cache", &cache, "normal\0off\0replay only\0"))
+            a.cache = cache == 1 ? "off" : cache == 2 ? "replay" : "normal";
+        help_marker("normal: answers are cached, so a rerun is free and identical.\n"
+                    "replay only: answers come from the cache and no request is sent.");
     } else if (a.name == "replay") {
         RecordedAnswer& r = app.form.replay;
         ImGui::InputText("target", &r.target);
