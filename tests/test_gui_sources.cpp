@@ -42,6 +42,9 @@ TEST_CASE("the default scene is the first shipped folder with queries, else the 
     fs::create_directories(data / "scenes" / "a_room"); // no queries.jsonl: not a shipped scene
     std::ofstream(data / "scenes" / "b_room" / "queries.jsonl") << "";
     CHECK(default_scene_path(data) == (data / "scenes" / "b_room").string());
+    // The shipped set's index decides, as it does for seeground demo.
+    std::ofstream(data / "scenes" / "index.json") << R"({"scenes": [{"id": "a", "path": "a_room"}]})";
+    CHECK(default_scene_path(data) == (data / "scenes" / "a_room").string());
 }
 
 TEST_CASE("loading: the procedural room by name, and a missing path names itself") {

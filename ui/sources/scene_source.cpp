@@ -4,6 +4,8 @@
 #include "scene/procedural.h"
 #include "util/error.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <fstream>
 
@@ -35,7 +37,18 @@ LoadedScene load_scene_source(const std::string& path) {
 std::string default_scene_path(const fs::path& data_dir) {
     const fs::path scenes = data_dir / "scenes";
     std::error_code ec;
-    if (!data_dir.empty() && fs::is_directory(scenes, ec)) {
+    if (data_dir.empty()) return kProceduralPath;
+    try {
+        std::ifstream in(scenes / "index.json");
+        if (in) {
+            const auto index = nlohmann::json::parse(in);
+            const fs::path first = scenes / index.at("scenes").at(0).at("path").get<std::string>();
+            if (fs::is_directory(first, ec)) return first.string();
+        }
+    } catch (const std::exception&) {
+        // an unreadable index: fall back to the folders themselves
+    }
+    if (fs::is_directory(scenes, ec)) {
         std::vector<fs::path> dirs;
         for (const auto& e : fs::directory_iterator(scenes, ec))
             if (e.is_directory() && fs::exists(e.path() / "queries.jsonl")) dirs.push_back(e.path());

@@ -24,7 +24,8 @@ struct LoadedScene {
 // Throws sg::Error naming the path and the problem.
 LoadedScene load_scene_source(const std::string& path);
 
-// The first shipped scene folder (sorted by name) that has queries.jsonl; the procedural room otherwise.
+// What seeground demo opens: the first scene of data/scenes/index.json, else the first scene folder
+// (sorted by name) that has queries.jsonl, else the procedural room.
 std::string default_scene_path(const std::filesystem::path& data_dir);
 
 // A scene called scene_id: root/<id>, root/<id>.json, root/<id>.ply, or a root that is itself the
