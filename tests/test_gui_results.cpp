@@ -115,3 +115,19 @@ TEST_CASE("a corrupt tags file is an error naming it, not silently emptied") {
     const fs::path p = temp_file("x.jsonl.tags.json", R"({"version": 1, "tags": {"a": "Nope"}})");
     CHECK_THROWS_WITH(TagStore(p), Catch::Contains("x.jsonl.tags.json") && Catch::Contains("Nope"));
 }
+
+TEST_CASE("rows without split flags take them from the queries they were run from") {
+    auto rows = read_results_jsonl(temp_file(
+        "noflags.jsonl",
+        R"({"id": "q1", "scene_id": "s", "utterance": "u", "target_id": 1, "predicted_id": 1, "id_match": true})"
+        "\n"));
+    LabeledQuery q;
+    q.text.id = "q1";
+    q.truth.dataset = "synth";
+    q.truth.target_label = "lamp";
+    q.truth.easy = true;
+    q.truth.view_dep = false;
+    CHECK(fill_from_queries(rows, {q}) == 1);
+    CHECK(rows[0].splits() == std::vector<std::string>{"synth", "easy", "view-indep"});
+    CHECK(rows[0].target_label == "lamp");
+}

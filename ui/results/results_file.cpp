@@ -3,6 +3,7 @@
 #include "util/error.h"
 
 #include <fstream>
+#include <map>
 
 namespace sg::ui {
 
@@ -59,6 +60,26 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     r.unique = flag(j, "unique");
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     return r;
+}
+
+size_t fill_from_queries(std::vector<ResultRow>& rows, const std::vector<LabeledQuery>& queries) {
+    std::map<std::string, const LabeledQuery*> by_id;
+    for (const auto& q : queries)
+        by_id[q.text.id] = &q;
+    size_t filled = 0;
+    for (auto& r : rows) {
+        const auto it = by_id.find(r.id);
+        if (it == by_id.end()) continue;
+        const GroundTruth& t = it->second->truth;
+        const bool before = r.easy || r.view_dep || r.unique;
+        if (!r.easy) r.easy = t.easy;
+        if (!r.view_dep) r.view_dep = t.view_dep;
+        if (!r.unique) r.unique = t.unique;
+        if (r.dataset.empty()) r.dataset = t.dataset;
+        if (r.target_label.empty()) r.target_label = t.target_label;
+        filled += !before && (r.easy || r.view_dep || r.unique);
+    }
+    return filled;
 }
 
 std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {

@@ -3,6 +3,8 @@
 // utterance, predicted_id (null when there was no answer), target_id, and correct (or id_match, as
 // `seeground eval` writes it). Split flags (easy, view_dep, unique, split), dataset, target_label and
 // the recorded parse are used when present.
+#include "eval/query.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -28,5 +30,9 @@ struct ResultRow {
 // last line (a run killed mid-write) is skipped too, since the records before it are still good.
 std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path);
 ResultRow parse_result_row(const nlohmann::json& record, int line);
+
+// seeground eval writes no split flags; the queries they were run from have them. Fills the flags,
+// dataset and target label a row lacks from the query with the same id. Returns how many rows gained any.
+size_t fill_from_queries(std::vector<ResultRow>& rows, const std::vector<LabeledQuery>& queries);
 
 } // namespace sg::ui

@@ -28,7 +28,8 @@ const char* describe(ErrorTag tag) {
     case ErrorTag::Rel:
         return "relation misread: right class, wrong instance for the spatial relation";
     case ErrorTag::Cls:
-        return "wrong class: the answer is not the kind of object the query names";
+        return "wrong class or attribute: the answer is not the kind of object the query describes "
+               "(label, colour, shape)";
     case ErrorTag::View:
         return "viewpoint: the target is hidden, cut off or the view flips left/right";
     case ErrorTag::Loc:

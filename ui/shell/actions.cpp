@@ -1,12 +1,25 @@
 #include "shell/actions.h"
 
+#include "results/results_view.h"
+
 #include "util/error.h"
 
 #include <algorithm>
 
 namespace sg::ui {
 
+namespace fs = std::filesystem;
+
 namespace {
+// Where a scene named by a results row may be: the folder the user gave, beside the results, the
+// shipped scenes, and beside the scene open now.
+std::vector<fs::path> scene_roots(const AppState& app, const ResultsSession& rs) {
+    std::vector<fs::path> roots = {rs.scene_root, rs.path.parent_path(), rs.path.parent_path() / "scenes",
+                                   app.options.data_dir / "scenes"};
+    if (!app.scene.path.empty()) roots.push_back(fs::path(app.scene.path).parent_path());
+    return roots;
+}
+
 using TraceList = std::vector<std::shared_ptr<const GroundingTrace>>;
 
 std::function<std::unique_ptr<Agent>()> agent_maker(const AppState& app) {
@@ -155,6 +168,16 @@ void open_results(AppState& app, const std::filesystem::path& path) {
         app.results.error = e.what();
         return set_status(app, e.what());
     }
+    // Split flags the results lack come from the queries.jsonl of the scenes they name.
+    for (const auto& id : distinct_scenes(s.rows)) {
+        const auto scene = find_scene(id, scene_roots(app, s));
+        if (!scene || !fs::exists(fs::path(*scene) / "queries.jsonl")) continue;
+        try {
+            fill_from_queries(s.rows, read_queries_jsonl(fs::path(*scene) / "queries.jsonl"));
+        } catch (const Error&) {
+            // flags are a convenience: the results are still browsable without them
+        }
+    }
     app.results = std::move(s);
     set_status(app, "opened " + path.filename().string() + " (" + std::to_string(app.results.rows.size()) +
                         " results)");
@@ -182,11 +205,7 @@ void select_case(AppState& app, int row) {
                 if (s.is_string()) a.anchors.push_back(s.get<std::string>());
     }
     if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
-    std::vector<std::filesystem::path> roots = {rs.scene_root, rs.path.parent_path(),
-                                                rs.path.parent_path() / "scenes",
-                                                app.options.data_dir / "scenes"};
-    if (!app.scene.path.empty()) roots.push_back(std::filesystem::path(app.scene.path).parent_path());
-    const auto found = find_scene(r.scene_id, roots);
+    const auto found = find_scene(r.scene_id, scene_roots(app, rs));
     if (!found) return set_status(app, "scene " + r.scene_id + " not found: set the scene folder in Results");
     app.run_after_load = true;
     open_scene(app, *found);
