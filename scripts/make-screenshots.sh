@@ -3,7 +3,8 @@
 # scripts/gui-tour.json (open the default scene, run a query, compare strategies, open a results file,
 # light theme with help), run under xvfb-run at 1600x1000.
 #   scripts/make-screenshots.sh [OUT_DIR]      (default: screenshots/)
-# Scene: $SCENE when set, else the first shipped scene (data/scenes/*), else the procedural room.
+# Scene: $SCENE when set, else the first shipped scene (data/scenes/index.json), else the procedural
+# room. Results: a fresh offline evaluation of that shipped scene, else scripts/gui-tour-results.jsonl.
 # Binary: $SEEGROUND when set, else build/seeground or build-gui/seeground.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,6 +27,21 @@ scene_args=()
 if [ -n "${SCENE:-}" ]; then scene_args=("$SCENE"); fi
 log_dir="$root/out/gui-tour"
 mkdir -p "$out" "$log_dir"
+
+# The Results picture shows a real evaluation: the offline agent over the default shipped scene's
+# queries (boxes only, a second or so). Without a shipped scene the tour's sample results are used.
+first_scene=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["scenes"][0]["path"])' \
+  "$root/data/scenes/index.json" 2> /dev/null || true)
+if [ -z "${SCENE:-}" ] && [ -n "$first_scene" ] && [ -f "$root/data/scenes/$first_scene/queries.jsonl" ]; then
+  olt="$log_dir/olt"
+  mkdir -p "$olt"
+  cp "$root/data/scenes/$first_scene/objects.json" "$olt/$first_scene.json"
+  "$exe" eval --queries "$root/data/scenes/$first_scene/queries.jsonl" --olt "$olt" \
+    --out "$log_dir/results.jsonl" > "$log_dir/eval.txt"
+  rm -f "$log_dir/results.jsonl.tags.json" # the tour tags a case: start from none
+  export SG_TOUR_RESULTS="$log_dir/results.jsonl"
+fi
+
 xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" gui "${scene_args[@]}" \
   --script "$root/scripts/gui-tour.json" --screenshots "$out" --window-log "$log_dir/windows.json"
 echo "make-screenshots: wrote $(ls "$out"/*.png | wc -l) images to $out (window log: $log_dir/windows.json)"

@@ -150,9 +150,9 @@ void image_view(AppState& app, GroundingPanelState& st, const GroundingTrace& t)
         dl->AddRect(ImVec2(lo.x - 2, lo.y - 2), ImVec2(hi.x + 2, hi.y + 2), colors::selected, 2.0f, 0, 2.0f);
         // Scripts place the tooltip beside the marker, on the side with room (the mouse is not there).
         if (app.forced_hover) {
-            const bool right_half = hi.x > origin.x + size.x * 0.5f;
-            ImGui::SetNextWindowPos(ImVec2(right_half ? lo.x - 12 : hi.x + 12, lo.y), ImGuiCond_Always,
-                                    ImVec2(right_half ? 1.0f : 0.0f, 0.0f));
+            const bool left = ImGui::GetIO().DisplaySize.x - hi.x < lo.x; // more room on the left
+            ImGui::SetNextWindowPos(ImVec2(left ? lo.x - 12 : hi.x + 12, lo.y), ImGuiCond_Always,
+                                    ImVec2(left ? 1.0f : 0.0f, 0.0f));
         }
         marker_tooltip(app, t, *hovered);
     }

@@ -49,7 +49,8 @@ void bar(const char* label, float fraction, const std::string& value, ImU32 colo
     const float h = ImGui::GetTextLineHeight();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddText(p, ImGui::GetColorU32(ImGuiCol_Text), label);
-    const float bw = std::max(0.0f, w - lw - ImGui::GetFontSize() * 5.5f);
+    // Bars of one chart line up, so the value column is as wide as the widest value can be.
+    const float bw = std::max(0.0f, w - lw - ImGui::CalcTextSize("100.0% of 0000").x - 8.0f);
     dl->AddRectFilled(ImVec2(p.x + lw, p.y + 2), ImVec2(p.x + lw + bw, p.y + h - 1),
                       ImGui::GetColorU32(ImGuiCol_FrameBg), 2);
     dl->AddRectFilled(ImVec2(p.x + lw, p.y + 2),

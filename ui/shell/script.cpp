@@ -5,6 +5,7 @@
 #include "shell/theme.h"
 #include "util/error.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 
@@ -137,8 +138,12 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         else if (a["id"].is_number_integer())
             app.forced_hover = a["id"].get<int>();
     } else if (op == "open_results") {
-        fs::path p = resolve(a.value("path", ""));
-        if (a.value("work_copy", true)) {
+        // path_env names a variable that may point at another results file (make-screenshots.sh sets it
+        // to a fresh evaluation of the shipped scene); otherwise the path in the script is used.
+        const char* env =
+            a.contains("path_env") ? std::getenv(a["path_env"].get<std::string>().c_str()) : nullptr;
+        fs::path p = env && *env ? fs::path(env) : resolve(a.value("path", ""));
+        if (a.value("work_copy", !(env && *env))) {
             // Tags are written beside the results: tag a copy, never the file in the source tree.
             const fs::path dir = fs::temp_directory_path() / ("seeground-gui-" + std::to_string(::getpid()));
             fs::create_directories(dir);
