@@ -114,7 +114,12 @@ void ScriptRunner::start(AppState& app, const Step& st) {
             app.form.truth_source = "script";
         }
     } else if (op == "agent") {
-        app.form.agent.name = a.value("name", app.form.agent.name);
+        AgentSettings& g = app.form.agent;
+        g.name = a.value("name", g.name);
+        g.endpoint = a.value("endpoint", g.endpoint);
+        g.model = a.value("model", g.model);
+        g.api_key_env = a.value("api_key_env", g.api_key_env);
+        g.cache = a.value("cache", g.cache);
     } else if (op == "run" || op == "compare") {
         app.form.fallback = fallback_from(a);
         if (op == "run")
