@@ -61,10 +61,10 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
     fs::remove_all(out);
     fs::create_directories(out);
     const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1600x1000x24' '" +
-                            std::string(SG_SEEGROUND_EXE) + "' gui --script '" + std::string(SG_SOURCE_DIR) +
-                            "/scripts/gui-tour.json' --screenshots '" + out.string() + "' --window-log '" +
-                            (out / "windows.json").string() + "' > '" + (out / "output.txt").string() +
-                            "' 2>&1";
+                            std::string(SG_SEEGROUND_EXE) + "' gui --timeout 100 --script '" +
+                            std::string(SG_SOURCE_DIR) + "/scripts/gui-tour.json' --screenshots '" +
+                            out.string() + "' --window-log '" + (out / "windows.json").string() + "' > '" +
+                            (out / "output.txt").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     INFO("command: " << cmd << "\n(see " << (out / "output.txt").string() << ")");
     REQUIRE(rc == 0);

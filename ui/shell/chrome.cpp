@@ -172,14 +172,16 @@ void handle_shortcuts(AppState& app) {
             compare_strategies(app);
         return;
     }
-    if (io.WantTextInput) return; // letters belong to the text field being edited
-    if (pressed(GLFW_KEY_W)) toggle_wrong_only();
-    if (pressed(GLFW_KEY_J)) step_case(app, +1, visible_result_rows());
-    if (pressed(GLFW_KEY_K)) step_case(app, -1, visible_result_rows());
-    const int tag_keys[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4};
-    for (size_t i = 0; i < kAllTags.size(); ++i)
-        if (pressed(tag_keys[i])) tag_case(app, kAllTags[i]);
-    if (pressed(GLFW_KEY_0)) tag_case(app, std::nullopt);
+    if (io.WantTextInput) return;   // letters belong to the text field being edited
+    if (app.open[kResultsWindow]) { // a stray digit elsewhere must not retag the last case
+        if (pressed(GLFW_KEY_W)) toggle_wrong_only();
+        if (pressed(GLFW_KEY_J)) step_case(app, +1, visible_result_rows());
+        if (pressed(GLFW_KEY_K)) step_case(app, -1, visible_result_rows());
+        const int tag_keys[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4};
+        for (size_t i = 0; i < kAllTags.size(); ++i)
+            if (pressed(tag_keys[i])) tag_case(app, kAllTags[i]);
+        if (pressed(GLFW_KEY_0)) tag_case(app, std::nullopt);
+    }
     if (pressed(GLFW_KEY_F)) ++app.fly_serial;
     if (pressed(GLFW_KEY_HOME)) reset_view3d(app);
     if (pressed(GLFW_KEY_C)) toggle_view3d_ceiling_cut();
