@@ -114,6 +114,8 @@ void open_scene(AppState& app, const std::string& path) {
     if (path.empty()) return;
     app.loading_path = path;
     app.scene_error.clear();
+    // Overwriting a std::async future would block until its load ends: park it instead.
+    if (app.scene_loading.valid()) app.abandoned_loads.push_back(std::move(app.scene_loading));
     app.scene_loading = std::async(std::launch::async, [path] { return load_scene_source(path); });
 }
 
@@ -249,6 +251,9 @@ void poll(AppState& app) {
     }
     if (app.job && app.job->finished()) finish_job(app);
     std::erase_if(app.retired, [](const auto& j) { return j->finished(); });
+    std::erase_if(app.abandoned_loads, [](const auto& f) {
+        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    });
 }
 
 } // namespace sg::ui

@@ -55,6 +55,7 @@ struct AppState {
 
     LoadedScene scene; // scene.scene is null until the first load finishes
     std::future<LoadedScene> scene_loading;
+    std::vector<std::future<LoadedScene>> abandoned_loads; // superseded; dropped once they are done
     std::string loading_path, scene_error;
     std::vector<std::string> recent;
     int selected_id = -1;

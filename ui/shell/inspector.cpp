@@ -16,9 +16,12 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <thread>
 
 namespace sg::ui {
 
@@ -97,7 +100,26 @@ void save_screenshot(AppState& app, GLFWwindow* window, const fs::path& file) {
 }
 
 // One session: everything that holds GL objects is created and released inside the context's life.
-int run(const InspectorOptions& options, GLFWwindow* window) {
+// ground() cannot be interrupted, and a VLM request in flight may take its whole timeout (minutes) to
+// return. Jobs get a moment to finish; the ones still running are left to the process exit instead of
+// holding the window open: run_inspector then ends the process without unwinding under them.
+void abandon_running_jobs(AppState& app, bool& left_running) {
+    if (app.job) app.retired.push_back(std::move(app.job));
+    for (auto& j : app.retired)
+        j->cancel();
+    for (int i = 0; i < 40 && !std::all_of(app.retired.begin(), app.retired.end(),
+                                           [](const auto& j) { return j->finished(); });
+         ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (auto& j : app.retired)
+        if (!j->finished()) {
+            (void)j.release(); // deliberately never joined: the process ends first
+            left_running = true;
+        }
+    app.retired.clear();
+}
+
+int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_running) {
     GlTable table =
         load_gl_table([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
     set_current_gl(&table);
@@ -180,8 +202,7 @@ int run(const InspectorOptions& options, GLFWwindow* window) {
     if (script && !script->failure().empty()) failure = script->failure();
     if (app.log.has_errors() && failure.empty()) failure = "the script did not finish (see the window log)";
 
-    app.job.reset(); // joins the worker; a cancelled VLM request may hold exit for its timeout
-    app.retired.clear();
+    abandon_running_jobs(app, jobs_left_running);
     release_view3d_gpu();
     release_grounding_gpu();
     release_compare_gpu();
@@ -200,17 +221,25 @@ int run(const InspectorOptions& options, GLFWwindow* window) {
 } // namespace
 
 int run_inspector(const InspectorOptions& options) {
-    GlfwSession session;
-    GLFWwindow* window = open_window(options);
+    bool jobs_left_running = false;
     int rc = 1;
-    try {
-        rc = run(options, window);
-    } catch (...) {
-        set_current_gl(nullptr);
+    {
+        GlfwSession session;
+        GLFWwindow* window = open_window(options);
+        try {
+            rc = run(options, window, jobs_left_running);
+        } catch (...) {
+            set_current_gl(nullptr);
+            glfwDestroyWindow(window);
+            throw;
+        }
         glfwDestroyWindow(window);
-        throw;
     }
-    glfwDestroyWindow(window);
+    if (jobs_left_running) {
+        std::fprintf(stderr, "seeground gui: a request was still in flight; not waiting for it\n");
+        std::fflush(nullptr);
+        std::_Exit(rc); // static destructors must not run under the worker thread still using them
+    }
     return rc;
 }
 

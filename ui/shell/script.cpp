@@ -194,7 +194,9 @@ void ScriptRunner::start(AppState& app, const Step& st) {
     }
 }
 
-bool ScriptRunner::done(const AppState& app, const Step&) const {
+bool ScriptRunner::done(const AppState& app, const Step& step) const {
+    // "wait": false leaves a run going, to check what the inspector does around a job in flight.
+    if (step.op == "wait" || !step.args.value("wait", true)) return wait_frames_ <= 0;
     return !busy(app) && !app.animating && wait_frames_ <= 0;
 }
 
@@ -206,7 +208,9 @@ void ScriptRunner::tick(AppState& app) {
         const std::string& op = steps_[next_ - 1].op;
         if ((op == "run" || op == "compare" || op == "select_case") && !app.job_error.empty())
             return fail(app, app.job_error);
-        if ((op == "run" || op == "select_case") && !app.trace) return fail(app, "no trace after the run");
+        const bool waited = steps_[next_ - 1].args.value("wait", true);
+        if ((op == "run" || op == "select_case") && waited && !app.trace)
+            return fail(app, "no trace after the run");
         if (op == "open_scene" && !app.scene_error.empty()) return fail(app, app.scene_error);
         active_ = false;
         settle_ = kSettleFrames;
