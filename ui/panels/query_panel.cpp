@@ -106,7 +106,7 @@ void agent_settings(AppState& app) {
     }
 }
 
-void view_settings(GroundingOptions& o) {
+void view_settings(GroundingOptions& o, std::string& backend) {
     int s = 0;
     for (int i = 0; i < 5; ++i)
         if (kStrategies[i] == o.view) s = i;
@@ -120,6 +120,12 @@ void view_settings(GroundingOptions& o) {
     if (ImGui::SliderInt("image px", &size, 256, 1600)) o.view_options.width = o.view_options.height = size;
     ImGui::SliderFloat("fov", &o.view_options.fov_y_deg, 40.0f, 120.0f, "%.0f deg");
     ImGui::Checkbox("ceiling cut", &o.render_options.ceiling_cut);
+    int b = backend == "cpu" ? 1 : backend == "osmesa" ? 2 : 0;
+    if (ImGui::Combo("renderer", &b, "auto\0cpu\0osmesa\0"))
+        backend = b == 1 ? "cpu" : b == 2 ? "osmesa" : "auto";
+    help_marker(
+        "The worker's headless renderer for the agent's image. auto: $SG_RENDER_BACKEND, else cpu.\n"
+        "Both agree within the snapshot tolerance; osmesa is Mesa's GL, the same shaders as the 3D view.");
 }
 
 void ablations(GroundingOptions& o) {
@@ -156,7 +162,7 @@ void query_panel(AppState& app) {
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.0f);
     agent_settings(app);
     ImGui::Separator();
-    view_settings(app.form.options);
+    view_settings(app.form.options, app.form.backend);
     ImGui::Separator();
     ablations(app.form.options);
     ImGui::PopItemWidth();

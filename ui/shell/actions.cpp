@@ -56,6 +56,7 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
     r.options = app.form.options;
     r.strategies = std::move(strategies);
     r.make_agent = agent_maker(app);
+    r.make_renderer = [backend = app.form.backend] { return make_renderer(backend); };
     app.job_error.clear();
     app.job_truth = app.form.truth_id;
     app.job = std::make_unique<GroundingJob>(std::move(r));

@@ -31,7 +31,8 @@ struct QueryForm {
     std::string truth_source;
     AgentSettings agent;
     GroundingOptions options;
-    RecordedAnswer replay; // what the "replay" agent answers
+    RecordedAnswer replay;        // what the "replay" agent answers
+    std::string backend = "auto"; // the worker's headless renderer: auto | cpu | osmesa
     // The script's answer when the chosen agent cannot be built (this binary has no agents yet).
     std::optional<RecordedAnswer> fallback;
 };
