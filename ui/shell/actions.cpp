@@ -1,12 +1,25 @@
 #include "shell/actions.h"
 
+#include "results/results_view.h"
+
 #include "util/error.h"
 
 #include <algorithm>
 
 namespace sg::ui {
 
+namespace fs = std::filesystem;
+
 namespace {
+// Where a scene named by a results row may be: the folder the user gave, beside the results, the
+// shipped scenes, and beside the scene open now.
+std::vector<fs::path> scene_roots(const AppState& app, const ResultsSession& rs) {
+    std::vector<fs::path> roots = {rs.scene_root, rs.path.parent_path(), rs.path.parent_path() / "scenes",
+                                   app.options.data_dir / "scenes"};
+    if (!app.scene.path.empty()) roots.push_back(fs::path(app.scene.path).parent_path());
+    return roots;
+}
+
 using TraceList = std::vector<std::shared_ptr<const GroundingTrace>>;
 
 std::function<std::unique_ptr<Agent>()> agent_maker(const AppState& app) {
@@ -43,6 +56,7 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
     r.options = app.form.options;
     r.strategies = std::move(strategies);
     r.make_agent = agent_maker(app);
+    r.make_renderer = [backend = app.form.backend] { return make_renderer(backend); };
     app.job_error.clear();
     app.job_truth = app.form.truth_id;
     app.job = std::make_unique<GroundingJob>(std::move(r));
@@ -101,6 +115,8 @@ void open_scene(AppState& app, const std::string& path) {
     if (path.empty()) return;
     app.loading_path = path;
     app.scene_error.clear();
+    // Overwriting a std::async future would block until its load ends: park it instead.
+    if (app.scene_loading.valid()) app.abandoned_loads.push_back(std::move(app.scene_loading));
     app.scene_loading = std::async(std::launch::async, [path] { return load_scene_source(path); });
 }
 
@@ -155,6 +171,16 @@ void open_results(AppState& app, const std::filesystem::path& path) {
         app.results.error = e.what();
         return set_status(app, e.what());
     }
+    // Split flags the results lack come from the queries.jsonl of the scenes they name.
+    for (const auto& id : distinct_scenes(s.rows)) {
+        const auto scene = find_scene(id, scene_roots(app, s));
+        if (!scene || !fs::exists(fs::path(*scene) / "queries.jsonl")) continue;
+        try {
+            fill_from_queries(s.rows, read_queries_jsonl(fs::path(*scene) / "queries.jsonl"));
+        } catch (const Error&) {
+            // flags are a convenience: the results are still browsable without them
+        }
+    }
     app.results = std::move(s);
     set_status(app, "opened " + path.filename().string() + " (" + std::to_string(app.results.rows.size()) +
                         " results)");
@@ -182,11 +208,7 @@ void select_case(AppState& app, int row) {
                 if (s.is_string()) a.anchors.push_back(s.get<std::string>());
     }
     if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
-    std::vector<std::filesystem::path> roots = {rs.scene_root, rs.path.parent_path(),
-                                                rs.path.parent_path() / "scenes",
-                                                app.options.data_dir / "scenes"};
-    if (!app.scene.path.empty()) roots.push_back(std::filesystem::path(app.scene.path).parent_path());
-    const auto found = find_scene(r.scene_id, roots);
+    const auto found = find_scene(r.scene_id, scene_roots(app, rs));
     if (!found) return set_status(app, "scene " + r.scene_id + " not found: set the scene folder in Results");
     app.run_after_load = true;
     open_scene(app, *found);
@@ -230,6 +252,9 @@ void poll(AppState& app) {
     }
     if (app.job && app.job->finished()) finish_job(app);
     std::erase_if(app.retired, [](const auto& j) { return j->finished(); });
+    std::erase_if(app.abandoned_loads, [](const auto& f) {
+        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    });
 }
 
 } // namespace sg::ui

@@ -31,7 +31,8 @@ struct QueryForm {
     std::string truth_source;
     AgentSettings agent;
     GroundingOptions options;
-    RecordedAnswer replay; // what the "replay" agent answers
+    RecordedAnswer replay;        // what the "replay" agent answers
+    std::string backend = "auto"; // the worker's headless renderer: auto | cpu | osmesa
     // The script's answer when the chosen agent cannot be built (this binary has no agents yet).
     std::optional<RecordedAnswer> fallback;
 };
@@ -55,6 +56,7 @@ struct AppState {
 
     LoadedScene scene; // scene.scene is null until the first load finishes
     std::future<LoadedScene> scene_loading;
+    std::vector<std::future<LoadedScene>> abandoned_loads; // superseded; dropped once they are done
     std::string loading_path, scene_error;
     std::vector<std::string> recent;
     int selected_id = -1;

@@ -5,6 +5,7 @@
 #include "shell/theme.h"
 #include "util/error.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 
@@ -113,7 +114,12 @@ void ScriptRunner::start(AppState& app, const Step& st) {
             app.form.truth_source = "script";
         }
     } else if (op == "agent") {
-        app.form.agent.name = a.value("name", app.form.agent.name);
+        AgentSettings& g = app.form.agent;
+        g.name = a.value("name", g.name);
+        g.endpoint = a.value("endpoint", g.endpoint);
+        g.model = a.value("model", g.model);
+        g.api_key_env = a.value("api_key_env", g.api_key_env);
+        g.cache = a.value("cache", g.cache);
     } else if (op == "run" || op == "compare") {
         app.form.fallback = fallback_from(a);
         if (op == "run")
@@ -137,8 +143,12 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         else if (a["id"].is_number_integer())
             app.forced_hover = a["id"].get<int>();
     } else if (op == "open_results") {
-        fs::path p = resolve(a.value("path", ""));
-        if (a.value("work_copy", true)) {
+        // path_env names a variable that may point at another results file (make-screenshots.sh sets it
+        // to a fresh evaluation of the shipped scene); otherwise the path in the script is used.
+        const char* env =
+            a.contains("path_env") ? std::getenv(a["path_env"].get<std::string>().c_str()) : nullptr;
+        fs::path p = env && *env ? fs::path(env) : resolve(a.value("path", ""));
+        if (a.value("work_copy", !(env && *env))) {
             // Tags are written beside the results: tag a copy, never the file in the source tree.
             const fs::path dir = fs::temp_directory_path() / ("seeground-gui-" + std::to_string(::getpid()));
             fs::create_directories(dir);
@@ -184,7 +194,9 @@ void ScriptRunner::start(AppState& app, const Step& st) {
     }
 }
 
-bool ScriptRunner::done(const AppState& app, const Step&) const {
+bool ScriptRunner::done(const AppState& app, const Step& step) const {
+    // "wait": false leaves a run going, to check what the inspector does around a job in flight.
+    if (step.op == "wait" || !step.args.value("wait", true)) return wait_frames_ <= 0;
     return !busy(app) && !app.animating && wait_frames_ <= 0;
 }
 
@@ -196,7 +208,9 @@ void ScriptRunner::tick(AppState& app) {
         const std::string& op = steps_[next_ - 1].op;
         if ((op == "run" || op == "compare" || op == "select_case") && !app.job_error.empty())
             return fail(app, app.job_error);
-        if ((op == "run" || op == "select_case") && !app.trace) return fail(app, "no trace after the run");
+        const bool waited = steps_[next_ - 1].args.value("wait", true);
+        if ((op == "run" || op == "select_case") && waited && !app.trace)
+            return fail(app, "no trace after the run");
         if (op == "open_scene" && !app.scene_error.empty()) return fail(app, app.scene_error);
         active_ = false;
         settle_ = kSettleFrames;
