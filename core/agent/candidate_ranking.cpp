@@ -1,12 +1,23 @@
 #include "agent/candidate_ranking.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace sg {
 
+namespace {
+// With a floor, a relation's score counts on a log scale, so a candidate that clearly fails one
+// relation is pushed back harder than a linear sum would (log-linear evidence, floored for safety).
+float evidence_value(float s, float log_floor) {
+    if (log_floor <= 0.0f || log_floor >= 1.0f) return s;
+    return 1.0f + std::log(std::max(s, log_floor)) / -std::log(log_floor);
+}
+} // namespace
+
 Ranking rank_candidates(const std::vector<const Object*>& candidates, const std::vector<float>& label_scores,
                         std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores,
-                        float label_weight) {
+                        float label_weight, float log_floor) {
     Ranking r;
     r.evidence = std::move(evidence);
     for (size_t i = 0; i < candidates.size(); ++i) {
@@ -16,7 +27,7 @@ Ranking rank_candidates(const std::vector<const Object*>& candidates, const std:
         c.label_score = i < label_scores.size() ? label_scores[i] : 0.0f;
         c.total = label_weight * c.label_score + (i < attribute_scores.size() ? attribute_scores[i] : 0.0f);
         for (const auto& e : r.evidence)
-            if (i < e.scores.size()) c.total += e.weight * e.scores[i];
+            if (i < e.scores.size()) c.total += e.weight * evidence_value(e.scores[i], log_floor);
         r.candidates.push_back(c);
         // Ties keep the earlier candidate, so the answer never depends on floating-point noise order.
         if (r.best < 0 || c.total > r.candidates[size_t(r.best)].total + 1e-6f) r.best = int(i);

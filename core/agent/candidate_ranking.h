@@ -36,7 +36,7 @@ struct Ranking {
 
 Ranking rank_candidates(const std::vector<const Object*>& candidates, const std::vector<float>& label_scores,
                         std::vector<RelationEvidence> evidence, const std::vector<float>& attribute_scores,
-                        float label_weight);
+                        float label_weight, float log_floor = 0.0f);
 
 nlohmann::json to_json(const Ranking& ranking);
 std::string describe(const Ranking& ranking); // the readable table of the choose exchange

@@ -2,6 +2,7 @@
 
 #include "agent/attributes.h"
 #include "agent/candidate_ranking.h"
+#include "agent/evidence.h"
 #include "agent/object_lookup.h"
 #include "agent/viewer.h"
 #include "language/label_match.h"
@@ -18,24 +19,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// "on the left bed": of the beds, keep the one the side / size words pick.
-std::vector<const Object*> select_anchors(const Relation& r, std::vector<const Object*> anchors,
-                                          const ViewerFrame& viewer, const Box& room,
-                                          const ScoringParams& params) {
-    if (r.anchor_selectors.empty() || anchors.size() < 2) return anchors;
-    std::vector<float> total(anchors.size(), 0.0f);
-    const std::vector<const Object*> none;
-    for (RelationKind k : r.anchor_selectors) {
-        Relation pick;
-        pick.kind = k;
-        const auto s = score_relation(pick, RelationInput{anchors, none, viewer, room, params});
-        for (size_t i = 0; i < s.size(); ++i)
-            total[i] += s[i];
-    }
-    const size_t best = size_t(std::max_element(total.begin(), total.end()) - total.begin());
-    return {anchors[best]};
-}
-
 std::string summarise(const QueryStructure& s) {
     std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
     out += " (" + s.target_reason + ")\n";
@@ -50,13 +33,6 @@ std::string summarise(const QueryStructure& s) {
         out += "  <- \"" + r.text + "\"\n";
     }
     return out;
-}
-
-glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
-    glm::vec3 m(0.0f);
-    for (const Object* o : objects)
-        m += o->box.center;
-    return objects.empty() ? m : m / float(objects.size());
 }
 
 } // namespace
@@ -141,32 +117,14 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
 
     const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
     const Box room = ctx.scene.bounds();
-    std::vector<RelationEvidence> evidence;
-    for (const auto& r : s.relations) {
-        RelationEvidence ev;
-        ev.relation = r;
-        std::vector<const Object*> anchors;
-        for (const auto& phrase : r.anchors)
-            for (const Object* o : objects_named(ctx.scene, labels, phrase, params_.anchor_margin))
-                if (std::find(anchors.begin(), anchors.end(), o) == anchors.end()) anchors.push_back(o);
-        anchors = select_anchors(r, anchors, viewer, room, params_);
-        for (const Object* o : anchors)
-            ev.anchor_ids.push_back(o->id);
-        if (!r.anchors.empty() && anchors.empty()) {
-            ev.note = "nothing in the scene is called that";
-        } else {
-            ev.scores = score_relation(r, RelationInput{candidates, anchors, viewer, room, params_});
-            if (ev.scores.empty()) ev.note = "cannot be judged here";
-            if (r.negated)
-                for (auto& x : ev.scores)
-                    x = 1.0f - x;
-            ev.weight = params_.weight(r.kind) * r.strength;
-        }
-        evidence.push_back(std::move(ev));
-    }
     const AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
-    const Ranking ranking =
-        rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores, params_.label_weight);
+    std::vector<float> base(candidates.size());
+    for (size_t i = 0; i < base.size(); ++i)
+        base[i] = params_.pool_label_share * params_.label_weight * label_scores[i] + attrs.scores[i];
+    auto evidence = gather_evidence(
+        s.relations, EvidenceInput{ctx.scene, labels, candidates, viewer, room, params_}, base);
+    const Ranking ranking = rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores,
+                                            params_.label_weight, params_.log_floor);
 
     e.response = describe(ranking);
     e.meta = to_json(ranking);

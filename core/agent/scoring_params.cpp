@@ -27,17 +27,21 @@ std::vector<std::pair<const char*, float ScoringParams::*>> scalar_fields() {
             {"wall_tau", &ScoringParams::wall_tau},
             {"room_centre_tau", &ScoringParams::room_centre_tau},
             {"middle_tau", &ScoringParams::middle_tau},
-            {"anchor_margin", &ScoringParams::anchor_margin}};
+            {"anchor_margin", &ScoringParams::anchor_margin},
+            {"log_floor", &ScoringParams::log_floor},
+            {"negation_weight", &ScoringParams::negation_weight},
+            {"pick_pool_margin", &ScoringParams::pick_pool_margin},
+            {"pool_label_share", &ScoringParams::pool_label_share}};
 }
 } // namespace
 
 ScoringParams::ScoringParams()
-    : weights{{K::Near, 1.0f},    {K::Closest, 1.2f},  {K::Farthest, 1.2f},   {K::Opposite, 0.6f},
-              {K::Left, 1.0f},    {K::Right, 1.0f},    {K::Front, 0.8f},      {K::Behind, 0.8f},
-              {K::On, 1.0f},      {K::Above, 0.8f},    {K::Under, 0.8f},      {K::Inside, 0.6f},
-              {K::Between, 1.0f}, {K::Facing, 0.5f},   {K::Largest, 0.7f},    {K::Smallest, 0.7f},
-              {K::Tallest, 0.7f}, {K::Shortest, 0.7f}, {K::Longest, 0.7f},    {K::Highest, 0.6f},
-              {K::Lowest, 0.6f},  {K::Corner, 0.7f},   {K::RoomCenter, 0.6f}, {K::Middle, 0.7f},
+    : weights{{K::Near, 1.33f},   {K::Closest, 1.6f},  {K::Farthest, 1.2f},    {K::Opposite, 0.6f},
+              {K::Left, 0.75f},   {K::Right, 0.75f},   {K::Front, 0.8f},       {K::Behind, 0.4f},
+              {K::On, 0.75f},     {K::Above, 1.06f},   {K::Under, 1.06f},      {K::Inside, 0.6f},
+              {K::Between, 1.0f}, {K::Facing, 0.5f},   {K::Largest, 0.7f},     {K::Smallest, 0.7f},
+              {K::Tallest, 0.7f}, {K::Shortest, 0.7f}, {K::Longest, 0.7f},     {K::Highest, 0.6f},
+              {K::Lowest, 1.2f},  {K::Corner, 0.93f},  {K::RoomCenter, 0.45f}, {K::Middle, 0.7f},
               {K::NearWall, 0.5f}} {}
 
 float ScoringParams::weight(RelationKind kind) const {

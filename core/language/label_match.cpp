@@ -10,13 +10,19 @@ namespace sg {
 
 namespace {
 size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+    std::vector<size_t> before(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
     for (size_t j = 0; j <= b.size(); ++j)
         prev[j] = j;
     for (size_t i = 1; i <= a.size(); ++i) {
         cur[0] = i;
         for (size_t j = 1; j <= b.size(); ++j)
             cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        // A swap of two neighbours ("chiar") is one typo, not two.
+        if (i > 1)
+            for (size_t j = 2; j <= b.size(); ++j)
+                if (a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                    cur[j] = std::min(cur[j], before[j - 2] + 1);
+        before = prev;
         std::swap(prev, cur);
     }
     return prev[b.size()];

@@ -65,6 +65,7 @@ nlohmann::json QueryStructure::to_json() const {
         rel.push_back({{"kind", to_string(r.kind)},
                        {"anchors", r.anchors},
                        {"negated", r.negated},
+                       {"excludes_one", r.excludes_one},
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
@@ -108,6 +109,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.kind = *kind;
             rel.anchors = strings(r, "anchors");
             rel.negated = r.value("negated", false);
+            rel.excludes_one = r.value("excludes_one", false);
             rel.reversed = r.value("reversed", false);
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);

@@ -44,7 +44,8 @@ std::optional<RelationKind> relation_kind_from_string(const std::string& name);
 struct Relation {
     RelationKind kind = RelationKind::Near;
     std::vector<std::string> anchors; // object phrases; empty for unary relations ("on the left")
-    bool negated = false;             // "not the one by the door"
+    bool negated = false;             // "not the one by the door", "not next to the door"
+    bool excludes_one = false;        // negated, and rules out one object ("not the one by ...")
     bool reversed = false;            // the anchor is the subject: "with a lamp on it"
     int ordinal = 0;                  // 1-based rank for "second from the left"; 0 = best only
     float strength = 1.0f;            // 1 for explicit relations, less for adjectives ("big")

@@ -86,17 +86,21 @@ class Binder {
         return true; // "it is next to ...", "there is ..."
     }
 
-    [[nodiscard]] bool negated_before(size_t pos, bool skip_weak_triggers) const {
+    // Token index of the negation governing a relation word at pos, or -1.
+    [[nodiscard]] int negation_before(size_t pos, bool skip_weak_triggers) const {
         for (size_t n = 0, i = pos; i > 0 && n < 6; ++n) {
             --i;
-            if (st_.tokens[i].is_punctuation() || !st_.same_sentence(i, pos)) return false;
-            if (is_negation_word(st_.word(i))) return true;
+            if (st_.tokens[i].is_punctuation() || !st_.same_sentence(i, pos)) return -1;
+            if (is_negation_word(st_.word(i))) return int(i);
             if (const int t = st_.trigger_at(i); t >= 0) {
                 const auto& tr = st_.triggers[size_t(t)];
-                if (!(skip_weak_triggers && tr.kind == K::Near && tr.strength < 0.5f)) return false;
+                if (!(skip_weak_triggers && tr.kind == K::Near && tr.strength < 0.5f)) return -1;
             }
         }
-        return false;
+        return -1;
+    }
+    [[nodiscard]] bool negated_before(size_t pos, bool skip_weak_triggers) const {
+        return negation_before(pos, skip_weak_triggers) >= 0;
     }
 
     int ordinal_before(size_t pos) {
@@ -155,6 +159,12 @@ class Binder {
         r.ordinal = ordinal;
         r.strength = strength;
         r.text = join_text(st_.tokens, t.begin, t.end);
+        // "not the one by the door" rules out one object; "not next to the door" is a property.
+        if (const int n = negated ? negation_before(t.begin, true) : -1; n >= 0) {
+            const std::string& after = st_.word(size_t(n) + 1);
+            r.excludes_one =
+                after == "the" || after == "a" || after == "one" || after == "that" || after == "those";
+        }
         out_.push_back(std::move(r));
     }
 

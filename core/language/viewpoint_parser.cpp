@@ -99,7 +99,7 @@ bool opens_clause(const ParseState& st, size_t i) {
                                                    "and",   "then",  "standing", "stand", "sitting", "we",
                                                    "i",     "am",    "now",      "again", "first",   "before",
                                                    "after", "youre", "once",     "from",  "just",    "be"};
-    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1))) return true;
+    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1)) || st.in_viewpoint[i - 1]) return true;
     for (const auto& m : st.mentions)
         if (m.end <= i && st.same_sentence(m.begin, i) && st.is_object(m)) return false;
     return true;

@@ -19,7 +19,7 @@ struct GroundingOptions {
     ViewStrategy view = ViewStrategy::QueryAligned;
     ViewOptions view_options;
     RenderOptions render_options;
-    bool render = true;            // false: no image at all (fast offline evaluation)
+    bool render = true; // false: no image at all (fast offline evaluation)
     // Ablations of the paper's Table 3.
     bool positions_in_text = true; // 3D position
     bool layout = false;           // render boxes instead of the geometry
@@ -34,7 +34,7 @@ struct GroundingOptions {
 
 struct Marker {
     int id = -1;
-    float x = 0.0f, y = 0.0f;  // marker centre in pixels (after nudging)
+    float x = 0.0f, y = 0.0f;               // marker centre in pixels (after nudging)
     float anchor_x = 0.0f, anchor_y = 0.0f; // centre of the visible part, before nudging
     int visible_pixels = 0;
     int projected_pixels = 0;
@@ -78,8 +78,8 @@ struct GroundingTrace {
 };
 
 // renderer may be null when options.render is false.
-GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, const GroundingOptions& options,
-                      Renderer* renderer);
+GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent,
+                      const GroundingOptions& options, Renderer* renderer);
 
 // The steps, exposed for tests and the inspector.
 std::vector<std::string> scene_labels(const Scene& scene); // distinct, in first-seen order

@@ -8,7 +8,7 @@
 namespace sg {
 
 struct SpatialTextOptions {
-    bool positions = true; // the "3D position" ablation drops sizes and centres
+    bool positions = true;     // the "3D position" ablation drops sizes and centres
     std::vector<int> only_ids; // empty: all objects (paper); else these (release: candidates + anchors)
 };
 

@@ -30,7 +30,8 @@ std::vector<uint8_t> encode_png(const ImageRgb& image) {
 
 std::vector<uint8_t> encode_jpeg(const ImageRgb& image, int quality) {
     std::vector<uint8_t> out;
-    if (!stbi_write_jpg_to_func(append_bytes, &out, image.width, image.height, 3, image.pixels.data(), quality))
+    if (!stbi_write_jpg_to_func(append_bytes, &out, image.width, image.height, 3, image.pixels.data(),
+                                quality))
         throw Error("JPEG encoding failed");
     return out;
 }
@@ -69,7 +70,8 @@ ImageRgb read_png(const std::filesystem::path& path) {
 
 ImageRgb resize(const ImageRgb& image, int width, int height) {
     ImageRgb out(width, height);
-    stbir_resize_uint8(image.pixels.data(), image.width, image.height, 0, out.pixels.data(), width, height, 0, 3);
+    stbir_resize_uint8(image.pixels.data(), image.width, image.height, 0, out.pixels.data(), width, height, 0,
+                       3);
     return out;
 }
 

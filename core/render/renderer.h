@@ -22,8 +22,8 @@ struct RenderOptions {
     bool ceiling_cut = true;            // remove everything above top - ceiling_cut_m (closed-room look)
     float ceiling_cut_m = 0.3f;
     Rgb8 background{255, 255, 255};
-    bool texture = true;                // false: draw geometry in one flat grey (the "texture" ablation)
-    bool box_wireframe = true;          // edges drawn over solid boxes
+    bool texture = true;       // false: draw geometry in one flat grey (the "texture" ablation)
+    bool box_wireframe = true; // edges drawn over solid boxes
 };
 
 struct RenderResult {
@@ -31,17 +31,17 @@ struct RenderResult {
     DepthImage depth;
     Camera camera;
     RenderMode mode = RenderMode::Points; // what was actually drawn
-    float clip_z = 0.0f;                   // height above which geometry was removed (inf when none)
+    float clip_z = 0.0f;                  // height above which geometry was removed (inf when none)
 };
 
 class Renderer {
-public:
+  public:
     virtual ~Renderer() = default;
     [[nodiscard]] virtual std::string backend() const = 0;
     virtual RenderResult render(const Scene& scene, const Camera& camera, const RenderOptions& options) = 0;
 };
 
-using GetProcAddress = std::function<void* (const char*)>;
+using GetProcAddress = std::function<void*(const char*)>;
 
 // "auto" | "osmesa": an offscreen OSMesa context owned by the renderer (no X server needed).
 std::unique_ptr<Renderer> make_renderer(const std::string& backend = "auto");

@@ -21,9 +21,9 @@ Scene load_scene(const fs::path& path);
 // Raw PLY content: vertices with optional colour and instance id, optional faces.
 struct PlyContent {
     std::vector<glm::vec3> positions;
-    std::vector<Rgb8> colors;           // empty when the file has no colour
-    std::vector<int32_t> instance_ids;  // empty when the file has no instance/object id
-    std::vector<glm::uvec3> faces;      // polygons are fan-triangulated
+    std::vector<Rgb8> colors;          // empty when the file has no colour
+    std::vector<int32_t> instance_ids; // empty when the file has no instance/object id
+    std::vector<glm::uvec3> faces;     // polygons are fan-triangulated
 };
 PlyContent read_ply(const fs::path& path);
 

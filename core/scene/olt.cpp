@@ -25,7 +25,8 @@ Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
         if (v[i] < 0.0f) throw Error(ctx + ".bbox_3d", "negative box size");
     o.box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
     for (auto it = e.begin(); it != e.end(); ++it)
-        if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d") o.extra[it.key()] = it.value();
+        if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d")
+            o.extra[it.key()] = it.value();
     return o;
 }
 } // namespace
@@ -50,7 +51,8 @@ void write_olt(const fs::path& path, const std::vector<Object>& objects) {
         nlohmann::json e = o.extra.is_object() ? o.extra : nlohmann::json::object();
         e["bbox_id"] = o.id;
         e["target"] = o.label;
-        e["bbox_3d"] = {o.box.center.x, o.box.center.y, o.box.center.z, o.box.size.x, o.box.size.y, o.box.size.z};
+        e["bbox_3d"] = {o.box.center.x, o.box.center.y, o.box.center.z,
+                        o.box.size.x,   o.box.size.y,   o.box.size.z};
         j.push_back(e);
     }
     write_text_atomic(path, j.dump(1) + "\n");

@@ -13,9 +13,11 @@ Box Scene::bounds() const {
         hi = glm::max(hi, p);
         any = true;
     };
-    for (const auto& p : points.positions) add(p);
+    for (const auto& p : points.positions)
+        add(p);
     if (mesh)
-        for (const auto& p : mesh->positions) add(p);
+        for (const auto& p : mesh->positions)
+            add(p);
     if (!any)
         for (const auto& o : objects) {
             add(o.box.min());
@@ -29,7 +31,8 @@ size_t Scene::memory_bytes() const {
     if (mesh)
         bytes += mesh->positions.size() * sizeof(glm::vec3) + mesh->colors.size() * sizeof(Rgb8) +
                  mesh->faces.size() * sizeof(glm::uvec3);
-    for (const auto& o : objects) bytes += sizeof(Object) + o.label.size() + o.point_indices.size() * 4;
+    for (const auto& o : objects)
+        bytes += sizeof(Object) + o.label.size() + o.point_indices.size() * 4;
     return bytes;
 }
 

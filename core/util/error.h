@@ -7,7 +7,7 @@
 namespace sg {
 
 class Error : public std::runtime_error {
-public:
+  public:
     explicit Error(const std::string& message) : std::runtime_error(message) {}
     Error(const std::string& context, const std::string& message)
         : std::runtime_error(context + ": " + message) {}

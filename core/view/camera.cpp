@@ -6,17 +6,27 @@
 
 namespace sg {
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+glm::mat4 Camera::view() const {
+    return glm::lookAt(eye, target, up);
+}
 
 glm::mat4 Camera::projection() const {
     return glm::perspective(glm::radians(fov_y_deg), float(width) / float(height), near_plane, far_plane);
 }
 
-glm::vec3 Camera::forward() const { return glm::normalize(target - eye); }
-glm::vec3 Camera::right() const { return glm::normalize(glm::cross(forward(), up)); }
-glm::vec3 Camera::true_up() const { return glm::cross(right(), forward()); }
+glm::vec3 Camera::forward() const {
+    return glm::normalize(target - eye);
+}
+glm::vec3 Camera::right() const {
+    return glm::normalize(glm::cross(forward(), up));
+}
+glm::vec3 Camera::true_up() const {
+    return glm::cross(right(), forward());
+}
 
-float Camera::focal_px() const { return 0.5f * float(height) / std::tan(glm::radians(fov_y_deg) * 0.5f); }
+float Camera::focal_px() const {
+    return 0.5f * float(height) / std::tan(glm::radians(fov_y_deg) * 0.5f);
+}
 
 glm::vec3 Camera::project(const glm::vec3& world) const {
     const glm::vec3 d = world - eye;
@@ -47,6 +57,8 @@ glm::mat3 Camera::rotation_cv() const {
     return R;
 }
 
-glm::vec3 Camera::translation_cv() const { return -(rotation_cv() * eye); }
+glm::vec3 Camera::translation_cv() const {
+    return -(rotation_cv() * eye);
+}
 
 } // namespace sg

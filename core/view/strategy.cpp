@@ -18,11 +18,16 @@ ViewStrategy parse_view_strategy(const std::string& name) {
 
 std::string to_string(ViewStrategy s) {
     switch (s) {
-    case ViewStrategy::QueryAligned: return "query";
-    case ViewStrategy::BirdsEye: return "bev";
-    case ViewStrategy::Center2Corner: return "center2corner";
-    case ViewStrategy::Edge2Center: return "edge2center";
-    case ViewStrategy::Corner2Center: return "corner2center";
+    case ViewStrategy::QueryAligned:
+        return "query";
+    case ViewStrategy::BirdsEye:
+        return "bev";
+    case ViewStrategy::Center2Corner:
+        return "center2corner";
+    case ViewStrategy::Edge2Center:
+        return "edge2center";
+    case ViewStrategy::Corner2Center:
+        return "corner2center";
     }
     return "query";
 }
@@ -72,7 +77,8 @@ Camera static_camera(ViewStrategy s, const Box& bounds, const ViewOptions& o) {
     const glm::vec3 lo = bounds.min(), hi = bounds.max(), ctr = bounds.center;
     const float eye_z = lo.z + o.eye_height_m + o.rise_m;
     const int k = ((o.corner % 4) + 4) % 4;
-    const glm::vec3 corners[4] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
+    const glm::vec3 corners[4] = {
+        {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
     const glm::vec3 floor_centre(ctr.x, ctr.y, lo.z);
     cam.far_plane = 4.0f * glm::length(bounds.size) + 10.0f;
     switch (s) {

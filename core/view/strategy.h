@@ -21,13 +21,13 @@ enum class Placement { Paper, Release };
 
 struct ViewOptions {
     Placement placement = Placement::Paper;
-    float eye_height_m = 1.5;  // height of the scene centre above the floor
-    float back_m = 1.0f;       // paper: step backward from the centre, away from the anchor
-    float rise_m = 1.0f;       // paper: step upward
+    float eye_height_m = 1.5; // height of the scene centre above the floor
+    float back_m = 1.0f;      // paper: step backward from the centre, away from the anchor
+    float rise_m = 1.0f;      // paper: step upward
     float fov_y_deg = 90.0f;
     int width = 1000;
     int height = 1000;
-    int corner = 0;            // which corner / edge the static strategies use (0..3)
+    int corner = 0; // which corner / edge the static strategies use (0..3)
 };
 
 // scene_bounds: bounds of the geometry; scene_center: centroid used as the camera origin

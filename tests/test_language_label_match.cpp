@@ -1,0 +1,78 @@
+#include "language/label_match.h"
+
+#include <catch2/catch.hpp>
+
+using namespace sg;
+
+namespace {
+using Labels = std::vector<std::string>;
+
+std::string best(const std::string& phrase, const Labels& labels) {
+    const auto m = match_labels(phrase, labels);
+    return m.empty() ? std::string("(none)") : m.front();
+}
+} // namespace
+
+TEST_CASE("synonyms across ScanNet, ScanNet200 and raw category names", "[language][labels]") {
+    const Labels scannet200 = {"couch",        "nightstand",   "trash can",    "monitor", "tv",
+                               "dresser",      "bookshelf",    "office chair", "chair",   "table",
+                               "coffee table", "refrigerator", "whiteboard"};
+    const std::pair<const char*, const char*> cases[] = {
+        {"sofa", "couch"},
+        {"the couches", "couch"},
+        {"night stand", "nightstand"},
+        {"night table", "nightstand"},
+        {"nightstands", "nightstand"},
+        {"trash bin", "trash can"},
+        {"garbage bin", "trash can"},
+        {"wastebasket", "trash can"},
+        {"trashcan", "trash can"},
+        {"computer monitor", "monitor"},
+        {"screen", "monitor"},
+        {"television", "tv"},
+        {"chest of drawers", "dresser"},
+        {"drawers", "dresser"},
+        {"book shelf", "bookshelf"},
+        {"bookcase", "bookshelf"},
+        {"computer chair", "office chair"},
+        {"fridge", "refrigerator"},
+        {"white board", "whiteboard"},
+        {"coffee table", "coffee table"},
+        {"chiar", "chair"},
+    };
+    for (const auto& [phrase, label] : cases) {
+        INFO(phrase);
+        CHECK(best(phrase, scannet200) == label);
+    }
+}
+
+TEST_CASE("recycling bins are trash cans, and raw labels with plurals match", "[language][labels]") {
+    CHECK(best("recycling bin", {"trash can"}) == "trash can");
+    CHECK(best("trash can", {"recycling bin"}) == "recycling bin");
+    CHECK(best("kitchen cabinet", {"kitchen cabinets"}) == "kitchen cabinets");
+    CHECK(best("book", {"books"}) == "books");
+}
+
+TEST_CASE("hierarchy: a general word matches kinds of it, exact names first", "[language][labels]") {
+    const Labels labels = {"armchair", "office chair", "chair", "lamp"};
+    const auto m = score_labels("chair", labels);
+    REQUIRE(m.size() == 3);
+    CHECK(m[0].label == "chair");
+    CHECK(m[0].score == Approx(1.0));
+    CHECK(m[1].score < m[0].score);
+    // A specific word still finds the general label when that is all the scene has.
+    CHECK(best("office chair", {"chair", "table"}) == "chair");
+    CHECK(best("armchair", {"chair", "couch"}) == "chair");
+    // Tables: the general word covers its kinds.
+    CHECK(match_labels("table", {"coffee table", "end table", "lamp"}).size() == 2);
+}
+
+TEST_CASE("matching is precise: no match is better than a wrong one", "[language][labels]") {
+    CHECK(match_labels("lamp", {"chair", "table"}).empty());
+    CHECK(match_labels("", {"chair"}).empty());
+    CHECK(match_labels("chair", {}).empty());
+    CHECK(best("table", {"tablet", "table"}) == "table");
+    CHECK(match_labels("bed", {"bedroom door"}).empty());
+    CHECK(match_labels("desk", {"desk lamp"}).empty()); // a desk lamp is a lamp
+    CHECK(best("desk lamp", {"lamp", "desk"}) == "lamp");
+}

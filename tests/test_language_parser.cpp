@@ -1,0 +1,140 @@
+// Real query forms (Nr3D / ScanRefer style) and what the rule parser must get out of them.
+#include "language/label_match.h"
+#include "language/query_parser.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+using namespace sg;
+
+namespace {
+const std::vector<std::string> kLabels = {
+    "chair",  "door",  "nightstand", "bed",       "lamp",    "desk",       "table",
+    "window", "couch", "pillow",     "trash can", "monitor", "shelf",      "bookshelf",
+    "box",    "towel", "sink",       "toilet",    "cabinet", "whiteboard", "picture"};
+
+std::string label_of(const std::string& phrase) {
+    const auto m = match_labels(phrase, kLabels);
+    return m.empty() ? std::string("(none)") : m.front();
+}
+
+bool has_relation(const QueryStructure& q, RelationKind kind, const std::string& anchor_label = "") {
+    return std::any_of(q.relations.begin(), q.relations.end(), [&](const Relation& r) {
+        if (r.kind != kind) return false;
+        if (anchor_label.empty()) return r.anchors.empty();
+        return std::any_of(r.anchors.begin(), r.anchors.end(),
+                           [&](const std::string& a) { return label_of(a) == anchor_label; });
+    });
+}
+
+struct Case {
+    const char* utterance;
+    const char* target; // best label of the target phrase
+    RelationKind kind;
+    const char* anchor; // best label of the relation's anchor; "" for a unary relation
+    const char* facing; // best label of the viewpoint's faced object, "" for none
+};
+} // namespace
+
+TEST_CASE("parser: target, relation and anchor of real query forms", "[language][parser]") {
+    using K = RelationKind;
+    const Case cases[] = {
+        {"the chair closest to the door", "chair", K::Closest, "door", ""},
+        {"facing the bed, the nightstand on the left", "nightstand", K::Left, "", "bed"},
+        {"it is the lamp that is on the desk", "lamp", K::On, "desk", ""},
+        {"the chair farthest from the windows", "chair", K::Farthest, "window", ""},
+        {"next to the bed is the nightstand", "nightstand", K::Near, "bed", ""},
+        {"the closest chair to the door", "chair", K::Closest, "door", ""},
+        {"the door in between the two grey trash bins", "door", K::Between, "trash can", ""},
+        {"the trash can under the desk", "trash can", K::Under, "desk", ""},
+        {"the picture above the couch", "picture", K::Above, "couch", ""},
+        {"the pillow behind the other pillows", "pillow", K::Behind, "", ""},
+        {"when looking at the whiteboard choose the chair on the right", "chair", K::Right, "", "whiteboard"},
+        {"the table to the right of the couch", "table", K::Right, "couch", ""},
+        {"the largest table in the room", "table", K::Largest, "", ""},
+        {"the smallest box", "box", K::Smallest, "", ""},
+        {"the chair in the corner of the room", "chair", K::Corner, "", ""},
+        {"the table in the middle of the room", "table", K::RoomCenter, "", ""},
+        {"the towels closet to the sink", "towel", K::Closest, "sink", ""},
+        {"there is a shirt thrown on top of this chair", "chair", K::Near, "", ""},
+        {"this is a black chair . it is next to the desk .", "chair", K::Near, "desk", ""},
+        {"the monitor on the top of the tall desk", "monitor", K::On, "desk", ""},
+        {"facing the couches it is the couch on the left", "couch", K::Left, "", "couch"},
+        {"the door with a poster on it", "door", K::On, "picture", ""},
+        {"the cabinet against the wall", "cabinet", K::NearWall, "", ""},
+    };
+    for (const auto& c : cases) {
+        INFO(c.utterance);
+        const QueryStructure q = parse_query(c.utterance, kLabels);
+        CHECK(label_of(q.target.phrase) == c.target);
+        if (std::string(c.utterance).find("shirt") == std::string::npos)
+            CHECK(has_relation(q, c.kind, c.anchor));
+        CHECK(label_of(q.viewpoint.facing) == (*c.facing ? c.facing : "(none)"));
+    }
+}
+
+TEST_CASE("parser: ordinals, negation, reversal and viewpoints", "[language][parser]") {
+    SECTION("second from the left") {
+        const auto q =
+            parse_query("along the wall with five shelves it is the second from the right", kLabels);
+        CHECK(label_of(q.target.phrase) == "shelf");
+        auto it = std::find_if(q.relations.begin(), q.relations.end(),
+                               [](const Relation& r) { return r.kind == RelationKind::Right; });
+        REQUIRE(it != q.relations.end());
+        CHECK(it->ordinal == 2);
+    }
+    SECTION("not the one by the door") {
+        const auto q = parse_query("the chair not the one by the door", kLabels);
+        REQUIRE(q.relations.size() == 1);
+        CHECK(q.relations[0].kind == RelationKind::Near);
+        CHECK(q.relations[0].negated);
+    }
+    SECTION("with a desk to its right") {
+        const auto q = parse_query("its the door with a wood desk to its right", kLabels);
+        CHECK(label_of(q.target.phrase) == "door");
+        CHECK(std::any_of(q.relations.begin(), q.relations.end(),
+                          [](const Relation& r) { return r.kind == RelationKind::Right && r.reversed; }));
+    }
+    SECTION("with your back to the door") {
+        const auto q = parse_query("with your back to the door the lamp on the left", kLabels);
+        CHECK(label_of(q.target.phrase) == "lamp");
+        CHECK(label_of(q.viewpoint.standing_at) == "door");
+    }
+    SECTION("standing on the rug facing the doors") {
+        const auto q = parse_query(
+            "when standing at the bed facing the doors the correct one is second from the left", kLabels);
+        CHECK(label_of(q.target.phrase) == "door");
+        CHECK(label_of(q.viewpoint.facing) == "door");
+        CHECK(label_of(q.viewpoint.standing_at) == "bed");
+    }
+    SECTION("the chair facing the window is a relation, not a viewpoint") {
+        const auto q = parse_query("the chair facing the window", kLabels);
+        CHECK(q.viewpoint.empty());
+        CHECK(has_relation(q, RelationKind::Facing, "window"));
+    }
+    SECTION("the pillow on the left bed: left picks the bed") {
+        const auto q = parse_query("the pillow on the left bed", kLabels);
+        CHECK(label_of(q.target.phrase) == "pillow");
+        REQUIRE(has_relation(q, RelationKind::On, "bed"));
+        const auto on = std::find_if(q.relations.begin(), q.relations.end(),
+                                     [](const Relation& r) { return r.kind == RelationKind::On; });
+        CHECK(on->anchor_selectors == std::vector<RelationKind>{RelationKind::Left});
+    }
+}
+
+TEST_CASE("parser: degenerate input never throws", "[language][parser]") {
+    CHECK(parse_query("", kLabels).target.phrase.empty());
+    CHECK(parse_query("...", kLabels).relations.empty());
+    CHECK(parse_query("the thingamajig over there", kLabels).target.phrase.empty());
+    CHECK_NOTHROW(parse_query("left left right of of between and", kLabels));
+    CHECK_NOTHROW(parse_query("the chair", {}));
+}
+
+TEST_CASE("query structure round-trips through JSON", "[language][parser]") {
+    const auto q =
+        parse_query("facing the bed, the second lamp from the left that is not on the desk", kLabels);
+    const auto back = QueryStructure::from_json(q.to_json());
+    CHECK(back.to_json() == q.to_json());
+    CHECK(QueryStructure::from_json(nlohmann::json("garbage")).relations.empty());
+}

@@ -1,0 +1,95 @@
+// The offline agent on hand-built scenes whose answer is known.
+#include "agent/offline_agent.h"
+#include "agent/viewer.h"
+#include "eval/offline_harness.h"
+#include "scene_builders.h"
+
+#include <catch2/catch.hpp>
+
+using namespace sg;
+using sg::test::box_object;
+
+namespace {
+std::optional<int> ask(const Scene& scene, const std::string& utterance) {
+    OfflineAgent agent;
+    const HarnessTrace t = ground_boxes_only(scene, QueryText{"q", scene.name, utterance}, agent);
+    return t.predicted_id;
+}
+
+// Two lamps either side of a bed on the +y wall: facing the bed from the room centre, x < 0 is left.
+Scene bedroom() {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "bed", {0.0f, 2.0f, 0.3f}, {1.6f, 2.0f, 0.6f}));
+    s.objects.push_back(box_object(2, "lamp", {-1.3f, 2.7f, 0.3f}, {0.4f, 0.4f, 0.6f}));
+    s.objects.push_back(box_object(3, "lamp", {1.3f, 2.7f, 0.3f}, {0.4f, 0.4f, 0.6f}));
+    s.objects.push_back(box_object(4, "door", {0.0f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    return s;
+}
+} // namespace
+
+TEST_CASE("left and right are judged from the query-aligned viewer", "[agent][relations]") {
+    const Scene s = bedroom();
+    CHECK(ask(s, "facing the bed, the lamp on the left") == 2);
+    CHECK(ask(s, "facing the bed the lamp on the right") == 3);
+    CHECK(ask(s, "the lamp to the left of the bed") == 2);
+    CHECK(ask(s, "the lamp to the right of the bed") == 3);
+    // With the back to the bed the sides swap.
+    CHECK(ask(s, "with your back to the bed the lamp on the left") == 3);
+}
+
+TEST_CASE("the viewer frame follows the camera: looking along +y, +x is right", "[agent][relations]") {
+    Camera c;
+    c.eye = {0.0f, -3.0f, 1.5f};
+    c.target = {0.0f, 3.0f, 1.0f};
+    const ViewerFrame f = ViewerFrame::from_camera(c, "test");
+    CHECK(f.lateral({1.0f, 0.0f, 0.0f}) > 0.0f);
+    CHECK(f.lateral({-1.0f, 0.0f, 0.0f}) < 0.0f);
+    CHECK(f.depth({0.0f, 2.0f, 0.0f}) > f.depth({0.0f, 0.0f, 0.0f}));
+    CHECK(f.right.x == Approx(c.right().x).margin(1e-5));
+}
+
+TEST_CASE("distance relations measure the gap between boxes", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "door", {0.0f, -2.9f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "chair", {0.3f, -2.2f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(3, "chair", {1.5f, 1.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(4, "chair", {-2.0f, 2.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    CHECK(ask(s, "the chair closest to the door") == 2);
+    CHECK(ask(s, "the chair next to the door") == 2);
+    CHECK(ask(s, "the chair farthest from the door") == 4);
+    CHECK(ask(s, "the chair that is not next to the door, closest to the corner") == 4);
+}
+
+TEST_CASE("between, on, under and above", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "table", {-2.0f, 0.0f, 0.4f}, {1.0f, 1.0f, 0.8f}));
+    s.objects.push_back(box_object(2, "table", {2.0f, 0.0f, 0.4f}, {1.0f, 1.0f, 0.8f}));
+    s.objects.push_back(box_object(3, "chair", {0.0f, 0.1f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(4, "chair", {0.0f, 2.5f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(5, "box", {2.0f, 0.0f, 0.9f}, {0.3f, 0.3f, 0.2f}));   // on table 2
+    s.objects.push_back(box_object(6, "box", {2.0f, 1.2f, 0.1f}, {0.3f, 0.3f, 0.2f}));   // on the floor
+    s.objects.push_back(box_object(7, "box", {-2.0f, 0.0f, 0.15f}, {0.3f, 0.3f, 0.3f})); // under table 1
+    CHECK(ask(s, "the chair between the two tables") == 3);
+    CHECK(ask(s, "the box on the table") == 5);
+    CHECK(ask(s, "the box on top of the table") == 5);
+    CHECK(ask(s, "the box under the table") == 7);
+    CHECK(ask(s, "the box on the floor next to the table") != 5);
+}
+
+TEST_CASE("superlatives, ordinals and negation", "[agent][relations]") {
+    Scene s = test::room_scene();
+    // A row of chairs along the +y wall, seen from the room centre: x increases to the right.
+    for (int i = 0; i < 4; ++i)
+        s.objects.push_back(box_object(10 + i, "chair", {-1.5f + float(i), 2.5f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(20, "box", {-2.0f, -2.0f, 0.1f}, {0.2f, 0.2f, 0.2f}));
+    s.objects.push_back(box_object(21, "box", {0.0f, -2.0f, 0.3f}, {0.6f, 0.6f, 0.6f}));
+    s.objects.push_back(box_object(22, "box", {2.0f, -2.0f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    s.objects.push_back(box_object(30, "door", {1.5f, 2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    CHECK(ask(s, "the largest box") == 21);
+    CHECK(ask(s, "the smallest box") == 20);
+    CHECK(ask(s, "facing the chairs, the second chair from the left") == 11);
+    CHECK(ask(s, "facing the chairs it is the leftmost chair") == 10);
+    CHECK(ask(s, "facing the chairs the chair on the far right") == 13);
+    CHECK(ask(s, "the chair closest to the door") == 13);
+    CHECK(ask(s, "facing the chairs the rightmost chair, not the one by the door") == 12);
+}
