@@ -19,6 +19,23 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The target's name matches nothing here, so every object is a candidate; the objects the query names
+// as references are not what it describes.
+std::vector<float> unnamed_target_prior(const QueryStructure& s, const std::vector<std::string>& labels,
+                                        const std::vector<const Object*>& candidates) {
+    std::vector<std::string> referenced;
+    for (const auto& r : s.relations)
+        for (const auto& a : r.anchors)
+            for (const auto& l : match_labels(a, labels))
+                referenced.push_back(l);
+    std::vector<float> prior(candidates.size(), 0.25f);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        if (std::find(referenced.begin(), referenced.end(), candidates[i]->label) != referenced.end())
+            prior[i] = 0.0f;
+    }
+    return prior;
+}
+
 std::string summarise(const QueryStructure& s) {
     std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
     out += " (" + s.target_reason + ")\n";
@@ -118,6 +135,8 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
     const Box room = ctx.scene.bounds();
     const AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
+    if (std::all_of(label_scores.begin(), label_scores.end(), [](float x) { return x == 0.0f; }))
+        label_scores = unnamed_target_prior(s, labels, candidates);
     std::vector<float> base(candidates.size());
     for (size_t i = 0; i < base.size(); ++i)
         base[i] = params_.pool_label_share * params_.label_weight * label_scores[i] + attrs.scores[i];

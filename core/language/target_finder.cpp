@@ -150,10 +150,22 @@ int pick_target(ParseState& st) {
 
 void choose_target(ParseState& st) {
     st.target_mention = pick_target(st);
+    // "the object is a lone chair": a generic word, then the name.
+    if (st.target_mention >= 0 && st.mentions[size_t(st.target_mention)].key == "object") {
+        const size_t e = st.mentions[size_t(st.target_mention)].end;
+        if (st.word(e) == "is" || st.word(e) == "are")
+            if (const int named = anchor_after(st, e + 1, 5);
+                named >= 0 && st.is_object(st.mentions[size_t(named)])) {
+                st.target_mention = named;
+                st.target_reason = "named after 'the object is'";
+            }
+    }
     if (st.target_mention < 0 || st.names_scene_object(st.mentions[size_t(st.target_mention)])) return;
-    // The phrase names nothing in this scene: the next object that does is the better guess.
+    // The phrase names nothing in this scene: another object named as a thing in its own right
+    // ("the green box is the trash can") is the better guess; one named as a reference ("the printer
+    // is on the desk") is not, the target is then more likely something the table calls otherwise.
     for (size_t k = 0; k < st.mentions.size(); ++k)
-        if (st.is_object(st.mentions[k]) && !st.is_viewpoint(int(k)) &&
+        if (st.is_object(st.mentions[k]) && !st.is_viewpoint(int(k)) && !is_introduced_anchor(st, int(k)) &&
             st.names_scene_object(st.mentions[k])) {
             st.target_reason =
                 "'" + st.mentions[size_t(st.target_mention)].text + "' names nothing here; next object named";
