@@ -133,8 +133,11 @@ class Binder {
     [[nodiscard]] int modified_object(const Trigger& t) const {
         for (size_t i = t.end; i < st_.tokens.size() && i < t.end + 3; ++i) {
             const int m = st_.mention_at(i);
-            if (m >= 0)
-                return st_.is_object(st_.mentions[size_t(m)]) && !is_target(m) && !same_as_target(m) ? m : -1;
+            if (m >= 0) { // "a small hallway": a room takes its adjective too ("the left side" does not)
+                const auto& x = st_.mentions[size_t(m)];
+                const bool room = x.structural && structural_name(x) == "room";
+                return (st_.is_object(x) || room) && !is_target(m) && !same_as_target(m) ? m : -1;
+            }
             const std::string& w = st_.word(i);
             if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
                 w != "light" && w != "hand" && w != "most")
@@ -146,7 +149,8 @@ class Binder {
     void collect_selectors() {
         for (const auto& t : st_.triggers)
             if (t.arity == Arity::Unary && is_size_or_height_kind(t.kind))
-                if (const int m = modified_object(t); m >= 0) selectors_[m].push_back(t.kind);
+                if (const int m = modified_object(t); m >= 0 && st_.is_object(st_.mentions[size_t(m)]))
+                    selectors_[m].push_back(t.kind);
     }
 
     void add(K kind, std::vector<std::string> anchors, const Trigger& t, bool negated, bool reversed,
@@ -212,7 +216,7 @@ class Binder {
             if (a >= 0) {
                 const auto& m = st_.mentions[size_t(a)];
                 if (m.structural && structural_name(m) == "room")
-                    return add(K::RoomCenter, {}, t, negated, false, 0, 1);
+                    return add(t.kind == K::Corner ? K::Corner : K::RoomCenter, {}, t, negated, false, 0, 1);
                 if (st_.is_object(m) && !same_as_target(a)) {
                     if (st_.word(m.end) == "and") {
                         const int b = anchor_after(st_, m.end + 1, 5);
@@ -227,8 +231,14 @@ class Binder {
         add(K::Middle, {}, t, negated, false, 0, t.strength);
     }
 
+    [[nodiscard]] bool points_back(const Trigger& t) const {
+        const std::string& next = st_.word(t.end);
+        return next == "it" || next == "them" || next == "itself" || (next == "of" && st_.word(t.end + 1) == "it");
+    }
+
     void bind(const Trigger& t) {
-        if (st_.in_viewpoint[t.begin] || !about_target(t.begin)) return;
+        // "the fridge is under it": a sentence about another object still says where the target is.
+        if (st_.in_viewpoint[t.begin] || (!about_target(t.begin) && !points_back(t))) return;
         const bool negated = negated_before(t.begin, false);
         if (t.kind == K::Middle || t.kind == K::Corner) return bind_middle(t, negated);
 

@@ -56,6 +56,8 @@ int marked_mention(const ParseState& st) {
             start = i + 2;
         else if (w == "its" && (st.word(i + 1) == "the" || st.word(i + 1) == "a")) // "its the"
             start = i + 1;
+        else if (w == "object" && st.word(i + 1) == "is") // "the highlighted object is the chair"
+            start = i + 2;
         else if (w == "look" && st.word(i + 1) == "for")
             start = i + 2;
         else if (kVerbs.count(w))
