@@ -113,7 +113,7 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
     std::vector<Mention> kept;
     for (size_t k = 0; k < out.size(); ++k) {
         const bool modifier = out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end &&
-                              !out[k + 1].structural && !out[k + 1].pronoun;
+                              !out[k + 1].pronoun;
         if (!modifier) kept.push_back(out[k]);
     }
     return kept;

@@ -262,6 +262,10 @@ class Binder {
                     t.strength);
             return;
         }
+        if ((t.kind == K::Closest || t.kind == K::Farthest) && st_.trigger_at(t.end) >= 0 &&
+            (st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Closest ||
+             st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Farthest))
+            return; // "farthest, away from the window": the next words carry the anchor
         int a = anchor_after(st_, t.end);
         if (a >= 0 && is_target(a)) {
             // "the closest chair to the door"

@@ -87,6 +87,9 @@ std::vector<Pattern> build_patterns() {
         {"further", K::Farthest, B, 1, true},
         {"far from", K::Farthest, B, 1, true},
         {"far away from", K::Farthest, B, 1, true},
+        {"farthest away from", K::Farthest, B, 1, true}, {"furthest away from", K::Farthest, B, 1, true},
+        {"farther away from", K::Farthest, B, 1, true}, {"further away from", K::Farthest, B, 1, true},
+        {"closest in proximity to", K::Closest, B, 1, true}, {"closer in proximity to", K::Closest, B, 1, true},
         {"away from", K::Farthest, B, 1, true},
         {"most far from", K::Farthest, B, 1, true},
         {"far", K::Farthest, U, 0.8f, true},
@@ -276,6 +279,17 @@ bool is_intensifying_right(const std::vector<Token>& t, size_t i) {
     if (i + 1 >= t.size() || !kFollow.count(t[i + 1].text)) return false;
     return i == 0 || !kSide.count(t[i - 1].text);
 }
+// "the back corner", "in the back": the far side; "its back to the wall", "back to back", "the back of
+// the chair" are about an object's own back and say nothing about where it is.
+bool is_back_of_room(const std::vector<Token>& t, size_t i) {
+    static const std::set<std::string> kBefore = {"the", "in", "at", "towards", "toward", "very", "far"};
+    static const std::set<std::string> kOwner = {"its", "his", "her", "your", "their", "my"};
+    const std::string prev = i > 0 ? t[i - 1].text : "";
+    const std::string next = i + 1 < t.size() ? t[i + 1].text : "";
+    if (kOwner.count(prev) || next == "to" || prev == "to") return false;
+    if (next == "of") return i >= 2 && (t[i - 2].text == "in" || t[i - 2].text == "at"); // "at the back of"
+    return kBefore.count(prev) > 0;
+}
 } // namespace
 
 int ordinal_value(const std::string& w) {
@@ -306,7 +320,8 @@ std::vector<Trigger> find_triggers(const std::vector<Token>& tokens, const std::
             if (ok) best = &p;
         }
         if (!best ||
-            (best->words[0] == "right" && best->words.size() == 1 && is_intensifying_right(tokens, i))) {
+            (best->words[0] == "right" && best->words.size() == 1 && is_intensifying_right(tokens, i)) ||
+            (best->words[0] == "back" && best->words.size() == 1 && !is_back_of_room(tokens, i))) {
             ++i;
             continue;
         }
