@@ -95,11 +95,36 @@ std::vector<float> score_between(const Relation& r, const RelationInput& in) {
     }
     return normalise_max(out);
 }
+// "the table with two chairs": count the anchors that clearly relate to each candidate.
+std::vector<float> score_count(const Relation& r, const RelationInput& in) {
+    std::vector<float> n;
+    for (const Object* c : in.candidates) {
+        int k = 0;
+        for (const Object* a : in.anchors) {
+            if (a == c) continue;
+            const bool by_gap = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing;
+            const float fit = by_gap ? (gap(c->box, a->box) < 0.4f ? 1.0f : 0.0f)
+                              : r.reversed ? pair_fit(r.kind, a->box, c->box, in.viewer, in.params)
+                                           : pair_fit(r.kind, c->box, a->box, in.viewer, in.params);
+            k += fit >= 0.5f ? 1 : 0;
+        }
+        n.push_back(float(k));
+    }
+    const float most = *std::max_element(n.begin(), n.end());
+    std::vector<float> out;
+    for (float k : n) {
+        if (r.count == Relation::kMost) out.push_back(most > 0.0f ? k / most : 0.0f);
+        else if (r.count == Relation::kFewest) out.push_back(most > 0.0f ? 1.0f - k / most : 1.0f);
+        else out.push_back(std::exp(-std::abs(k - float(r.count))));
+    }
+    return out;
+}
 } // namespace
 
 std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     const float inf = std::numeric_limits<float>::max();
     if (r.kind == K::Between) return score_between(r, in);
+    if (r.count >= 0) return score_count(r, in);
     const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
                              r.kind == K::Farthest || r.kind == K::Opposite;
     std::vector<float> values;

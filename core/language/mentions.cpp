@@ -38,6 +38,15 @@ bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
     return is_color_word(next) || next == "colored" || next == "coloured" || next == "toned" ||
            next == "wood";
 }
+// "seated", "boxed", "carpeted" stem to object words but describe; a lone word that only matches
+// after losing -ed / -ing is not a mention.
+bool is_inflected_verb(const Token& t) {
+    const std::string& w = t.text;
+    const bool ed = w.size() > 4 && w.compare(w.size() - 2, 2, "ed") == 0;
+    const bool ing = w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0;
+    return (ed || ing) && t.stem != w;
+}
+
 bool is_can_noun_context(const std::string& prev) {
     static const std::set<std::string> kBefore = {
         "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
@@ -81,6 +90,7 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
             const bool is_label = label_keys.count(key) > 0;
             auto concepts = vocab.find(key);
             if (!is_label && concepts.empty()) continue;
+            if (len == 1 && is_inflected_verb(tokens[i])) continue;
             best.begin = i;
             best.end = i + len;
             best.text = join_text(tokens, i, i + len);

@@ -66,6 +66,7 @@ nlohmann::json QueryStructure::to_json() const {
                        {"anchors", r.anchors},
                        {"negated", r.negated},
                        {"excludes_one", r.excludes_one},
+                       {"count", r.count},
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
@@ -110,6 +111,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.anchors = strings(r, "anchors");
             rel.negated = r.value("negated", false);
             rel.excludes_one = r.value("excludes_one", false);
+            rel.count = r.value("count", -1);
             rel.reversed = r.value("reversed", false);
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);

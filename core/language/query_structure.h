@@ -52,6 +52,9 @@ struct Relation {
     std::string text;                 // the words it came from, for the log
     // Words that pick one of several anchors: "on the [left] bed", "next to the [big] table".
     std::vector<RelationKind> anchor_selectors;
+    // How many anchors must relate: "the table with [two] chairs", "[no] chair in front of it".
+    int count = -1; // -1: any; kMost / kFewest for "the most chairs" / "the fewest"
+    static constexpr int kMost = 1000, kFewest = 1001;
 };
 
 struct TargetPhrase {

@@ -257,9 +257,12 @@ class Binder {
         const std::string& next = st_.word(t.end);
         if (next == "it" || next == "them" || next == "itself" ||
             (next == "of" && st_.word(t.end + 1) == "it")) {
-            if (const int a = previous_object(t.begin); a >= 0)
+            if (const int a = previous_object(t.begin); a >= 0) {
                 add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
                     t.strength);
+                const size_t from = st_.mentions[size_t(a)].begin >= 4 ? st_.mentions[size_t(a)].begin - 4 : 0;
+                out_.back().count = count_before(st_.mentions[size_t(a)].begin, from);
+            }
             return;
         }
         if ((t.kind == K::Closest || t.kind == K::Farthest) && st_.trigger_at(t.end) >= 0 &&
@@ -286,6 +289,26 @@ class Binder {
         add(t.kind, anchors, t, negated, false, ordinal_before(t.begin), t.strength);
         if (auto it = selectors_.find(a); it != selectors_.end() && anchors.size() == 1)
             out_.back().anchor_selectors = it->second;
+        // Only possession counts ("with two monitors", "has no chairs"); "between the two beds" and
+        // "closest to the two doors" just describe the anchors.
+        if (!same_as_target(a) && t.kind == K::Near && t.strength < 0.5f)
+            out_.back().count = count_before(st_.mentions[size_t(a)].begin, t.end);
+    }
+
+    // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
+    [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const {
+        for (size_t i = mention_begin; i > lower_bound && i + 4 > mention_begin;) {
+            --i;
+            const std::string& w = st_.word(i);
+            if (w == "no" || w == "zero") return 0;
+            if (w == "most" || w == "more") return Relation::kMost;
+            if (w == "fewest" || w == "fewer" || w == "least" || w == "less") return Relation::kFewest;
+            static const char* const kNumbers[] = {"one", "two", "three", "four", "five", "six"};
+            for (int n = 0; n < 6; ++n)
+                if (w == kNumbers[n] || w == std::to_string(n + 1)) return n + 1;
+            if (st_.trigger_at(i) >= 0 && i < mention_begin - 1) break;
+        }
+        return -1;
     }
 
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
