@@ -24,6 +24,28 @@ float corner_distance(const Box& b, const Box& room) {
     return std::sqrt(dx * dx + dy * dy);
 }
 
+// "the back left corner": of the room's four corners, the one furthest that way for the viewer.
+glm::vec3 named_corner(const std::vector<RelationKind>& sides, const Box& room, const ViewerFrame& v) {
+    const glm::vec3 lo = room.min(), hi = room.max();
+    const glm::vec3 corners[4] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
+    glm::vec3 best = corners[0];
+    float best_score = -1e9f;
+    for (const auto& c : corners) {
+        float s = 0.0f;
+        for (RelationKind k : sides) {
+            if (k == RelationKind::Left) s -= v.lateral(c);
+            if (k == RelationKind::Right) s += v.lateral(c);
+            if (k == RelationKind::Behind) s += v.depth(c);
+            if (k == RelationKind::Front) s -= v.depth(c);
+        }
+        if (s > best_score) {
+            best_score = s;
+            best = c;
+        }
+    }
+    return best;
+}
+
 float floor_distance(const glm::vec3& a, const glm::vec3& b) {
     return glm::length(glm::vec2(a.x - b.x, a.y - b.y));
 }
@@ -74,6 +96,10 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
     case K::Lowest:
         return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, p.level_tau);
     case K::Corner:
+        if (!r.anchor_selectors.empty()) {
+            const glm::vec3 corner = named_corner(r.anchor_selectors, in.room, in.viewer);
+            return prefer_low(each([&](const Box& b) { return floor_distance(b.center, corner); }), 2.0f * p.corner_tau);
+        }
         return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), p.corner_tau);
     case K::NearWall:
         return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), p.wall_tau);

@@ -56,6 +56,8 @@ class Binder {
     std::vector<Relation> out_;
     std::set<size_t> used_ordinals_;
     std::map<int, std::vector<K>> selectors_; // mention -> words that pick among its objects
+    std::map<size_t, std::vector<K>> corner_sides_; // corner word -> "back", "left", ...
+    std::set<size_t> consumed_;                      // side words already used by a corner
 
     [[nodiscard]] bool is_target(int m) const { return m >= 0 && &st_.mentions[size_t(m)] == target_; }
     [[nodiscard]] bool same_as_target(int m) const {
@@ -151,6 +153,24 @@ class Binder {
             if (t.arity == Arity::Unary && is_size_or_height_kind(t.kind))
                 if (const int m = modified_object(t); m >= 0 && st_.is_object(st_.mentions[size_t(m)]))
                     selectors_[m].push_back(t.kind);
+        // "the back left corner": the side words also say which corner of the room.
+        for (size_t k = 0; k < st_.triggers.size(); ++k) {
+            if (st_.triggers[k].kind != K::Corner) continue;
+            for (size_t j = k; j > 0;) {
+                const Trigger& side = st_.triggers[--j];
+                if (side.arity != Arity::Unary || !is_size_or_height_kind(side.kind) ||
+                    side.end + 3 < st_.triggers[k].begin || !st_.same_sentence(side.begin, st_.triggers[k].begin))
+                    break;
+                corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest ? K::Behind
+                                                               : side.kind == K::Lowest ? K::Front
+                                                                                        : side.kind);
+            }
+        }
+        // "facing left": which way an object faces, not where it is.
+        static const std::set<std::string> kTurned = {"facing", "faces", "face", "pointing", "points", "turned"};
+        for (const auto& t : st_.triggers)
+            if ((t.kind == K::Left || t.kind == K::Right) && t.begin > 0 && kTurned.count(st_.word(t.begin - 1)))
+                consumed_.insert(t.begin);
     }
 
     void add(K kind, std::vector<std::string> anchors, const Trigger& t, bool negated, bool reversed,
@@ -227,7 +247,11 @@ class Binder {
                 }
             }
         }
-        if (t.kind == K::Corner) return add(K::Corner, {}, t, negated, false, 0, t.strength);
+        if (t.kind == K::Corner) {
+            add(K::Corner, {}, t, negated, false, 0, t.strength);
+            if (auto it = corner_sides_.find(t.begin); it != corner_sides_.end()) out_.back().anchor_selectors = it->second;
+            return;
+        }
         add(K::Middle, {}, t, negated, false, 0, t.strength);
     }
 
@@ -238,7 +262,8 @@ class Binder {
 
     void bind(const Trigger& t) {
         // "the fridge is under it": a sentence about another object still says where the target is.
-        if (st_.in_viewpoint[t.begin] || (!about_target(t.begin) && !points_back(t))) return;
+        if (st_.in_viewpoint[t.begin] || consumed_.count(t.begin) || (!about_target(t.begin) && !points_back(t)))
+            return;
         const bool negated = negated_before(t.begin, false);
         if (t.kind == K::Middle || t.kind == K::Corner) return bind_middle(t, negated);
 
@@ -250,6 +275,10 @@ class Binder {
                 if (const int a = previous_object(t.begin); a >= 0)
                     return add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true),
                                true, 0, t.strength);
+                // "to its right is a white board"
+                if (const int a = anchor_after(st_, t.end + (st_.word(t.end) == "is" ? 1 : 0), 6);
+                    a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
+                    return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
             }
             return bind_unary(t.kind, t, negated, t.strength);
         }
