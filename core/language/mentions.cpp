@@ -122,8 +122,8 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
     // A room word right before an object only says which one: "the bathroom door", "the wall shelf".
     std::vector<Mention> kept;
     for (size_t k = 0; k < out.size(); ++k) {
-        const bool modifier = out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end &&
-                              !out[k + 1].pronoun;
+        const bool modifier =
+            out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end && !out[k + 1].pronoun;
         if (!modifier) kept.push_back(out[k]);
     }
     return kept;

@@ -59,6 +59,7 @@ int anchor_after(const ParseState& state, size_t pos, size_t max_words = 6);
 
 void detect_viewpoint(ParseState& state);
 void choose_target(ParseState& state);
+void collect_target_attributes(const ParseState& state, TargetPhrase& target);
 // The relations of the target, with anchors as phrases; also fills the target's attributes.
 std::vector<Relation> bind_relations(ParseState& state, TargetPhrase& target);
 

@@ -1,0 +1,75 @@
+#pragma once
+// The relation binder of the offline parser: turns each relation word into a relation of the target,
+// with its anchor, negation, reversal, ordinal, count and anchor selectors. Internal to core/language.
+#include "language/parse_state.h"
+#include "language/vocabulary.h"
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+namespace binder_detail {
+using K = RelationKind;
+
+inline std::string structural_name(const Mention& m) {
+    return m.concepts.empty() ? std::string() : Vocabulary::builtin().concept_at(m.concepts[0]).name;
+}
+inline bool is_view_kind(K k) {
+    return k == K::Left || k == K::Right || k == K::Front || k == K::Behind;
+}
+inline bool is_size_or_height_kind(K k) {
+    return k == K::Largest || k == K::Smallest || k == K::Tallest || k == K::Shortest || k == K::Longest ||
+           k == K::Highest || k == K::Lowest || is_view_kind(k);
+}
+} // namespace binder_detail
+
+class RelationBinder {
+  public:
+    using K = RelationKind;
+    explicit RelationBinder(ParseState& st) : st_(st) {
+        if (st.target_mention >= 0) target_ = &st.mentions[size_t(st.target_mention)];
+    }
+    std::vector<Relation> run(); // the relations, duplicates removed
+
+  private:
+    ParseState& st_;
+    const Mention* target_ = nullptr;
+    std::vector<Relation> out_;
+    std::set<size_t> used_ordinals_;
+    std::map<int, std::vector<K>> selectors_;       // mention -> words that pick among its objects
+    std::map<size_t, std::vector<K>> corner_sides_; // corner word -> "back", "left", ...
+    std::set<size_t> consumed_;                     // side words that are not relations of their own
+
+    [[nodiscard]] bool is_target(int m) const;
+    [[nodiscard]] bool same_as_target(int m) const;
+    [[nodiscard]] std::string phrase_of(int m) const;
+    // A sentence describes the target unless its subject is another object ("the table is brown").
+    [[nodiscard]] bool about_target(size_t token) const;
+    // Token index of the negation governing a relation word at pos, or -1.
+    [[nodiscard]] int negation_before(size_t pos, bool skip_weak_triggers) const;
+    [[nodiscard]] bool negated_before(size_t pos, bool skip_weak_triggers) const;
+    int ordinal_before(size_t pos);
+    // The most recent object before pos in its sentence, other than the target ("with [a lamp] on it").
+    [[nodiscard]] int previous_object(size_t pos) const;
+    // "the chair near the big table": "big" describes the table, not the target.
+    // Returns that object's mention, or -1.
+    [[nodiscard]] int modified_object(const Trigger& t) const;
+    void collect_selectors();
+    void add(K kind, std::vector<std::string> anchors, const Trigger& t, bool negated, bool reversed,
+             int ordinal, float strength);
+    void bind_unary(K kind, const Trigger& t, bool negated, float strength);
+    // Room words as anchors become place relations.
+    void bind_structural(const Trigger& t, const Mention& m, bool negated);
+    void bind_middle(const Trigger& t, bool negated);
+    [[nodiscard]] bool points_back(const Trigger& t) const;
+    void bind(const Trigger& t);
+    // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
+    [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
+    // "the third chair from the door": an ordinal that no direction word took, counted from an object.
+    void bind_ordinal_from_anchor();
+};
+
+} // namespace sg

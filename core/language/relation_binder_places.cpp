@@ -1,0 +1,131 @@
+// The binder's place words: room parts as anchors ("against the wall" -> near a wall, "in the corner"
+// -> corner, "at the end of the table" -> the table), "the middle of", side words that pick an anchor
+// or a corner, and "the third chair from the door".
+#include "language/relation_binder.h"
+
+#include "language/mentions.h"
+
+#include <algorithm>
+
+namespace sg {
+
+using namespace binder_detail;
+
+// "the chair near the big table": "big" describes the table, not the target.
+// Returns that object's mention, or -1.
+int RelationBinder::modified_object(const Trigger& t) const {
+    for (size_t i = t.end; i < st_.tokens.size() && i < t.end + 3; ++i) {
+        const int m = st_.mention_at(i);
+        if (m >= 0) { // "a small hallway": a room takes its adjective too ("the left side" does not)
+            const auto& x = st_.mentions[size_t(m)];
+            const bool room = x.structural && structural_name(x) == "room";
+            return (st_.is_object(x) || room) && !is_target(m) && !same_as_target(m) ? m : -1;
+        }
+        const std::string& w = st_.word(i);
+        if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
+            w != "light" && w != "hand" && w != "most")
+            return -1;
+    }
+    return -1;
+}
+
+void RelationBinder::collect_selectors() {
+    for (const auto& t : st_.triggers)
+        if (t.arity == Arity::Unary && is_size_or_height_kind(t.kind))
+            if (const int m = modified_object(t); m >= 0 && st_.is_object(st_.mentions[size_t(m)]))
+                selectors_[m].push_back(t.kind);
+    // "the back left corner": the side words also say which corner of the room.
+    for (size_t k = 0; k < st_.triggers.size(); ++k) {
+        if (st_.triggers[k].kind != K::Corner) continue;
+        for (size_t j = k; j > 0;) {
+            const Trigger& side = st_.triggers[--j];
+            if (side.arity != Arity::Unary || !is_size_or_height_kind(side.kind) ||
+                side.end + 3 < st_.triggers[k].begin || !st_.same_sentence(side.begin, st_.triggers[k].begin))
+                break;
+            corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest  ? K::Behind
+                                                           : side.kind == K::Lowest ? K::Front
+                                                                                    : side.kind);
+        }
+    }
+    // "facing left": which way an object faces, not where it is.
+    static const std::set<std::string> kTurned = {"facing", "faces", "face", "pointing", "points", "turned"};
+    for (const auto& t : st_.triggers)
+        if ((t.kind == K::Left || t.kind == K::Right) && t.begin > 0 && kTurned.count(st_.word(t.begin - 1)))
+            consumed_.insert(t.begin);
+}
+
+// Room words as anchors become place relations.
+void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool negated) {
+    const std::string name = structural_name(m);
+    const bool far = t.kind == K::Farthest || t.kind == K::Opposite;
+    if (name == "wall") {
+        if (is_view_kind(t.kind)) return bind_unary(t.kind, t, negated, t.strength);
+        if (t.kind == K::Above || t.kind == K::Under || t.kind == K::Between) return;
+        return add(K::NearWall, {}, t, negated != far, false, 0, t.kind == K::On ? 0.3f : t.strength);
+    }
+    if (name == "floor") {
+        if (t.kind == K::Above || t.kind == K::Under) return;
+        return add(far ? K::Highest : K::Lowest, {}, t, negated, false, 0, 0.6f);
+    }
+    if (name == "ceiling") return add(far ? K::Lowest : K::Highest, {}, t, negated, false, 0, 0.8f);
+    if (name == "corner") return add(K::Corner, {}, t, negated != far, false, 0, t.strength);
+    if (name == "entrance") return add(t.kind, {"door"}, t, negated, false, 0, t.strength);
+    if (name == "middle") return; // the "middle" word itself decides what it is the middle of
+    // room / side / end: "at the end of the table", "across the room from the door".
+    const std::string& next = st_.word(m.end);
+    if (next == "of" || next == "from") {
+        const int a = anchor_after(st_, m.end + 1, 5);
+        // "on the side of the table" is beside it, not on it.
+        const bool beside = name == "side" && (t.kind == K::On || t.kind == K::Inside);
+        if (a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
+            return add(beside ? K::Near : t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
+    }
+    if (is_view_kind(t.kind) || t.kind == K::Closest || t.kind == K::Farthest)
+        bind_unary(t.kind, t, negated, t.strength);
+}
+
+void RelationBinder::bind_middle(const Trigger& t, bool negated) {
+    if (st_.word(t.end) == "of") {
+        const int a = anchor_after(st_, t.end + 1, 5);
+        if (a >= 0) {
+            const auto& m = st_.mentions[size_t(a)];
+            if (m.structural && structural_name(m) == "room")
+                return add(t.kind == K::Corner ? K::Corner : K::RoomCenter, {}, t, negated, false, 0, 1);
+            if (st_.is_object(m) && !same_as_target(a)) {
+                if (st_.word(m.end) == "and") {
+                    const int b = anchor_after(st_, m.end + 1, 5);
+                    if (b >= 0 && st_.is_object(st_.mentions[size_t(b)]))
+                        return add(K::Between, {phrase_of(a), phrase_of(b)}, t, negated, false, 0, 1);
+                }
+                return add(K::Near, {phrase_of(a)}, t, negated, false, 0, 0.8f);
+            }
+        }
+    }
+    if (t.kind == K::Corner) {
+        add(K::Corner, {}, t, negated, false, 0, t.strength);
+        if (auto it = corner_sides_.find(t.begin); it != corner_sides_.end())
+            out_.back().anchor_selectors = it->second;
+        return;
+    }
+    add(K::Middle, {}, t, negated, false, 0, t.strength);
+}
+
+// "the third chair from the door": an ordinal that no direction word took, counted from an object.
+void RelationBinder::bind_ordinal_from_anchor() {
+    for (size_t i = 0; i < st_.tokens.size(); ++i) {
+        const int v = ordinal_value(st_.word(i));
+        if (v == 0 || used_ordinals_.count(i) || st_.in_viewpoint[i]) continue;
+        for (size_t j = i + 1; j < st_.tokens.size() && j < i + 5; ++j) {
+            if (st_.tokens[j].is_punctuation() || st_.trigger_at(j) >= 0) break;
+            if (st_.word(j) != "from") continue;
+            const int a = anchor_after(st_, j + 1, 4);
+            if (a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a)) {
+                Trigger t{i, j + 1, K::Closest, Arity::Binary, 1.0f, true};
+                add(K::Closest, {phrase_of(a)}, t, false, false, v, 1.0f);
+            }
+            break;
+        }
+    }
+}
+
+} // namespace sg
