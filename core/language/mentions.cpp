@@ -71,7 +71,10 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
             ++i;
             continue;
         }
-        if (tokens[i].text == "one" || tokens[i].text == "ones") {
+        // "the others", "the rest of them": the target's own kind, like "the other ones".
+        const bool group =
+            (tokens[i].text == "others" || tokens[i].text == "rest") && i > 0 && tokens[i - 1].text == "the";
+        if (tokens[i].text == "one" || tokens[i].text == "ones" || group) {
             Mention m;
             m.begin = i;
             m.end = i + 1;

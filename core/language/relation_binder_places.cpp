@@ -22,8 +22,11 @@ int RelationBinder::modified_object(const Trigger& t) const {
             return (st_.is_object(x) || room) && !is_target(m) && !same_as_target(m) ? m : -1;
         }
         const std::string& w = st_.word(i);
+        const int other = st_.trigger_at(i); // "the large tall cabinet"
+        const bool adjective = other >= 0 && st_.triggers[size_t(other)].arity == Arity::Unary &&
+                               is_size_or_height_kind(st_.triggers[size_t(other)].kind);
         if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
-            w != "light" && w != "hand" && w != "most")
+            w != "light" && w != "hand" && w != "most" && !adjective)
             return -1;
     }
     return -1;

@@ -114,6 +114,8 @@ std::vector<RelationPattern> build_patterns() {
         {"to the right", K::Right, U, 1, true},
         {"on your right", K::Right, U, 1, true},
         {"to your right", K::Right, U, 1, true},
+        {"far left of", K::Left, B, 1, false},
+        {"far right of", K::Right, B, 1, false},
         {"to the far left of", K::Left, B, 1, false},
         {"on the far left of", K::Left, B, 1, false},
         {"far left side of", K::Left, B, 1, false},
