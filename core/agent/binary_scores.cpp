@@ -103,7 +103,7 @@ std::vector<float> score_count(const Relation& r, const RelationInput& in) {
         for (const Object* a : in.anchors) {
             if (a == c) continue;
             const bool by_gap = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing;
-            const float fit = by_gap ? (gap(c->box, a->box) < 0.4f ? 1.0f : 0.0f)
+            const float fit = by_gap       ? (gap(c->box, a->box) < 0.4f ? 1.0f : 0.0f)
                               : r.reversed ? pair_fit(r.kind, a->box, c->box, in.viewer, in.params)
                                            : pair_fit(r.kind, c->box, a->box, in.viewer, in.params);
             k += fit >= 0.5f ? 1 : 0;
@@ -113,9 +113,12 @@ std::vector<float> score_count(const Relation& r, const RelationInput& in) {
     const float most = *std::max_element(n.begin(), n.end());
     std::vector<float> out;
     for (float k : n) {
-        if (r.count == Relation::kMost) out.push_back(most > 0.0f ? k / most : 0.0f);
-        else if (r.count == Relation::kFewest) out.push_back(most > 0.0f ? 1.0f - k / most : 1.0f);
-        else out.push_back(std::exp(-std::abs(k - float(r.count))));
+        if (r.count == Relation::kMost)
+            out.push_back(most > 0.0f ? k / most : 0.0f);
+        else if (r.count == Relation::kFewest)
+            out.push_back(most > 0.0f ? 1.0f - k / most : 1.0f);
+        else
+            out.push_back(std::exp(-std::abs(k - float(r.count))));
     }
     return out;
 }

@@ -60,6 +60,22 @@ nlohmann::json to_json(const Ranking& r) {
             {"chosen", r.best >= 0 ? nlohmann::json(r.candidates[size_t(r.best)].id) : nlohmann::json()}};
 }
 
+std::string explain_best(const Ranking& r) {
+    if (r.best < 0) return "no candidate";
+    const auto& c = r.candidates[size_t(r.best)];
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s %d (label %.2f", c.label.c_str(), c.id, c.label_score);
+    std::string s = buf;
+    for (const auto& e : r.evidence)
+        if (size_t(r.best) < e.scores.size()) {
+            std::snprintf(buf, sizeof buf, ", %s%s %.2f", e.relation.negated ? "not " : "",
+                          to_string(e.relation.kind).c_str(), e.scores[size_t(r.best)]);
+            s += buf;
+        }
+    std::snprintf(buf, sizeof buf, ") total %.2f of %zu candidates", c.total, r.candidates.size());
+    return s + buf;
+}
+
 std::string describe(const Ranking& r) {
     std::string s;
     char buf[256];

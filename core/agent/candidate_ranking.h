@@ -39,6 +39,7 @@ Ranking rank_candidates(const std::vector<const Object*>& candidates, const std:
                         float label_weight, float log_floor = 0.0f);
 
 nlohmann::json to_json(const Ranking& ranking);
-std::string describe(const Ranking& ranking); // the readable table of the choose exchange
+std::string describe(const Ranking& ranking);     // the readable table of the choose exchange
+std::string explain_best(const Ranking& ranking); // one line: the pick and what spoke for it
 
 } // namespace sg

@@ -145,6 +145,12 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     const Ranking ranking = rank_candidates(candidates, label_scores, std::move(evidence), attrs.scores,
                                             params_.label_weight, params_.log_floor);
 
+    e.request += "\ncandidates:";
+    for (const Object* c : candidates) {
+        e.request += ' ';
+        e.request += std::to_string(c->id);
+    }
+    e.request += "\nviewer: " + viewer.source;
     e.response = describe(ranking);
     e.meta = to_json(ranking);
     e.meta["viewer"] = {{"source", viewer.source},
@@ -153,8 +159,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     e.meta["colors_known"] = attrs.colors_known;
     e.latency_ms = ms_since(t0);
     log.push_back(std::move(e));
-    const auto& best = ranking.candidates[size_t(ranking.best)];
-    return {best.id, best.label + " " + std::to_string(best.id) + " scored " + std::to_string(best.total)};
+    return {ranking.candidates[size_t(ranking.best)].id, explain_best(ranking)};
 }
 
 } // namespace sg

@@ -20,12 +20,12 @@ struct ScoringParams {
     float near_tau = 0.8f;      // metres: how fast "next to" fades with the gap
     float centre_share = 0.19f; // share of centre distance added to the gap for "next to"
     float far_tau = 1.0f;       // metres, "farthest"
-    float side_tau = 0.45f;      // metres of sideways / depth offset for "left of X", "in front of X"
+    float side_tau = 0.45f;     // metres of sideways / depth offset for "left of X", "in front of X"
     float side_near_tau = 0.3f; // metres: "left of X" also wants to be near X
     float bearing_tau = 0.3f;   // radians, "the one on the left"
     float depth_tau = 0.67f;    // metres, "the front one"
     float size_tau = 0.6f;      // log-volume, "the big one"
-    float height_tau = 0.15f;    // metres, "the tall one"
+    float height_tau = 0.15f;   // metres, "the tall one"
     float level_tau = 0.4f;     // metres, "the top one"
     float corner_tau = 0.3f, wall_tau = 0.3f, room_centre_tau = 1.0f, middle_tau = 0.4f;
     float anchor_margin = 0.12f;   // anchors: labels within this of the best label score count

@@ -27,7 +27,8 @@ float corner_distance(const Box& b, const Box& room) {
 // "the back left corner": of the room's four corners, the one furthest that way for the viewer.
 glm::vec3 named_corner(const std::vector<RelationKind>& sides, const Box& room, const ViewerFrame& v) {
     const glm::vec3 lo = room.min(), hi = room.max();
-    const glm::vec3 corners[4] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
+    const glm::vec3 corners[4] = {
+        {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
     glm::vec3 best = corners[0];
     float best_score = -1e9f;
     for (const auto& c : corners) {
@@ -98,7 +99,8 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
     case K::Corner:
         if (!r.anchor_selectors.empty()) {
             const glm::vec3 corner = named_corner(r.anchor_selectors, in.room, in.viewer);
-            return prefer_low(each([&](const Box& b) { return floor_distance(b.center, corner); }), 2.0f * p.corner_tau);
+            return prefer_low(each([&](const Box& b) { return floor_distance(b.center, corner); }),
+                              2.0f * p.corner_tau);
         }
         return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), p.corner_tau);
     case K::NearWall:
