@@ -123,6 +123,13 @@ TEST_CASE("parser: ordinals, negation, reversal and viewpoints", "[language][par
     }
 }
 
+TEST_CASE("parser: joined words only where a name is joined", "[language][parser]") {
+    const std::vector<std::string> labels = {"cart", "carton", "nightstand", "trash can"};
+    CHECK(parse_query("dark tall cart on the far right", labels).target.phrase == "cart");
+    CHECK(parse_query("the night stand by the bed", labels).target.phrase == "night stand");
+    CHECK(parse_query("the trashcan", labels).target.phrase == "trashcan");
+}
+
 TEST_CASE("parser: degenerate input never throws", "[language][parser]") {
     CHECK(parse_query("", kLabels).target.phrase.empty());
     CHECK(parse_query("...", kLabels).relations.empty());

@@ -24,6 +24,21 @@ std::string span_key(const std::vector<Token>& tokens, size_t b, size_t e) {
     return k;
 }
 
+std::string spaced_key(const std::vector<Token>& tokens, size_t b, size_t e) {
+    std::string k;
+    for (size_t i = b; i < e; ++i)
+        k += (k.empty() ? "" : " ") + tokens[i].stem;
+    return k;
+}
+
+bool has_function_word(const std::vector<Token>& tokens, size_t b, size_t e) {
+    static const std::set<std::string> kFunction = {"of", "on", "in",  "at", "to",  "the",
+                                                    "a",  "an", "and", "by", "with"};
+    for (size_t i = b; i < e; ++i)
+        if (kFunction.count(tokens[i].text)) return true;
+    return false;
+}
+
 bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
     for (size_t i = b; i < e; ++i)
         if (tokens[i].is_punctuation()) return true;
@@ -58,11 +73,12 @@ bool is_can_noun_context(const std::string& prev) {
 std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
                                    const std::vector<std::string>& scene_labels) {
     const Vocabulary& vocab = Vocabulary::builtin();
-    std::set<std::string> label_keys;
+    std::set<std::string> label_keys, spaced_labels;
     size_t longest = vocab.longest_form_words();
     for (const auto& l : scene_labels) {
         const std::string s = stem_phrase(l);
         label_keys.insert(compact_key(s));
+        spaced_labels.insert(s);
         longest = std::max(longest, size_t(std::count(s.begin(), s.end(), ' ') + 1));
     }
     std::vector<Mention> out;
@@ -90,8 +106,14 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
         for (size_t len = std::min(longest, tokens.size() - i); len >= 1; --len) {
             if (crosses_punctuation(tokens, i, i + len)) continue;
             const std::string key = span_key(tokens, i, i + len);
-            const bool is_label = label_keys.count(key) > 0;
+            bool is_label = label_keys.count(key) > 0;
             auto concepts = vocab.find(key);
+            // Joining words is for "night stand" = "nightstand"; "cart on" is not a carton.
+            if (len > 1 && has_function_word(tokens, i, i + len)) {
+                const std::string spaced = spaced_key(tokens, i, i + len);
+                is_label = spaced_labels.count(spaced) > 0;
+                concepts = vocab.find_spaced(spaced);
+            }
             if (!is_label && concepts.empty()) continue;
             if (len == 1 && is_inflected_verb(tokens[i])) continue;
             best.begin = i;

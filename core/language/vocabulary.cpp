@@ -26,8 +26,10 @@ Vocabulary::Vocabulary(std::vector<Concept> concepts) : concepts_(std::move(conc
         for (const auto& f : c.forms) {
             const std::string s = stem_phrase(f);
             longest_ = std::max(longest_, size_t(std::count(s.begin(), s.end(), ' ') + 1));
-            auto& slot = by_key_[compact_key(s)];
-            if (std::find(slot.begin(), slot.end(), int(i)) == slot.end()) slot.push_back(int(i));
+            for (auto* index : {&by_key_, &by_spaced_}) {
+                auto& slot = (*index)[index == &by_key_ ? compact_key(s) : s];
+                if (std::find(slot.begin(), slot.end(), int(i)) == slot.end()) slot.push_back(int(i));
+            }
         }
     }
 }
@@ -35,6 +37,11 @@ Vocabulary::Vocabulary(std::vector<Concept> concepts) : concepts_(std::move(conc
 std::vector<int> Vocabulary::find(const std::string& stemmed_phrase) const {
     auto it = by_key_.find(compact_key(stemmed_phrase));
     return it == by_key_.end() ? std::vector<int>{} : it->second;
+}
+
+std::vector<int> Vocabulary::find_spaced(const std::string& stemmed_phrase) const {
+    auto it = by_spaced_.find(stemmed_phrase);
+    return it == by_spaced_.end() ? std::vector<int>{} : it->second;
 }
 
 int Vocabulary::index_of(const std::string& name) const {

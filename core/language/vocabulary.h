@@ -26,6 +26,8 @@ class Vocabulary {
 
     // Concepts whose forms stem to `stemmed_key` (spaces or none: "night stand" == "nightstand").
     [[nodiscard]] std::vector<int> find(const std::string& stemmed_phrase) const;
+    // Only forms spelled with exactly these words and spaces ("stack of chair").
+    [[nodiscard]] std::vector<int> find_spaced(const std::string& stemmed_phrase) const;
     [[nodiscard]] const Concept& concept_at(int index) const { return concepts_[size_t(index)]; }
     [[nodiscard]] int index_of(const std::string& name) const; // -1 when unknown
     [[nodiscard]] size_t size() const { return concepts_.size(); }
@@ -40,7 +42,8 @@ class Vocabulary {
 
   private:
     std::vector<Concept> concepts_;
-    std::map<std::string, std::vector<int>> by_key_; // stemmed form, and the same without spaces
+    std::map<std::string, std::vector<int>> by_key_;    // stemmed form without spaces
+    std::map<std::string, std::vector<int>> by_spaced_; // stemmed form as written
     std::map<std::string, int> by_name_;
     size_t longest_ = 1;
 };
