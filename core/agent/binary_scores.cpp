@@ -160,6 +160,11 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         return r.ordinal > 0 ? pick_rank(std::vector<float>(values.begin(), values.end()),
                                          int(values.size()) + 1 - r.ordinal)
                              : prefer_high(values, in.params.far_tau);
+    if (r.within_m > 0.0f) {
+        for (auto& v : values)
+            v = std::exp(-std::max(0.0f, v - r.within_m) / in.params.near_tau);
+        return values;
+    }
     return r.ordinal > 0 ? pick_rank(values, r.ordinal) : prefer_low(values, in.params.near_tau);
 }
 

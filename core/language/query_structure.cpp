@@ -67,6 +67,7 @@ nlohmann::json QueryStructure::to_json() const {
                        {"negated", r.negated},
                        {"excludes_one", r.excludes_one},
                        {"count", r.count},
+                       {"within_m", r.within_m},
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
@@ -112,6 +113,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.negated = r.value("negated", false);
             rel.excludes_one = r.value("excludes_one", false);
             rel.count = r.value("count", -1);
+            rel.within_m = r.value("within_m", 0.0f);
             rel.reversed = r.value("reversed", false);
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);

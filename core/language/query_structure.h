@@ -55,6 +55,8 @@ struct Relation {
     // How many anchors must relate: "the table with [two] chairs", "[no] chair in front of it".
     int count = -1; // -1: any; kMost / kFewest for "the most chairs" / "the fewest"
     static constexpr int kMost = 1000, kFewest = 1001;
+    // Near as a region: every candidate within this many metres fits fully ("in the bathroom").
+    float within_m = 0.0f;
 };
 
 struct TargetPhrase {

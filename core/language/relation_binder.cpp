@@ -16,6 +16,7 @@ std::vector<Relation> RelationBinder::run() {
     for (size_t k = 0; k < st_.triggers.size(); ++k)
         bind(st_.triggers[k]);
     bind_ordinal_from_anchor();
+    bind_isolation();
     std::vector<Relation> unique;
     for (const auto& r : out_) {
         const bool dup = std::any_of(unique.begin(), unique.end(), [&](const Relation& u) {
@@ -142,7 +143,8 @@ void RelationBinder::bind(const Trigger& t) {
     // "the fridge is under it": a sentence about another object still says where the target is.
     if (st_.in_viewpoint[t.begin] || consumed_.count(t.begin) || (!about_target(t.begin) && !points_back(t)))
         return;
-    const bool negated = negated_before(t.begin, false);
+    // "outside of the bathroom" is "in" it, negated.
+    const bool negated = negated_before(t.begin, false) != (st_.word(t.begin) == "outside");
     if (t.kind == K::Middle || t.kind == K::Corner) return bind_middle(t, negated);
 
     if (t.arity == Arity::Unary) {

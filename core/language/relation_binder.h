@@ -70,6 +70,7 @@ class RelationBinder {
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
     void bind_ordinal_from_anchor();
+    void bind_isolation();
 };
 
 } // namespace sg

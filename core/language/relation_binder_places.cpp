@@ -58,6 +58,18 @@ void RelationBinder::collect_selectors() {
 }
 
 // Room words as anchors become place relations.
+namespace {
+// What makes a part of a scan that room; matched against the scene's labels like any anchor.
+std::vector<std::string> room_fixtures(const std::string& room_key) {
+    if (room_key == "bathroom" || room_key == "restroom" || room_key == "washroom" || room_key == "lavatory")
+        return {"toilet", "bathtub", "shower"};
+    if (room_key == "kitchen") return {"stove", "refrigerator", "oven", "microwave"};
+    if (room_key == "bedroom") return {"bed"};
+    if (room_key == "livingroom") return {"couch"};
+    return {};
+}
+} // namespace
+
 void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool negated) {
     const std::string name = structural_name(m);
     const bool far = t.kind == K::Farthest || t.kind == K::Opposite;
@@ -71,6 +83,16 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
         return add(far ? K::Highest : K::Lowest, {}, t, negated, false, 0, 0.6f);
     }
     if (name == "ceiling") return add(far ? K::Lowest : K::Highest, {}, t, negated, false, 0, 0.8f);
+    // "the shelf in the bathroom": a part of the scan known by its fixtures.
+    if (name == "room" &&
+        (t.kind == K::Inside || t.kind == K::Near || t.kind == K::On || t.kind == K::Closest)) {
+        const auto fixtures = room_fixtures(m.key);
+        if (!fixtures.empty()) {
+            add(K::Near, fixtures, t, negated, false, 0, 0.8f * t.strength);
+            out_.back().within_m = 1.5f; // anywhere in that part of the room, not the closest to a fixture
+            return;
+        }
+    }
     if (name == "corner") return add(K::Corner, {}, t, negated != far, false, 0, t.strength);
     if (name == "entrance") return add(t.kind, {"door"}, t, negated, false, 0, t.strength);
     if (name == "middle") return; // the "middle" word itself decides what it is the middle of
@@ -114,6 +136,34 @@ void RelationBinder::bind_middle(const Trigger& t, bool negated) {
 }
 
 // "the third chair from the door": an ordinal that no direction word took, counted from an object.
+// "the trash can by itself", "the chair that is alone": the one farthest from the others of its kind.
+void RelationBinder::bind_isolation() {
+    if (!target_) return;
+    static const std::vector<std::vector<std::string>> kAlone = {{"by", "itself"},
+                                                                 {"by", "it", "self"},
+                                                                 {"on", "its", "own"},
+                                                                 {"alone"},
+                                                                 {"by", "themselves"},
+                                                                 {"isolated"},
+                                                                 {"separate", "from"},
+                                                                 {"separated", "from"},
+                                                                 {"seperate", "of"},
+                                                                 {"separate", "of"},
+                                                                 {"apart", "from"},
+                                                                 {"lone"},
+                                                                 {"lonely"}};
+    for (size_t i = 0; i < st_.tokens.size(); ++i)
+        for (const auto& words : kAlone) {
+            bool ok = i + words.size() <= st_.tokens.size();
+            for (size_t k = 0; ok && k < words.size(); ++k)
+                ok = st_.word(i + k) == words[k];
+            if (!ok || st_.in_viewpoint[i]) continue;
+            Trigger t{i, i + words.size(), K::Farthest, Arity::Binary, 1.0f, true};
+            add(K::Farthest, {target_->text}, t, negated_before(i, false), false, 0, 1.0f);
+            return;
+        }
+}
+
 void RelationBinder::bind_ordinal_from_anchor() {
     for (size_t i = 0; i < st_.tokens.size(); ++i) {
         const int v = ordinal_value(st_.word(i));

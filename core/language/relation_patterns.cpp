@@ -201,6 +201,8 @@ std::vector<RelationPattern> build_patterns() {
         {"inside", K::Inside, B, 1, false},
         {"inside of", K::Inside, B, 1, false},
         {"within", K::Inside, B, 1, false},
+        {"outside of", K::Inside, B, 1, false},
+        {"outside", K::Inside, B, 1, false},
         {"into", K::Inside, B, 0.6f, false},
         {"between", K::Between, B, 1, false},
         {"in between", K::Between, B, 1, false},
