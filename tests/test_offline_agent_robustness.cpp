@@ -113,3 +113,43 @@ TEST_CASE("choose works on a parse from another agent", "[agent][robust]") {
     const ChoiceContext ctx{q, s, foreign, {1, 2, 3}, {4}, Camera{}, nullptr, "", {1, 2, 3, 4}};
     CHECK(agent.choose(ctx, log).id == 2);
 }
+
+TEST_CASE("odd and random utterances never crash parse or choose", "[agent][robust]") {
+    const Scene s = three_chairs();
+    std::vector<std::string> odd = {"",
+                                    ".",
+                                    "?!;:,",
+                                    "the the the the",
+                                    "left right left right of of of",
+                                    "between",
+                                    "between the chair and",
+                                    "not not not the one by",
+                                    "second third fourth from the",
+                                    "it's isn't doesn't can't won't",
+                                    "\xc3\xa9\xc3\xa8 chair \xe2\x80\x94 table",
+                                    std::string(5000, 'a'),
+                                    "facing facing facing looking at standing at with your back to",
+                                    "the chair with no chairs with two chairs with the most chairs"};
+    // A fixed pseudo-random mix of relation words, object words and fillers.
+    const char* words[] = {"the",  "chair",  "table",  "left", "of",      "next", "to",      "not",
+                           "it",   "is",     "on",     "top",  "between", "and",  "facing",  "second",
+                           "from", "one",    "with",   "two",  ".",       "its",  "closest", "far",
+                           "back", "corner", "middle", "room", "wall",    "by",   "itself"};
+    unsigned state = 12345u;
+    for (int n = 0; n < 300; ++n) {
+        std::string u;
+        const int len = 1 + int(state % 17);
+        for (int k = 0; k < len; ++k) {
+            state = state * 1103515245u + 12345u;
+            u += words[(state >> 16) % (sizeof words / sizeof *words)];
+            u += ' ';
+        }
+        odd.push_back(u);
+    }
+    for (const auto& u : odd) {
+        INFO(u.substr(0, 80));
+        HarnessTrace t;
+        REQUIRE_NOTHROW(t = run(s, u));
+        CHECK(t.predicted_id.has_value());
+    }
+}
