@@ -91,8 +91,8 @@ TEST_CASE("the same scene renders identically twice", "[render]") {
     RenderOptions o;
     o.mode = RenderMode::Points;
     const auto a = r->render(s, cam, o), b = r->render(s, cam, o);
-    CHECK(a.color.pixels == b.color.pixels);
-    CHECK(a.depth.meters == b.depth.meters);
+    CHECK((a.color.pixels == b.color.pixels)); // no expansion of a million pixels
+    CHECK((a.depth.meters == b.depth.meters)); // no expansion of a million pixels
 }
 
 TEST_CASE("texture ablation draws geometry in one grey", "[render]") {

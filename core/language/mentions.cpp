@@ -24,6 +24,21 @@ std::string span_key(const std::vector<Token>& tokens, size_t b, size_t e) {
     return k;
 }
 
+std::string spaced_key(const std::vector<Token>& tokens, size_t b, size_t e) {
+    std::string k;
+    for (size_t i = b; i < e; ++i)
+        k += (k.empty() ? "" : " ") + tokens[i].stem;
+    return k;
+}
+
+bool has_function_word(const std::vector<Token>& tokens, size_t b, size_t e) {
+    static const std::set<std::string> kFunction = {"of", "on", "in",  "at", "to",  "the",
+                                                    "a",  "an", "and", "by", "with"};
+    for (size_t i = b; i < e; ++i)
+        if (kFunction.count(tokens[i].text)) return true;
+    return false;
+}
+
 bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
     for (size_t i = b; i < e; ++i)
         if (tokens[i].is_punctuation()) return true;
@@ -38,6 +53,15 @@ bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
     return is_color_word(next) || next == "colored" || next == "coloured" || next == "toned" ||
            next == "wood";
 }
+// "seated", "boxed", "carpeted" stem to object words but describe; a lone word that only matches
+// after losing -ed / -ing is not a mention.
+bool is_inflected_verb(const Token& t) {
+    const std::string& w = t.text;
+    const bool ed = w.size() > 4 && w.compare(w.size() - 2, 2, "ed") == 0;
+    const bool ing = w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0;
+    return (ed || ing) && t.stem != w;
+}
+
 bool is_can_noun_context(const std::string& prev) {
     static const std::set<std::string> kBefore = {
         "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
@@ -49,11 +73,12 @@ bool is_can_noun_context(const std::string& prev) {
 std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
                                    const std::vector<std::string>& scene_labels) {
     const Vocabulary& vocab = Vocabulary::builtin();
-    std::set<std::string> label_keys;
+    std::set<std::string> label_keys, spaced_labels;
     size_t longest = vocab.longest_form_words();
     for (const auto& l : scene_labels) {
         const std::string s = stem_phrase(l);
         label_keys.insert(compact_key(s));
+        spaced_labels.insert(s);
         longest = std::max(longest, size_t(std::count(s.begin(), s.end(), ' ') + 1));
     }
     std::vector<Mention> out;
@@ -62,7 +87,10 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
             ++i;
             continue;
         }
-        if (tokens[i].text == "one" || tokens[i].text == "ones") {
+        // "the others", "the rest of them": the target's own kind, like "the other ones".
+        const bool group =
+            (tokens[i].text == "others" || tokens[i].text == "rest") && i > 0 && tokens[i - 1].text == "the";
+        if (tokens[i].text == "one" || tokens[i].text == "ones" || group) {
             Mention m;
             m.begin = i;
             m.end = i + 1;
@@ -78,9 +106,16 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
         for (size_t len = std::min(longest, tokens.size() - i); len >= 1; --len) {
             if (crosses_punctuation(tokens, i, i + len)) continue;
             const std::string key = span_key(tokens, i, i + len);
-            const bool is_label = label_keys.count(key) > 0;
+            bool is_label = label_keys.count(key) > 0;
             auto concepts = vocab.find(key);
+            // Joining words is for "night stand" = "nightstand"; "cart on" is not a carton.
+            if (len > 1 && has_function_word(tokens, i, i + len)) {
+                const std::string spaced = spaced_key(tokens, i, i + len);
+                is_label = spaced_labels.count(spaced) > 0;
+                concepts = vocab.find_spaced(spaced);
+            }
             if (!is_label && concepts.empty()) continue;
+            if (len == 1 && is_inflected_verb(tokens[i])) continue;
             best.begin = i;
             best.end = i + len;
             best.text = join_text(tokens, i, i + len);
@@ -112,8 +147,8 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
     // A room word right before an object only says which one: "the bathroom door", "the wall shelf".
     std::vector<Mention> kept;
     for (size_t k = 0; k < out.size(); ++k) {
-        const bool modifier = out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end &&
-                              !out[k + 1].structural && !out[k + 1].pronoun;
+        const bool modifier =
+            out[k].structural && k + 1 < out.size() && out[k + 1].begin == out[k].end && !out[k + 1].pronoun;
         if (!modifier) kept.push_back(out[k]);
     }
     return kept;

@@ -33,6 +33,12 @@ std::vector<Cue> build_cues() {
         {"look towards", C::Facing},
         {"looking into", C::Facing},
         {"staring at", C::Facing},
+        {"looking directly at", C::Facing},
+        {"look directly at", C::Facing},
+        {"looking straight at", C::Facing},
+        {"directly facing", C::Facing},
+        {"facing directly", C::Facing},
+        {"looking straight on at", C::Facing},
         {"looking in the direction of", C::Facing},
         {"viewing", C::Facing},
         {"at the foot of", C::Facing},
@@ -99,7 +105,7 @@ bool opens_clause(const ParseState& st, size_t i) {
                                                    "and",   "then",  "standing", "stand", "sitting", "we",
                                                    "i",     "am",    "now",      "again", "first",   "before",
                                                    "after", "youre", "once",     "from",  "just",    "be"};
-    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1))) return true;
+    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1)) || st.in_viewpoint[i - 1]) return true;
     for (const auto& m : st.mentions)
         if (m.end <= i && st.same_sentence(m.begin, i) && st.is_object(m)) return false;
     return true;
