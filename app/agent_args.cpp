@@ -3,6 +3,9 @@
 #include "agent/offline_agent.h"
 #include "agent/vlm_agent.h"
 #include "util/error.h"
+#include "util/json_file.h"
+
+#include <algorithm>
 
 #include <cstdlib>
 
@@ -35,7 +38,7 @@ std::filesystem::path default_cache_dir() {
     return ".cache/seeground/vlm";
 }
 
-std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path& out_dir) {
+VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& out_dir) {
     VlmAgentConfig c;
     c.chat.base_url = a.get_or("vlm-url", c.chat.base_url);
     c.chat.model = a.get_or("model", "");
@@ -60,16 +63,67 @@ std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path
                                       : CacheMode::Normal;
     if (c.cache_mode != CacheMode::Off) c.cache_dir = a.get_or("cache", default_cache_dir().string());
     c.transcript_path = out_dir / "transcript.jsonl";
-    auto agent = std::make_unique<VlmAgent>(c); // loads and checks the templates
-    // The exact templates used travel with the run's output, so a result can be traced to its prompt.
+    return c;
+}
+
+// The exact templates used travel with the run's output, so a result can be traced to its prompt.
+void copy_templates(const VlmAgentConfig& c, const std::filesystem::path& out_dir) {
     const auto used = c.prompts_dir.empty() ? default_data_dir() / "prompts" : c.prompts_dir;
     std::filesystem::create_directories(out_dir / "prompts");
     for (const char* f : {"parse.txt", "choose.txt"})
         std::filesystem::copy_file(used / f, out_dir / "prompts" / f,
                                    std::filesystem::copy_options::overwrite_existing);
+}
+
+std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path& out_dir) {
+    const VlmAgentConfig c = vlm_config_from_args(a, out_dir);
+    auto agent = std::make_unique<VlmAgent>(c); // loads and checks the templates
+    copy_templates(c, out_dir);
     return agent;
 }
+
+// What changes a VLM run's answers (never the key): recorded in config.json, compared on resume.
+nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
+    nlohmann::json j = {{"base_url", c.chat.base_url},
+                        {"model", c.chat.model},
+                        {"temperature", c.chat.temperature},
+                        {"max_tokens", c.chat.max_tokens},
+                        {"image_format", c.image.format == ImageFormat::Png ? "png" : "jpeg"},
+                        {"image_max_side", c.image.max_side},
+                        {"prompts", c.prompts_dir.empty() ? "data/prompts" : c.prompts_dir.string()},
+                        {"corrective_turns", c.corrective_turns}};
+    j["seed"] = c.chat.seed ? nlohmann::json(*c.chat.seed) : nlohmann::json();
+    return j;
+}
 } // namespace
+
+AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_dir, int in_flight) {
+    const std::string name = a.get_or("agent", "offline");
+    AgentFactory f;
+    if (name == "offline") {
+        ScoringParams params;
+        if (const auto file = a.get("agent-options")) {
+            params = ScoringParams::from_json(read_json_file(*file));
+            f.config["agent_options"] = read_json_file(*file);
+        }
+        f.name = OfflineAgent(params).name();
+        f.make = [params] { return std::make_unique<OfflineAgent>(params); };
+    } else if (name == "vlm") {
+        const VlmAgentConfig c = vlm_config_from_args(a, out_dir);
+        VlmAgent check(c); // fails now, before any worker starts, when a template is broken
+        copy_templates(c, out_dir);
+        auto pool = std::make_shared<RequestPool>(size_t(std::max(1, in_flight)));
+        if (const int limit = a.int_or("endpoint-limit", 0); limit > 0)
+            pool->set_endpoint_limit(c.chat.base_url, size_t(limit));
+        f.name = check.name();
+        f.config["vlm"] = vlm_config_json(c);
+        f.make = [c, pool] { return std::make_unique<VlmAgent>(c, pool); };
+    } else {
+        throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
+    }
+    f.config["agent"] = f.name;
+    return f;
+}
 
 std::unique_ptr<Agent> make_agent_from_args(const Args& a, const std::filesystem::path& out_dir) {
     const std::string name = a.get_or("agent", "offline");

@@ -3,7 +3,10 @@
 #include "agent/agent.h"
 #include "args.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <set>
 
@@ -11,6 +14,15 @@ namespace sg::app {
 
 extern const std::set<std::string> kAgentOptionNames;
 extern const char* kAgentHelp;
+
+// A maker of agents for the evaluation's workers (one each), sharing one request pool of in_flight
+// requests for VLM agents; config describes the agent for config.json (no key).
+struct AgentFactory {
+    std::string name;
+    std::function<std::unique_ptr<Agent>()> make;
+    nlohmann::json config = nlohmann::json::object();
+};
+AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight);
 
 // out_dir: where a VLM agent keeps its transcript (and copies of the prompt templates) for this run.
 std::unique_ptr<Agent> make_agent_from_args(const Args& args, const std::filesystem::path& out_dir);

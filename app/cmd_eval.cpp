@@ -1,125 +1,252 @@
-// `seeground eval --queries FILE --olt DIR [--limit N] [--out results.jsonl] [--match id|iou] [--resume]
-//                 [--agent-options scoring.json]`
-// Runs the offline agent over a query file against boxes-only scenes (DIR/<scene_id>.json, loaded
-// once each), writes one JSON line per query as it finishes and prints the accuracy by split.
+// `seeground eval --queries FILE --olt DIR [--scenes DIR] [--gt-olt DIR] [--agent offline|vlm] [--jobs N]
+//                 [--out DIR] [--resume] [--limit N] [--render]
+//                 [--ablation|--strategies|--robustness|--gt-vs-pred]`
+// Runs the engine over a query file with N workers, one record per query appended to
+// DIR/results.jsonl as it finishes, then writes summary.json / summary.md / charts beside it.
 #include "commands.h"
 
-#include "agent/offline_agent.h"
+#include "agent_args.h"
 #include "args.h"
-#include "eval/metrics.h"
-#include "eval/query.h"
+#include "eval/dataset_readers.h"
+#include "eval/experiments.h"
+#include "eval/report.h"
+#include "eval/runner.h"
 #include "options.h"
-#include "pipeline/pipeline.h"
+#include "progress.h"
 #include "render/renderer.h"
-#include "scene/io.h"
+#include "util/atomic_file.h"
 #include "util/json_file.h"
 
-#include <chrono>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <set>
 
 namespace sg::app {
 
 namespace {
-Scene load_olt_scene(const std::filesystem::path& dir, const std::string& scene_id) {
-    Scene s;
-    s.name = scene_id;
-    s.source = (dir / (scene_id + ".json")).string();
-    s.objects = read_olt(s.source);
-    return s;
+std::atomic<bool> g_stop{false};
+
+void on_interrupt(int) {
+    g_stop = true;
+    std::signal(SIGINT, SIG_DFL); // a second Ctrl-C ends at once
 }
 
-std::set<std::string> finished_ids(const std::string& path) {
-    std::set<std::string> done;
-    std::ifstream in(path);
-    for (std::string line; std::getline(in, line);) {
-        try {
-            done.insert(nlohmann::json::parse(line).at("id").get<std::string>());
-        } catch (const std::exception&) {
-            // a half-written last line from a killed run: that query runs again
+const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
+  --queries FILE     .jsonl (shared/datasets format), ScanRefer .json or Nr3D .csv
+  --olt DIR          boxes-only scenes DIR/<scene_id>.json (SeeGround OLT)
+  --scenes DIR       scene folders DIR/<scene_id> (points / mesh) used when present
+  --gt-olt DIR       ground-truth OLT for files without boxes (ScanRefer, Nr3D CSV); default --olt
+  --out DIR          results.jsonl, summary.json, summary.md, charts/, config.json (default out/eval)
+  --resume           continue a stopped run in --out (refused when its configuration differs)
+  --jobs N           queries in flight (default 1; VLM runs: requests in flight)
+  --endpoint-limit N at most N requests at once to the VLM endpoint
+  --limit N          the first N queries only
+  --match id|iou     Nr3D hits by object id (default) or IoU >= 0.5 (ScanRefer always uses IoU)
+  --render           render and place markers for the offline agent too (VLM runs always render)
+  --agent-options F  offline agent scoring parameters (JSON)
+experiments (each variant in its own folder under --out, plus experiment.md and experiment.png):
+  --ablation         the paper's Table 3 rows a-f       --strategies   Table 4's five view strategies
+  --robustness       anchor objects removed from the OLT (incomplete descriptions)
+  --gt-vs-pred       the same queries on --gt-olt and on --olt
+)";
+
+std::string olt_name(const std::filesystem::path& dir) {
+    const auto abs = std::filesystem::absolute(dir).lexically_normal();
+    auto p = abs.has_filename() ? abs : abs.parent_path();
+    return (p.parent_path().filename() / p.filename()).string();
+}
+
+// Every key whose value differs, for the refusal message.
+std::vector<std::string> differing_keys(const nlohmann::json& a, const nlohmann::json& b) {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : a.items())
+        if (!b.contains(k) || b[k] != v) out.push_back(k);
+    for (const auto& [k, v] : b.items())
+        if (!a.contains(k)) out.push_back(k);
+    return out;
+}
+
+void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& config, bool resume) {
+    const auto path = dir / "config.json";
+    if (resume && std::filesystem::exists(path)) {
+        const nlohmann::json old = read_json_file(path);
+        if (const auto diff = differing_keys(old, config); !diff.empty()) {
+            std::string keys;
+            for (const auto& k : diff)
+                keys += (keys.empty() ? "" : ", ") + k;
+            throw Error(path.string(), "this folder holds a run with a different configuration (" + keys +
+                                           "); resume with the same settings or choose another --out");
         }
+        return;
     }
-    return done;
+    std::filesystem::create_directories(dir);
+    write_file_atomic_shared(path, config.dump(2) + "\n");
 }
 
-nlohmann::json record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p) {
-    nlohmann::json j = p.to_json();
-    j["dataset"] = q.truth.dataset;
-    j["utterance"] = q.text.utterance;
-    j["target_id"] = q.truth.target_id;
-    j["target_label"] = q.truth.target_label;
-    j["parse"] = {{"target", t.parse.target}, {"anchors", t.parse.anchors}, {"details", t.parse.details}};
-    j["target_labels"] = t.target_labels;
-    j["candidate_ids"] = t.candidate_ids;
-    j["anchor_ids"] = t.anchor_ids;
-    j["pseudo_anchor"] = t.pseudo_anchor;
-    for (const auto& e : t.exchanges)
-        if (e.stage == "choose") j["choose"] = e.meta;
-    j["error"] = t.error;
-    j["times_ms"] = t.to_json()["times_ms"];
-    return j;
+struct RunContext {
+    const Args& args;
+    const QueryFile& file;
+    std::vector<LabeledQuery> queries;
+    std::filesystem::path olt;
+    std::optional<std::filesystem::path> scenes;
+    std::filesystem::path gt_olt;
+    GroundingOptions options;
+    Nr3dMatch match = Nr3dMatch::ById;
+    int jobs = 1;
+    bool resume = false;
+    std::vector<std::string> problems;
+};
+
+// One run into dir; returns its summary.
+nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const EvalVariant* variant) {
+    GroundingOptions options = ctx.options;
+    if (variant && variant->apply) variant->apply(options);
+    const std::filesystem::path olt = variant && variant->olt ? *variant->olt : ctx.olt;
+    std::filesystem::create_directories(dir);
+    AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs);
+    if (agent.name != "offline") options.render = true; // the VLM is nothing without its image
+
+    nlohmann::json config = agent.config;
+    config["queries"] = std::filesystem::absolute(*ctx.args.get("queries")).lexically_normal().string();
+    config["queries_format"] = ctx.file.format;
+    config["limit"] = ctx.args.int_or("limit", 0);
+    config["olt"] = std::filesystem::absolute(olt).lexically_normal().string();
+    config["olt_name"] = olt_name(olt);
+    config["scenes"] = ctx.scenes ? std::filesystem::absolute(*ctx.scenes).lexically_normal().string() : "";
+    config["gt_olt"] = std::filesystem::absolute(ctx.gt_olt).lexically_normal().string();
+    config["match"] = ctx.match == Nr3dMatch::ById ? "id" : "iou";
+    config["options"] = grounding_options_json(options);
+    config["variant"] = variant ? variant->name : "";
+    check_or_write_config(dir, config, ctx.resume);
+
+    ResultsLog log(dir / "results.jsonl", ctx.resume);
+    std::vector<std::string> problems = ctx.problems;
+    for (const auto& p : log.problems())
+        problems.push_back(p);
+    if (log.repaired_tail())
+        problems.push_back(log.path().string() +
+                           ": a partial last line (a killed run) was cut; its query ran again");
+
+    EvalSpec spec;
+    spec.queries = ctx.queries;
+    spec.options = options;
+    spec.nr3d_match = ctx.match;
+    spec.jobs = ctx.jobs;
+    spec.make_agent = agent.make;
+    spec.make_renderer = [] { return make_renderer(); };
+    if (variant) spec.transform = variant->transform;
+    EvalSceneSource scenes(olt, ctx.scenes);
+    const std::string label = variant ? "eval " + variant->name : "eval";
+    ProgressPrinter printer(label);
+    if (log.previous().size())
+        std::fprintf(stderr, "%s: %zu queries already in %s\n", label.c_str(), log.previous().size(),
+                     log.path().c_str());
+    const EvalOutcome outcome = run_evaluation(
+        spec, scenes, log, g_stop, [&](const EvalProgress& p) { printer.update(p); }, printer.interval_s());
+    printer.finish();
+
+    ReportInput in;
+    in.records = outcome.records;
+    in.nr3d_match = ctx.match;
+    in.config = config;
+    in.problems = problems;
+    in.total_queries = ctx.queries.size();
+    in.wall_s = outcome.wall_s;
+    in.stopped = outcome.stopped;
+    nlohmann::json summary = summarize(in);
+    const std::string title =
+        "SeeGround Inspector evaluation" + (variant ? " — " + variant->name : std::string());
+    write_report(summary, dir, title);
+    std::printf("%s", summary.value("table_text", std::string()).c_str());
+    std::printf("%zu queries run, %zu resumed, %zu errors, %.2f s -> %s\n", outcome.ran, outcome.resumed,
+                outcome.errors, outcome.wall_s, (dir / "summary.md").c_str());
+    return summary;
 }
 } // namespace
 
 int cmd_eval(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
-    flags.insert({"resume", "render"});
+    flags.insert({"resume", "render", "ablation", "strategies", "robustness", "gt-vs-pred"});
     const Args args(argv, flags);
-    args.allow_only(names({kRenderOptionNames, kGroundingOptionNames},
-                          {"queries", "olt", "limit", "out", "match", "resume", "agent-options", "render"}));
-    const auto queries_path = args.get("queries");
-    const auto olt_dir = args.get("olt");
-    if (!queries_path || !olt_dir)
-        throw Error("eval",
-                    "usage: seeground eval --queries FILE --olt DIR [--limit N] [--out results.jsonl]");
-    const int limit = args.int_or("limit", 0);
+    if (args.flag("help")) {
+        std::printf("%s\n%s", kUsage, kAgentHelp);
+        return 0;
+    }
+    std::set<std::string> allowed = names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
+                                          {"queries", "olt", "scenes", "gt-olt", "limit", "out", "match",
+                                           "resume", "jobs", "endpoint-limit", "agent-options", "render",
+                                           "ablation", "strategies", "robustness", "gt-vs-pred"});
+    args.allow_only(allowed);
+    if (!args.get("queries") || !args.get("olt")) throw Error("eval", kUsage);
     const std::string match = args.get_or("match", "id");
-    if (match != "id" && match != "iou") throw Error("--match", "expected id or iou");
+    if (match != "id" && match != "iou") throw Error("--match", "expected id or iou, got '" + match + "'");
+    const int jobs = args.int_or("jobs", 1);
+    if (jobs < 1 || jobs > 256) throw Error("--jobs", "expected 1..256");
+    const int experiments = int(args.flag("ablation")) + int(args.flag("strategies")) +
+                            int(args.flag("robustness")) + int(args.flag("gt-vs-pred"));
+    if (experiments > 1) throw Error("eval", "one experiment flag at a time");
+    if (args.flag("gt-vs-pred") && !args.get("gt-olt"))
+        throw Error("--gt-vs-pred", "needs --gt-olt (ground truth) besides --olt (predicted)");
+    for (const char* dir : {"olt", "scenes", "gt-olt"})
+        if (auto d = args.get(dir); d && !std::filesystem::is_directory(*d))
+            throw Error("--" + std::string(dir) + " " + *d, "not a folder");
 
-    const auto t0 = std::chrono::steady_clock::now();
-    auto queries = read_queries_jsonl(*queries_path);
-    if (limit > 0 && size_t(limit) < queries.size()) queries.resize(size_t(limit));
-    const auto out_path = args.get("out");
-    const std::set<std::string> done =
-        out_path && args.flag("resume") ? finished_ids(*out_path) : std::set<std::string>{};
-    std::ofstream out;
-    if (out_path) {
-        out.open(*out_path, args.flag("resume") ? std::ios::app : std::ios::trunc);
-        if (!out) throw Error(*out_path, "cannot write");
+    const QueryFile file = load_query_file(*args.get("queries"));
+    RunContext ctx{args, file, file.queries, *args.get("olt"),    std::nullopt, {},
+                   {},   {},   jobs,         args.flag("resume"), file.problems};
+    if (auto s = args.get("scenes")) ctx.scenes = std::filesystem::path(*s);
+    ctx.gt_olt = args.get_or("gt-olt", *args.get("olt"));
+    ctx.match = match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou;
+    ctx.options = grounding_options(args);
+    ctx.options.render = args.flag("render");
+    if (const int limit = args.int_or("limit", 0); limit > 0 && size_t(limit) < ctx.queries.size())
+        ctx.queries.resize(size_t(limit));
+    if (!file.problems.empty()) {
+        std::fprintf(stderr, "%s: %zu problem(s) in the query file, skipped:\n", args.get("queries")->c_str(),
+                     file.problems.size());
+        for (size_t i = 0; i < file.problems.size() && i < 10; ++i)
+            std::fprintf(stderr, "  %s\n", file.problems[i].c_str());
+    }
+    if (!file.has_boxes || std::any_of(ctx.queries.begin(), ctx.queries.end(), [](const LabeledQuery& q) {
+            return q.truth.dataset == "scanrefer" && !q.truth.unique;
+        })) {
+        EvalSceneSource gt(ctx.gt_olt, std::nullopt);
+        complete_ground_truth(ctx.queries, gt, ctx.problems);
     }
 
-    ScoringParams params;
-    if (const auto file = args.get("agent-options")) params = ScoringParams::from_json(read_json_file(*file));
-    OfflineAgent agent(params);
-    // The same engine as `ground` and the inspector; boxes-only OLT scenes skip rendering unless asked.
-    GroundingOptions options = grounding_options(args);
-    options.render = args.flag("render");
-    std::unique_ptr<Renderer> renderer;
-    if (options.render) renderer = make_renderer();
-    AccuracyTable table(match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou);
-    std::map<std::string, Scene> scenes;
-    size_t skipped = 0;
-    for (const auto& q : queries) {
-        if (done.count(q.text.id)) {
-            ++skipped;
-            continue;
+    std::signal(SIGINT, on_interrupt);
+    const std::filesystem::path out = args.get_or("out", "out/eval");
+    std::vector<EvalVariant> variants;
+    std::string experiment;
+    if (args.flag("ablation")) variants = ablation_variants(), experiment = "Ablation (paper Table 3)";
+    if (args.flag("strategies"))
+        variants = strategy_variants(), experiment = "View strategies (paper Table 4)";
+    if (args.flag("robustness"))
+        variants = robustness_variants(), experiment = "Robustness: incomplete descriptions";
+    if (args.flag("gt-vs-pred"))
+        variants = olt_variants(ctx.gt_olt, *args.get("olt")), experiment = "Ground-truth vs predicted OLT";
+    if (variants.empty()) {
+        run_one(ctx, out, nullptr);
+    } else {
+        std::vector<std::string> rows, notes;
+        std::vector<nlohmann::json> summaries;
+        for (const auto& v : variants) {
+            if (g_stop) break;
+            summaries.push_back(run_one(ctx, out / v.name, &v));
+            rows.push_back(v.name);
+            notes.push_back(v.note);
         }
-        auto it = scenes.find(q.text.scene_id);
-        if (it == scenes.end())
-            it = scenes.emplace(q.text.scene_id, load_olt_scene(*olt_dir, q.text.scene_id)).first;
-        const auto q0 = std::chrono::steady_clock::now();
-        const GroundingTrace trace = ground(it->second, q.text, agent, options, renderer.get());
-        Prediction p = score_prediction(q.text, q.truth, trace.predicted_id, trace.predicted_box);
-        p.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - q0).count();
-        table.add(q.truth, p);
-        if (out) out << record(q, trace, p).dump() << '\n' << std::flush;
+        write_file_atomic_shared(out / "experiment.md",
+                                 experiment_markdown(experiment, rows, summaries, notes));
+        write_experiment_chart(experiment, rows, summaries, out / "experiment.png");
+        std::printf("%s -> %s\n", experiment.c_str(), (out / "experiment.md").c_str());
     }
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s", table.format().c_str());
-    std::printf("%zu queries, %zu scenes, %.2f s%s\n", queries.size() - skipped, scenes.size(), secs,
-                skipped ? (" (" + std::to_string(skipped) + " already in the results file)").c_str() : "");
+    std::signal(SIGINT, SIG_DFL);
+    if (g_stop) {
+        std::fprintf(stderr, "stopped: finished queries are in %s; run again with --resume to continue\n",
+                     out.c_str());
+        return 130;
+    }
     return 0;
 }
 

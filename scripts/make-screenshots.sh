@@ -36,10 +36,10 @@ if [ -z "${SCENE:-}" ] && [ -n "$first_scene" ] && [ -f "$root/data/scenes/$firs
   olt="$log_dir/olt"
   mkdir -p "$olt"
   cp "$root/data/scenes/$first_scene/objects.json" "$olt/$first_scene.json"
+  rm -rf "$log_dir/eval" # a fresh run each time; the tour also tags a case: start from none
   "$exe" eval --queries "$root/data/scenes/$first_scene/queries.jsonl" --olt "$olt" \
-    --out "$log_dir/results.jsonl" > "$log_dir/eval.txt"
-  rm -f "$log_dir/results.jsonl.tags.json" # the tour tags a case: start from none
-  export SG_TOUR_RESULTS="$log_dir/results.jsonl"
+    --out "$log_dir/eval" > "$log_dir/eval.txt"
+  export SG_TOUR_RESULTS="$log_dir/eval/results.jsonl"
 fi
 
 xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" gui "${scene_args[@]}" \

@@ -46,6 +46,12 @@ Prediction score_prediction(const QueryText& query, const GroundTruth& truth, st
     return p;
 }
 
+bool primary_hit(const GroundTruth& t, const Prediction& p, Nr3dMatch m) {
+    if (t.dataset == "scanrefer") return p.iou >= 0.25f;
+    if (t.dataset == "nr3d" || t.dataset == "sr3d") return m == Nr3dMatch::ById ? p.id_match : p.iou >= 0.5f;
+    return p.id_match;
+}
+
 void AccuracyTable::add(const GroundTruth& t, const Prediction& p) {
     if (t.dataset == "scanrefer") {
         const bool unique = t.unique.value_or(false);
@@ -56,8 +62,11 @@ void AccuracyTable::add(const GroundTruth& t, const Prediction& p) {
         count(unique ? scanrefer_.unique50 : scanrefer_.multiple50, h50);
         return;
     }
-    if (t.dataset != "nr3d" && t.dataset != "sr3d") return;
-    const bool hit = match_ == Nr3dMatch::ById ? p.id_match : p.iou >= 0.5f;
+    if (t.dataset != "nr3d" && t.dataset != "sr3d") {
+        count(other_, p.id_match);
+        return;
+    }
+    const bool hit = primary_hit(t, p, match_);
     count(nr3d_.overall, hit);
     count(t.easy.value_or(false) ? nr3d_.easy : nr3d_.hard, hit);
     count(t.view_dep.value_or(false) ? nr3d_.view_dep : nr3d_.view_indep, hit);
@@ -77,6 +86,7 @@ std::string AccuracyTable::format() const {
         s += "  Acc@0.5            " + cell(scanrefer_.overall50) + " " + cell(scanrefer_.unique50) + " " +
              cell(scanrefer_.multiple50) + "\n";
     }
+    if (has_other()) s += "Accuracy by id % (n)  " + cell(other_) + "\n";
     return s;
 }
 
@@ -97,6 +107,7 @@ nlohmann::json AccuracyTable::to_json() const {
                            {{"overall", split_json(scanrefer_.overall50)},
                             {"unique", split_json(scanrefer_.unique50)},
                             {"multiple", split_json(scanrefer_.multiple50)}}}};
+    if (has_other()) j["other"] = {{"overall", split_json(other_)}};
     return j;
 }
 

@@ -32,6 +32,10 @@ Prediction score_prediction(const QueryText& query, const GroundTruth& truth, st
 
 enum class Nr3dMatch { ById, ByIou };
 
+// The headline hit of one query: ScanRefer Acc@0.25, Nr3D by the table's match, otherwise (the shipped
+// synthetic scenes) the id.
+bool primary_hit(const GroundTruth& truth, const Prediction& prediction, Nr3dMatch nr3d_match);
+
 struct SplitCount {
     int total = 0;
     int hits = 0;
@@ -56,6 +60,8 @@ class AccuracyTable {
     [[nodiscard]] const ScanReferAccuracy& scanrefer() const { return scanrefer_; }
     [[nodiscard]] bool has_nr3d() const { return nr3d_.overall.total > 0; }
     [[nodiscard]] bool has_scanrefer() const { return scanrefer_.overall25.total > 0; }
+    [[nodiscard]] const SplitCount& other() const { return other_; } // other datasets, by id
+    [[nodiscard]] bool has_other() const { return other_.total > 0; }
     [[nodiscard]] std::string format() const; // the split table, as printed by `seeground eval`
     [[nodiscard]] nlohmann::json to_json() const;
 
@@ -63,6 +69,7 @@ class AccuracyTable {
     Nr3dMatch match_;
     Nr3dAccuracy nr3d_;
     ScanReferAccuracy scanrefer_;
+    SplitCount other_;
 };
 
 } // namespace sg

@@ -16,6 +16,8 @@ std::optional<bool> optional_bool(const nlohmann::json& j, const char* key) {
     return std::nullopt;
 }
 
+} // namespace
+
 LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
     LabeledQuery q;
     q.text.id = require_string(j, "id", ctx);
@@ -32,13 +34,13 @@ LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
             v[i] = (*it)[i].get<float>();
         }
         q.truth.gt_box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+        q.truth.has_gt_box = true;
     }
     q.truth.unique = optional_bool(j, "unique");
     q.truth.easy = optional_bool(j, "easy");
     q.truth.view_dep = optional_bool(j, "view_dep");
     return q;
 }
-} // namespace
 
 std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) {
     std::ifstream f(path);

@@ -1,0 +1,136 @@
+#include "eval/experiments.h"
+
+#include "agent/offline_agent.h"
+#include "language/label_match.h"
+
+#include <algorithm>
+#include <set>
+
+namespace sg {
+
+namespace {
+void module_switches(GroundingOptions& o, bool positions, bool layout, bool texture, bool fam, bool pam) {
+    o.positions_in_text = positions;
+    o.layout = layout && !texture; // layout alone: the boxes render; with texture, the coloured geometry
+    o.texture = texture;
+    o.fam = fam;
+    o.pam = pam;
+    o.render = layout || texture;
+}
+} // namespace
+
+std::vector<EvalVariant> ablation_variants() {
+    return {
+        {"a",
+         "3D positions only (text, no image)",
+         [](auto& o) { module_switches(o, true, false, false, false, false); },
+         {},
+         {}},
+        {"b",
+         "+ layout (boxes render, no colour), no FAM, no PAM",
+         [](auto& o) { module_switches(o, true, true, false, false, false); },
+         {},
+         {}},
+        {"c",
+         "+ texture (coloured geometry), no FAM, no PAM",
+         [](auto& o) { module_switches(o, true, false, true, false, false); },
+         {},
+         {}},
+        {"d",
+         "layout + texture + FAM, no PAM (bird's-eye)",
+         [](auto& o) { module_switches(o, true, true, true, true, false); },
+         {},
+         {}},
+        {"e",
+         "all modules, no 3D positions in the text",
+         [](auto& o) { module_switches(o, false, true, true, true, true); },
+         {},
+         {}},
+        {"f", "full method", [](auto& o) { module_switches(o, true, true, true, true, true); }, {}, {}},
+    };
+}
+
+std::vector<EvalVariant> strategy_variants() {
+    std::vector<EvalVariant> out;
+    for (auto [name, note] : {std::pair{"center2corner", "Center2Corner"},
+                              {"edge2center", "Edge2Center"},
+                              {"corner2center", "Corner2Center"},
+                              {"bev", "bird's-eye view"},
+                              {"query", "query-aligned (Perspective Adaptation)"}}) {
+        const ViewStrategy v = parse_view_strategy(name);
+        out.push_back({name,
+                       note,
+                       [v](GroundingOptions& o) {
+                           o.view = v;
+                           o.pam = true;
+                       },
+                       {},
+                       {}});
+    }
+    return out;
+}
+
+Scene remove_anchor_objects(const Scene& scene, const LabeledQuery& query) {
+    std::vector<std::string> labels;
+    for (const auto& o : scene.objects)
+        if (std::find(labels.begin(), labels.end(), o.label) == labels.end()) labels.push_back(o.label);
+    OfflineAgent parser;
+    std::vector<Exchange> log;
+    const ParsedQuery parse = parser.parse(query.text, labels, log);
+    std::string target_class;
+    for (const auto& o : scene.objects)
+        if (o.id == query.truth.target_id) target_class = o.label;
+    std::set<std::string> drop;
+    for (const auto& phrase : parse.anchors)
+        for (const auto& l : match_labels(phrase, labels))
+            if (l != target_class) drop.insert(l);
+    Scene out = scene;
+    std::erase_if(out.objects, [&](const Object& o) { return drop.count(o.label) > 0; });
+    // Point indices stay valid: the points are kept (the render still shows the anchors, as in the
+    // paper's figure, where the detector missed them but the image has them).
+    return out;
+}
+
+std::vector<EvalVariant> robustness_variants() {
+    return {{"full", "complete OLT", nullptr, {}, {}},
+            {"anchors-removed",
+             "objects of the anchor classes removed from the OLT",
+             nullptr,
+             remove_anchor_objects,
+             {}}};
+}
+
+std::vector<EvalVariant> olt_variants(const std::filesystem::path& gt, const std::filesystem::path& pred) {
+    return {{"gt", "ground-truth boxes and labels", nullptr, {}, gt},
+            {"pred", "predicted OLT", nullptr, {}, pred}};
+}
+
+nlohmann::json grounding_options_json(const GroundingOptions& o) {
+    const auto& v = o.view_options;
+    const auto& r = o.render_options;
+    return {{"view", to_string(o.view)},
+            {"placement", v.placement == Placement::Paper ? "paper" : "release"},
+            {"eye_height_m", v.eye_height_m},
+            {"back_m", v.back_m},
+            {"rise_m", v.rise_m},
+            {"fov_y_deg", v.fov_y_deg},
+            {"size", {v.width, v.height}},
+            {"corner", v.corner},
+            {"render", o.render},
+            {"render_mode", to_string(r.mode)},
+            {"point_px", r.point_px},
+            {"point_radius_m", r.point_radius_m},
+            {"ceiling_cut", r.ceiling_cut},
+            {"ceiling_cut_m", r.ceiling_cut_m},
+            {"positions_in_text", o.positions_in_text},
+            {"layout", o.layout},
+            {"texture", o.texture && r.texture},
+            {"fam", o.fam},
+            {"pam", o.pam},
+            {"markers", o.markers == Scope::All ? "all" : "candidates+anchors"},
+            {"text", o.text == Scope::All ? "all" : "candidates+anchors"},
+            {"depth_tolerance_m", o.depth_tolerance_m},
+            {"min_visible_pixels", o.min_visible_pixels}};
+}
+
+} // namespace sg

@@ -1,0 +1,275 @@
+#include "eval/report.h"
+
+#include "eval/chart.h"
+#include "eval/runner.h"
+#include "util/atomic_file.h"
+
+#include <cstdio>
+#include <map>
+
+namespace sg {
+
+namespace {
+GroundTruth truth_from_record(const nlohmann::json& r) {
+    GroundTruth t;
+    t.dataset = r.value("dataset", std::string());
+    t.target_id = r.value("target_id", -1);
+    t.target_label = r.value("target_label", std::string());
+    auto flag = [&](const char* key) -> std::optional<bool> {
+        auto it = r.find(key);
+        if (it == r.end() || !it->is_boolean()) return std::nullopt;
+        return it->get<bool>();
+    };
+    t.unique = flag("unique");
+    t.easy = flag("easy");
+    t.view_dep = flag("view_dep");
+    return t;
+}
+
+nlohmann::json count_json(int total, int hits) {
+    return {{"total", total}, {"hits", hits}, {"percent", total ? 100.0 * hits / total : 0.0}};
+}
+
+std::string pct(const nlohmann::json& split) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f", split.value("percent", 0.0));
+    return b;
+}
+
+std::string fixed(double v, const char* fmt = "%.1f") {
+    char b[48];
+    std::snprintf(b, sizeof b, fmt, v);
+    return b;
+}
+
+const nlohmann::json& at_path(const nlohmann::json& j, std::initializer_list<const char*> keys) {
+    static const nlohmann::json empty = nlohmann::json::object();
+    const nlohmann::json* cur = &j;
+    for (const char* k : keys) {
+        if (!cur->is_object() || !cur->contains(k)) return empty;
+        cur = &(*cur)[k];
+    }
+    return *cur;
+}
+} // namespace
+
+nlohmann::json summarize(const ReportInput& in) {
+    AccuracyTable table(in.nr3d_match);
+    std::map<std::string, std::pair<int, int>> by_label, by_scene;
+    std::map<std::string, int> errors;
+    int64_t prompt = 0, completion = 0, total_tokens = 0;
+    int requests = 0, attempts = 0, cache_hits = 0, failed = 0;
+    double latency = 0.0, engine_ms = 0.0;
+    std::map<std::string, double> stage_ms;
+    for (const auto& r : in.records) {
+        const GroundTruth t = truth_from_record(r);
+        const Prediction p = prediction_from_record(r);
+        table.add(t, p);
+        const bool hit = primary_hit(t, p, in.nr3d_match);
+        auto& l = by_label[t.target_label.empty() ? "(unknown)" : t.target_label];
+        auto& s = by_scene[r.value("scene_id", std::string())];
+        ++l.first, ++s.first;
+        l.second += hit, s.second += hit;
+        const std::string err = r.value("error", std::string());
+        if (!err.empty()) {
+            ++failed;
+            // Group by the message up to its first detail, so one bad scene is one line, not 40.
+            ++errors[err.substr(0, std::min(err.find(" ("), size_t(160)))];
+        }
+        const auto& u = at_path(r, {"usage"});
+        requests += u.value("requests", 0);
+        attempts += u.value("attempts", 0);
+        cache_hits += u.value("cache_hits", 0);
+        latency += u.value("latency_ms", 0.0);
+        prompt += u.value("prompt_tokens", int64_t(0));
+        completion += u.value("completion_tokens", int64_t(0));
+        total_tokens += u.value("total_tokens", int64_t(0));
+        engine_ms += r.value("ms", 0.0);
+        for (const auto& [stage, ms] : at_path(r, {"times_ms"}).items())
+            if (ms.is_number()) stage_ms[stage] += ms.get<double>();
+    }
+    const size_t n = in.records.size();
+    nlohmann::json j;
+    j["queries"] = {{"total", in.total_queries}, {"finished", n}, {"with_error", failed}};
+    j["stopped"] = in.stopped;
+    j["accuracy"] = table.to_json();
+    j["table_text"] = table.format();
+    j["by_label"] = nlohmann::json::object();
+    for (const auto& [k, v] : by_label)
+        j["by_label"][k] = count_json(v.first, v.second);
+    j["by_scene"] = nlohmann::json::object();
+    for (const auto& [k, v] : by_scene)
+        j["by_scene"][k] = count_json(v.first, v.second);
+    j["errors"] = errors;
+    j["usage"] = {{"requests", requests},
+                  {"attempts", attempts},
+                  {"cache_hits", cache_hits},
+                  {"prompt_tokens", prompt},
+                  {"completion_tokens", completion},
+                  {"total_tokens", total_tokens},
+                  {"latency_ms_total", latency},
+                  {"latency_ms_per_request", requests ? latency / requests : 0.0},
+                  {"tokens_per_query", n ? double(total_tokens) / double(n) : 0.0}};
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& [k, v] : stage_ms)
+        stages[k] = n ? v / double(n) : 0.0;
+    j["mean_times_ms"] = stages;
+    j["mean_query_ms"] = n ? engine_ms / double(n) : 0.0;
+    j["wall_s"] = in.wall_s;
+    j["problems"] = in.problems;
+    j["config"] = in.config;
+    return j;
+}
+
+double headline_percent(const nlohmann::json& s) {
+    const auto& a = at_path(s, {"accuracy"});
+    if (a.contains("nr3d")) return at_path(a, {"nr3d", "overall"}).value("percent", 0.0);
+    if (a.contains("scanrefer")) return at_path(a, {"scanrefer", "acc25", "overall"}).value("percent", 0.0);
+    return at_path(a, {"other", "overall"}).value("percent", 0.0);
+}
+
+std::string summary_markdown(const nlohmann::json& s, const std::string& title) {
+    const auto& a = at_path(s, {"accuracy"});
+    const auto& q = at_path(s, {"queries"});
+    const std::string method = at_path(s, {"config"}).value("agent", std::string("agent")) + " (" +
+                               at_path(s, {"config"}).value("olt_name", std::string("OLT")) + ")";
+    std::string md = "# " + title + "\n\n";
+    md += std::to_string(q.value("finished", 0)) + " of " + std::to_string(q.value("total", 0)) + " queries";
+    if (s.value("stopped", false)) md += " (stopped early: `--resume` continues)";
+    md += ", " + std::to_string(q.value("with_error", 0)) + " with an error; wall " +
+          fixed(s.value("wall_s", 0.0), "%.2f") + " s; " + fixed(s.value("mean_query_ms", 0.0), "%.2f") +
+          " ms per query in the engine.\n\n";
+    if (a.contains("scanrefer")) {
+        auto c = [&](const char* acc, const char* split) {
+            return pct(at_path(a, {"scanrefer", acc, split}));
+        };
+        md += "## ScanRefer (as the paper's Table 1)\n\n";
+        md += "| Method | Unique @0.25 | Unique @0.5 | Multiple @0.25 | Multiple @0.5 | Overall @0.25 | "
+              "Overall @0.5 |\n";
+        md += "|---|---:|---:|---:|---:|---:|---:|\n";
+        md += "| " + method + " | " + c("acc25", "unique") + " | " + c("acc50", "unique") + " | " +
+              c("acc25", "multiple") + " | " + c("acc50", "multiple") + " | " + c("acc25", "overall") +
+              " | " + c("acc50", "overall") + " |\n";
+        md += "| SeeGround, Qwen2-VL-72B (paper) | 75.7 | 68.9 | 34.0 | 30.0 | 44.1 | 39.4 |\n\n";
+        md += "n = " + std::to_string(at_path(a, {"scanrefer", "acc25", "overall"}).value("total", 0)) +
+              " (unique " + std::to_string(at_path(a, {"scanrefer", "acc25", "unique"}).value("total", 0)) +
+              ", multiple " +
+              std::to_string(at_path(a, {"scanrefer", "acc25", "multiple"}).value("total", 0)) + ")\n\n";
+    }
+    if (a.contains("nr3d")) {
+        auto c = [&](const char* split) { return pct(at_path(a, {"nr3d", split})); };
+        md += "## Nr3D (as the paper's Table 2)\n\n";
+        md += "| Method | Overall | Easy | Hard | View-Dep | View-Indep |\n|---|---:|---:|---:|---:|---:|\n";
+        md += "| " + method + " | " + c("overall") + " | " + c("easy") + " | " + c("hard") + " | " +
+              c("view_dep") + " | " + c("view_indep") + " |\n";
+        md += "| SeeGround, Qwen2-VL-72B (paper) | 46.1 | 54.5 | 38.3 | 42.3 | 48.2 |\n\n";
+        md += "n = " + std::to_string(at_path(a, {"nr3d", "overall"}).value("total", 0)) + " (easy " +
+              std::to_string(at_path(a, {"nr3d", "easy"}).value("total", 0)) + ", view-dependent " +
+              std::to_string(at_path(a, {"nr3d", "view_dep"}).value("total", 0)) + ")\n\n";
+    }
+    if (a.contains("other"))
+        md += "## Accuracy by id\n\n" + pct(at_path(a, {"other", "overall"})) + " % of " +
+              std::to_string(at_path(a, {"other", "overall"}).value("total", 0)) + " queries\n\n";
+    const auto& u = at_path(s, {"usage"});
+    if (u.value("requests", 0) > 0)
+        md += "## Requests\n\n" + std::to_string(u.value("requests", 0)) + " requests (" +
+              std::to_string(u.value("attempts", 0)) + " attempts, " +
+              std::to_string(u.value("cache_hits", 0)) + " from the cache), " +
+              std::to_string(u.value("total_tokens", int64_t(0))) + " tokens (" +
+              std::to_string(u.value("prompt_tokens", int64_t(0))) + " prompt, " +
+              std::to_string(u.value("completion_tokens", int64_t(0))) + " completion), " +
+              fixed(u.value("latency_ms_per_request", 0.0)) + " ms per request.\n\n";
+    // The labels a researcher looks at first: the most frequent targets.
+    std::vector<std::pair<int, std::string>> labels;
+    for (const auto& [k, v] : at_path(s, {"by_label"}).items())
+        labels.push_back({v.value("total", 0), k});
+    std::sort(labels.rbegin(), labels.rend());
+    if (!labels.empty()) {
+        md += "## Most frequent target labels\n\n| Label | Queries | Accuracy |\n|---|---:|---:|\n";
+        for (size_t i = 0; i < labels.size() && i < 15; ++i)
+            md += "| " + labels[i].second + " | " + std::to_string(labels[i].first) + " | " +
+                  pct(at_path(s, {"by_label"})[labels[i].second]) + " |\n";
+        md += "\nEvery label and every scene: `summary.json` (`by_label`, `by_scene`).\n\n";
+    }
+    if (!at_path(s, {"errors"}).empty()) {
+        md += "## Errors\n\n";
+        for (const auto& [k, v] : at_path(s, {"errors"}).items())
+            md += "- " + std::to_string(v.get<int>()) + " × " + k + "\n";
+        md += "\n";
+    }
+    if (s.contains("problems") && !s["problems"].empty()) {
+        md += "## Input problems\n\n";
+        size_t shown = 0;
+        for (const auto& p : s["problems"]) {
+            if (++shown > 20) break;
+            md += "- " + p.get<std::string>() + "\n";
+        }
+        if (s["problems"].size() > 20)
+            md += "- … " + std::to_string(s["problems"].size() - 20) + " more in summary.json\n";
+        md += "\n";
+    }
+    md += "Configuration: `config.json`; prompt templates (VLM runs): `prompts/`.\n";
+    return md;
+}
+
+std::vector<std::filesystem::path> write_report(const nlohmann::json& s, const std::filesystem::path& dir,
+                                                const std::string& title) {
+    write_file_atomic_shared(dir / "summary.json", s.dump(2) + "\n");
+    write_file_atomic_shared(dir / "summary.md", summary_markdown(s, title));
+    std::vector<std::filesystem::path> charts;
+    const auto& a = at_path(s, {"accuracy"});
+    std::filesystem::create_directories(dir / "charts");
+    if (a.contains("nr3d")) {
+        std::vector<Bar> bars;
+        for (auto [key, name] : {std::pair{"overall", "Overall"},
+                                 {"easy", "Easy"},
+                                 {"hard", "Hard"},
+                                 {"view_dep", "View-Dep"},
+                                 {"view_indep", "View-Indep"}})
+            bars.push_back({name, at_path(a, {"nr3d", key}).value("percent", 0.0), "Nr3D"});
+        charts.push_back(dir / "charts" / "nr3d.png");
+        write_png(charts.back(), bar_chart(title + ": Nr3D accuracy", bars));
+    }
+    if (a.contains("scanrefer")) {
+        std::vector<Bar> bars;
+        for (auto [key, name] :
+             {std::pair{"unique", "Unique"}, {"multiple", "Multiple"}, {"overall", "Overall"}})
+            for (auto [acc, group] : {std::pair{"acc25", "Acc@0.25"}, {"acc50", "Acc@0.5"}})
+                bars.push_back({name, at_path(a, {"scanrefer", acc, key}).value("percent", 0.0), group});
+        charts.push_back(dir / "charts" / "scanrefer.png");
+        write_png(charts.back(), bar_chart(title + ": ScanRefer accuracy", bars));
+    }
+    return charts;
+}
+
+std::string experiment_markdown(const std::string& title, const std::vector<std::string>& rows,
+                                const std::vector<nlohmann::json>& summaries,
+                                const std::vector<std::string>& notes) {
+    std::string md =
+        "# " + title +
+        "\n\n| # | Setting | Headline | Nr3D overall | ScanRefer @0.25 | ScanRefer @0.5 | ms/query |\n";
+    md += "|---|---|---:|---:|---:|---:|---:|\n";
+    for (size_t i = 0; i < rows.size() && i < summaries.size(); ++i) {
+        const auto& a = at_path(summaries[i], {"accuracy"});
+        auto cell = [&](std::initializer_list<const char*> p) {
+            const auto& v = at_path(a, p);
+            return v.contains("percent") ? pct(v) : std::string("–");
+        };
+        md += "| " + rows[i] + " | " + (i < notes.size() ? notes[i] : "") + " | " +
+              fixed(headline_percent(summaries[i])) + " | " + cell({"nr3d", "overall"}) + " | " +
+              cell({"scanrefer", "acc25", "overall"}) + " | " + cell({"scanrefer", "acc50", "overall"}) +
+              " | " + fixed(summaries[i].value("mean_query_ms", 0.0), "%.2f") + " |\n";
+    }
+    md += "\nEach row's full report is in its own folder (summary.md, results.jsonl).\n";
+    return md;
+}
+
+void write_experiment_chart(const std::string& title, const std::vector<std::string>& rows,
+                            const std::vector<nlohmann::json>& summaries, const std::filesystem::path& png) {
+    std::vector<Bar> bars;
+    for (size_t i = 0; i < rows.size() && i < summaries.size(); ++i)
+        bars.push_back({rows[i], headline_percent(summaries[i]), "headline"});
+    write_png(png, bar_chart(title, bars));
+}
+
+} // namespace sg

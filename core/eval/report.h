@@ -1,0 +1,43 @@
+#pragma once
+// What a finished (or stopped) run reports: summary.json (accuracy by split, per label, per scene,
+// tokens and latency, stage times, problems, the configuration), summary.md with tables laid out like
+// the paper's Table 1 (ScanRefer) and Table 2 (Nr3D), and a bar chart per split under charts/.
+// Everything is computed from the result records, so a resumed run reports exactly as an
+// uninterrupted one.
+#include "eval/metrics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sg {
+
+struct ReportInput {
+    std::vector<nlohmann::json> records;
+    Nr3dMatch nr3d_match = Nr3dMatch::ById;
+    nlohmann::json config = nlohmann::json::object();
+    std::vector<std::string> problems; // input lines skipped, queries without truth, repaired files
+    size_t total_queries = 0;          // queries in the run, finished or not
+    double wall_s = 0.0;               // of this invocation
+    bool stopped = false;
+};
+
+nlohmann::json summarize(const ReportInput& input);
+std::string summary_markdown(const nlohmann::json& summary, const std::string& title);
+// summary.json, summary.md and charts/*.png in dir; returns the chart paths.
+std::vector<std::filesystem::path> write_report(const nlohmann::json& summary,
+                                                const std::filesystem::path& dir, const std::string& title);
+
+// Experiments: one row per variant (Table 3 / Table 4 style), from each variant's summary.
+std::string experiment_markdown(const std::string& title, const std::vector<std::string>& row_names,
+                                const std::vector<nlohmann::json>& summaries,
+                                const std::vector<std::string>& row_notes);
+void write_experiment_chart(const std::string& title, const std::vector<std::string>& row_names,
+                            const std::vector<nlohmann::json>& summaries, const std::filesystem::path& png);
+
+// The headline number of a summary: Nr3D overall, else ScanRefer Acc@0.25, else accuracy by id.
+double headline_percent(const nlohmann::json& summary);
+
+} // namespace sg

@@ -1,0 +1,240 @@
+#include "eval/runner.h"
+
+#include "util/error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+namespace sg {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+nlohmann::json box_json(const Box& b) {
+    return {b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z};
+}
+
+nlohmann::json optional_json(const std::optional<bool>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+// Tokens, requests and time spent waiting for the agent, summed over the query's exchanges.
+nlohmann::json usage_json(const std::vector<Exchange>& exchanges) {
+    int64_t prompt = 0, completion = 0, total = 0;
+    int requests = 0, attempts = 0, cache_hits = 0;
+    double latency = 0.0;
+    for (const auto& e : exchanges) {
+        const auto tok = e.meta.find("tokens");
+        if (tok == e.meta.end()) continue; // the offline agent makes no requests
+        ++requests;
+        attempts += e.attempts;
+        latency += e.latency_ms;
+        prompt += tok->value("prompt", int64_t(0));
+        completion += tok->value("completion", int64_t(0));
+        total += tok->value("total", int64_t(0));
+        if (e.meta.value("cache_hit", false)) ++cache_hits;
+    }
+    return {{"requests", requests},  {"attempts", attempts},    {"cache_hits", cache_hits},
+            {"latency_ms", latency}, {"prompt_tokens", prompt}, {"completion_tokens", completion},
+            {"total_tokens", total}};
+}
+
+nlohmann::json truth_fields(const LabeledQuery& q) {
+    return {{"id", q.text.id},
+            {"scene_id", q.text.scene_id},
+            {"dataset", q.truth.dataset},
+            {"utterance", q.text.utterance},
+            {"target_id", q.truth.target_id},
+            {"target_label", q.truth.target_label},
+            {"easy", optional_json(q.truth.easy)},
+            {"view_dep", optional_json(q.truth.view_dep)},
+            {"unique", optional_json(q.truth.unique)}};
+}
+} // namespace
+
+nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p,
+                             Nr3dMatch match) {
+    nlohmann::json j = truth_fields(q);
+    j["predicted_id"] = p.predicted_id ? nlohmann::json(*p.predicted_id) : nlohmann::json();
+    j["predicted_box"] = p.predicted_box ? box_json(*p.predicted_box) : nlohmann::json();
+    j["iou"] = p.iou;
+    j["id_match"] = p.id_match;
+    j["acc25"] = p.iou >= 0.25f;
+    j["acc50"] = p.iou >= 0.5f;
+    j["correct"] = primary_hit(q.truth, p, match);
+    j["view"] = to_string(t.view);
+    j["parse"] = {{"target", t.parse.target}, {"anchors", t.parse.anchors}, {"details", t.parse.details}};
+    j["target_labels"] = t.target_labels;
+    j["anchor_labels"] = t.anchor_labels;
+    j["candidate_ids"] = t.candidate_ids;
+    j["anchor_ids"] = t.anchor_ids;
+    j["pseudo_anchor"] = t.pseudo_anchor;
+    j["marked"] = t.markers.size();
+    j["hidden_ids"] = t.hidden_ids;
+    for (const auto& e : t.exchanges)
+        if (e.stage == "choose") j["choose"] = e.meta;
+    j["usage"] = usage_json(t.exchanges);
+    j["times_ms"] = t.to_json()["times_ms"];
+    j["ms"] = p.ms;
+    j["error"] = t.error;
+    return j;
+}
+
+nlohmann::json error_record(const LabeledQuery& q, const std::string& error) {
+    nlohmann::json j = truth_fields(q);
+    j["predicted_id"] = nullptr;
+    j["predicted_box"] = nullptr;
+    j["iou"] = 0.0;
+    j["id_match"] = false;
+    j["acc25"] = false;
+    j["acc50"] = false;
+    j["correct"] = false;
+    j["usage"] = usage_json({});
+    j["error"] = error;
+    return j;
+}
+
+Prediction prediction_from_record(const nlohmann::json& r) {
+    Prediction p;
+    p.query_id = r.value("id", std::string());
+    p.scene_id = r.value("scene_id", std::string());
+    if (auto it = r.find("predicted_id"); it != r.end() && it->is_number_integer())
+        p.predicted_id = it->get<int>();
+    if (auto it = r.find("predicted_box"); it != r.end() && it->is_array() && it->size() == 6) {
+        const auto& b = *it;
+        p.predicted_box = Box{{b[0].get<float>(), b[1].get<float>(), b[2].get<float>()},
+                              {b[3].get<float>(), b[4].get<float>(), b[5].get<float>()}};
+    }
+    p.iou = r.value("iou", 0.0f);
+    p.id_match = r.value("id_match", false);
+    p.ms = r.value("ms", 0.0);
+    return p;
+}
+
+void complete_ground_truth(std::vector<LabeledQuery>& queries, EvalSceneSource& gt_scenes,
+                           std::vector<std::string>& problems) {
+    for (auto& q : queries) {
+        const bool need_unique = q.truth.dataset == "scanrefer" && !q.truth.unique;
+        if (q.truth.has_gt_box && !need_unique) continue;
+        std::shared_ptr<const Scene> scene;
+        try {
+            scene = gt_scenes.get(q.text.scene_id);
+        } catch (const Error& e) {
+            problems.push_back(q.text.id + ": no ground-truth box (" + e.what() + ")");
+            continue;
+        }
+        const Object* target = nullptr;
+        for (const auto& o : scene->objects)
+            if (o.id == q.truth.target_id) target = &o;
+        if (!target) {
+            problems.push_back(q.text.id + ": target id " + std::to_string(q.truth.target_id) +
+                               " is not in the ground-truth OLT of " + q.text.scene_id);
+            continue;
+        }
+        if (!q.truth.has_gt_box) {
+            q.truth.gt_box = target->box;
+            q.truth.has_gt_box = true;
+        }
+        if (q.truth.target_label.empty()) q.truth.target_label = target->label;
+        if (need_unique) {
+            const auto same = std::count_if(scene->objects.begin(), scene->objects.end(),
+                                            [&](const Object& o) { return o.label == target->label; });
+            q.truth.unique = same == 1;
+        }
+    }
+}
+
+EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, ResultsLog& log,
+                           const std::atomic<bool>& stop,
+                           const std::function<void(const EvalProgress&)>& progress,
+                           double progress_interval_s) {
+    const auto t0 = Clock::now();
+    EvalOutcome out;
+    std::vector<size_t> pending;
+    for (size_t i = 0; i < spec.queries.size(); ++i)
+        if (!log.previous().count(spec.queries[i].text.id)) pending.push_back(i);
+    out.resumed = spec.queries.size() - pending.size();
+
+    std::vector<nlohmann::json> fresh(spec.queries.size());
+    std::atomic<size_t> next{0}, done{0}, errors{0};
+    std::atomic<bool> abort{false};
+    std::mutex failure_mutex;
+    std::string worker_failure; // a failure outside any one query (agent construction): ends the run
+
+    auto worker = [&] {
+        std::unique_ptr<Agent> agent;
+        std::unique_ptr<Renderer> renderer;
+        try {
+            agent = spec.make_agent();
+            if (spec.options.render && spec.make_renderer) renderer = spec.make_renderer();
+        } catch (const std::exception& e) {
+            std::lock_guard lock(failure_mutex);
+            if (worker_failure.empty()) worker_failure = e.what();
+            abort = true;
+            return;
+        }
+        for (size_t k; !stop.load() && !abort.load() && (k = next.fetch_add(1)) < pending.size();) {
+            const LabeledQuery& q = spec.queries[pending[k]];
+            const auto q0 = Clock::now();
+            nlohmann::json record;
+            try {
+                std::shared_ptr<const Scene> scene = scenes.get(q.text.scene_id);
+                Scene changed;
+                if (spec.transform) {
+                    changed = spec.transform(*scene, q);
+                    scene = std::shared_ptr<const Scene>(std::shared_ptr<const Scene>(), &changed);
+                }
+                const GroundingTrace trace = ground(*scene, q.text, *agent, spec.options, renderer.get());
+                Prediction p = score_prediction(q.text, q.truth, trace.predicted_id, trace.predicted_box);
+                p.ms = seconds_since(q0) * 1000.0;
+                record = result_record(q, trace, p, spec.nr3d_match);
+            } catch (const std::exception& e) {
+                record = error_record(q, e.what());
+            }
+            if (!record["error"].get<std::string>().empty()) ++errors;
+            log.append(record);
+            fresh[pending[k]] = std::move(record);
+            ++done;
+        }
+    };
+
+    const int jobs = std::max(1, std::min<int>(spec.jobs, int(std::max<size_t>(1, pending.size()))));
+    std::vector<std::thread> threads;
+    for (int i = 0; i < jobs; ++i)
+        threads.emplace_back(worker);
+    auto report = [&] {
+        if (progress) progress({done.load(), pending.size(), errors.load(), seconds_since(t0)});
+    };
+    auto last = Clock::now();
+    while (done.load() < pending.size() && !abort.load() && !stop.load()) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(std::min(progress_interval_s, 0.05)));
+        if (seconds_since(last) >= progress_interval_s) {
+            last = Clock::now();
+            report();
+        }
+    }
+    for (auto& t : threads)
+        t.join();
+    if (!worker_failure.empty()) throw Error("evaluation", worker_failure);
+    report();
+
+    out.ran = done.load();
+    out.errors = errors.load();
+    out.stopped = out.ran < pending.size();
+    for (size_t i = 0; i < spec.queries.size(); ++i) {
+        if (auto it = log.previous().find(spec.queries[i].text.id); it != log.previous().end())
+            out.records.push_back(it->second);
+        else if (!fresh[i].is_null())
+            out.records.push_back(std::move(fresh[i]));
+    }
+    out.wall_s = seconds_since(t0);
+    return out;
+}
+
+} // namespace sg

@@ -1,0 +1,70 @@
+#pragma once
+// The evaluation runner: N workers, each with its own agent and renderer, pull queries, run the
+// engine's ground() on the query's scene and append one record per query to the results log as it
+// finishes. A stop request lets every worker finish its query and exit; resumed runs skip the ids the
+// log already holds. The agent only ever sees the QueryText: truth stays here, for scoring.
+#include "agent/agent.h"
+#include "eval/metrics.h"
+#include "eval/query.h"
+#include "eval/results_log.h"
+#include "eval/scene_source.h"
+#include "pipeline/pipeline.h"
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace sg {
+
+// Changes a scene for one query before grounding (e.g. the robustness run drops anchor objects).
+// Sees the truth because it prepares the experiment; the agent still sees only the changed scene.
+using SceneTransform = std::function<Scene(const Scene&, const LabeledQuery&)>;
+
+struct EvalSpec {
+    std::vector<LabeledQuery> queries;
+    GroundingOptions options;
+    Nr3dMatch nr3d_match = Nr3dMatch::ById;
+    int jobs = 1;
+    std::function<std::unique_ptr<Agent>()> make_agent;
+    std::function<std::unique_ptr<Renderer>()> make_renderer; // used when options.render
+    SceneTransform transform;                                 // optional
+};
+
+struct EvalProgress {
+    size_t done = 0;    // finished in this run
+    size_t pending = 0; // this run's queries (resumed ones excluded)
+    size_t errors = 0;
+    double elapsed_s = 0.0;
+};
+
+struct EvalOutcome {
+    size_t ran = 0, resumed = 0, errors = 0;
+    bool stopped = false;
+    double wall_s = 0.0;
+    std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
+};
+
+// progress is called about every progress_interval_s from the calling thread, and once at the end.
+EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, ResultsLog& log,
+                           const std::atomic<bool>& stop,
+                           const std::function<void(const EvalProgress&)>& progress,
+                           double progress_interval_s = 0.5);
+
+// One results line: the query and its truth (for the browser and the scorer), the prediction, the
+// correct flags, the parse, candidates and anchors, stage times, tokens and latency, and the error.
+nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p,
+                             Nr3dMatch match);
+// A record for a query that did not get as far as the engine (its scene is missing, say).
+nlohmann::json error_record(const LabeledQuery& q, const std::string& error);
+
+// The prediction a record holds (for scoring resumed records exactly as fresh ones).
+Prediction prediction_from_record(const nlohmann::json& record);
+
+// Ground truth that query files without boxes leave out: gt_box from the target's box in the
+// ground-truth OLT, and ScanRefer's unique flag (only object of its label in the scene). Queries whose
+// scene or target cannot be found keep has_gt_box false; each is reported in problems.
+void complete_ground_truth(std::vector<LabeledQuery>& queries, EvalSceneSource& gt_scenes,
+                           std::vector<std::string>& problems);
+
+} // namespace sg

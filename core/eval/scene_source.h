@@ -1,0 +1,33 @@
+#pragma once
+// Where an evaluation finds each query's scene: a scene folder under --scenes when one exists (points,
+// mesh), otherwise the boxes-only OLT <olt>/<scene_id>.json. Each scene is read once and shared by the
+// workers; a scene that cannot be read is remembered as an error, so its other queries fail fast.
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+
+namespace sg {
+
+class EvalSceneSource {
+  public:
+    EvalSceneSource(std::filesystem::path olt_dir, std::optional<std::filesystem::path> scenes_dir);
+
+    // Throws sg::Error naming the paths it tried.
+    std::shared_ptr<const Scene> get(const std::string& scene_id);
+
+  private:
+    std::shared_ptr<const Scene> load(const std::string& scene_id) const;
+
+    std::filesystem::path olt_dir_;
+    std::optional<std::filesystem::path> scenes_dir_;
+    std::mutex mutex_;
+    std::map<std::string, std::variant<std::shared_ptr<const Scene>, std::string>> cache_;
+};
+
+} // namespace sg
