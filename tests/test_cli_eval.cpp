@@ -85,6 +85,21 @@ std::string slurp_tree(const std::filesystem::path& dir) {
 std::string q(const std::filesystem::path& p) {
     return "'" + p.string() + "'";
 }
+
+// Starts argv (argv[0] the executable) with its output discarded; returns the child's pid.
+pid_t spawn(const std::vector<std::string>& args) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<char*> argv;
+        for (const auto& s : args)
+            argv.push_back(const_cast<char*>(s.c_str()));
+        argv.push_back(nullptr);
+        if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(126);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
 } // namespace
 
 TEST_CASE("eval writes results - summary and charts - refuses to overwrite or resume a different run",
@@ -230,19 +245,8 @@ TEST_CASE("eval killed with SIGKILL mid-run resumes to the results of an uninter
     REQUIRE(whole.exit_code == 0);
 
     const auto killed = dir.path() / "killed";
-    const auto argv_strings = with_out(killed, false);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        std::vector<char*> argv;
-        for (const auto& s : argv_strings)
-            argv.push_back(const_cast<char*>(s.c_str()));
-        argv.push_back(nullptr);
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
+    const pid_t pid = spawn(with_out(killed, false));
+    REQUIRE(pid > 0);
     // Kill once some records exist but well before the end.
     for (int i = 0; i < 3000 && records(killed / "results.jsonl").size() < 12; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -343,4 +347,32 @@ TEST_CASE("500 queries against a flaky server: each ends with a result or a reco
     CHECK(faults["dropped"] > 0);
     CHECK(summary["queries"]["finished"] == 500);
     CHECK(summary["usage"]["attempts"].get<int>() > summary["usage"]["requests"].get<int>());
+}
+
+TEST_CASE("eval stopped by Ctrl-C exits 130 with a summary of what finished", "[cli][eval][vlm]") {
+    sgtest::TestServer* self = nullptr;
+    sgtest::TestServer server([&](const httplib::Request& req, httplib::Response& res, int) {
+        self->wait(std::chrono::milliseconds(40));
+        res.set_content(sgtest::completion(model_answer(req)), "application/json");
+    });
+    self = &server;
+    sgtest::TempDir dir("cli-eval-int");
+    const ShippedSet set = shipped_set(dir.path(), 1, 80);
+    const auto out = dir.path() / "run";
+    const pid_t pid = spawn({SG_SEEGROUND_EXE, "eval", "--queries", set.queries.string(), "--olt",
+                             set.olt.string(), "--agent", "vlm", "--model", "test-vl", "--vlm-url",
+                             server.base_url(), "--size", "160", "--no-cache", "--out", out.string()});
+    REQUIRE(pid > 0);
+    for (int i = 0; i < 3000 && records(out / "results.jsonl").size() < 5; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    const auto summary = read_json_file(out / "summary.json");
+    CHECK(summary["stopped"] == true);
+    const size_t finished = records(out / "results.jsonl").size();
+    CHECK(summary["queries"]["finished"] == finished);
+    CHECK(finished < set.count);
 }
