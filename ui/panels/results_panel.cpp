@@ -210,9 +210,8 @@ void results_panel(AppState& app) {
     ResultsSession& rs = app.results;
     if (st.path.empty() && !rs.path.empty()) st.path = rs.path.string();
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Open").x - 24);
-    const bool enter =
-        ImGui::InputTextWithHint("##results", "results .jsonl (id, scene_id, utterance, predicted_id, ...)",
-                                 &st.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ImGui::InputTextWithHint("##results", "results.jsonl or a seeground eval --out folder",
+                                                &st.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) open_results(app, st.path);
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("scene folder").x - 16);

@@ -160,7 +160,10 @@ bool busy(const AppState& app) {
     return app.job || app.scene_loading.valid();
 }
 
-void open_results(AppState& app, const std::filesystem::path& path) {
+void open_results(AppState& app, const std::filesystem::path& given) {
+    // `seeground eval --out DIR` writes DIR/results.jsonl: the folder opens as its results.
+    const fs::path path =
+        fs::is_directory(given) && fs::exists(given / "results.jsonl") ? given / "results.jsonl" : given;
     ResultsSession s;
     s.path = path;
     s.scene_root = app.results.scene_root;

@@ -60,7 +60,7 @@ void load_fonts(AppState& app) {
 
 void handle_drops(AppState& app) {
     for (const auto& p : app.dropped) {
-        if (fs::path(p).extension() == ".jsonl") {
+        if (fs::path(p).extension() == ".jsonl" || fs::exists(fs::path(p) / "results.jsonl")) {
             open_results(app, p);
             set_workspace(app, Workspace::Results);
         } else {
