@@ -3,6 +3,7 @@
 #include "agent/attributes.h"
 #include "agent/candidate_ranking.h"
 #include "agent/evidence.h"
+#include "agent/fragment_prior.h"
 #include "agent/object_lookup.h"
 #include "agent/viewer.h"
 #include "language/label_match.h"
@@ -134,7 +135,11 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
 
     const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
     const Box room = ctx.scene.bounds();
-    const AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
+    AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
+    const auto fragments =
+        fragment_prior(ctx.scene, candidates, params_.fragment_weight, params_.fragment_ratio);
+    for (size_t i = 0; i < candidates.size(); ++i)
+        attrs.scores[i] += fragments[i];
     if (std::all_of(label_scores.begin(), label_scores.end(), [](float x) { return x == 0.0f; }))
         label_scores = unnamed_target_prior(s, labels, candidates);
     std::vector<float> base(candidates.size());

@@ -31,7 +31,9 @@ std::vector<std::pair<const char*, float ScoringParams::*>> scalar_fields() {
             {"log_floor", &ScoringParams::log_floor},
             {"negation_weight", &ScoringParams::negation_weight},
             {"pick_pool_margin", &ScoringParams::pick_pool_margin},
-            {"pool_label_share", &ScoringParams::pool_label_share}};
+            {"pool_label_share", &ScoringParams::pool_label_share},
+            {"fragment_weight", &ScoringParams::fragment_weight},
+            {"fragment_ratio", &ScoringParams::fragment_ratio}};
 }
 } // namespace
 

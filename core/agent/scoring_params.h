@@ -33,6 +33,9 @@ struct ScoringParams {
     float negation_weight = 1.0f;  // "not the one by the door" counts this much more than the plain relation
     float pick_pool_margin = 0.5f; // picks ("leftmost") are judged among candidates within this of the best
     float pool_label_share = 1.0f; // how much of the label score counts towards that pool
+    // Detector fragments: per factor e a box is smaller than fragment_ratio x its label's median volume.
+    float fragment_weight = 0.3f;
+    float fragment_ratio = 0.2f;
 
     ScoringParams();
     [[nodiscard]] float weight(RelationKind kind) const;
