@@ -187,7 +187,11 @@ void RelationBinder::bind(const Trigger& t) {
     if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
     const Mention& m = st_.mentions[size_t(a)];
     if (m.structural) return bind_structural(t, m, negated);
-    if (is_view_kind(t.kind) && same_as_target(a)) return bind_unary(t.kind, t, negated, t.strength);
+    // "behind the other pillows" is behind all of them, the backmost; "left of another chair" is left
+    // of one of them, a relation to that chair.
+    const Token& last = st_.tokens[m.end - 1];
+    const bool group = last.text != last.stem && !last.text.empty() && last.text.back() == 's';
+    if (is_view_kind(t.kind) && same_as_target(a) && group) return bind_unary(t.kind, t, negated, t.strength);
     std::vector<std::string> anchors{phrase_of(a)};
     if (t.kind == K::Between && (st_.word(m.end) == "and" || st_.word(m.end) == "&")) {
         if (const int b = anchor_after(st_, m.end + 1, 5); b >= 0 && st_.is_object(st_.mentions[size_t(b)]))

@@ -152,9 +152,15 @@ int pick_target(ParseState& st) {
 
 void choose_target(ParseState& st) {
     st.target_mention = pick_target(st);
-    // "the object is a lone chair": a generic word, then the name.
+    // "the object is a lone chair", "the object referenced here is a couch": a generic word, then
+    // the name. A detector may label things "object" too, so leaving the generic word as the target
+    // would pick one of those.
     if (st.target_mention >= 0 && st.mentions[size_t(st.target_mention)].key == "object") {
-        const size_t e = st.mentions[size_t(st.target_mention)].end;
+        size_t e = st.mentions[size_t(st.target_mention)].end;
+        for (size_t k = 0; k < 3 && e < st.tokens.size() && !st.tokens[e].is_punctuation() &&
+                           st.word(e) != "is" && st.word(e) != "are" && st.mention_at(e) < 0;
+             ++k)
+            ++e;
         if (st.word(e) == "is" || st.word(e) == "are")
             if (const int named = anchor_after(st, e + 1, 5);
                 named >= 0 && st.is_object(st.mentions[size_t(named)])) {
