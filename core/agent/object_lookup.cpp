@@ -1,6 +1,7 @@
 #include "agent/object_lookup.h"
 
 #include "language/label_match.h"
+#include "language/stand_ins.h"
 
 #include <algorithm>
 
@@ -28,7 +29,11 @@ glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
 
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
                                          const std::string& phrase, float margin) {
-    const auto scored = score_labels(phrase, labels);
+    auto scored = score_labels(phrase, labels);
+    // Nothing here is called that: the first stand-in the scene has ("the window" -> its curtain).
+    if (scored.empty())
+        for (const auto& alt : stand_ins(phrase))
+            if (scored = score_labels(alt, labels); !scored.empty()) break;
     std::vector<const Object*> out;
     if (scored.empty()) return out;
     const float cut = scored.front().score - margin;
