@@ -51,7 +51,10 @@ bool RelationBinder::about_target(size_t token) const {
         const auto& m = st_.mentions[k];
         if (!st_.same_sentence(m.begin, token) || m.begin > token) continue;
         if (!st_.is_object(m)) continue;
-        if (same_as_target(int(k))) return true;
+        // "the office chair . the chair is next to ...": a sentence whose subject shares the target's
+        // head noun goes on describing it.
+        if (same_as_target(int(k)) || st_.tokens[m.end - 1].stem == st_.tokens[target_->end - 1].stem)
+            return true;
         bool introduced = false;
         for (const auto& t : st_.triggers)
             if (t.end <= m.begin && st_.same_sentence(t.begin, m.begin) && anchor_after(st_, t.end) == int(k))
@@ -133,6 +136,14 @@ void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float st
     add(k, {}, t, negated, false, ordinal_before(t.begin), strength);
 }
 
+int RelationBinder::object_after_pronoun(const Trigger& t) const {
+    size_t p = t.end + (st_.word(t.end) == "of" ? 2 : 1);
+    const std::string& verb = st_.word(p);
+    if (verb == "is" || verb == "are" || verb == "sits" || verb == "stands") ++p;
+    const int b = anchor_after(st_, p, 5);
+    return b >= 0 && st_.is_object(st_.mentions[size_t(b)]) && !is_target(b) ? b : -1;
+}
+
 bool RelationBinder::points_back(const Trigger& t) const {
     const std::string& next = st_.word(t.end);
     return next == "it" || next == "them" || next == "itself" ||
@@ -170,6 +181,9 @@ void RelationBinder::bind(const Trigger& t) {
                 t.strength);
             const size_t from = st_.mentions[size_t(a)].begin >= 4 ? st_.mentions[size_t(a)].begin - 4 : 0;
             out_.back().count = count_before(st_.mentions[size_t(a)].begin, from);
+        } else if (const int b = object_after_pronoun(t); b >= 0) {
+            // "in front of it is a long table": the table is the subject.
+            add(t.kind, {phrase_of(b)}, t, negated, true, 0, t.strength);
         }
         return;
     }

@@ -65,6 +65,8 @@ class RelationBinder {
     void bind_structural(const Trigger& t, const Mention& m, bool negated);
     void bind_middle(const Trigger& t, bool negated);
     [[nodiscard]] bool points_back(const Trigger& t) const;
+    // "to the left of it is [a blue chair]": the object named after the pronoun, or -1.
+    [[nodiscard]] int object_after_pronoun(const Trigger& t) const;
     void bind(const Trigger& t);
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
