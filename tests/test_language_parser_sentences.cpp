@@ -10,7 +10,8 @@
 using namespace sg;
 
 namespace {
-const std::vector<std::string> kLabels = {"office chair", "chair", "desk", "table", "sink", "toilet", "lamp"};
+const std::vector<std::string> kLabels = {"office chair", "chair",  "desk", "table",
+                                          "sink",         "toilet", "lamp", "bookshelf"};
 
 const Relation* find_relation(const QueryStructure& q, RelationKind kind, const std::string& label) {
     for (const auto& r : q.relations)
@@ -37,4 +38,11 @@ TEST_CASE("an object named after 'to the left of it is' is the relation's subjec
     const Relation* r = find_relation(q, RelationKind::Front, "table");
     REQUIRE(r);
     CHECK(r->reversed);
+}
+
+TEST_CASE("'it is' followed by a place does not name the target", "[language][parser]") {
+    const auto q =
+        parse_query("the bookshelf is in the corner . it is beyond the table and chair .", kLabels);
+    CHECK(q.target.phrase == "bookshelf");
+    CHECK(parse_query("it is the brown lamp next to the bed", kLabels).target.phrase == "lamp");
 }

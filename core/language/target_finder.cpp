@@ -76,6 +76,11 @@ int marked_mention(const ParseState& st) {
             }
             const std::string& x = st.word(j);
             if (x == "is" || x == "that" || x == "which") break;
+            // "it is beyond the table", "it is at the end of the desk": a place, not a name.
+            static const std::set<std::string> kPlaces = {
+                "at",   "in",      "on",     "by",   "beyond", "across", "along", "against", "from",
+                "near", "between", "behind", "over", "under",  "inside", "to",    "of",      "with"};
+            if (kPlaces.count(x)) break;
         }
     }
     return -1;
