@@ -197,6 +197,24 @@ TEST_CASE("cpu output does not depend on the thread count or on timing", "[rende
     }
 }
 
+TEST_CASE("cpu triangles: the four-lane path (CPUs without AVX2) draws what the eight-lane path does",
+          "[render][cpu]") {
+    auto wide = make_cpu_renderer({2, cpu::PointStrategy::Bands, true});
+    auto narrow = make_cpu_renderer({2, cpu::PointStrategy::Bands, false});
+    const Scene scan = make_tessellated_room(60000), boxes = boxes_only();
+    RenderOptions o;
+    for (const Scene* s : {&scan, &boxes}) {
+        const Camera cam = query_camera(*s);
+        const RenderResult a = wide->render(*s, cam, o), b = narrow->render(*s, cam, o);
+        // Same arithmetic per lane; only the plane walks step by 8 or 4 pixels, so a last-bit difference
+        // may flip a colour level or a depth tie on a handful of pixels.
+        const Agreement d = agreement(a, b);
+        CHECK(d.color_off <= 1e-4);
+        CHECK(d.coverage_off == 0.0);
+        CHECK(d.depth_off <= 1e-4);
+    }
+}
+
 TEST_CASE("cpu splats: a pixel is covered when its centre is in the disc, ties go to the first point",
           "[render][cpu]") {
     Camera cam;

@@ -74,7 +74,7 @@ void splat_band(const Splat& s, float size, const Band& band) {
     y1 = std::min(y1, band.y1 - 1);
     const u4 bits4 = u4{} + s.depth, rgb4 = u4{} + s.rgb;
     for (int xg = x0; xg <= x1; xg += 4) {
-        const i4 x = kLane + xg;
+        const i4 x = Lanes<4>::index() + xg;
         const f4 cx = ((f4) __builtin_convertvector(x, f4) + 0.5f - s.x) * inv;
         const f4 cx2 = cx * cx;
         const i4 cols = x <= x1;
@@ -92,10 +92,10 @@ void splat_band(const Splat& s, float size, const Band& band) {
                     }
                 continue;
             }
-            const u4 cur = load_u4(d);
-            const i4 keep = in & nearer4(bits4, cur);
-            store_u4(d, keep ? bits4 : cur);
-            store_u4(c, keep ? rgb4 : load_u4(c));
+            const u4 cur = load<u4>(d);
+            const i4 keep = in & nearer_lanes(bits4, cur);
+            store(d, keep ? bits4 : cur);
+            store(c, keep ? rgb4 : load<u4>(c));
         }
     }
 }

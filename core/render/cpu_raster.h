@@ -21,6 +21,7 @@ struct RasterState {
     float clip_z = 1e30f;      // fragments above this world height are discarded
     float offset_units = 0.0f; // polygon offset: one depth-buffer step in 1/w, or 0 for none
     bool texture = true;       // false: flat grey
+    bool wide = true;          // eight lanes where the CPU has AVX2 (else four)
 };
 
 // The light factor of shaders/mesh.frag.glsl for the face through three world points.

@@ -127,9 +127,9 @@ class CpuRenderer final : public Renderer {
         return p;
     }
 
-    static cpu::TriangleParams triangle_params(const Camera& cam, const glm::mat4& view,
-                                               const glm::mat4& proj, const RenderOptions& o, float clip,
-                                               bool offset) {
+    [[nodiscard]] cpu::TriangleParams triangle_params(const Camera& cam, const glm::mat4& view,
+                                                      const glm::mat4& proj, const RenderOptions& o,
+                                                      float clip, bool offset) const {
         cpu::TriangleParams p;
         p.view = view;
         p.p00 = proj[0][0];
@@ -139,6 +139,7 @@ class CpuRenderer final : public Renderer {
         p.clip_z = clip;
         p.texture = o.texture;
         p.polygon_offset = offset;
+        p.wide_vectors = wide_;
         return p;
     }
 
@@ -155,6 +156,7 @@ class CpuRenderer final : public Renderer {
     }
 
     ThreadPool pool_;
+    bool wide_;
     cpu::PointSplatter points_;
     cpu::TriangleRaster triangles_;
     cpu::LineRaster lines_;

@@ -12,6 +12,7 @@ namespace sg {
 struct CpuRendererOptions {
     unsigned threads = 0; // 0: one per hardware thread
     cpu::PointStrategy point_strategy = cpu::PointStrategy::Bands;
+    bool wide_vectors = true; // triangles eight pixels at a time where the CPU has AVX2 (tests turn it off)
 };
 
 std::unique_ptr<Renderer> make_cpu_renderer(const CpuRendererOptions& options = {});

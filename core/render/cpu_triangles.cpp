@@ -163,6 +163,7 @@ void TriangleRaster::draw_band(int b, const Band& band) const {
     st.far_plane = params_.far_plane;
     st.clip_z = params_.clip_z;
     st.texture = params_.texture;
+    st.wide = params_.wide_vectors;
     st.offset_units = params_.polygon_offset ? float(0x1p-24 / f.depth_k) : 0.0f;
     const TriangleInput& in = in_;
     // Chunks in order, each in triangle order: the draw order of GL, whichever thread binned them.

@@ -19,6 +19,7 @@ struct TriangleParams {
     float clip_z = 1e30f;        // fragments above this world height are discarded (ceiling cut)
     bool texture = true;         // false: flat grey, still shaded
     bool polygon_offset = false; // glPolygonOffset(1, 1): only the tested depth moves back
+    bool wide_vectors = true;    // see RasterState::wide
 };
 
 // A triangle list: indexed by `faces`, or consecutive vertex triples when faces is null.
