@@ -1,29 +1,15 @@
 #include "render/cpu_raster.h"
 
-#include "render/cpu_simd.h"
+#include "render/cpu_raster_rows.h"
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
-
-// Vectors wider than SSE travel only between this file's always-inlined helpers, so how a non-AVX
-// build would pass them to another translation unit does not matter.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
-#define SG_INLINE inline __attribute__((always_inline))
 
 namespace sg::cpu {
 
 namespace {
 
-constexpr int64_t kSub = 256; // 1/256-pixel vertex snapping, as llvmpipe (FIXED_ORDER 8)
-
-inline int64_t floor_div(int64_t a, int64_t b) {
-    return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-inline int64_t ceil_div(int64_t a, int64_t b) {
-    return -floor_div(-a, b);
-}
+using namespace raster_detail;
 
 // Snap to 1/256 pixel with pixel (i, j)'s centre at (i, j) * kSub. Rounds half away from zero where
 // llvmpipe rounds half to even: they differ only for a coordinate exactly between two steps.
@@ -32,171 +18,11 @@ inline int64_t snap(float v) {
     return int64_t(s + (s >= 0.0 ? 0.5 : -0.5));
 }
 
-// A plane over pixel offsets from the bounding box corner, walked N pixels at a time: `v` holds the
-// current group, `row` the first group of the current row. Tiny triangles have a row or two of one
-// group each, so stepping is all adds.
-template <int N> struct PlaneWalk {
-    using F = typename Lanes<N>::f;
-    F v{}, row{}, step_x{}, step_y{};
-    PlaneWalk() = default;
-    PlaneWalk(double a, double dx, double dy)
-        : v(float(a) + float(dx) * __builtin_convertvector(Lanes<N>::index(), F)), row(v),
-          step_x(F{} + float(N * dx)), step_y(F{} + float(dy)) {}
-    SG_INLINE void next() { v += step_x; }
-    SG_INLINE void next_row() { v = row += step_y; }
-};
-
-// The three edge functions over a group of N pixels, with lanes T: int32 when every value in the
-// bounding box fits (small triangles, nearly all of a scan mesh), int64 otherwise (coordinates far off
-// screen after near clipping make products beyond 32 bits).
-template <int N, class V> struct EdgeWalk {
-    V e[3]{}, row[3]{}, step_x[3]{}, step_y[3]{};
-    EdgeWalk(const int64_t (&e0)[3], const int64_t (&sx)[3], const int64_t (&sy)[3]) {
-        using T = std::remove_cvref_t<decltype(V{}[0])>;
-        for (int k = 0; k < 3; ++k) {
-            row[k] = e[k] = T(e0[k]) + T(sx[k]) * __builtin_convertvector(Lanes<N>::index(), V);
-            step_x[k] = V{} + T(N * sx[k]);
-            step_y[k] = V{} + T(sy[k]);
-        }
-    }
-    SG_INLINE typename Lanes<N>::i inside() const {
-        const V o = e[0] | e[1] | e[2];
-        if constexpr (sizeof(o[0]) == 4) {
-            return o >= 0;
-        } else { // the sign of a 64-bit lane lives in its high half
-            const auto h = (typename Lanes<N>::i2)o;
-            if constexpr (N == 4)
-                return __builtin_shufflevector(h, h, 1, 3, 5, 7) >= 0;
-            else
-                return __builtin_shufflevector(h, h, 1, 3, 5, 7, 9, 11, 13, 15) >= 0;
-        }
-    }
-    SG_INLINE void next() {
-        for (int k = 0; k < 3; ++k)
-            e[k] += step_x[k];
-    }
-    SG_INLINE void next_row() {
-        for (int k = 0; k < 3; ++k)
-            e[k] = row[k] += step_y[k];
-    }
-};
-
-template <int N> SG_INLINE bool any(typename Lanes<N>::i m) {
-    if constexpr (N == 8) {
-        const i4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3),
-                 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
-        return any<4>(lo | hi);
-    } else {
-#if defined(__SSE2__)
-        return __builtin_ia32_movmskps((f4)m) != 0;
-#else
-        return (m[0] | m[1] | m[2] | m[3]) != 0;
-#endif
-    }
-}
-
-template <int N> SG_INLINE typename Lanes<N>::u to_unorm8(typename Lanes<N>::f v) {
-    using L = Lanes<N>;
-    const typename L::f r = v + 0.5f;
-    return (typename L::u) __builtin_convertvector(r < 255.0f ? r : 255.0f, typename L::i);
-}
-
-// One triangle, set up: bounding box, edge functions at its corner (xs, ys) with their steps, and
-// planes of 1/w and of the attributes times 1/w (perspective-correct, as GL interpolates).
-struct Setup {
-    int xs, xe, ys, ye;
-    int64_t e0[3], step_x[3], step_y[3];
-    bool small;                           // every edge value in the box fits 32 bits
-    double iw[3], r[3], g[3], b[3], z[3]; // planes: value at (xs, ys), step per pixel, step per row
-    bool per_pixel_color, world_clip;
-    uint32_t flat_rgb;
-    float offset; // polygon offset in 1/w, 0 for none
-};
-
-template <int N, class V>
-SG_INLINE void raster_rows(const Setup& s, const RasterState& st, const Band& band) {
-    using L = Lanes<N>;
-    using F = typename L::f;
-    using I = typename L::i;
-    using U = typename L::u;
-    const I lane = L::index();
-    EdgeWalk<N, V> e(s.e0, s.step_x, s.step_y);
-    PlaneWalk<N> iw(s.iw[0], s.iw[1], s.iw[2]), r, g, b, z;
-    if (s.per_pixel_color) {
-        r = PlaneWalk<N>(s.r[0], s.r[1], s.r[2]);
-        g = PlaneWalk<N>(s.g[0], s.g[1], s.g[2]);
-        b = PlaneWalk<N>(s.b[0], s.b[1], s.b[2]);
-    }
-    if (s.world_clip) z = PlaneWalk<N>(s.z[0], s.z[1], s.z[2]);
-    for (int y = s.ys; y <= s.ye; ++y) {
-        uint32_t* const rgb_row = band.rgb_row(y);
-        for (int xg = s.xs; xg <= s.xe; xg += N) {
-            I keep = e.inside() & (lane + xg <= s.xe);
-            const F inv_w = iw.v;
-            F cr{}, cg{}, cb{}, wz{};
-            if (s.per_pixel_color) {
-                cr = r.v;
-                cg = g.v;
-                cb = b.v;
-                r.next();
-                g.next();
-                b.next();
-            }
-            if (s.world_clip) {
-                wz = z.v;
-                z.next();
-            }
-            iw.next();
-            e.next();
-            if (!any<N>(keep)) continue;
-            const F w = 1.0f / inv_w;
-            keep &= w <= st.far_plane;
-            if (s.world_clip) keep &= wz * w <= st.clip_z;
-            F tested = w;
-            if (s.offset > 0.0f) tested = 1.0f / (inv_w - s.offset);
-            const size_t i = band.pixel(xg, y);
-            const bool whole = xg + N <= band.width; // else the group would run past the row
-            U cur;
-            if (whole) {
-                cur = load<U>(band.test + i);
-            } else {
-                for (int k = 0; k < N; ++k)
-                    cur[k] = xg + k < band.width ? std::bit_cast<uint32_t>(band.test[i + k]) : 0u;
-            }
-            keep &= nearer_lanes((U)tested, cur);
-            if (!any<N>(keep)) continue;
-            const U rgb = s.per_pixel_color
-                              ? to_unorm8<N>(cr * w) | to_unorm8<N>(cg * w) << 8 | to_unorm8<N>(cb * w) << 16
-                              : U{} + s.flat_rgb;
-            if (whole) {
-                store(band.test + i, keep ? (U)tested : cur);
-                store(band.depth + i, keep ? (U)w : load<U>(band.depth + i));
-                store(rgb_row + xg, keep ? rgb : load<U>(rgb_row + xg));
-                continue;
-            }
-            for (int k = 0; k < N; ++k)
-                if (keep[k]) {
-                    band.test[i + k] = tested[k];
-                    band.depth[i + k] = w[k];
-                    rgb_row[xg + k] = rgb[k];
-                }
-        }
-        e.next_row();
-        iw.next_row();
-        if (s.per_pixel_color) {
-            r.next_row();
-            g.next_row();
-            b.next_row();
-        }
-        if (s.world_clip) z.next_row();
-    }
-}
-
 void raster_rows_4(const Setup& s, const RasterState& st, const Band& band) {
     if (s.small)
-        raster_rows<4, i4>(s, st, band);
+        raster_rows<4, EdgeWalk<4>>(s, st, band);
     else
-        raster_rows<4, Lanes<4>::l>(s, st, band);
+        raster_rows<4, EdgeSpan<4>>(s, st, band);
 }
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -206,9 +32,9 @@ void raster_rows_4(const Setup& s, const RasterState& st, const Band& band) {
 // walked in steps of the lane count, so the two paths may differ in the last bit of a few pixels.
 __attribute__((target("avx2"))) void raster_rows_8(const Setup& s, const RasterState& st, const Band& band) {
     if (s.small)
-        raster_rows<8, Lanes<8>::i>(s, st, band);
+        raster_rows<8, EdgeWalk<8>>(s, st, band);
     else
-        raster_rows<8, Lanes<8>::l>(s, st, band);
+        raster_rows<8, EdgeSpan<8>>(s, st, band);
 }
 const bool kHasAvx2 = __builtin_cpu_supports("avx2");
 #else
@@ -268,7 +94,9 @@ void raster_triangle(const RasterVertex (&vin)[3], const glm::vec3* const (&face
         bound = std::max(bound, std::abs(s.e0[k]) + std::abs(s.step_x[k]) * (s.xe - s.xs + 8) +
                                     std::abs(s.step_y[k]) * (s.ye - s.ys + 1));
     }
-    s.small = bound < (int64_t(1) << 30);
+    // Walk the edges of small triangles; find exact spans per row for wide ones (and when values
+    // outgrow 32 bits), where three divisions a row cost less than stepping every group.
+    s.small = bound < (int64_t(1) << 30) && s.xe - s.xs < 32;
 
     // Planes from the snapped positions, relative to (xs, ys).
     const double px[3] = {double(x[0]) / kSub, double(x[1]) / kSub, double(x[2]) / kSub};

@@ -11,16 +11,14 @@
 
 namespace sg::cpu {
 
-// N lanes of float, int32 and uint32, and (for wide edge values) int64. Spelled out per width: GCC
-// ignores vector_size on a typedef that depends on a template parameter.
+// N lanes of float, int32 and uint32. Spelled out per width: GCC ignores vector_size on a typedef that
+// depends on a template parameter.
 template <int N> struct Lanes;
 #define SG_LANES(N)                                                                                          \
     template <> struct Lanes<N> {                                                                            \
         typedef float f __attribute__((vector_size(4 * N)));                                                 \
         typedef int32_t i __attribute__((vector_size(4 * N)));                                               \
         typedef uint32_t u __attribute__((vector_size(4 * N)));                                              \
-        typedef int64_t l __attribute__((vector_size(8 * N)));                                               \
-        typedef int32_t i2 __attribute__((vector_size(8 * N))); /* an l seen as 2N int32 */                  \
         static i index() {                                                                                   \
             i v;                                                                                             \
             for (int k = 0; k < N; ++k)                                                                      \
