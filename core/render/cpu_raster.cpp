@@ -36,7 +36,8 @@ __attribute__((target("avx2"))) void raster_rows_8(const Setup& s, const RasterS
     else
         raster_rows<8, EdgeSpan<8>>(s, st, band);
 }
-const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+// Initialised before main, possibly before libgcc's own CPU detection has run: ask it to run first.
+const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #else
 void raster_rows_8(const Setup& s, const RasterState& st, const Band& band) {
     raster_rows_4(s, st, band);

@@ -15,7 +15,7 @@ namespace {
 
 class CpuRenderer final : public Renderer {
   public:
-    explicit CpuRenderer(const CpuRendererOptions& o) : pool_(o.threads) {
+    explicit CpuRenderer(const CpuRendererOptions& o) : pool_(o.threads), wide_(o.wide_vectors) {
         points_.strategy = o.point_strategy;
     }
 
@@ -156,7 +156,7 @@ class CpuRenderer final : public Renderer {
     }
 
     ThreadPool pool_;
-    bool wide_;
+    bool wide_ = true; // from the options: left unset, two renderers could pick different lane counts
     cpu::PointSplatter points_;
     cpu::TriangleRaster triangles_;
     cpu::LineRaster lines_;
