@@ -20,13 +20,7 @@ void append_bytes(void* context, void* data, int size) {
 }
 } // namespace
 
-std::vector<uint8_t> encode_png(const ImageRgb& image) {
-    std::vector<uint8_t> out;
-    if (!stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 3, image.pixels.data(),
-                                image.width * 3))
-        throw Error("PNG encoding failed");
-    return out;
-}
+// encode_png is in png_encode.cpp.
 
 std::vector<uint8_t> encode_jpeg(const ImageRgb& image, int quality) {
     std::vector<uint8_t> out;

@@ -1,0 +1,112 @@
+// encode_png: PNG with zlib at a fast level, deflated in slices on all cores. stb's encoder tried five
+// row filters and its own deflate at level 8: ~100 ms for a 1000 x 1000 render, more than the rest
+// of a query's engine work together (issue [perf]: <= 30 ms a query at 200k points). Renders are
+// large flat areas, so no filter at zlib level 1 is about as small (150-200 KB) in a fraction of
+// the time. Slices are raw deflate streams joined pigz-style: every slice but the last ends on a
+// full flush (byte-aligned, no final block), so their concatenation is one valid stream.
+#include "render/image.h"
+#include "util/error.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <thread>
+
+namespace sg {
+
+namespace {
+constexpr int kLevel = 1;
+constexpr size_t kMinSlice = 512 * 1024; // below this a thread costs more than it saves
+
+void put_u32(std::vector<uint8_t>& out, uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8)
+        out.push_back(uint8_t(v >> s));
+}
+
+void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, size_t n) {
+    put_u32(out, uint32_t(n));
+    const size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data, data + n);
+    put_u32(out, uint32_t(crc32(0L, out.data() + start, uInt(out.size() - start))));
+}
+
+// Rows [y0, y1) as filter-0 scanlines, raw-deflated; `last` ends the stream, others end byte-aligned.
+std::vector<uint8_t> deflate_rows(const ImageRgb& img, int y0, int y1, bool last, uLong& adler) {
+    const size_t stride = size_t(img.width) * 3;
+    std::vector<uint8_t> raw((stride + 1) * size_t(y1 - y0));
+    for (int y = y0; y < y1; ++y) {
+        uint8_t* row = &raw[(stride + 1) * size_t(y - y0)];
+        row[0] = 0; // filter: none
+        std::memcpy(row + 1, &img.pixels[stride * size_t(y)], stride);
+    }
+    adler = adler32(1L, raw.data(), uInt(raw.size()));
+    z_stream z{};
+    if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw Error("PNG encoding failed: deflateInit");
+    std::vector<uint8_t> out(deflateBound(&z, uLong(raw.size())) + 16);
+    z.next_in = raw.data();
+    z.avail_in = uInt(raw.size());
+    z.next_out = out.data();
+    z.avail_out = uInt(out.size());
+    const int rc = deflate(&z, last ? Z_FINISH : Z_FULL_FLUSH);
+    const bool ok = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0;
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    if (!ok) throw Error("PNG encoding failed: deflate");
+    return out;
+}
+} // namespace
+
+std::vector<uint8_t> encode_png(const ImageRgb& img) {
+    if (img.width <= 0 || img.height <= 0 || img.pixels.size() != size_t(img.width) * img.height * 3)
+        throw Error("PNG encoding failed: empty or inconsistent image");
+    const size_t bytes = img.pixels.size();
+    const int slices = int(std::clamp<size_t>(
+        bytes / kMinSlice, 1,
+        std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), size_t(img.height))));
+    const auto n = size_t(slices);
+    std::vector<std::vector<uint8_t>> parts(n);
+    std::vector<uLong> adlers(n);
+    std::vector<std::exception_ptr> errors(n);
+    auto work = [&](int k) {
+        try {
+            const int y0 = img.height * k / slices, y1 = img.height * (k + 1) / slices;
+            parts[size_t(k)] = deflate_rows(img, y0, y1, k == slices - 1, adlers[size_t(k)]);
+        } catch (...) {
+            errors[size_t(k)] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int k = 1; k < slices; ++k)
+        threads.emplace_back(work, k);
+    work(0);
+    for (auto& t : threads)
+        t.join();
+    for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
+
+    const size_t stride = size_t(img.width) * 3;
+    uLong adler = adlers[0];
+    for (int k = 1; k < slices; ++k) {
+        const int y0 = img.height * k / slices, y1 = img.height * (k + 1) / slices;
+        adler = adler32_combine(adler, adlers[size_t(k)], z_off_t((stride + 1) * size_t(y1 - y0)));
+    }
+    std::vector<uint8_t> idat = {0x78, 0x01}; // zlib header: deflate, 32K window, fastest-level hint
+    for (const auto& p : parts)
+        idat.insert(idat.end(), p.begin(), p.end());
+    put_u32(idat, uint32_t(adler));
+
+    std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::vector<uint8_t> ihdr;
+    put_u32(ihdr, uint32_t(img.width));
+    put_u32(ihdr, uint32_t(img.height));
+    ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0}); // 8-bit RGB, deflate, adaptive filters, no interlace
+    put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+    put_chunk(out, "IDAT", idat.data(), idat.size());
+    put_chunk(out, "IEND", nullptr, 0);
+    return out;
+}
+
+} // namespace sg
