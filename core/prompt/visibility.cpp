@@ -1,6 +1,7 @@
 #include "prompt/visibility.h"
 
 #include "render/box_geometry.h"
+#include "view/point_projector.h"
 
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@ std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camer
     std::vector<int> projected_stamp(size_t(w) * h, -1), visible_stamp(size_t(w) * h, -1);
     std::vector<glm::ivec2> visible;
     std::vector<glm::vec3> samples;
+    const PointProjector project(camera);
     for (size_t k = 0; k < ids.size(); ++k) {
         const Object* o = scene.find(ids[k]);
         if (!o) continue;
@@ -34,7 +36,7 @@ std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camer
         const int stamp = int(k);
         for (const auto& p : samples) {
             if (p.z > opt.clip_z) continue;
-            const glm::vec3 q = camera.project(p);
+            const glm::vec3 q = project(p);
             if (q.z <= camera.near_plane || q.x < 0 || q.y < 0 || q.x >= float(w) || q.y >= float(h))
                 continue;
             const int px = int(q.x), py = int(q.y);

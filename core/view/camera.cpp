@@ -1,4 +1,5 @@
 #include "view/camera.h"
+#include "view/point_projector.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -29,13 +30,7 @@ float Camera::focal_px() const {
 }
 
 glm::vec3 Camera::project(const glm::vec3& world) const {
-    const glm::vec3 d = world - eye;
-    const float z = glm::dot(d, forward());
-    const float f = focal_px();
-    const float x = glm::dot(d, right());
-    const float y = glm::dot(d, true_up());
-    if (z <= 1e-9f) return {0.0f, 0.0f, z};
-    return {0.5f * float(width) + f * x / z, 0.5f * float(height) - f * y / z, z};
+    return PointProjector(*this)(world);
 }
 
 glm::vec3 Camera::unproject(const glm::vec3& p) const {
