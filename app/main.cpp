@@ -1,5 +1,6 @@
 // `seeground`: one executable, the inspector and every headless command over one engine.
 #include "commands.h"
+#include "util/allocator.h"
 #include "util/error.h"
 
 #include <cstdio>
@@ -43,6 +44,7 @@ void print_usage() {
 } // namespace
 
 int main(int argc, char** argv) {
+    sg::keep_freed_frame_buffers();
     if (argc >= 2 &&
         (!std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
         print_usage();
