@@ -18,6 +18,8 @@ void export_panel(AppState& app);
 ImageRgb render_view3d_image(AppState& app, int width, int height);
 // Frames the 3D view on the whole scene (Home key).
 void reset_view3d(AppState& app);
+// Turns the 3D view as a left drag of (dx, dy) pixels would; it redraws in the next frame.
+void orbit_view3d(float dx_px, float dy_px);
 void toggle_view3d_ceiling_cut();
 // Export: 0 prompted grounding image, 1 raw, 2 compare grid, 3 the 3D view. Returns what was written;
 // throws sg::Error when there is nothing to export yet.

@@ -1,5 +1,5 @@
-// 3D view: the scene rendered by the engine's own Renderer on the window's GL context (so it is the
-// same renderer, shaders and ceiling cut the agent's image came from), orbit / pan / zoom, with the
+// 3D view: the scene rendered by the engine's own CPU Renderer (the same renderer, shading and ceiling
+// cut the agent's image comes from by default) and shown as a texture; orbit / pan / zoom, with the
 // trace's candidates, anchors and answer outlined and the grounding camera drawn as a frustum.
 #include "gl/texture.h"
 #include "panels/common.h"
@@ -47,17 +47,16 @@ RenderOptions render_options(const View3dState& st) {
     return o;
 }
 
-// Renders on the window's context; the renderer makes its own table current, so the window's is
-// restored afterwards for ImGui and the textures.
-RenderResult render_view(AppState& app, View3dState& st, const Scene& scene, const Camera& cam) {
-    if (!st.renderer) st.renderer = make_renderer_on_current_context(app.get_proc);
+// The CPU backend, the one headless runs use by default: GL on the window's context went through
+// llvmpipe under Xvfb and read colour and depth back every frame, ~3 frames/s at 200k points against
+// the 60 of issue [perf]. It never touches GL, so the window's context and table stay as they are.
+RenderResult render_view(AppState&, View3dState& st, const Scene& scene, const Camera& cam) {
+    if (!st.renderer) st.renderer = make_renderer("cpu");
     RenderOptions o = render_options(st);
     const bool has_mesh = scene.mesh && !scene.mesh->empty();
     if ((o.mode == RenderMode::Mesh && !has_mesh) || (o.mode == RenderMode::Points && scene.points.empty()))
         o.mode = RenderMode::Auto; // a choice the scene cannot honour falls back instead of failing
-    RenderResult r = st.renderer->render(scene, cam, o);
-    set_current_gl(app.gl_table);
-    return r;
+    return st.renderer->render(scene, cam, o);
 }
 
 // Keeps a toolbar on one line while it fits and wraps it when the window is narrow.
@@ -152,6 +151,11 @@ void handle_input(AppState& app, View3dState& st, const Scene& scene, ImVec2 ori
 
 void reset_view3d(AppState& app) {
     ++app.frame_scene_serial;
+}
+
+void orbit_view3d(float dx_px, float dy_px) {
+    state().orbit.orbit(dx_px, dy_px);
+    state().dirty = true;
 }
 
 void release_view3d_gpu() {

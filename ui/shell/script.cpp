@@ -17,9 +17,9 @@ namespace {
 constexpr int kSettleFrames = 3; // a new window sizes itself in its first frame and shows in the next
 
 const std::vector<std::string> kOps = {
-    "open_scene",   "select",     "workspace",    "query",        "agent",       "run", "compare",
-    "pick_compare", "image_mode", "hover_marker", "open_results", "select_case", "tag", "reset_view",
-    "theme",        "help",       "export",       "screenshot",   "wait"};
+    "open_scene",   "select",     "workspace",    "query",        "agent",       "run",        "compare",
+    "pick_compare", "image_mode", "hover_marker", "open_results", "select_case", "tag",        "reset_view",
+    "theme",        "help",       "export",       "screenshot",   "wait",        "measure_fps"};
 
 std::optional<RecordedAnswer> fallback_from(const nlohmann::json& args) {
     if (!args.contains("replay_if_unavailable")) return std::nullopt;
@@ -191,12 +191,18 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         screenshot_ = shots_ / a.value("file", "screenshot.png");
     } else if (op == "wait") {
         wait_frames_ = a.value("frames", 10);
+    } else if (op == "measure_fps") {
+        // The view turns a little every frame so each frame renders the scene again: a still view
+        // would only redraw its cached texture and measure ImGui alone.
+        timer_.emplace(a.value("frames", 120));
+        orbit_px_ = a.value("orbit_px", 2.0f);
     }
 }
 
 bool ScriptRunner::done(const AppState& app, const Step& step) const {
     // "wait": false leaves a run going, to check what the inspector does around a job in flight.
     if (step.op == "wait" || !step.args.value("wait", true)) return wait_frames_ <= 0;
+    if (step.op == "measure_fps") return !timer_;
     return !busy(app) && !app.animating && wait_frames_ <= 0;
 }
 
@@ -204,6 +210,15 @@ void ScriptRunner::tick(AppState& app) {
     if (!failure_.empty()) return;
     if (active_) {
         if (wait_frames_ > 0) --wait_frames_;
+        if (timer_) {
+            orbit_view3d(orbit_px_, 0.0f);
+            if (timer_->frame()) {
+                const fs::path file = shots_ / steps_[next_ - 1].args.value("file", "fps.json");
+                timer_->write(file);
+                app.log.note("frame times: " + file.string());
+                timer_.reset();
+            }
+        }
         if (!done(app, steps_[next_ - 1])) return;
         const std::string& op = steps_[next_ - 1].op;
         if ((op == "run" || op == "compare" || op == "select_case") && !app.job_error.empty())

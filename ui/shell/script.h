@@ -5,7 +5,10 @@
 // Each step goes through the same actions a user triggers (shell/actions.h), waits until the
 // inspector is idle again, then lets a few frames pass so windows settle before the next step.
 // Relative paths are relative to the script's folder; "default" is the scene the inspector would open.
+// {"do": "measure_fps", "frames": 120, "orbit_px": 2, "file": "fps.json"} turns the 3D view a little
+// each frame and writes the frame times beside the screenshots (bench/bench_gui.cpp reads them).
 #include "shell/app_state.h"
+#include "shell/frame_timer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -50,6 +53,8 @@ class ScriptRunner {
     bool active_ = false;
     int settle_ = 0, wait_frames_ = 0;
     std::optional<std::filesystem::path> screenshot_;
+    std::optional<FrameTimer> timer_; // during "measure_fps"
+    float orbit_px_ = 0.0f;
     std::string failure_;
 };
 
