@@ -83,6 +83,10 @@ if(SG_BUILD_BENCH)
   file(GLOB SG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   if(benchmark_FOUND AND SG_BENCH_SOURCES)
     add_executable(seeground_bench ${SG_BENCH_SOURCES})
-    target_link_libraries(seeground_bench PRIVATE seeground_core benchmark::benchmark)
+    # The evaluation, memory and inspector benchmarks run the seeground binary itself; the throughput
+    # one serves it a slow fake VLM.
+    target_link_libraries(seeground_bench PRIVATE seeground_core benchmark::benchmark PkgConfig::HTTPLIB)
+    target_compile_definitions(seeground_bench PRIVATE SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
+    add_dependencies(seeground_bench seeground)
   endif()
 endif()

@@ -4,11 +4,14 @@
 // timed on each backend: "osmesa" (GL on llvmpipe), "cpu" (the default CPU split), and CPU variants
 // that document the design choices ("cpu-chunks": per-thread frame buffers merged, "cpu-1t": one thread).
 // bench/run_bench.sh turns a run into the table of bench/RESULTS.md.
+#include "bench_common.h"
+
 #include "render/cpu_renderer.h"
 #include "render/renderer.h"
 #include "scene/io.h"
 #include "scene/procedural.h"
 #include "scene/procedural_mesh.h"
+#include "util/allocator.h"
 #include "view/strategy.h"
 
 #include <benchmark/benchmark.h>
@@ -18,19 +21,9 @@
 #include <map>
 
 using namespace sg;
+using bench::timed;
 
 namespace {
-Scene room_with_points(size_t n) {
-    // The procedural room at a density that gives about n points.
-    ProceduralRoomOptions probe;
-    probe.points_per_m2 = 1000.0f;
-    probe.with_mesh = false;
-    const size_t at_1000 = make_procedural_room(probe).points.size();
-    ProceduralRoomOptions o = probe;
-    o.points_per_m2 = 1000.0f * float(n) / float(at_1000);
-    return make_procedural_room(o);
-}
-
 Camera bench_camera(const Scene& s) {
     return query_aligned_camera(s.bounds(), s.bounds().center, s.find(1)->box.center, ViewOptions{});
 }
@@ -43,7 +36,7 @@ std::unique_ptr<Renderer> make_backend(const std::string& name) {
     return make_renderer(name);
 }
 
-// Scenes are built once per process: the 1M-point room takes longer to make than to render.
+// Scenes are built once per process: the ScanNet-size mesh takes longer to make than to render.
 const Scene& cached(const std::string& key, Scene (*make)(size_t), size_t n) {
     static std::map<std::string, Scene> scenes;
     auto it = scenes.find(key);
@@ -62,7 +55,7 @@ void render_loop(benchmark::State& state, const Scene& s, const std::string& bac
 }
 
 void BM_Points(benchmark::State& state, std::string backend, size_t n) {
-    const Scene& s = cached("points" + std::to_string(n), room_with_points, n);
+    const Scene& s = bench::room_with_points(n);
     render_loop(state, s, backend, RenderMode::Points);
     state.counters["points"] = double(s.points.size());
 }
@@ -86,25 +79,11 @@ void BM_Boxes(benchmark::State& state, std::string backend) {
 }
 
 void BM_LoadPly200k(benchmark::State& state) {
-    const Scene& s = cached("points200000", room_with_points, 200000);
-    const auto path = std::filesystem::temp_directory_path() / "sg_bench_200k.ply";
-    PlyContent c;
-    c.positions = s.points.positions;
-    c.colors = s.points.colors;
-    write_ply(path, c);
+    const bench::ScratchDir dir("load");
+    const auto path = dir.path() / "room.ply";
+    bench::write_room_ply(path, 200000);
     for (auto _ : state)
-        benchmark::DoNotOptimize(read_ply(path));
-    std::filesystem::remove(path);
-}
-
-// Wall time in milliseconds (what a caller waits for, threads included), with min and max over the
-// repetitions next to the mean and median that --benchmark_repetitions reports.
-void timed(benchmark::internal::Benchmark* b) {
-    b->Unit(benchmark::kMillisecond)->UseRealTime();
-    b->ComputeStatistics("min",
-                         [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
-    b->ComputeStatistics("max",
-                         [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+        benchmark::DoNotOptimize(load_scene(path)); // what `seeground render FILE.ply` does first
 }
 
 void register_all() {
@@ -122,6 +101,7 @@ void register_all() {
 } // namespace
 
 int main(int argc, char** argv) {
+    sg::keep_freed_frame_buffers(); // as the seeground binary does
     register_all();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

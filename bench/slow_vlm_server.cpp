@@ -1,0 +1,66 @@
+#include "slow_vlm_server.h"
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <stdexcept>
+
+namespace sg::bench {
+
+namespace {
+std::string completion(const std::string& text) {
+    return nlohmann::json{
+        {"id", "cmpl-bench"},
+        {"object", "chat.completion"},
+        {"model", "bench-model"},
+        {"choices",
+         {{{"index", 0},
+           {"message", {{"role", "assistant"}, {"content", text}}},
+           {"finish_reason", "stop"}}}},
+        {"usage", {{"prompt_tokens", 100}, {"completion_tokens", 10}, {"total_tokens", 110}}}}
+        .dump();
+}
+
+// The first id after "Marked object ids:" in a choose prompt; empty for a parse prompt.
+std::string first_marked_id(const std::string& body) {
+    const std::string key = "Marked object ids:";
+    size_t at = body.find(key);
+    if (at == std::string::npos) return "";
+    at = body.find_first_of("0123456789", at + key.size());
+    if (at == std::string::npos) return "0";
+    return body.substr(at, body.find_first_not_of("0123456789", at) - at);
+}
+} // namespace
+
+SlowVlmServer::SlowVlmServer(std::chrono::milliseconds latency) {
+    std::signal(SIGPIPE, SIG_IGN); // a client that hung up must not kill the benchmark
+    // One thread per connection in flight: the default pool (8 threads) would cap C = 16 at 8, and a
+    // kept-alive connection holds its thread between requests.
+    server_.new_task_queue = [] { return new httplib::ThreadPool(64); };
+    server_.Post("/v1/chat/completions", [this, latency](const httplib::Request& req,
+                                                         httplib::Response& res) {
+        const int now = ++in_flight_;
+        for (int seen = max_in_flight_.load();
+             now > seen && !max_in_flight_.compare_exchange_weak(seen, now);) {
+        }
+        ++requests_;
+        std::this_thread::sleep_for(latency);
+        const std::string id = first_marked_id(req.body);
+        res.set_content(completion(id.empty() ? R"({"Target": "object", "Anchor": []})"
+                                              : "Predicted ID: " + id + "\nReason: the first marked object."),
+                        "application/json");
+        --in_flight_;
+    });
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    if (port_ <= 0) throw std::runtime_error("slow vlm server: cannot bind");
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    while (!server_.is_running())
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+SlowVlmServer::~SlowVlmServer() {
+    server_.stop();
+    thread_.join();
+}
+
+} // namespace sg::bench
