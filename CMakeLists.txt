@@ -11,6 +11,7 @@ endif()
 option(SG_BUILD_TESTS "Build the test suite" ON)
 option(SG_BUILD_BENCH "Build the benchmarks" ON)
 option(SG_SANITIZE "Build with ASan + UBSan" OFF)
+option(SG_FUZZ "Build only the libFuzzer targets in fuzz/ (clang; use its own build folder)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SG_SANITIZE)
@@ -28,6 +29,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# A fuzz tree holds nothing else: the parsers get their own instrumented build (see fuzz/CMakeLists.txt).
+if(SG_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # Shaders are embedded so the binary runs from any folder.
 file(GLOB SG_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)

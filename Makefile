@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test update-golden bench scenes screenshots test-asan clean
+.PHONY: deps configure build demo test update-golden bench scenes screenshots test-asan fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -31,6 +31,12 @@ screenshots: build
 
 bench: build
 	@bench/run_bench.sh $(BUILD)/seeground_bench
+
+# libFuzzer over every parser of untrusted input, FUZZ_SECONDS each, in its own build folder.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash scripts/install-deps.sh --fuzz
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/run-fuzz.sh
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log out

@@ -4,6 +4,8 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace sg {
@@ -26,12 +28,17 @@ struct PlyContent {
     std::vector<glm::uvec3> faces;     // polygons are fan-triangulated
 };
 PlyContent read_ply(const fs::path& path);
+// The same parser over bytes already in memory; `name` is what errors call the input. read_ply is this
+// plus the file read, so the fuzz target exercises exactly the code that loads real files.
+PlyContent read_ply_bytes(std::string_view data, const std::string& name);
 
 enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
 void write_ply(const fs::path& path, const PlyContent& content,
                PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
 
 std::vector<Object> read_olt(const fs::path& path);
+// OLT JSON text already in memory (read_olt is this plus the file read); errors start with `name`.
+std::vector<Object> read_olt_text(std::string_view text, const std::string& name);
 void write_olt(const fs::path& path, const std::vector<Object>& objects);
 
 Scene read_scene_folder(const fs::path& dir);

@@ -29,20 +29,27 @@ Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
             o.extra[it.key()] = it.value();
     return o;
 }
-} // namespace
 
-std::vector<Object> read_olt(const fs::path& path) {
-    const auto j = read_json_file(path);
-    if (!j.is_array()) throw Error(path.string(), "expected a JSON list of objects");
+std::vector<Object> objects_from_json(const nlohmann::json& j, const std::string& file) {
+    if (!j.is_array()) throw Error(file, "expected a JSON list of objects");
     std::vector<Object> objects;
     std::set<int> ids;
     for (size_t i = 0; i < j.size(); ++i) {
-        const std::string ctx = path.string() + "[" + std::to_string(i) + "]";
+        const std::string ctx = file + "[" + std::to_string(i) + "]";
         objects.push_back(object_from_json(j[i], ctx));
         if (!ids.insert(objects.back().id).second)
             throw Error(ctx + ".bbox_id", "duplicate id " + std::to_string(objects.back().id));
     }
     return objects;
+}
+} // namespace
+
+std::vector<Object> read_olt(const fs::path& path) {
+    return objects_from_json(read_json_file(path), path.string());
+}
+
+std::vector<Object> read_olt_text(std::string_view text, const std::string& name) {
+    return objects_from_json(parse_json_text(text, name), name);
 }
 
 void write_olt(const fs::path& path, const std::vector<Object>& objects) {

@@ -142,7 +142,9 @@ class AsciiCursor : public CursorBase {
         for (size_t i = 0; i < n; ++i)
             next_token();
     }
-    bool skip_element(const Element&) { return false; }
+    // An element without properties has nothing to read; walking its records one by one would spin for
+    // as long as a count like 10^18 says.
+    bool skip_element(const Element& e) { return e.properties.empty(); }
     size_t capacity_hint(const Element& e) const {
         const size_t min_chars = 2 * std::max<size_t>(1, e.properties.size()); // a digit and a separator each
         return std::min(e.count, (data_.size() - pos_) / min_chars + 1);

@@ -105,6 +105,12 @@ class HeaderParser {
         const auto [end, ec] = std::from_chars(first, last, e.count);
         if (ec != std::errc() || end != last)
             fail("element '" + e.name + "' has an invalid count '" + std::string(words[2]) + "'");
+        // A second 'vertex' would append to the first one's positions but not to its colours, and faces
+        // are checked against one vertex count: found by fuzzing, refused here for every element.
+        for (const auto& previous : header_.elements)
+            if (previous.name == e.name)
+                fail("element '" + e.name + "' is declared twice (first on line " +
+                     std::to_string(previous.line) + ")");
         header_.elements.push_back(std::move(e));
     }
 

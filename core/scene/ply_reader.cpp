@@ -9,6 +9,7 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 namespace sg {
@@ -33,6 +34,14 @@ std::string read_whole_file(const fs::path& path) {
     f.seekg(0);
     if (!f.read(data.data(), static_cast<std::streamsize>(size))) throw Error(path.string(), "read failed");
     return data;
+}
+
+// A value as the file wrote it, for messages: "%g" and not a cast to an integer, which would be undefined
+// for 1e300 or nan.
+std::string number_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
 }
 
 // Colours arrive as uchar, as float 0..1, or occasionally as 16-bit; all end up as 8-bit.
@@ -98,10 +107,18 @@ VertexLayout vertex_layout(const Element& e, const std::string& file) {
     return layout;
 }
 
-template <class Cursor> void skip_list(Cursor& c, const Property& p) {
+// Counts arrive as doubles, and in ASCII they can be anything ("-1", "2.5", "1e300", "nan"); casting
+// those to size_t is undefined behaviour (found by fuzzing), so only whole numbers a uint32 count could
+// hold pass.
+template <class Cursor> size_t list_length(Cursor& c, const Property& p) {
     const double n = c.read(p.count_type);
-    if (n < 0) c.fail("negative list length in property '" + p.name + "'");
-    c.skip_items(p.type, static_cast<size_t>(n));
+    if (!(n >= 0.0 && n <= 4294967295.0) || n != std::floor(n))
+        c.fail("invalid list length " + std::to_string(n) + " in property '" + p.name + "'");
+    return static_cast<size_t>(n);
+}
+
+template <class Cursor> void skip_list(Cursor& c, const Property& p) {
+    c.skip_items(p.type, list_length(c, p));
 }
 
 template <class Cursor>
@@ -178,15 +195,14 @@ void read_faces(Cursor& c, const Element& e, size_t vertex_count, const std::str
                 prop.is_list ? skip_list(c, prop) : c.skip_items(prop.type, 1);
                 continue;
             }
-            const double n = c.read(prop.count_type);
-            if (n < 0) c.fail("face " + std::to_string(f) + " has a negative vertex count");
+            const size_t n = list_length(c, prop);
             polygon.clear();
-            for (size_t v = 0; v < static_cast<size_t>(n); ++v) {
+            for (size_t v = 0; v < n; ++v) {
                 const double index = c.read(prop.type);
-                if (index < 0 || index >= static_cast<double>(vertex_count))
-                    c.fail("face " + std::to_string(f) + " has vertex index " +
-                           std::to_string(static_cast<long long>(index)) + ", out of range (the file has " +
-                           std::to_string(vertex_count) + " vertices)");
+                // Written so that NaN fails too: it compares false both ways.
+                if (!(index >= 0.0 && index < static_cast<double>(vertex_count)))
+                    c.fail("face " + std::to_string(f) + " has vertex index " + number_text(index) +
+                           ", out of range (the file has " + std::to_string(vertex_count) + " vertices)");
                 polygon.push_back(static_cast<uint32_t>(index));
             }
         }
@@ -223,8 +239,10 @@ template <class Cursor> PlyContent read_body(Cursor c, const ply::Header& header
 } // namespace
 
 PlyContent read_ply(const fs::path& path) {
-    const std::string file = path.string();
-    const std::string data = read_whole_file(path);
+    return read_ply_bytes(read_whole_file(path), path.string());
+}
+
+PlyContent read_ply_bytes(std::string_view data, const std::string& file) {
     const ply::Header header = ply::parse_header(data, file);
     switch (header.encoding) {
     case PlyEncoding::Ascii:

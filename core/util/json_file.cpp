@@ -9,13 +9,31 @@
 
 namespace sg {
 
+namespace {
+// The parser throws parse_error for bad syntax but out_of_range for a number too large for a double
+// (1e999), found by fuzzing; both are bad input and must become an sg::Error naming the file.
+Error json_error(const std::string& file, const nlohmann::json::exception& e) {
+    if (const auto* p = dynamic_cast<const nlohmann::json::parse_error*>(&e))
+        return Error(file, "invalid JSON at byte " + std::to_string(p->byte) + ": " + e.what());
+    return Error(file, std::string("invalid JSON: ") + e.what());
+}
+} // namespace
+
 nlohmann::json read_json_file(const std::filesystem::path& path) {
     std::ifstream f(path);
     if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
     try {
         return nlohmann::json::parse(f);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw Error(path.string(), "invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    } catch (const nlohmann::json::exception& e) {
+        throw json_error(path.string(), e);
+    }
+}
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw json_error(name, e);
     }
 }
 

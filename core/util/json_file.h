@@ -4,10 +4,14 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace sg {
 
 nlohmann::json read_json_file(const std::filesystem::path& path);
+// JSON text already in memory, with the same error wording as read_json_file (`name` stands in for the
+// file).
+nlohmann::json parse_json_text(std::string_view text, const std::string& name);
 // Write via a temporary file and rename, so a crash never leaves a half-written file behind.
 void write_text_atomic(const std::filesystem::path& path, const std::string& text);
 

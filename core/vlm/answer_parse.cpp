@@ -47,7 +47,9 @@ std::string bare_word_json(const std::string& word) {
     if (word == "False" || word == "false") return "false";
     const auto as_number = nlohmann::json::parse(word, nullptr, false);
     if (!as_number.is_discarded() && as_number.is_number()) return word;
-    return nlohmann::json(word).dump();
+    // Replace, not throw: model output is not always valid UTF-8 (a token cut mid-character), and the
+    // default dump() throws on it (found by fuzzing).
+    return nlohmann::json(word).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string repair_json(std::string_view s) {
