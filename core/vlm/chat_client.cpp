@@ -245,7 +245,11 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
         } else {
             try {
                 ChatResponse r = parse_completion_body(t.body);
+                // Every server-controlled string, not just the answer: they all reach the cache and the
+                // transcript, and a server that echoes the key into "model" would otherwise leak it.
                 r.text = redact(r.text);
+                r.model = redact(r.model);
+                r.finish_reason = redact(r.finish_reason);
                 attempts.push_back(record);
                 r.attempts = std::move(attempts);
                 r.latency_ms = ms_since(t0);
