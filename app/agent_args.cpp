@@ -9,9 +9,11 @@
 namespace sg::app {
 
 const std::set<std::string> kAgentOptionNames = {
-    "agent",        "vlm-url",        "model",   "api-key-env",     "temperature", "max-tokens",
-    "seed",         "timeout",        "retries", "cache",           "no-cache",    "replay",
-    "image-format", "image-max-side", "prompts", "corrective-turns"};
+    "agent",          "vlm-url",        "model",    "api-key-env",
+    "temperature",    "max-tokens",     "seed",     "timeout",
+    "retries",        "cache",          "no-cache", "replay",
+    "image-format",   "image-max-side", "prompts",  "corrective-turns",
+    "max-response-mb"};
 
 const char* kAgentHelp = R"(agents:
   --agent NAME          offline (default: no network, no model) | vlm (any OpenAI-compatible server)
@@ -20,6 +22,7 @@ const char* kAgentHelp = R"(agents:
   --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY, then OPENAI_API_KEY)
   --temperature T --max-tokens N --seed N
   --timeout S           per-request timeout in seconds (default 120); --retries N attempts (default 4)
+  --max-response-mb N   a larger answer is an error, not a memory hog (default 16)
   --cache DIR           response cache (default ~/.cache/seeground/vlm); --no-cache; --replay (cache only)
   --image-format F      png (default) | jpeg;  --image-max-side N  downscale the image sent
   --prompts DIR         folder with parse.txt and choose.txt (default data/prompts)
@@ -48,6 +51,10 @@ std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path
     c.chat.request_timeout_ms =
         long(1000.0 * a.number_or("timeout", double(c.chat.request_timeout_ms) / 1000.0));
     c.chat.max_attempts = a.int_or("retries", c.chat.max_attempts);
+    const double max_mb = a.number_or("max-response-mb", double(c.chat.max_response_bytes >> 20));
+    if (!(max_mb > 0.0 && max_mb <= 4096.0))
+        throw Error("--max-response-mb", "expected a size in MB between 0 and 4096");
+    c.chat.max_response_bytes = size_t(max_mb * 1024.0 * 1024.0);
     const std::string format = a.get_or("image-format", "png");
     if (format != "png" && format != "jpeg")
         throw Error("--image-format", "expected png or jpeg, got '" + format + "'");

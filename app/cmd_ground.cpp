@@ -31,6 +31,8 @@ int cmd_ground(const Argv& argv) {
     const std::string query_text = a.positional()[1];
     if (query_text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw Error("ground", "the query is empty");
+    // Before the scene loads, and as an error and exit code rather than an answer-less trace.
+    check_utterance_size({"cli", "", query_text});
     const std::filesystem::path out = a.get_or("out", "out/ground");
 
     const GroundingOptions options = grounding_options(a);

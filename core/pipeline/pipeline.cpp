@@ -127,6 +127,14 @@ glm::vec3 scene_center(const Scene& scene) {
     return scene.bounds().center;
 }
 
+void check_utterance_size(const QueryText& query) {
+    if (query.utterance.size() > kMaxUtteranceBytes)
+        throw Error("query '" + query.id + "'", "the utterance is " + std::to_string(query.utterance.size()) +
+                                                    " bytes, over the limit of " +
+                                                    std::to_string(kMaxUtteranceBytes) +
+                                                    " (kMaxUtteranceBytes); is it a whole file?");
+}
+
 GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, const GroundingOptions& o,
                       Renderer* renderer) {
     const auto start = Clock::now();
@@ -135,6 +143,13 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, 
     t.agent = agent.name();
     if (scene.objects.empty()) {
         t.error = "the scene has no objects to ground";
+        t.times.total_ms = ms_since(start);
+        return t;
+    }
+    try {
+        check_utterance_size(query);
+    } catch (const Error& e) {
+        t.error = e.what();
         t.times.total_ms = ms_since(start);
         return t;
     }

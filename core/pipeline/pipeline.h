@@ -70,6 +70,13 @@ struct GroundingTrace {
     [[nodiscard]] nlohmann::json to_json() const;
 };
 
+// The longest utterance ground() takes. Real ones are far shorter (ScanRefer's and Nr3D's longest are a
+// few hundred words); a megabyte is a mistake, like a file pasted as the query, that would go to the parser
+// and into every VLM prompt. Over the limit, ground() records the error in the trace, like a failed parse.
+inline constexpr size_t kMaxUtteranceBytes = 8192;
+// Throws sg::Error naming the query, its size and the limit when the utterance is longer.
+void check_utterance_size(const QueryText& query);
+
 // renderer may be null when options.render is false.
 GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent,
                       const GroundingOptions& options, Renderer* renderer);

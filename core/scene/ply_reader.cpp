@@ -29,7 +29,13 @@ enum class Role : uint8_t { Skip, X, Y, Z, Red, Green, Blue, Instance };
 std::string read_whole_file(const fs::path& path) {
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     if (!f) throw Error(path.string(), fs::exists(path) ? "cannot open" : "no such file or directory");
-    const auto size = static_cast<size_t>(f.tellg());
+    const auto end = f.tellg();
+    // A pipe or a folder has no size (-1), which as a size_t would ask for 16 EB.
+    if (end < 0) throw Error(path.string(), "cannot tell its size (not a regular file?)");
+    const auto size = static_cast<size_t>(end);
+    if (size > kMaxPlyBytes)
+        throw Error(path.string(), "is " + std::to_string(size >> 20) + " MiB, over the limit of " +
+                                       std::to_string(kMaxPlyBytes >> 20) + " MiB (kMaxPlyBytes)");
     std::string data(size, '\0');
     f.seekg(0);
     if (!f.read(data.data(), static_cast<std::streamsize>(size))) throw Error(path.string(), "read failed");
