@@ -141,6 +141,23 @@ TEST_CASE("cache: corrupt or foreign entries are misses and get refetched", "[vl
     CHECK_FALSE(cache.load(key));
     CHECK(cache.complete(client, request).text == "fresh 2");
     CHECK(server.count() == 3);
+
+    // Empty, binary garbage, the wrong JSON type, and a response of the wrong shape: each is a miss,
+    // refetched and overwritten with a whole entry.
+    const std::string garbage[] = {"", std::string("\x00\xff\xfe garbage \x80", 14), "[1, 2, 3]",
+                                   "{\"format\": 1, \"key\": \"" + key + "\", \"response\": 5}"};
+    int expected = 3;
+    for (const auto& bytes : garbage) {
+        INFO(nlohmann::json(bytes).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+        {
+            std::ofstream f(path, std::ios::binary | std::ios::trunc);
+            f << bytes;
+        }
+        CHECK_FALSE(cache.load(key));
+        CHECK(cache.complete(client, request).text == "fresh " + std::to_string(expected++));
+        CHECK(cache.load(key));
+    }
+    CHECK(server.count() == size_t(expected));
 }
 
 TEST_CASE("cache: concurrent writers in threads and processes never tear an entry", "[vlm][cache]") {
