@@ -32,6 +32,22 @@ screenshots: build
 bench: build
 	@bench/run_bench.sh $(BUILD)/seeground_bench
 
+# The whole ctest suite under AddressSanitizer + UBSan, in its own folder so the Release build stays as it
+# is. RelWithDebInfo so reports carry file and line, at -O1 (what ASan recommends) with -g1 (line tables
+# only), which compiles far faster than -O2 -g on a busy machine. Any UBSan report fails its test
+# (halt_on_error); the suppression file lists only leaks inside system libraries, each with its reason.
+ASAN_BUILD ?= build-asan
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSG_SANITIZE=ON -DSG_BUILD_BENCH=OFF \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+	  > $(ASAN_BUILD).configure.log 2>&1 || (cat $(ASAN_BUILD).configure.log; exit 1)
+	@cmake --build $(ASAN_BUILD) -j$(JOBS)
+	@cd $(ASAN_BUILD) && \
+	  ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  ctest --output-on-failure -j$(JOBS)
+
 # libFuzzer over every parser of untrusted input, FUZZ_SECONDS each, in its own build folder.
 FUZZ_SECONDS ?= 60
 fuzz:
