@@ -10,6 +10,9 @@ cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
 BUILD=${FUZZ_BUILD:-build-fuzz}
 JOBS=${JOBS:-2}
+# Seconds one input may take before it counts as a hang. Generous: on a loaded machine at nice 19 a
+# run of a few milliseconds was once reported at 10 s (it reran in 1 ms), and a real hang takes forever.
+TIMEOUT=${FUZZ_TIMEOUT:-30}
 all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_answer_parse fuzz_lenient_json)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
@@ -55,7 +58,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus"
   seed "$t" "$corpus"
   echo "== $t: ${SECONDS_PER_TARGET}s (log: $BUILD/logs/$t.log)"
-  if ! "./$BUILD/fuzz/$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+  if ! "./$BUILD/fuzz/$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout="$TIMEOUT" -rss_limit_mb=2048 \
       -dict="$(dict_for "$t")" -print_final_stats=1 -artifact_prefix="$BUILD/findings/$t-" \
       >"$BUILD/logs/$t.log" 2>&1; then
     failed+=("$t")
