@@ -17,6 +17,7 @@ add_library(seeground_parsers STATIC
   ${CMAKE_SOURCE_DIR}/core/util/json_file.cpp
   ${CMAKE_SOURCE_DIR}/core/util/atomic_file.cpp
   ${CMAKE_SOURCE_DIR}/core/eval/query.cpp
+  ${CMAKE_SOURCE_DIR}/core/eval/dataset_readers.cpp
   ${CMAKE_SOURCE_DIR}/core/vlm/answer_parse.cpp)
 target_include_directories(seeground_parsers PUBLIC ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(seeground_parsers PUBLIC GLM_FORCE_XYZW_ONLY)
@@ -24,7 +25,8 @@ target_compile_options(seeground_parsers PUBLIC ${SG_FUZZ_COMMON}
                        -fsanitize=fuzzer-no-link,${SG_FUZZ_SANITIZERS})
 target_link_libraries(seeground_parsers PUBLIC nlohmann_json::nlohmann_json glm::glm)
 
-set(SG_FUZZ_TARGETS fuzz_ply fuzz_olt fuzz_queries fuzz_answer_parse fuzz_lenient_json)
+set(SG_FUZZ_TARGETS fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse
+                    fuzz_lenient_json)
 foreach(t ${SG_FUZZ_TARGETS})
   add_executable(${t} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
   target_link_libraries(${t} PRIVATE seeground_parsers)

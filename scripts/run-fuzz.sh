@@ -10,7 +10,10 @@ cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
 BUILD=${FUZZ_BUILD:-build-fuzz}
 JOBS=${JOBS:-2}
-all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_answer_parse fuzz_lenient_json)
+# Seconds one input may take before it counts as a hang. Generous: on a loaded machine at nice 19 a
+# run of a few milliseconds was once reported at 10 s (it reran in 1 ms), and a real hang takes forever.
+TIMEOUT=${FUZZ_TIMEOUT:-30}
+all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse fuzz_lenient_json)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 
@@ -36,6 +39,7 @@ seed() {
       cp fuzz/corpus/queries/* "$corpus/"
       for f in data/scenes/*/queries.jsonl; do cp "$f" "$corpus/$(basename "$(dirname "$f")").jsonl"; done
       ;;
+    fuzz_scanrefer | fuzz_nr3d) cp fuzz/corpus/"${target#fuzz_}"/* "$corpus/" ;;
     fuzz_answer_parse)
       # The first byte picks the reader (odd: Target/Anchor, even: Predicted ID); seed both.
       for f in fuzz/corpus/answers/*; do
@@ -46,7 +50,13 @@ seed() {
     fuzz_lenient_json) cp fuzz/corpus/json/* "$corpus/" ;;
   esac
 }
-dict_for() { [ "$1" = fuzz_ply ] && echo fuzz/ply.dict || echo fuzz/json.dict; }
+dict_for() {
+  case "$1" in
+    fuzz_ply) echo fuzz/ply.dict ;;
+    fuzz_nr3d) echo fuzz/csv.dict ;;
+    *) echo fuzz/json.dict ;;
+  esac
+}
 
 mkdir -p "$BUILD/findings" "$BUILD/logs"
 failed=()
@@ -55,7 +65,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus"
   seed "$t" "$corpus"
   echo "== $t: ${SECONDS_PER_TARGET}s (log: $BUILD/logs/$t.log)"
-  if ! "./$BUILD/fuzz/$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+  if ! "./$BUILD/fuzz/$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout="$TIMEOUT" -rss_limit_mb=2048 \
       -dict="$(dict_for "$t")" -print_final_stats=1 -artifact_prefix="$BUILD/findings/$t-" \
       >"$BUILD/logs/$t.log" 2>&1; then
     failed+=("$t")

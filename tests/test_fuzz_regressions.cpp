@@ -1,7 +1,9 @@
 // Every input that made a fuzz target fail (crash, hang, sanitizer report, stray exception) is kept in
 // tests/fuzz_regressions/ and fed to its reader here, by file-name prefix: ply_, olt_, queries_, answer_,
-// json_. A reader may return a result or throw sg::Error naming the input; nothing else. To add a finding,
-// copy libFuzzer's crash file there under a name that says what it was.
+// json_ (tests/fuzz_regressions/known/ holds open findings, each with its own [!shouldfail] test). A reader
+// may return a result or throw sg::Error naming the input; nothing else. To add a finding, copy libFuzzer's
+// crash file there under a name that says what it was.
+#include "eval/dataset_readers.h"
 #include "eval/query.h"
 #include "scene/io.h"
 #include "util/error.h"
@@ -103,4 +105,14 @@ TEST_CASE("fuzz findings: a query line with a number beyond double range is an s
     test::write_file(path, R"({"id": "q", "scene_id": "s", "utterance": "u", "target_id": 1, "x": 1e999})"
                            "\n");
     CHECK_THROWS_AS(read_queries_jsonl(path), Error);
+}
+
+// Found by fuzz_nr3d and not fixed here (core/eval): a target_id that is not valid UTF-8 makes the reader's
+// own error message (json::dump of the value) throw nlohmann's type_error instead of recording a problem.
+// [!shouldfail] as above: drop the tag, and the catch in fuzz/fuzz_nr3d.cpp, once it is fixed.
+TEST_CASE("fuzz findings: an Nr3D row with a non-UTF-8 target id is a problem not an exception",
+          "[fuzz][eval][!shouldfail]") {
+    const auto path = kDir / "known" / "nr3d_invalid_utf8_target_id.csv";
+    REQUIRE(fs::exists(path));
+    CHECK_NOTHROW(read_nr3d_csv(path));
 }
