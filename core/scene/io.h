@@ -4,6 +4,8 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace sg {
@@ -25,13 +27,22 @@ struct PlyContent {
     std::vector<int32_t> instance_ids; // empty when the file has no instance/object id
     std::vector<glm::uvec3> faces;     // polygons are fan-triangulated
 };
+// The file and the arrays built from it are in memory at once, about twice the file at the peak (measured:
+// 10M binary points, 190 MB, peak RSS 375 MB). A larger file is refused with an error saying so, rather
+// than left to the out-of-memory killer; 2 GiB is some 100M points, ten times a large scan.
+inline constexpr size_t kMaxPlyBytes = size_t(2) << 30;
 PlyContent read_ply(const fs::path& path);
+// The same parser over bytes already in memory; `name` is what errors call the input. read_ply is this
+// plus the file read, so the fuzz target exercises exactly the code that loads real files.
+PlyContent read_ply_bytes(std::string_view data, const std::string& name);
 
 enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
 void write_ply(const fs::path& path, const PlyContent& content,
                PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
 
 std::vector<Object> read_olt(const fs::path& path);
+// OLT JSON text already in memory (read_olt is this plus the file read); errors start with `name`.
+std::vector<Object> read_olt_text(std::string_view text, const std::string& name);
 void write_olt(const fs::path& path, const std::vector<Object>& objects);
 
 Scene read_scene_folder(const fs::path& dir);
