@@ -12,10 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         for (const auto& q : f.queries)
             if (q.text.id.empty()) __builtin_trap(); // results are keyed by id
     } catch (const sg::Error&) {
-    } catch (const nlohmann::json::type_error&) {
-        // Known finding, not yet fixed: a target_id that is not valid UTF-8 makes to_int's error message
-        // (v.dump()) throw type_error 316 (tests/fuzz_regressions/known/). core/eval is another owner's
-        // code; remove this catch once it is fixed.
     }
     return 0;
 }

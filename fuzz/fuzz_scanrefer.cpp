@@ -12,9 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         for (const auto& q : f.queries)
             if (q.text.id.empty()) __builtin_trap(); // results are keyed by id
     } catch (const sg::Error&) {
-    } catch (const nlohmann::json::out_of_range&) {
-        // Known finding, as in fuzz_queries: the reader catches only parse_error, so 1e999 escapes as
-        // out_of_range (core/eval, another owner). Remove once fixed.
     }
     return 0;
 }

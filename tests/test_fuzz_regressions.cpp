@@ -94,12 +94,9 @@ TEST_CASE("fuzz findings: a JSON number beyond double range is an sg::Error nami
     CHECK_THROWS_AS(read_olt_text("[1e999]", "objects.json"), Error);
 }
 
-// Found by fuzz_queries and not fixed here: read_queries_jsonl (core/eval, another owner's code) catches
-// only nlohmann's parse_error, and a number like 1e999 raises out_of_range, which escapes as a non-sg
-// exception. [!shouldfail] keeps the suite green while it stays broken and turns red once it is fixed:
-// then drop the tag, and the catch in fuzz/fuzz_queries.cpp.
-TEST_CASE("fuzz findings: a query line with a number beyond double range is an sg::Error",
-          "[fuzz][eval][!shouldfail]") {
+// Found by fuzz_queries: a number like 1e999 raised nlohmann's out_of_range, which escaped as a non-sg
+// exception.
+TEST_CASE("fuzz findings: a query line with a number beyond double range is an sg::Error", "[fuzz][eval]") {
     test::TempDir dir("fuzz_queries");
     const auto path = dir / "q.jsonl";
     test::write_file(path, R"({"id": "q", "scene_id": "s", "utterance": "u", "target_id": 1, "x": 1e999})"
@@ -107,11 +104,10 @@ TEST_CASE("fuzz findings: a query line with a number beyond double range is an s
     CHECK_THROWS_AS(read_queries_jsonl(path), Error);
 }
 
-// Found by fuzz_nr3d and not fixed here (core/eval): a target_id that is not valid UTF-8 makes the reader's
-// own error message (json::dump of the value) throw nlohmann's type_error instead of recording a problem.
-// [!shouldfail] as above: drop the tag, and the catch in fuzz/fuzz_nr3d.cpp, once it is fixed.
+// Found by fuzz_nr3d: a target_id that is not valid UTF-8 made the reader's own error message (json::dump
+// of the value) throw nlohmann's type_error instead of recording a problem.
 TEST_CASE("fuzz findings: an Nr3D row with a non-UTF-8 target id is a problem not an exception",
-          "[fuzz][eval][!shouldfail]") {
+          "[fuzz][eval]") {
     const auto path = kDir / "known" / "nr3d_invalid_utf8_target_id.csv";
     REQUIRE(fs::exists(path));
     CHECK_NOTHROW(read_nr3d_csv(path));

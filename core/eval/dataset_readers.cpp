@@ -52,7 +52,8 @@ int to_int(const nlohmann::json& v, const std::string& ctx) {
         } catch (const std::exception&) {
         }
     }
-    throw Error(ctx, "expected an integer, got " + v.dump());
+    throw Error(ctx, "expected an integer, got " +
+                         v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 int to_int(const std::string& s, const std::string& ctx) {
@@ -73,7 +74,7 @@ QueryFile read_queries_jsonl_lenient(const std::filesystem::path& path) {
             nlohmann::json j;
             try {
                 j = nlohmann::json::parse(line);
-            } catch (const nlohmann::json::parse_error& e) {
+            } catch (const nlohmann::json::exception& e) {
                 throw Error(ctx, std::string("invalid JSON: ") + e.what());
             }
             out.queries.push_back(query_from_json(j, ctx));
@@ -92,7 +93,7 @@ QueryFile read_scanrefer_json(const std::filesystem::path& path) {
     nlohmann::json all;
     try {
         all = nlohmann::json::parse(f);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw Error(path.string(), std::string("invalid JSON: ") + e.what());
     }
     if (!all.is_array()) throw Error(path.string(), "expected a JSON array of ScanRefer entries");
@@ -130,6 +131,8 @@ QueryFile read_scanrefer_json(const std::filesystem::path& path) {
             where.push_back(ctx);
         } catch (const Error& err) {
             out.problems.push_back(std::string(err.what()) + "; skipped");
+        } catch (const nlohmann::json::exception& err) {
+            out.problems.push_back(ctx + ": " + err.what() + "; skipped");
         }
     }
     drop_duplicates(out, where);

@@ -19,27 +19,32 @@ std::optional<bool> optional_bool(const nlohmann::json& j, const char* key) {
 } // namespace
 
 LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
-    LabeledQuery q;
-    q.text.id = require_string(j, "id", ctx);
-    q.text.scene_id = require_string(j, "scene_id", ctx);
-    q.text.utterance = require_string(j, "utterance", ctx);
-    q.truth.dataset = j.value("dataset", std::string());
-    q.truth.target_id = require_int(j, "target_id", ctx);
-    q.truth.target_label = j.value("target_label", std::string());
-    if (auto it = j.find("gt_box"); it != j.end()) {
-        if (!it->is_array() || it->size() != 6) throw Error(ctx + ".gt_box", "expected [cx,cy,cz,dx,dy,dz]");
-        float v[6];
-        for (int i = 0; i < 6; ++i) {
-            if (!(*it)[i].is_number()) throw Error(ctx + ".gt_box", "expected numbers");
-            v[i] = (*it)[i].get<float>();
+    try {
+        LabeledQuery q;
+        q.text.id = require_string(j, "id", ctx);
+        q.text.scene_id = require_string(j, "scene_id", ctx);
+        q.text.utterance = require_string(j, "utterance", ctx);
+        q.truth.dataset = j.value("dataset", std::string());
+        q.truth.target_id = require_int(j, "target_id", ctx);
+        q.truth.target_label = j.value("target_label", std::string());
+        if (auto it = j.find("gt_box"); it != j.end()) {
+            if (!it->is_array() || it->size() != 6)
+                throw Error(ctx + ".gt_box", "expected [cx,cy,cz,dx,dy,dz]");
+            float v[6];
+            for (int i = 0; i < 6; ++i) {
+                if (!(*it)[i].is_number()) throw Error(ctx + ".gt_box", "expected numbers");
+                v[i] = (*it)[i].get<float>();
+            }
+            q.truth.gt_box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+            q.truth.has_gt_box = true;
         }
-        q.truth.gt_box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
-        q.truth.has_gt_box = true;
+        q.truth.unique = optional_bool(j, "unique");
+        q.truth.easy = optional_bool(j, "easy");
+        q.truth.view_dep = optional_bool(j, "view_dep");
+        return q;
+    } catch (const nlohmann::json::exception& e) { // a field of the wrong type
+        throw Error(ctx, e.what());
     }
-    q.truth.unique = optional_bool(j, "unique");
-    q.truth.easy = optional_bool(j, "easy");
-    q.truth.view_dep = optional_bool(j, "view_dep");
-    return q;
 }
 
 std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) {
@@ -53,7 +58,7 @@ std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) 
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(line);
-        } catch (const nlohmann::json::parse_error& e) {
+        } catch (const nlohmann::json::exception& e) { // parse_error, and out_of_range for 1e999
             throw Error(ctx, std::string("invalid JSON: ") + e.what());
         }
         out.push_back(query_from_json(j, ctx));
