@@ -3,7 +3,10 @@
 #include "render/box_geometry.h"
 #include "view/point_projector.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace sg {
@@ -14,7 +17,18 @@ std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camer
     std::vector<ObjectVisibility> out;
     const int w = camera.width, h = camera.height;
     // Per-pixel stamps of the last object that counted the pixel: distinct pixels without clearing.
-    std::vector<int> projected_stamp(size_t(w) * h, -1), visible_stamp(size_t(w) * h, -1);
+    // The buffers live on per thread and each call takes fresh stamp values, so an evaluation does not
+    // allocate and fault in two frame-sized arrays for every query.
+    thread_local std::vector<int32_t> projected_stamp, visible_stamp;
+    thread_local int64_t next_stamp = 0;
+    const size_t pixels = size_t(w) * h;
+    if (projected_stamp.size() < pixels || next_stamp + int64_t(ids.size()) > INT32_MAX) {
+        projected_stamp.assign(std::max(pixels, projected_stamp.size()), -1);
+        visible_stamp.assign(projected_stamp.size(), -1);
+        next_stamp = 0;
+    }
+    const int32_t first_stamp = int32_t(next_stamp);
+    next_stamp += int64_t(ids.size());
     std::vector<glm::ivec2> visible;
     std::vector<glm::vec3> samples;
     const PointProjector project(camera);
@@ -33,7 +47,7 @@ std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camer
         }
         visible.clear();
         glm::dvec2 sum(0.0);
-        const int stamp = int(k);
+        const int32_t stamp = first_stamp + int32_t(k);
         for (const auto& p : samples) {
             if (p.z > opt.clip_z) continue;
             const glm::vec3 q = project(p);
