@@ -10,16 +10,16 @@ void count(SplitCount& s, bool hit) {
     s.hits += hit ? 1 : 0;
 }
 
-nlohmann::json split_json(const SplitCount& s) {
-    return {{"total", s.total}, {"hits", s.hits}, {"percent", s.percent()}};
-}
-
 std::string cell(const SplitCount& s) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%6.1f (%d)", s.percent(), s.total);
     return buf;
 }
 } // namespace
+
+nlohmann::json SplitCount::to_json() const {
+    return {{"total", total}, {"hits", hits}, {"percent", percent()}};
+}
 
 nlohmann::json Prediction::to_json() const {
     nlohmann::json j = {
@@ -93,21 +93,21 @@ std::string AccuracyTable::format() const {
 nlohmann::json AccuracyTable::to_json() const {
     nlohmann::json j = nlohmann::json::object();
     if (has_nr3d())
-        j["nr3d"] = {{"overall", split_json(nr3d_.overall)},
-                     {"easy", split_json(nr3d_.easy)},
-                     {"hard", split_json(nr3d_.hard)},
-                     {"view_dep", split_json(nr3d_.view_dep)},
-                     {"view_indep", split_json(nr3d_.view_indep)}};
+        j["nr3d"] = {{"overall", nr3d_.overall.to_json()},
+                     {"easy", nr3d_.easy.to_json()},
+                     {"hard", nr3d_.hard.to_json()},
+                     {"view_dep", nr3d_.view_dep.to_json()},
+                     {"view_indep", nr3d_.view_indep.to_json()}};
     if (has_scanrefer())
         j["scanrefer"] = {{"acc25",
-                           {{"overall", split_json(scanrefer_.overall25)},
-                            {"unique", split_json(scanrefer_.unique25)},
-                            {"multiple", split_json(scanrefer_.multiple25)}}},
+                           {{"overall", scanrefer_.overall25.to_json()},
+                            {"unique", scanrefer_.unique25.to_json()},
+                            {"multiple", scanrefer_.multiple25.to_json()}}},
                           {"acc50",
-                           {{"overall", split_json(scanrefer_.overall50)},
-                            {"unique", split_json(scanrefer_.unique50)},
-                            {"multiple", split_json(scanrefer_.multiple50)}}}};
-    if (has_other()) j["other"] = {{"overall", split_json(other_)}};
+                           {{"overall", scanrefer_.overall50.to_json()},
+                            {"unique", scanrefer_.unique50.to_json()},
+                            {"multiple", scanrefer_.multiple50.to_json()}}}};
+    if (has_other()) j["other"] = {{"overall", other_.to_json()}};
     return j;
 }
 

@@ -40,6 +40,7 @@ struct SplitCount {
     int total = 0;
     int hits = 0;
     [[nodiscard]] double percent() const { return total ? 100.0 * hits / total : 0.0; }
+    [[nodiscard]] nlohmann::json to_json() const; // {total, hits, percent}
 };
 
 struct Nr3dAccuracy {

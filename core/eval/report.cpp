@@ -26,10 +26,6 @@ GroundTruth truth_from_record(const nlohmann::json& r) {
     return t;
 }
 
-nlohmann::json count_json(int total, int hits) {
-    return {{"total", total}, {"hits", hits}, {"percent", total ? 100.0 * hits / total : 0.0}};
-}
-
 std::string pct(const nlohmann::json& split) {
     char b[32];
     std::snprintf(b, sizeof b, "%.1f", split.value("percent", 0.0));
@@ -55,7 +51,7 @@ const nlohmann::json& at_path(const nlohmann::json& j, std::initializer_list<con
 
 nlohmann::json summarize(const ReportInput& in) {
     AccuracyTable table(in.nr3d_match);
-    std::map<std::string, std::pair<int, int>> by_label, by_scene;
+    std::map<std::string, SplitCount> by_label, by_scene;
     std::map<std::string, int> errors;
     int64_t prompt = 0, completion = 0, total_tokens = 0;
     int requests = 0, attempts = 0, cache_hits = 0, failed = 0;
@@ -68,8 +64,8 @@ nlohmann::json summarize(const ReportInput& in) {
         const bool hit = primary_hit(t, p, in.nr3d_match);
         auto& l = by_label[t.target_label.empty() ? "(unknown)" : t.target_label];
         auto& s = by_scene[r.value("scene_id", std::string())];
-        ++l.first, ++s.first;
-        l.second += hit, s.second += hit;
+        ++l.total, ++s.total;
+        l.hits += hit, s.hits += hit;
         const std::string err = r.value("error", std::string());
         if (!err.empty()) {
             ++failed;
@@ -96,10 +92,10 @@ nlohmann::json summarize(const ReportInput& in) {
     j["table_text"] = table.format();
     j["by_label"] = nlohmann::json::object();
     for (const auto& [k, v] : by_label)
-        j["by_label"][k] = count_json(v.first, v.second);
+        j["by_label"][k] = v.to_json();
     j["by_scene"] = nlohmann::json::object();
     for (const auto& [k, v] : by_scene)
-        j["by_scene"][k] = count_json(v.first, v.second);
+        j["by_scene"][k] = v.to_json();
     j["errors"] = errors;
     j["usage"] = {{"requests", requests},
                   {"attempts", attempts},

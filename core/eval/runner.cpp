@@ -16,10 +16,6 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-nlohmann::json box_json(const Box& b) {
-    return {b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z};
-}
-
 nlohmann::json optional_json(const std::optional<bool>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json();
 }
@@ -61,10 +57,7 @@ nlohmann::json truth_fields(const LabeledQuery& q) {
 nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p,
                              Nr3dMatch match) {
     nlohmann::json j = truth_fields(q);
-    j["predicted_id"] = p.predicted_id ? nlohmann::json(*p.predicted_id) : nlohmann::json();
-    j["predicted_box"] = p.predicted_box ? box_json(*p.predicted_box) : nlohmann::json();
-    j["iou"] = p.iou;
-    j["id_match"] = p.id_match;
+    j.update(p.to_json()); // predicted id and box, IoU, id match, ms
     j["acc25"] = p.iou >= 0.25f;
     j["acc50"] = p.iou >= 0.5f;
     j["correct"] = primary_hit(q.truth, p, match);
@@ -81,7 +74,6 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
         if (e.stage == "choose") j["choose"] = e.meta;
     j["usage"] = usage_json(t.exchanges);
     j["times_ms"] = t.to_json()["times_ms"];
-    j["ms"] = p.ms;
     j["error"] = t.error;
     return j;
 }

@@ -1,21 +1,11 @@
 #include "render/cpu_lines.h"
+#include "render/cpu_round.h"
 
 #include <glm/gtc/matrix_access.hpp>
 
 #include <cmath>
 
 namespace sg::cpu {
-
-namespace {
-inline int floor_i(float v) {
-    const int i = int(v);
-    return i - (v < float(i));
-}
-inline int ceil_i(float v) {
-    const int i = int(v);
-    return i + (v > float(i));
-}
-} // namespace
 
 void LineRaster::prepare(const glm::vec3* positions, const Rgb8* colors, size_t n_vertices,
                          const LineParams& p, const Frame& t) {

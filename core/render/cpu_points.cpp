@@ -1,4 +1,5 @@
 #include "render/cpu_points.h"
+#include "render/cpu_round.h"
 
 #include "render/cpu_simd.h"
 
@@ -9,18 +10,7 @@
 namespace sg::cpu {
 
 namespace {
-
 using Splat = PointSplatter::Splat;
-
-// floor/ceil without a libm call (baseline x86-64 has no SSE4.1 round); exact for |v| < 2^31.
-inline int floor_i(float v) {
-    const int i = int(v);
-    return i - (v < float(i));
-}
-inline int ceil_i(float v) {
-    const int i = int(v);
-    return i + (v > float(i));
-}
 
 // The vertex stage of shaders/points.vert.glsl, done the way GL does it: clip-space frustum test on the
 // centre (a point whose centre is outside is dropped whole), perspective divide, viewport transform.
