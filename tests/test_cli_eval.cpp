@@ -71,19 +71,12 @@ std::string model_answer(const httplib::Request& req) {
     return std::regex_search(req.body, m, row) ? "It is this one. Predicted ID: " + m[1].str() : "no idea";
 }
 
-std::string slurp_tree(const std::filesystem::path& dir) {
-    std::string all;
-    if (!std::filesystem::exists(dir)) return all;
-    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) {
-            std::ifstream f(e.path(), std::ios::binary);
-            all.append(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-        }
-    return all;
-}
-
+// Single-quoted for the shell. Appended piecewise: GCC 12's -Wrestrict misfires on "'" + s + "'".
 std::string q(const std::filesystem::path& p) {
-    return "'" + p.string() + "'";
+    std::string quoted = "'";
+    quoted += p.string();
+    quoted += '\'';
+    return quoted;
 }
 
 // Starts argv (argv[0] the executable) with its output discarded; returns the child's pid.
@@ -150,8 +143,7 @@ TEST_CASE("eval goes on past malformed lines and scenes without an OLT - and rep
     CHECK_THAT(r.output, Catch::Contains("21 queries run") && Catch::Contains("1 errors"));
     const auto lost = by_id(records(out / "results.jsonl")).at("lost");
     CHECK_THAT(lost["error"].get<std::string>(), Catch::Contains("scene_nowhere"));
-    std::ifstream md_file(out / "summary.md");
-    const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+    const std::string md = sgtest::slurp(out / "summary.md");
     CHECK_THAT(md, Catch::Contains("Input problems") && Catch::Contains("queries.jsonl:21"));
     CHECK_THAT(md, Catch::Contains("1 × scene scene_nowhere"));
 
@@ -202,7 +194,7 @@ TEST_CASE("eval --agent vlm: requests overlap - the cache answers a rerun with z
         CHECK(b.at(id)["usage"]["cache_hits"] == b.at(id)["usage"]["requests"]);
     }
     for (const auto& place : {dir.path() / "a", dir.path() / "b", dir.path() / "cache"})
-        CHECK(slurp_tree(place).find(key) == std::string::npos);
+        CHECK(sgtest::slurp_tree(place).find(key) == std::string::npos);
     CHECK(first.output.find(key) == std::string::npos);
     CHECK(rerun.output.find(key) == std::string::npos);
 }

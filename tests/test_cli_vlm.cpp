@@ -14,16 +14,6 @@ namespace {
 std::filesystem::path shipped_scene() {
     return std::filesystem::path(SG_SOURCE_DIR) / "data" / "scenes" / "synth_living_01";
 }
-
-std::string slurp_dir(const std::filesystem::path& dir) {
-    std::string all;
-    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) {
-            std::ifstream f(e.path(), std::ios::binary);
-            all.append(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-        }
-    return all;
-}
 } // namespace
 
 TEST_CASE("ground --agent vlm sends the prompted image and spatial text and keeps the key secret",
@@ -64,7 +54,7 @@ TEST_CASE("ground --agent vlm sends the prompted image and spatial text and keep
     CHECK(got.back().headers.find("Authorization")->second == "Bearer " + key);
     CHECK(got.back().body.find(key) == std::string::npos);
     CHECK(r2.output.find(key) == std::string::npos);
-    CHECK(slurp_dir(dir / "out").find(key) == std::string::npos);
+    CHECK(sgtest::slurp_tree(dir / "out").find(key) == std::string::npos);
     CHECK(std::filesystem::exists(dir / "out" / "prompts" / "choose.txt"));
     CHECK(std::filesystem::exists(dir / "out" / "transcript.jsonl"));
     CHECK(read_png(dir / "out" / "prompted.png").width == 400);
