@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <thread>
+
 namespace {
 sg::ImageRgb pattern(int w, int h) {
     sg::ImageRgb img(w, h, 0);
@@ -33,4 +35,22 @@ TEST_CASE("encode_png: pixels round-trip exactly, one slice or several, odd size
 
 TEST_CASE("encode_png refuses an empty image", "[image]") {
     CHECK_THROWS(sg::encode_png(sg::ImageRgb{}));
+}
+
+TEST_CASE("encode_png gives the same bytes whether it runs alone or beside other encodes", "[image]") {
+    // The response cache keys on the image's hash: an encode that found the shared pool busy (and ran
+    // its slices itself) must not write different bytes.
+    const sg::ImageRgb img = pattern(1000, 1000);
+    const std::vector<uint8_t> alone = sg::encode_png(img);
+    std::vector<std::vector<uint8_t>> out(6);
+    std::vector<std::thread> threads;
+    for (auto& o : out)
+        threads.emplace_back([&] {
+            for (int i = 0; i < 3; ++i)
+                o = sg::encode_png(img);
+        });
+    for (auto& t : threads)
+        t.join();
+    for (const auto& o : out)
+        CHECK((o == alone));
 }

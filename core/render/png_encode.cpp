@@ -5,19 +5,22 @@
 // the time. Slices are raw deflate streams joined pigz-style: every slice but the last ends on a
 // full flush (byte-aligned, no final block), so their concatenation is one valid stream.
 #include "render/image.h"
+#include "render/thread_pool.h"
 #include "util/error.h"
 
 #include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
-#include <thread>
+#include <memory>
+#include <mutex>
 
 namespace sg {
 
 namespace {
 constexpr int kLevel = 1;
 constexpr size_t kMinSlice = 512 * 1024; // below this a thread costs more than it saves
+constexpr size_t kMaxSlices = 4;
 
 void put_u32(std::vector<uint8_t>& out, uint32_t v) {
     for (int s = 24; s >= 0; s -= 8)
@@ -33,29 +36,51 @@ void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data,
 }
 
 // Rows [y0, y1) as filter-0 scanlines, raw-deflated; `last` ends the stream, others end byte-aligned.
+// Rows go to zlib one at a time (no copy of the image with filter bytes), and the output buffer is
+// left uninitialised: an answer of 50-200 KB touches only its own pages, not deflateBound's megabytes.
 std::vector<uint8_t> deflate_rows(const ImageRgb& img, int y0, int y1, bool last, uLong& adler) {
     const size_t stride = size_t(img.width) * 3;
-    std::vector<uint8_t> raw((stride + 1) * size_t(y1 - y0));
-    for (int y = y0; y < y1; ++y) {
-        uint8_t* row = &raw[(stride + 1) * size_t(y - y0)];
-        row[0] = 0; // filter: none
-        std::memcpy(row + 1, &img.pixels[stride * size_t(y)], stride);
-    }
-    adler = adler32(1L, raw.data(), uInt(raw.size()));
+    const size_t raw_size = (stride + 1) * size_t(y1 - y0);
     z_stream z{};
     if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
         throw Error("PNG encoding failed: deflateInit");
-    std::vector<uint8_t> out(deflateBound(&z, uLong(raw.size())) + 16);
-    z.next_in = raw.data();
-    z.avail_in = uInt(raw.size());
-    z.next_out = out.data();
-    z.avail_out = uInt(out.size());
-    const int rc = deflate(&z, last ? Z_FINISH : Z_FULL_FLUSH);
-    const bool ok = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0;
-    out.resize(z.total_out);
+    const size_t bound = deflateBound(&z, uLong(raw_size)) + 16;
+    std::unique_ptr<uint8_t[]> out(new uint8_t[bound]);
+    z.next_out = out.get();
+    z.avail_out = uInt(bound);
+    adler = adler32(1L, nullptr, 0);
+    bool ok = true;
+    static const uint8_t filter_none = 0;
+    for (int y = y0; y < y1 && ok; ++y) {
+        const bool final_row = y + 1 == y1;
+        const uint8_t* row = &img.pixels[stride * size_t(y)];
+        adler = adler32(adler, &filter_none, 1);
+        adler = adler32(adler, row, uInt(stride));
+        z.next_in = const_cast<uint8_t*>(&filter_none);
+        z.avail_in = 1;
+        ok = deflate(&z, Z_NO_FLUSH) == Z_OK && z.avail_in == 0;
+        z.next_in = const_cast<uint8_t*>(row);
+        z.avail_in = uInt(stride);
+        const int flush = !final_row ? Z_NO_FLUSH : last ? Z_FINISH : Z_FULL_FLUSH;
+        const int rc = ok ? deflate(&z, flush) : Z_STREAM_ERROR;
+        ok = ok && (flush == Z_FINISH ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0);
+    }
+    std::vector<uint8_t> result(out.get(), out.get() + z.total_out);
     deflateEnd(&z);
     if (!ok) throw Error("PNG encoding failed: deflate");
-    return out;
+    return result;
+}
+
+// One pool for every encode in the process, created on first use: a thread per slice per image cost
+// a thread start, a fresh stack and a zlib state in a fresh arena each time (with 16 queries in
+// flight that was a third of an evaluation's CPU time, mostly page faults).
+ThreadPool& png_pool() {
+    static ThreadPool pool;
+    return pool;
+}
+std::mutex& png_pool_mutex() {
+    static std::mutex m;
+    return m;
 }
 } // namespace
 
@@ -63,9 +88,10 @@ std::vector<uint8_t> encode_png(const ImageRgb& img) {
     if (img.width <= 0 || img.height <= 0 || img.pixels.size() != size_t(img.width) * img.height * 3)
         throw Error("PNG encoding failed: empty or inconsistent image");
     const size_t bytes = img.pixels.size();
-    const int slices = int(std::clamp<size_t>(
-        bytes / kMinSlice, 1,
-        std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), size_t(img.height))));
+    // The slice count depends on the image only, so the same image gives the same bytes on every
+    // machine and whoever runs the slices (the response cache keys on the image's hash).
+    const int slices =
+        int(std::clamp<size_t>(bytes / kMinSlice, 1, std::min<size_t>(kMaxSlices, img.height)));
     const auto n = size_t(slices);
     std::vector<std::vector<uint8_t>> parts(n);
     std::vector<uLong> adlers(n);
@@ -78,12 +104,14 @@ std::vector<uint8_t> encode_png(const ImageRgb& img) {
             errors[size_t(k)] = std::current_exception();
         }
     };
-    std::vector<std::thread> threads;
-    for (int k = 1; k < slices; ++k)
-        threads.emplace_back(work, k);
-    work(0);
-    for (auto& t : threads)
-        t.join();
+    // One encode at a time uses the pool; an encode that finds it busy (other queries in flight) runs
+    // its slices itself, since the cores are busy anyway.
+    if (std::unique_lock lock(png_pool_mutex(), std::try_to_lock); lock && slices > 1) {
+        png_pool().parallel_for(n, [&](size_t k) { work(int(k)); });
+    } else {
+        for (int k = 0; k < slices; ++k)
+            work(k);
+    }
     for (const auto& e : errors)
         if (e) std::rethrow_exception(e);
 
