@@ -67,9 +67,12 @@ ChatRequest VlmAgent::prompt(const PromptTemplate& templ,
 }
 
 ChatResponse VlmAgent::fetch(const ChatRequest& request) {
-    auto run = [&] { return cache_ ? cache_->complete(*client_, request) : client_->complete(request); };
-    if (!pool_) return run();
-    return pool_->submit(client_->config().endpoint(), run).get();
+    // Only the request itself takes a pool slot; the cache's hashing and file work happen around it.
+    auto send = [&] {
+        if (!pool_) return client_->complete(request);
+        return pool_->submit(client_->config().endpoint(), [&] { return client_->complete(request); }).get();
+    };
+    return cache_ ? cache_->complete(*client_, request, send) : send();
 }
 
 ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id, int turn,

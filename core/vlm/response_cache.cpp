@@ -85,7 +85,12 @@ void ResponseCache::store(const std::string& key, const nlohmann::json& key_json
 }
 
 ChatResponse ResponseCache::complete(ChatClient& client, const ChatRequest& request) const {
-    if (mode_ == CacheMode::Off) return client.complete(request);
+    return complete(client, request, [&] { return client.complete(request); });
+}
+
+ChatResponse ResponseCache::complete(ChatClient& client, const ChatRequest& request,
+                                     const std::function<ChatResponse()>& send) const {
+    if (mode_ == CacheMode::Off) return send();
     const auto key_json = cache_key_json(client, request);
     const auto key = cache_key(key_json);
     const auto t0 = std::chrono::steady_clock::now();
@@ -99,7 +104,7 @@ ChatResponse ResponseCache::complete(ChatClient& client, const ChatRequest& requ
     if (mode_ == CacheMode::Replay)
         throw Error("response cache " + dir_.string(),
                     "replay mode: no entry for key " + key + " (" + client.describe() + ")");
-    ChatResponse fresh = client.complete(request);
+    ChatResponse fresh = send();
     store(key, key_json, fresh);
     return fresh;
 }

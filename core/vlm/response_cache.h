@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -42,6 +43,10 @@ class ResponseCache {
 
     // The cache in front of the client, by mode. Hits come back with cache_hit set and no attempts.
     ChatResponse complete(ChatClient& client, const ChatRequest& request) const;
+    // The same, with `send` making the request on a miss (e.g. through a request pool): hashing the
+    // key, reading and storing the entry stay outside it, so they never hold a request slot.
+    ChatResponse complete(ChatClient& client, const ChatRequest& request,
+                          const std::function<ChatResponse()>& send) const;
 
   private:
     std::filesystem::path dir_;
