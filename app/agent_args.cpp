@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include <cstdlib>
+#include <thread>
 
 namespace sg::app {
 
@@ -125,6 +126,7 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
         f.name = check.name();
         f.config["vlm"] = vlm_config_json(c);
         f.make = [c, pool] { return std::make_unique<VlmAgent>(c, pool); };
+        f.extra_workers = std::max(2, int(std::thread::hardware_concurrency()));
     } else {
         throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
     }

@@ -21,6 +21,9 @@ struct AgentFactory {
     std::string name;
     std::function<std::unique_ptr<Agent>()> make;
     nlohmann::json config = nlohmann::json::object();
+    // Query workers beyond the requests in flight. A VLM query renders and encodes its image between
+    // two dependent calls; with only as many workers as request slots, a slot idles during each render.
+    int extra_workers = 0;
 };
 AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight);
 

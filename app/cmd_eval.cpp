@@ -38,7 +38,9 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
   --gt-olt DIR       ground-truth OLT for files without boxes (ScanRefer, Nr3D CSV); default --olt
   --out DIR          results.jsonl, summary.json, summary.md, charts/, config.json (default out/eval)
   --resume           continue a stopped run in --out (refused when its configuration differs)
-  --jobs N           queries in flight (default 1; VLM runs: requests in flight)
+  --jobs N           queries in flight (default 1); VLM runs: requests in flight, with a few
+                     more queries rendering meanwhile so that N requests stay busy
+  --workers N        query workers (default: --jobs, plus max(2, cores) for VLM runs)
   --endpoint-limit N at most N requests at once to the VLM endpoint
   --limit N          the first N queries only
   --match id|iou     Nr3D hits by object id (default) or IoU >= 0.5 (ScanRefer always uses IoU)
@@ -93,6 +95,7 @@ struct RunContext {
     GroundingOptions options;
     Nr3dMatch match = Nr3dMatch::ById;
     int jobs = 1;
+    int workers = 0; // 0: --jobs plus the agent's extra workers
     bool resume = false;
     std::vector<std::string> problems;
 };
@@ -131,7 +134,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     spec.queries = ctx.queries;
     spec.options = options;
     spec.nr3d_match = ctx.match;
-    spec.jobs = ctx.jobs;
+    spec.jobs = ctx.workers > 0 ? ctx.workers : ctx.jobs + agent.extra_workers;
     spec.make_agent = agent.make;
     spec.make_renderer = [] { return make_renderer(); };
     if (variant) spec.transform = variant->transform;
@@ -174,14 +177,16 @@ int cmd_eval(const Argv& argv) {
     }
     std::set<std::string> allowed = names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
                                           {"queries", "olt", "scenes", "gt-olt", "limit", "out", "match",
-                                           "resume", "jobs", "endpoint-limit", "agent-options", "render",
-                                           "ablation", "strategies", "robustness", "gt-vs-pred"});
+                                           "resume", "jobs", "workers", "endpoint-limit", "agent-options",
+                                           "render", "ablation", "strategies", "robustness", "gt-vs-pred"});
     args.allow_only(allowed);
     if (!args.get("queries") || !args.get("olt")) throw Error("eval", kUsage);
     const std::string match = args.get_or("match", "id");
     if (match != "id" && match != "iou") throw Error("--match", "expected id or iou, got '" + match + "'");
     const int jobs = args.int_or("jobs", 1);
     if (jobs < 1 || jobs > 256) throw Error("--jobs", "expected 1..256");
+    const int workers = args.int_or("workers", 0);
+    if (workers < 0 || workers > 512) throw Error("--workers", "expected 1..512");
     const int experiments = int(args.flag("ablation")) + int(args.flag("strategies")) +
                             int(args.flag("robustness")) + int(args.flag("gt-vs-pred"));
     if (experiments > 1) throw Error("eval", "one experiment flag at a time");
@@ -192,8 +197,8 @@ int cmd_eval(const Argv& argv) {
             throw Error("--" + std::string(dir) + " " + *d, "not a folder");
 
     const QueryFile file = load_query_file(*args.get("queries"));
-    RunContext ctx{args, file, file.queries, *args.get("olt"),    std::nullopt, {},
-                   {},   {},   jobs,         args.flag("resume"), file.problems};
+    RunContext ctx{args, file, file.queries, *args.get("olt"), std::nullopt,        {},
+                   {},   {},   jobs,         workers,          args.flag("resume"), file.problems};
     if (auto s = args.get("scenes")) ctx.scenes = std::filesystem::path(*s);
     ctx.gt_olt = args.get_or("gt-olt", *args.get("olt"));
     ctx.match = match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou;

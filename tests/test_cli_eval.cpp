@@ -173,6 +173,8 @@ TEST_CASE("eval --agent vlm: requests overlap - the cache answers a rerun with z
     const size_t sent = server.count();
     CHECK(sent >= 2 * set.count);
     CHECK(server.max_in_flight() >= 3);
+    // More query workers than requests in flight (they render meanwhile), but --jobs bounds the requests.
+    CHECK(server.max_in_flight() <= 4);
     const auto summary = read_json_file(dir.path() / "a" / "summary.json");
     CHECK(summary["usage"]["requests"].get<int>() >= int(2 * set.count));
     CHECK(summary["usage"]["total_tokens"].get<int>() >= int(18 * 2 * set.count));
