@@ -37,6 +37,9 @@ SlowVlmServer::SlowVlmServer(std::chrono::milliseconds latency) {
     // One thread per connection in flight: the default pool (8 threads) would cap C = 16 at 8, and a
     // kept-alive connection holds its thread between requests.
     server_.new_task_queue = [] { return new httplib::ThreadPool(64); };
+    // Headers and body leave in two writes; with Nagle on, the body waits for the client's delayed ACK
+    // (40 ms on Linux), so each answer would come L + 40 ms late. Servers such as vLLM's set it too.
+    server_.set_tcp_nodelay(true);
     server_.Post("/v1/chat/completions", [this, latency](const httplib::Request& req,
                                                          httplib::Response& res) {
         const int now = ++in_flight_;
