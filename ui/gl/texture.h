@@ -8,9 +8,13 @@
 
 namespace sg::ui {
 
+// Nearest for images shown 1:1 (the 3D view): the same pixels as linear there, and on llvmpipe a
+// cheaper sample for each of them. Linear for images shown scaled.
+enum class TextureFilter { Linear, Nearest };
+
 class Texture {
   public:
-    Texture() = default;
+    explicit Texture(TextureFilter filter = TextureFilter::Linear) : filter_(filter) {}
     ~Texture();
     Texture(const Texture&) = delete;
     Texture& operator=(const Texture&) = delete;
@@ -26,6 +30,7 @@ class Texture {
     void release(); // frees the GL texture now, while the context is current
 
   private:
+    TextureFilter filter_;
     unsigned tex_ = 0;
     int width_ = 0, height_ = 0;
 };

@@ -70,8 +70,7 @@ void open_controls(AppState& app, ScenePanelState& st) {
     }
 }
 
-void summary(const Scene& s) {
-    const Box b = s.bounds();
+void summary(const Scene& s, const Box& b) {
     ImGui::Text("%s", s.name.c_str());
     ImGui::TextDisabled("%zu objects, %zu points%s", s.objects.size(), s.points.size(),
                         s.mesh && !s.mesh->empty()
@@ -127,7 +126,7 @@ void scene_panel(AppState& app) {
     open_controls(app, st);
     ImGui::Separator();
     if (const Scene* s = app.scene.scene.get()) {
-        summary(*s);
+        summary(*s, app.scene.bounds);
         object_table(app, st, *s);
     } else if (!app.scene_loading.valid()) {
         ImGui::TextWrapped("No scene. Type a path above, press Default scene, or drop a scene folder, PLY or "

@@ -20,7 +20,7 @@ struct View3dState {
     std::unique_ptr<Renderer> renderer;
     std::string error;
     OrbitCamera orbit;
-    Texture texture;
+    Texture texture{TextureFilter::Nearest};
     RenderResult last; // kept for picking: depth and the camera it was drawn from
     const Scene* framed = nullptr;
     int fly_seen = 0, frame_seen = 0;
@@ -169,11 +169,22 @@ void toggle_view3d_ceiling_cut() {
     state().dirty = true;
 }
 
-void view3d_panel(AppState& app) {
-    View3dState& st = state();
-    if (!panel_shown(app, kView3dWindow)) return;
-    if (!begin_panel(app, kView3dWindow, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
-        return ImGui::End();
+namespace {
+// The window's background, drawn around the image only: under the image it would be a full-size
+// blended fill that the image covers anyway (on llvmpipe a few ms a frame at this size).
+void background_around(ImDrawList* dl, ImVec2 lo, ImVec2 hi) {
+    const ImVec2 wlo = ImGui::GetWindowPos();
+    const ImVec2 whi(wlo.x + ImGui::GetWindowWidth(), wlo.y + ImGui::GetWindowHeight());
+    const ImU32 bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    const float rounding = ImGui::GetStyle().WindowRounding;
+    dl->AddRectFilled(wlo, ImVec2(whi.x, lo.y), bg, rounding, ImDrawFlags_RoundCornersTop);
+    dl->AddRectFilled(ImVec2(wlo.x, hi.y), whi, bg, rounding, ImDrawFlags_RoundCornersBottom);
+    dl->AddRectFilled(ImVec2(wlo.x, lo.y), ImVec2(lo.x, hi.y), bg);
+    dl->AddRectFilled(ImVec2(hi.x, lo.y), ImVec2(whi.x, hi.y), bg);
+}
+
+// The panel's contents; returns the screen rectangle the image covers (empty when none was drawn).
+std::pair<ImVec2, ImVec2> view3d_contents(AppState& app, View3dState& st) {
     const Scene* scene = app.scene.scene.get();
     if (st.light != app.light_theme) {
         st.light = app.light_theme;
@@ -182,20 +193,20 @@ void view3d_panel(AppState& app) {
     toolbar(app, st);
     if (!scene) {
         ImGui::TextDisabled("open a scene to see it here");
-        return ImGui::End();
+        return {};
     }
     if (st.framed != scene) {
         st.framed = scene;
-        st.orbit.frame(scene->bounds());
+        st.orbit.frame(app.scene.bounds);
         st.dirty = true;
     }
     if (st.frame_seen != app.frame_scene_serial) {
         st.frame_seen = app.frame_scene_serial;
-        st.orbit.frame(scene->bounds(), true);
+        st.orbit.frame(app.scene.bounds, true);
     }
     if (st.fly_seen != app.fly_serial) {
         st.fly_seen = app.fly_serial;
-        if (const Object* o = scene->find(app.selected_id)) st.orbit.fly_to_object(o->box, scene->bounds());
+        if (const Object* o = scene->find(app.selected_id)) st.orbit.fly_to_object(o->box, app.scene.bounds);
     }
     if (st.orbit.update(ImGui::GetIO().DeltaTime)) st.dirty = true;
     app.animating = st.orbit.animating();
@@ -216,19 +227,39 @@ void view3d_panel(AppState& app) {
         st.dirty = false;
     }
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    if (!st.texture.empty())
-        dl->AddImage(st.texture.id(), origin,
-                     ImVec2(origin.x + float(st.texture.width()), origin.y + float(st.texture.height())));
+    std::pair<ImVec2, ImVec2> image{};
+    if (!st.texture.empty()) {
+        image = {origin, ImVec2(origin.x + float(st.texture.width()), origin.y + float(st.texture.height()))};
+        dl->AddImage(st.texture.id(), image.first, image.second);
+    }
     dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
     const HighlightSet set =
         collect_highlights(*scene, app.trace.get(), app.trace_truth, app.selected_id, st.show);
-    draw_highlights(dl, origin, st.last.camera, set, frustum_depth(*scene),
+    draw_highlights(dl, origin, st.last.camera, set, frustum_depth(app.scene.bounds),
                     app.light_theme ? colors::camera_light : colors::camera);
     legend(dl, origin, app.trace.get(), app.trace_truth, app.selected_id >= 0);
     if (!st.error.empty())
         dl->AddText(ImVec2(origin.x + 8, origin.y + size.y - 24), colors::wrong, st.error.c_str());
     dl->PopClipRect();
     handle_input(app, st, *scene, origin, size);
+    return image;
+}
+} // namespace
+
+void view3d_panel(AppState& app) {
+    View3dState& st = state();
+    if (!panel_shown(app, kView3dWindow)) return;
+    if (!begin_panel(app, kView3dWindow,
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                         ImGuiWindowFlags_NoBackground))
+        return ImGui::End();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->ChannelsSplit(2); // the background (channel 0) is drawn last, once the image's place is known
+    dl->ChannelsSetCurrent(1);
+    const auto [lo, hi] = view3d_contents(app, st);
+    dl->ChannelsSetCurrent(0);
+    background_around(dl, lo, hi);
+    dl->ChannelsMerge();
     ImGui::End();
 }
 
@@ -240,7 +271,7 @@ ImageRgb render_view3d_image(AppState& app, int width, int height) {
     RenderResult r = render_view(app, st, *scene, cam);
     const HighlightSet set =
         collect_highlights(*scene, app.trace.get(), app.trace_truth, app.selected_id, st.show);
-    rasterize_highlights(r.color, cam, set, frustum_depth(*scene),
+    rasterize_highlights(r.color, cam, set, frustum_depth(app.scene.bounds),
                          app.light_theme ? colors::camera_light : colors::camera);
     st.dirty = true; // the next frame redraws the on-screen view at its own size
     return std::move(r.color);

@@ -19,6 +19,9 @@ void apply_theme(bool light) {
     s.WindowTitleAlign = ImVec2(0.0f, 0.5f);
     s.WindowBorderSize = 1.0f;
     s.ScrollbarSize = 13.0f;
+    // The font atlas is sampled nearest (see imgui_impl_opengl3.cpp), which suits glyphs but not the
+    // atlas's pre-drawn anti-aliased lines, so lines are anti-aliased with geometry instead.
+    s.AntiAliasedLinesUseTex = false;
     if (light) {
         s.Colors[ImGuiCol_WindowBg] = ImVec4(0.97f, 0.97f, 0.98f, 1.0f);
         s.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.78f, 0.84f, 0.94f, 1.0f);

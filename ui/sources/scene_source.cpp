@@ -19,10 +19,12 @@ LoadedScene load_scene_source(const std::string& path) {
     if (path == kProceduralPath || path == std::string("procedural:procedural_room")) {
         out.scene = std::make_shared<const Scene>(make_procedural_room());
         out.path = kProceduralPath;
+        out.bounds = out.scene->bounds();
         return out;
     }
     if (!fs::exists(path)) throw Error(path, "no such file or folder");
     out.scene = std::make_shared<const Scene>(load_scene(path));
+    out.bounds = out.scene->bounds();
     const fs::path queries = fs::is_directory(path) ? fs::path(path) / "queries.jsonl" : fs::path();
     if (!queries.empty() && fs::exists(queries)) {
         try {

@@ -16,6 +16,7 @@ inline constexpr const char* kProceduralPath = "procedural";
 
 struct LoadedScene {
     std::shared_ptr<const Scene> scene;
+    Box bounds;                        // scene->bounds(), which walks every point: panels read it every frame
     std::string path;                  // as given (what the recent list remembers)
     std::vector<LabeledQuery> queries; // queries.jsonl of a scene folder, with their truth
     std::string queries_error;         // why queries.jsonl could not be read, when it could not

@@ -35,8 +35,8 @@ HighlightSet collect_highlights(const Scene& scene, const GroundingTrace* t, std
     return set;
 }
 
-float frustum_depth(const Scene& scene) {
-    return std::clamp(0.16f * glm::length(scene.bounds().size), 0.3f, 2.5f);
+float frustum_depth(const Box& scene_bounds) {
+    return std::clamp(0.16f * glm::length(scene_bounds.size), 0.3f, 2.5f);
 }
 
 void draw_highlights(ImDrawList* dl, ImVec2 o, const Camera& viewer, const HighlightSet& set, float depth,

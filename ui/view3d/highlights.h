@@ -32,7 +32,7 @@ HighlightSet collect_highlights(const Scene& scene, const GroundingTrace* trace,
                                 int selected_id, const HighlightOptions& options);
 
 // Frustum depth that reads well at the scene's scale.
-float frustum_depth(const Scene& scene);
+float frustum_depth(const Box& scene_bounds);
 
 void draw_highlights(ImDrawList* list, ImVec2 origin, const Camera& viewer, const HighlightSet& set,
                      float frustum_depth_m, ImU32 frustum_color);
