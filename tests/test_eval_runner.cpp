@@ -5,6 +5,7 @@
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "render/image.h"
+#include "render/renderer.h"
 #include "scene/io.h"
 #include "scene_builders.h"
 #include "vlm_test_server.h"
@@ -12,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <thread>
 
 using namespace sg;
 using sg::test::box_object;
@@ -109,6 +111,30 @@ TEST_CASE("eval runner: every query gets one record - a missing scene is a recor
     CHECK(m.at("b1")["predicted_id"] == 4);
     CHECK(m.at("m0")["correct"] == false);
     CHECK(m.at("m0")["error"].get<std::string>().find("room_missing") != std::string::npos);
+}
+
+TEST_CASE("eval runner: rendering workers share at most one renderer per core", "[eval]") {
+    // More workers than cores (as in a VLM run) must not mean a renderer, and its frame buffers, each.
+    sgtest::TempDir dir("runner-renderers");
+    write_olts(dir.path() / "olt");
+    EvalSceneSource scenes(dir.path() / "olt", std::nullopt);
+    ResultsLog log(dir.path() / "results.jsonl", false);
+    std::atomic<bool> stop{false};
+    EvalSpec spec = offline_spec(8);
+    spec.options.render = true;
+    spec.options.view_options.width = spec.options.view_options.height = 96;
+    std::atomic<int> made{0};
+    spec.make_renderer = [&] {
+        ++made;
+        return make_renderer("cpu");
+    };
+    const EvalOutcome out = run_evaluation(spec, scenes, log, stop, nullptr);
+    CHECK(out.ran == spec.queries.size());
+    CHECK(out.errors == 1); // the missing room only
+    CHECK(made.load() >= 1);
+    CHECK(made.load() <= int(std::max(1u, std::thread::hardware_concurrency())));
+    for (const auto& r : out.records)
+        if (r["error"].get<std::string>().empty()) CHECK(r["marked"].get<int>() >= 1);
 }
 
 TEST_CASE("eval runner: a stopped run resumes to the records of an uninterrupted one", "[eval]") {

@@ -1,5 +1,6 @@
 #include "agent/vlm_agent.h"
 
+#include "util/cpu_gate.h"
 #include "vlm/answer_parse.h"
 
 #include <algorithm>
@@ -39,8 +40,9 @@ nlohmann::json attempts_json(const std::vector<AttemptRecord>& attempts) {
 
 VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool)
     : config_(std::move(config)), pool_(std::move(pool)) {
-    const auto prompts = !config_.prompts_dir.empty() ? config_.prompts_dir
-                         : (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
+    const auto prompts = !config_.prompts_dir.empty()
+                             ? config_.prompts_dir
+                             : (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
     parse_prompt_ = PromptTemplate::load(prompts / "parse.txt", {"query", "labels"});
     choose_prompt_ =
         PromptTemplate::load(prompts / "choose.txt", {"query", "labels", "spatial_text", "marker_ids",
@@ -156,7 +158,10 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
                                                  {"problem", ""}};
     ChatRequest request = prompt(*choose_prompt_, values);
     if (context.image) {
-        auto image = std::make_shared<const EncodedImage>(encode_prompt_image(*context.image, config_.image));
+        auto image = std::make_shared<const EncodedImage>([&] {
+            const CpuSlot slot;
+            return encode_prompt_image(*context.image, config_.image);
+        }());
         auto& parts = request.messages.back().content;
         parts.insert(parts.begin(), ContentPart{"", image}); // picture first, then the question about it
     }

@@ -1,6 +1,7 @@
 #include "eval/runner.h"
 
 #include "util/error.h"
+#include "util/scratch_pool.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,19 @@
 namespace sg {
 
 namespace {
+// A worker's view of the shared renderers: each render takes one for the call.
+class SharedRenderer final : public Renderer {
+  public:
+    explicit SharedRenderer(ScratchPool<Renderer>& pool) : pool_(pool) {}
+    [[nodiscard]] std::string backend() const override { return pool_.lease()->backend(); }
+    RenderResult render(const Scene& scene, const Camera& camera, const RenderOptions& options) override {
+        return pool_.lease()->render(scene, camera, options);
+    }
+
+  private:
+    ScratchPool<Renderer>& pool_;
+};
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
@@ -159,12 +173,16 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     std::mutex failure_mutex;
     std::string worker_failure; // a failure outside any one query (agent construction): ends the run
 
+    // Workers share the renderers: a VLM run has more workers than cores (they wait on requests), and
+    // a renderer per worker would fault in its frame buffers once per worker.
+    ScratchPool<Renderer> renderers(spec.make_renderer);
     auto worker = [&] {
         std::unique_ptr<Agent> agent;
         std::unique_ptr<Renderer> renderer;
         try {
             agent = spec.make_agent();
-            if (spec.options.render && spec.make_renderer) renderer = spec.make_renderer();
+            if (spec.options.render && spec.make_renderer)
+                renderer = std::make_unique<SharedRenderer>(renderers);
         } catch (const std::exception& e) {
             std::lock_guard lock(failure_mutex);
             if (worker_failure.empty()) worker_failure = e.what();

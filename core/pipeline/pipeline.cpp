@@ -3,6 +3,7 @@
 #include "language/label_match.h"
 #include "prompt/spatial_text.h"
 #include "prompt/visibility.h"
+#include "util/cpu_gate.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -77,6 +78,7 @@ void choose_view(const Scene& scene, const GroundingOptions& o, GroundingTrace& 
 
 // Steps 4-5: render, depth-tested visibility, markers.
 void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& renderer, GroundingTrace& t) {
+    const CpuSlot slot;
     auto t0 = Clock::now();
     RenderOptions ro = o.render_options;
     if (o.layout) ro.mode = RenderMode::Boxes;

@@ -1,6 +1,7 @@
 #include "prompt/visibility.h"
 
 #include "render/box_geometry.h"
+#include "util/scratch_pool.h"
 #include "view/point_projector.h"
 
 #include <algorithm>
@@ -11,16 +12,26 @@
 
 namespace sg {
 
+namespace {
+struct StampBuffers {
+    std::vector<int32_t> projected, visible;
+    int64_t next = 0;
+};
+} // namespace
+
 std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camera& camera,
                                                  const DepthImage& depth, const std::vector<int>& ids,
                                                  const VisibilityOptions& opt) {
     std::vector<ObjectVisibility> out;
     const int w = camera.width, h = camera.height;
     // Per-pixel stamps of the last object that counted the pixel: distinct pixels without clearing.
-    // The buffers live on per thread and each call takes fresh stamp values, so an evaluation does not
-    // allocate and fault in two frame-sized arrays for every query.
-    thread_local std::vector<int32_t> projected_stamp, visible_stamp;
-    thread_local int64_t next_stamp = 0;
+    // The buffers are reused from call to call (each call takes fresh stamp values), so an evaluation
+    // does not allocate and fault in two frame-sized arrays for every query or every worker thread.
+    static ScratchPool<StampBuffers> pool;
+    const auto buffers = pool.lease();
+    std::vector<int32_t>& projected_stamp = buffers->projected;
+    std::vector<int32_t>& visible_stamp = buffers->visible;
+    int64_t& next_stamp = buffers->next;
     const size_t pixels = size_t(w) * h;
     if (projected_stamp.size() < pixels || next_stamp + int64_t(ids.size()) > INT32_MAX) {
         projected_stamp.assign(std::max(pixels, projected_stamp.size()), -1);
