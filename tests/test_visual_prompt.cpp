@@ -145,6 +145,27 @@ TEST_CASE("ground() runs every stage and records them in the trace", "[pipeline]
     CHECK(j["markers"].size() == t.markers.size());
 }
 
+TEST_CASE("keep_frames off: the trace holds only the prompted image - the same markers and answer",
+          "[pipeline]") {
+    const Scene s = make_procedural_room();
+    auto r = make_renderer();
+    test::ScriptedAgent agent;
+    agent.parse_answer.target = "chairs";
+    agent.parse_answer.anchors = {"table"};
+    agent.choose_answer = 3;
+    GroundingOptions o;
+    o.view_options.width = o.view_options.height = 300;
+    const GroundingTrace kept = ground(s, {"q1", s.name, "the blue chair at the table"}, agent, o, r.get());
+    o.keep_frames = false;
+    const GroundingTrace lean = ground(s, {"q1", s.name, "the blue chair at the table"}, agent, o, r.get());
+    CHECK(lean.raw_image.empty());
+    CHECK(lean.depth.meters.empty());
+    CHECK(kept.depth.meters.size() == 300u * 300u);
+    CHECK((lean.prompted_image.pixels == kept.prompted_image.pixels));
+    CHECK(lean.markers.size() == kept.markers.size());
+    CHECK(lean.predicted_id == kept.predicted_id);
+}
+
 TEST_CASE("no anchor: the camera faces the centroid of the candidates", "[pipeline]") {
     const Scene s = make_procedural_room();
     test::ScriptedAgent agent;

@@ -176,6 +176,8 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     // Workers share the renderers: a VLM run has more workers than cores (they wait on requests), and
     // a renderer per worker would fault in its frame buffers once per worker.
     ScratchPool<Renderer> renderers(spec.make_renderer);
+    GroundingOptions options = spec.options;
+    options.keep_frames = false; // records need no images; the agent still gets the prompted one
     auto worker = [&] {
         std::unique_ptr<Agent> agent;
         std::unique_ptr<Renderer> renderer;
@@ -200,7 +202,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                     changed = spec.transform(*scene, q);
                     scene = std::shared_ptr<const Scene>(std::shared_ptr<const Scene>(), &changed);
                 }
-                const GroundingTrace trace = ground(*scene, q.text, *agent, spec.options, renderer.get());
+                const GroundingTrace trace = ground(*scene, q.text, *agent, options, renderer.get());
                 Prediction p = score_prediction(q.text, q.truth, trace.predicted_id, trace.predicted_box);
                 p.ms = seconds_since(q0) * 1000.0;
                 record = result_record(q, trace, p, spec.nr3d_match);

@@ -111,7 +111,13 @@ void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& re
     for (const auto& v : visibility)
         if (std::none_of(t.markers.begin(), t.markers.end(), [&](const Marker& m) { return m.id == v.id; }))
             t.hidden_ids.push_back(v.id);
-    t.prompted_image = t.raw_image;
+    if (o.keep_frames) {
+        t.prompted_image = t.raw_image;
+    } else {
+        t.prompted_image = std::move(t.raw_image);
+        t.raw_image = {};
+        t.depth = {};
+    }
     draw_markers(t.prompted_image, t.markers);
     t.times.markers_ms = ms_since(t0);
 }

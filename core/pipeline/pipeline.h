@@ -33,6 +33,10 @@ struct GroundingOptions {
     // Fewer visible pixels -> no marker, reported hidden. Above 1 because point renders have pinholes
     // through which a hidden object can show a stray pixel.
     int min_visible_pixels = 8;
+    // false: the trace keeps only the prompted image (the raw one becomes it, depth is dropped once
+    // the markers are placed). Evaluation sets it: a VLM query waits on its answer with the frames
+    // held, and 16 of them in flight faulted in 7 MB each for nothing. Not a result-changing option.
+    bool keep_frames = true;
 };
 
 struct StageTimes {
