@@ -93,3 +93,13 @@ TEST_CASE("superlatives, ordinals and negation", "[agent][relations]") {
     CHECK(ask(s, "the chair closest to the door") == 13);
     CHECK(ask(s, "facing the chairs the rightmost chair, not the one by the door") == 12);
 }
+
+TEST_CASE("across from the door is over the room from it, not the farthest corner", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "door", {0.0f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "window", {0.0f, 2.95f, 1.5f}, {1.0f, 0.1f, 1.0f}));  // facing it
+    s.objects.push_back(box_object(3, "window", {2.6f, 2.95f, 1.5f}, {0.6f, 0.1f, 1.0f}));  // far corner
+    s.objects.push_back(box_object(4, "window", {2.95f, -2.0f, 1.5f}, {0.1f, 1.0f, 1.0f})); // beside it
+    CHECK(ask(s, "the window across from the door") == 2);
+    CHECK(ask(s, "the window opposite the door") == 2);
+}

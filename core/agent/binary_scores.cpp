@@ -65,6 +65,20 @@ float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const
     }
 }
 
+// "across from the door": the two face each other over the open room, so the line between them runs
+// through its middle; a neighbour of the anchor is not across from it. (Farthest-from-the-anchor, the
+// old reading, picks a far corner instead of the object facing it.)
+float opposite_fit(const Box& c, const Box& a, const Box& room) {
+    const glm::vec2 p(c.center.x, c.center.y), q(a.center.x, a.center.y), m(room.center.x, room.center.y);
+    const glm::vec2 pq = q - p;
+    const float len2 = glm::dot(pq, pq);
+    if (len2 < 1e-4f) return 0.0f;
+    const float t = std::clamp(glm::dot(m - p, pq) / len2, 0.0f, 1.0f);
+    const float off = glm::length(m - (p + t * pq));
+    const float scale = 0.25f * std::max(glm::length(glm::vec2(room.size.x, room.size.y)), 1.0f);
+    return sigmoid((std::sqrt(len2) - 1.0f) / 0.3f) * std::exp(-off / scale);
+}
+
 // Distance from the candidate to the segment joining two anchors, in the floor plane.
 float between_fit(const Box& c, const Box& a, const Box& b) {
     const glm::vec2 p(c.center.x, c.center.y), pa(a.center.x, a.center.y), pb(b.center.x, b.center.y);
@@ -128,6 +142,21 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     const float inf = std::numeric_limits<float>::max();
     if (r.kind == K::Between) return score_between(r, in);
     if (r.count >= 0) return score_count(r, in);
+    if (r.kind == K::Opposite && r.ordinal == 0) {
+        std::vector<float> out;
+        bool any = false;
+        for (const Object* c : in.candidates) {
+            float best = 0.0f;
+            for (const Object* a : in.anchors)
+                if (a != c) {
+                    any = true;
+                    best = std::max(best, opposite_fit(c->box, a->box, in.room));
+                }
+            out.push_back(best);
+        }
+        if (!any) return {};
+        return normalise_max(out);
+    }
     const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
                              r.kind == K::Farthest || r.kind == K::Opposite;
     std::vector<float> values;
