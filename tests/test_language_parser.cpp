@@ -145,3 +145,27 @@ TEST_CASE("query structure round-trips through JSON", "[language][parser]") {
     CHECK(back.to_json() == q.to_json());
     CHECK(QueryStructure::from_json(nlohmann::json("garbage")).relations.empty());
 }
+
+TEST_CASE("parser: a side word that places another object is reversed onto it", "[language][parser]") {
+    const auto reversed_side = [](const std::string& utterance, RelationKind kind,
+                                  const std::string& anchor) {
+        const auto q = parse_query(utterance, kLabels);
+        return std::any_of(q.relations.begin(), q.relations.end(), [&](const Relation& r) {
+            return r.kind == kind && r.reversed && r.anchors.size() == 1 && label_of(r.anchors[0]) == anchor;
+        });
+    };
+    // Real ScanRefer forms: the sentence opens with the side, or "it 's" is split by the tokenizer.
+    CHECK(reversed_side(
+        "this is a tall lamp with a shade on top . to the right is a couch with a laptop on it .",
+        RelationKind::Right, "couch"));
+    CHECK(
+        reversed_side("the bookshelf is the length of the room . there is another bookshelf to it 's left .",
+                      RelationKind::Left, "bookshelf"));
+    CHECK(
+        reversed_side("there is a rectangular monitor . it is on a desk with another monitor on the right .",
+                      RelationKind::Right, "monitor"));
+    // The target's own side stays a pick.
+    const auto q = parse_query("the chair on the left is next to the table", kLabels);
+    CHECK(std::any_of(q.relations.begin(), q.relations.end(),
+                      [](const Relation& r) { return r.kind == RelationKind::Left && r.anchors.empty(); }));
+}

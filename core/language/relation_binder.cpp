@@ -136,6 +136,31 @@ void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float st
     add(k, {}, t, negated, false, ordinal_before(t.begin), strength);
 }
 
+// A side word that places another object, not the target: "to it 's right is a chair", "to the left
+// are two tables" (a sentence that opens with the side), "a desk with another monitor on the right".
+// That object is the subject, so the relation is reversed; the index of its mention, or -1.
+int RelationBinder::described_neighbour(const Trigger& t) const {
+    const auto other = [&](int m) {
+        return m >= 0 && st_.is_object(st_.mentions[size_t(m)]) && !is_target(m);
+    };
+    const bool opens = t.begin == 0 || !st_.same_sentence(t.begin - 1, t.begin) ||
+                       st_.tokens[t.begin - 1].is_punctuation() || st_.word(t.begin - 1) == "and";
+    const bool its = t.begin >= 2 && st_.word(t.begin - 2) == "it" &&
+                     (st_.word(t.begin - 1) == "'s" || st_.word(t.begin - 1) == "s");
+    const std::string& verb = st_.word(t.end);
+    if ((opens || its) && (verb == "is" || verb == "are"))
+        if (const int a = anchor_after(st_, t.end + 1, 4); other(a)) return a;
+    if (its)
+        if (const int a = previous_object(t.begin); other(a)) return a;
+    for (size_t k = 0; k < st_.mentions.size(); ++k) {
+        const auto& m = st_.mentions[k];
+        if (m.end != t.begin || !other(int(k))) continue;
+        for (size_t i = m.begin, n = 0; i > 0 && n < 3; ++n)
+            if (st_.word(--i) == "with") return int(k);
+    }
+    return -1;
+}
+
 int RelationBinder::object_after_pronoun(const Trigger& t) const {
     size_t p = t.end + (st_.word(t.end) == "of" ? 2 : 1);
     const std::string& verb = st_.word(p);
@@ -171,6 +196,9 @@ void RelationBinder::bind(const Trigger& t) {
                 a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
                 return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
         }
+        if (is_view_kind(t.kind))
+            if (const int a = described_neighbour(t); a >= 0)
+                return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
         return bind_unary(t.kind, t, negated, t.strength);
     }
 

@@ -67,6 +67,7 @@ class RelationBinder {
     [[nodiscard]] bool points_back(const Trigger& t) const;
     // "to the left of it is [a blue chair]": the object named after the pronoun, or -1.
     [[nodiscard]] int object_after_pronoun(const Trigger& t) const;
+    [[nodiscard]] int described_neighbour(const Trigger& t) const; // "to the right is a chair"
     void bind(const Trigger& t);
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
