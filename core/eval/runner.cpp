@@ -1,5 +1,6 @@
 #include "eval/runner.h"
 
+#include "render/frame_buffers.h"
 #include "util/error.h"
 #include "util/scratch_pool.h"
 
@@ -202,10 +203,11 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                     changed = spec.transform(*scene, q);
                     scene = std::shared_ptr<const Scene>(std::shared_ptr<const Scene>(), &changed);
                 }
-                const GroundingTrace trace = ground(*scene, q.text, *agent, options, renderer.get());
+                GroundingTrace trace = ground(*scene, q.text, *agent, options, renderer.get());
                 Prediction p = score_prediction(q.text, q.truth, trace.predicted_id, trace.predicted_box);
                 p.ms = seconds_since(q0) * 1000.0;
                 record = result_record(q, trace, p, spec.nr3d_match);
+                frame_buffers::recycle(std::move(trace.prompted_image)); // for the next render, warm
             } catch (const std::exception& e) {
                 record = error_record(q, e.what());
             }

@@ -3,6 +3,7 @@
 #include "language/label_match.h"
 #include "prompt/spatial_text.h"
 #include "prompt/visibility.h"
+#include "render/frame_buffers.h"
 #include "util/cpu_gate.h"
 #include "util/error.h"
 
@@ -116,6 +117,7 @@ void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& re
     } else {
         t.prompted_image = std::move(t.raw_image);
         t.raw_image = {};
+        frame_buffers::recycle(std::move(t.depth));
         t.depth = {};
     }
     draw_markers(t.prompted_image, t.markers);

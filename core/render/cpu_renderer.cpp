@@ -6,7 +6,9 @@
 #include "render/box_geometry.h"
 #include "render/cpu_lines.h"
 #include "render/cpu_triangles.h"
+#include "render/frame_buffers.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace sg {
@@ -29,10 +31,14 @@ class CpuRenderer final : public Renderer {
         result.clip_z = cut ? top_z(scene) - options.ceiling_cut_m : std::numeric_limits<float>::infinity();
 
         const int w = camera.width, h = camera.height;
-        result.color = ImageRgb(w, h, 0); // every pixel is written by its band
+        result.color.width = w;
+        result.color.height = h;
+        result.color.pixels =
+            frame_buffers::take_bytes(size_t(w) * h * 3); // every pixel is written by its band
         result.depth.width = w;
         result.depth.height = h;
-        result.depth.meters.assign(size_t(w) * h, 0.0f);
+        result.depth.meters = frame_buffers::take_floats(size_t(w) * h);
+        std::fill(result.depth.meters.begin(), result.depth.meters.end(), 0.0f);
         cpu::Frame f;
         f.width = w;
         f.height = h;
