@@ -53,7 +53,10 @@ target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                  GLM_FORCE_XYZW_ONLY)
 target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads
-                      PRIVATE PkgConfig::OSMESA CURL::libcurl stb ZLIB::ZLIB)
+                      PRIVATE CURL::libcurl stb ZLIB::ZLIB ${CMAKE_DL_LIBS})
+# OSMesa is opened at run time (render/osmesa_context.cpp) when its backend is asked for: linked, it
+# pulled in LLVM, whose relocations cost every command ~70 ms at start. Only its header is needed here.
+target_include_directories(seeground_core PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
 file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
