@@ -8,7 +8,6 @@
 #include <algorithm>
 
 #include <cstdlib>
-#include <thread>
 
 namespace sg::app {
 
@@ -125,8 +124,9 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
             pool->set_endpoint_limit(c.chat.base_url, size_t(limit));
         f.name = check.name();
         f.config["vlm"] = vlm_config_json(c);
-        f.make = [c, pool] { return std::make_unique<VlmAgent>(c, pool); };
-        f.extra_workers = std::max(2, int(std::thread::hardware_concurrency()));
+        auto client = std::make_shared<ChatClient>(c.chat);
+        f.make = [c, pool, client] { return std::make_unique<VlmAgent>(c, pool, client); };
+        f.workers_per_request = 2;
     } else {
         throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
     }

@@ -21,9 +21,12 @@ struct AgentFactory {
     std::string name;
     std::function<std::unique_ptr<Agent>()> make;
     nlohmann::json config = nlohmann::json::object();
-    // Query workers beyond the requests in flight. A VLM query renders and encodes its image between
-    // two dependent calls; with only as many workers as request slots, a slot idles during each render.
-    int extra_workers = 0;
+    // Query workers per request in flight. A VLM query renders and encodes its image between two
+    // dependent calls; with one worker per request slot, a slot idles through each render. Two per
+    // slot keep a request waiting whenever one finishes (C = 16 against a 200 ms server, 256
+    // queries: 7.05 s with C + 2 workers, 6.70 s with 2 C; renderers and frames are shared, so the
+    // extra workers cost threads and in-flight traces only).
+    int workers_per_request = 1;
 };
 AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight);
 

@@ -40,7 +40,7 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
   --resume           continue a stopped run in --out (refused when its configuration differs)
   --jobs N           queries in flight (default 1); VLM runs: requests in flight, with a few
                      more queries rendering meanwhile so that N requests stay busy
-  --workers N        query workers (default: --jobs, plus max(2, cores) for VLM runs)
+  --workers N        query workers (default: --jobs; 2 x --jobs for VLM runs)
   --endpoint-limit N at most N requests at once to the VLM endpoint
   --limit N          the first N queries only
   --match id|iou     Nr3D hits by object id (default) or IoU >= 0.5 (ScanRefer always uses IoU)
@@ -95,7 +95,7 @@ struct RunContext {
     GroundingOptions options;
     Nr3dMatch match = Nr3dMatch::ById;
     int jobs = 1;
-    int workers = 0; // 0: --jobs plus the agent's extra workers
+    int workers = 0; // 0: --jobs times the agent's workers per request
     bool resume = false;
     std::vector<std::string> problems;
 };
@@ -134,7 +134,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     spec.queries = ctx.queries;
     spec.options = options;
     spec.nr3d_match = ctx.match;
-    spec.jobs = ctx.workers > 0 ? ctx.workers : ctx.jobs + agent.extra_workers;
+    spec.jobs = ctx.workers > 0 ? ctx.workers : ctx.jobs * agent.workers_per_request;
     spec.make_agent = agent.make;
     spec.make_renderer = [] { return make_renderer(); };
     if (variant) spec.transform = variant->transform;

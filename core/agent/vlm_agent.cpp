@@ -38,8 +38,9 @@ nlohmann::json attempts_json(const std::vector<AttemptRecord>& attempts) {
 
 } // namespace
 
-VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool)
-    : config_(std::move(config)), pool_(std::move(pool)) {
+VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool,
+                   std::shared_ptr<ChatClient> client)
+    : config_(std::move(config)), client_(std::move(client)), pool_(std::move(pool)) {
     const auto prompts = !config_.prompts_dir.empty()
                              ? config_.prompts_dir
                              : (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
@@ -51,7 +52,7 @@ VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool)
         if (!t->has_section("user")) throw Error(t->origin(), "no [user] section");
     if (config_.corrective_turns > 0 && !choose_prompt_->has_section("correction"))
         throw Error(choose_prompt_->origin(), "no [correction] section, but corrective_turns > 0");
-    client_ = std::make_unique<ChatClient>(config_.chat);
+    if (!client_) client_ = std::make_shared<ChatClient>(config_.chat);
     if (!config_.cache_dir.empty() && config_.cache_mode != CacheMode::Off)
         cache_.emplace(config_.cache_dir, config_.cache_mode);
     else if (config_.cache_mode == CacheMode::Replay)

@@ -20,9 +20,9 @@ namespace sg {
 struct VlmAgentConfig {
     ChatConfig chat;
     ImageEncoding image;
-    std::filesystem::path data_dir;  // empty: default_data_dir(); templates in <data_dir>/prompts
+    std::filesystem::path data_dir;    // empty: default_data_dir(); templates in <data_dir>/prompts
     std::filesystem::path prompts_dir; // overrides <data_dir>/prompts when set
-    std::filesystem::path cache_dir; // empty: no cache
+    std::filesystem::path cache_dir;   // empty: no cache
     CacheMode cache_mode = CacheMode::Normal;
     std::filesystem::path transcript_path; // empty: no transcript
     int corrective_turns = 1;              // follow-ups after an unusable id before giving up
@@ -31,8 +31,12 @@ struct VlmAgentConfig {
 class VlmAgent : public Agent {
   public:
     // Loads and checks the templates now, so a broken prompt fails before any request is made.
-    // With a pool, requests wait for its limits (shared by every agent using it).
-    explicit VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool = nullptr);
+    // With a pool, requests wait for its limits (shared by every agent using it). Agents that share a
+    // pool should share a client too (made from config.chat): its connections are then as many as the
+    // requests in flight, not one kept-alive connection per agent, each holding a thread of a
+    // thread-per-connection server (llama.cpp's, cpp-httplib's) while its agent renders.
+    explicit VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool = nullptr,
+                      std::shared_ptr<ChatClient> client = nullptr);
 
     [[nodiscard]] std::string name() const override { return "vlm:" + config_.chat.model; }
     // Request failures (after retries) and replay-cache misses are logged, then rethrown as sg::Error;
@@ -50,7 +54,7 @@ class VlmAgent : public Agent {
     ChatRequest prompt(const PromptTemplate& templ, const std::map<std::string, std::string>& values) const;
 
     VlmAgentConfig config_;
-    std::unique_ptr<ChatClient> client_;
+    std::shared_ptr<ChatClient> client_;
     std::optional<ResponseCache> cache_;
     std::unique_ptr<Transcript> transcript_;
     std::optional<PromptTemplate> parse_prompt_;
