@@ -76,3 +76,19 @@ TEST_CASE("matching is precise: no match is better than a wrong one", "[language
     CHECK(match_labels("desk", {"desk lamp"}).empty()); // a desk lamp is a lamp
     CHECK(best("desk lamp", {"lamp", "desk"}) == "lamp");
 }
+
+TEST_CASE("no label names the phrase: its siblings or a label ending in it, never when one does",
+          "[language][labels]") {
+    // A detector calls every board "whiteboard": "the blackboard" means one of them, not any object.
+    const auto boards = score_labels("the blackboard near the door", {"door", "whiteboard", "chair"});
+    REQUIRE(boards.size() == 1);
+    CHECK(boards[0].label == "whiteboard");
+    CHECK(boards[0].score == Approx(kMinLabelScore));
+    CHECK(match_labels("the can by the desk", {"desk", "trash can"}) ==
+          std::vector<std::string>{"trash can"});
+    // With the named label present the nearest ones stay out.
+    CHECK(match_labels("the blackboard", {"blackboard", "whiteboard"}) ==
+          std::vector<std::string>{"blackboard"});
+    // Nothing near: still nothing (every object is then a candidate).
+    CHECK(match_labels("the spaceship", {"whiteboard", "trash can"}).empty());
+}

@@ -67,6 +67,31 @@ float concept_score(const std::vector<int>& phrase_concepts, const std::vector<i
         }
     return best;
 }
+// When no label names the phrase, the nearest ones instead of every object: a sibling concept
+// ("blackboard" for a scene whose boards are all labelled "whiteboard") or a label whose last word is
+// the phrase ("trash can" for "the can"). A detector's labels are one guess among close classes
+// (Nr3D's predicted table: 171 queries matched no label and 31 of them were right, picking among all
+// objects). Only a fallback: where a label matches, these would compete with it.
+std::vector<LabelScore> fallback_labels(const std::string& head_key, const std::vector<int>& head_concepts,
+                                        const std::vector<std::string>& scene_labels) {
+    const Vocabulary& v = Vocabulary::builtin();
+    std::vector<LabelScore> out;
+    for (const auto& label : scene_labels) {
+        const std::string stemmed = stem_phrase(label);
+        bool sibling = false;
+        for (int l : v.find_with_suffix(stemmed, nullptr))
+            for (int m : head_concepts) {
+                const std::string& pm = v.concept_at(m).parent;
+                sibling = sibling || (!pm.empty() && pm == v.concept_at(l).parent);
+            }
+        const auto sp = stemmed.rfind(' ');
+        const bool last_word = sp != std::string::npos && stemmed.substr(sp + 1) == head_key;
+        if ((sibling || last_word) &&
+            std::none_of(out.begin(), out.end(), [&](const LabelScore& s) { return s.label == label; }))
+            out.push_back({label, kMinLabelScore});
+    }
+    return out;
+}
 } // namespace
 
 std::vector<LabelScore> score_labels(const std::string& phrase,
@@ -108,6 +133,7 @@ std::vector<LabelScore> score_labels(const std::string& phrase,
         }
         if (s >= kMinLabelScore) out.push_back({label, s});
     }
+    if (out.empty()) out = fallback_labels(head_key, head_concepts, scene_labels);
     std::stable_sort(out.begin(), out.end(),
                      [](const LabelScore& a, const LabelScore& b) { return a.score > b.score; });
     return out;

@@ -14,6 +14,8 @@ std::vector<std::string> match_labels(const std::string& phrase,
 //   0.80 the label is a kind of the phrase ("chair" / "office chair")
 //   0.65 the phrase is a kind of the label ("office chair" / "chair")
 //   0.60 one typo away ("chiar")                         0.55 related ("desk" / "table")
+//   0.50 only when nothing above matches: a sibling ("blackboard" / "whiteboard", both boards) or a
+//        label ending in the phrase ("can" / "trash can")
 struct LabelScore {
     std::string label;
     float score = 0.0f;
