@@ -23,6 +23,15 @@ Scene occlusion_scene() {
     return b.build("occlusion", true);
 }
 
+// "The blue chair at the table" in the procedural room: chairs 2-4 around table 1; it answers 3.
+test::ScriptedAgent chair_at_table_agent() {
+    test::ScriptedAgent agent;
+    agent.parse_answer.target = "chairs";
+    agent.parse_answer.anchors = {"table"};
+    agent.choose_answer = 3;
+    return agent;
+}
+
 Camera front_camera() {
     Camera c;
     c.eye = {0, -3.0f, 0.6f};
@@ -117,10 +126,7 @@ TEST_CASE("drawn markers put readable dark-red digits on white boxes", "[prompt]
 TEST_CASE("ground() runs every stage and records them in the trace", "[pipeline]") {
     const Scene s = make_procedural_room();
     auto r = make_renderer();
-    test::ScriptedAgent agent;
-    agent.parse_answer.target = "chairs";
-    agent.parse_answer.anchors = {"table"};
-    agent.choose_answer = 3;
+    test::ScriptedAgent agent = chair_at_table_agent();
     GroundingOptions o;
     o.view_options.width = o.view_options.height = 400;
     const GroundingTrace t = ground(s, {"q1", s.name, "the blue chair at the table"}, agent, o, r.get());
@@ -149,10 +155,7 @@ TEST_CASE("keep_frames off: the trace holds only the prompted image - the same m
           "[pipeline]") {
     const Scene s = make_procedural_room();
     auto r = make_renderer();
-    test::ScriptedAgent agent;
-    agent.parse_answer.target = "chairs";
-    agent.parse_answer.anchors = {"table"};
-    agent.choose_answer = 3;
+    test::ScriptedAgent agent = chair_at_table_agent();
     GroundingOptions o;
     o.view_options.width = o.view_options.height = 300;
     const GroundingTrace kept = ground(s, {"q1", s.name, "the blue chair at the table"}, agent, o, r.get());
