@@ -6,7 +6,6 @@
 #include "util/json_file.h"
 
 #include <algorithm>
-
 #include <cstdlib>
 
 namespace sg::app {

@@ -186,7 +186,7 @@ int cmd_eval(const Argv& argv) {
     const int jobs = args.int_or("jobs", 1);
     if (jobs < 1 || jobs > 256) throw Error("--jobs", "expected 1..256");
     const int workers = args.int_or("workers", 0);
-    if (workers < 0 || workers > 512) throw Error("--workers", "expected 1..512");
+    if (workers < 0 || workers > 512) throw Error("--workers", "expected 1..512 (or 0: the default)");
     const int experiments = int(args.flag("ablation")) + int(args.flag("strategies")) +
                             int(args.flag("robustness")) + int(args.flag("gt-vs-pred"));
     if (experiments > 1) throw Error("eval", "one experiment flag at a time");
