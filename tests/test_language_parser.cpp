@@ -169,3 +169,64 @@ TEST_CASE("parser: a side word that places another object is reversed onto it", 
     CHECK(std::any_of(q.relations.begin(), q.relations.end(),
                       [](const Relation& r) { return r.kind == RelationKind::Left && r.anchors.empty(); }));
 }
+
+TEST_CASE("parser: it is facing the table is the target's relation, not a viewpoint", "[language][parser]") {
+    for (const char* u : {"this is a blue chair . it is facing a table .",
+                          "a black chair that faces the desk", "this is a chair . it 's facing the bed ."}) {
+        INFO(u);
+        const auto q = parse_query(u, kLabels);
+        CHECK(q.viewpoint.empty());
+        CHECK(label_of(q.target.phrase) == "chair");
+        CHECK(std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+            return r.kind == RelationKind::Facing && !r.anchors.empty();
+        }));
+    }
+    // The speaker's viewpoint still opens a sentence.
+    CHECK(label_of(parse_query("facing the bed , the lamp on the left", kLabels).viewpoint.facing) == "bed");
+}
+
+TEST_CASE("parser: closest to a thing no label names asks for an anchor, not the viewer",
+          "[language][parser]") {
+    const auto q = parse_query("i am the chair closest to the mushroom on the wall", kLabels);
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Front; }));
+    const auto you = parse_query("choose the table closest to you", kLabels);
+    CHECK(std::any_of(you.relations.begin(), you.relations.end(),
+                      [](const Relation& r) { return r.kind == RelationKind::Front && r.anchors.empty(); }));
+}
+
+TEST_CASE("parser: a later this-phrase names the target again and does not replace it",
+          "[language][parser]") {
+    const auto q =
+        parse_query("this desk is lying parallel to the bed . a chair is in front of this table .", kLabels);
+    CHECK(label_of(q.target.phrase) == "desk");
+    // Mid-sentence, with no earlier this-phrase, it still names the target.
+    CHECK(label_of(parse_query("there is a shirt thrown on top of this chair", kLabels).target.phrase) ==
+          "chair");
+}
+
+TEST_CASE("parser: with a thing on top puts that thing on the target", "[language][parser]") {
+    const auto q = parse_query("this is a white cabinet . it has a lamp on top .", kLabels);
+    CHECK(label_of(q.target.phrase) == "cabinet");
+    CHECK(std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+        return r.kind == RelationKind::On && r.reversed && r.anchors.size() == 1 &&
+               label_of(r.anchors[0]) == "lamp";
+    }));
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Highest; }));
+}
+
+TEST_CASE("parser: at the end of the table is near one end of it", "[language][parser]") {
+    const auto at_end = [](const std::string& u) {
+        const auto q = parse_query(u, kLabels);
+        return std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+            return r.kind == RelationKind::Near && r.at_end && r.anchors.size() == 1 &&
+                   label_of(r.anchors[0]) == "table";
+        });
+    };
+    CHECK(at_end("this is a chair . it is at the end of the table ."));
+    CHECK(at_end("the chair at the head of the table"));
+    CHECK_FALSE(at_end("the chair next to the table"));
+    const auto q = parse_query("the chair at the end of the table", kLabels);
+    CHECK(QueryStructure::from_json(q.to_json()).to_json() == q.to_json());
+}

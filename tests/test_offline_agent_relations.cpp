@@ -60,6 +60,18 @@ TEST_CASE("distance relations measure the gap between boxes", "[agent][relations
     CHECK(ask(s, "the chair that is not next to the door, closest to the corner") == 4);
 }
 
+TEST_CASE("at the end of the table is off a short side, not along a long one", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "table", {0.0f, 0.0f, 0.4f}, {2.4f, 0.9f, 0.8f}));
+    // Chair 2 sits beside the table's long side, nearer its centre than chair 3 at its end.
+    s.objects.push_back(box_object(2, "chair", {0.6f, 0.75f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(3, "chair", {1.5f, 0.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(4, "chair", {-1.0f, -2.5f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    CHECK(ask(s, "this is a chair . it is at the end of the table .") == 3);
+    CHECK(ask(s, "the chair at the head of the table") == 3);
+    CHECK(ask(s, "the chair on the long side of the table") != 4);
+}
+
 TEST_CASE("between, on, under and above", "[agent][relations]") {
     Scene s = test::room_scene();
     s.objects.push_back(box_object(1, "table", {-2.0f, 0.0f, 0.4f}, {1.0f, 1.0f, 0.8f}));

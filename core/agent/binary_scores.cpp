@@ -79,6 +79,19 @@ float opposite_fit(const Box& c, const Box& a, const Box& room) {
     return sigmoid((std::sqrt(len2) - 1.0f) / 0.3f) * std::exp(-off / scale);
 }
 
+// "at the end of the table": off one of the anchor's short sides and within its width. A round or
+// square anchor has no ends, so any side will do.
+float end_fit(const Box& c, const Box& a) {
+    const bool x_long = a.size.x >= a.size.y;
+    const float len = std::max(x_long ? a.size.x : a.size.y, 1e-3f);
+    const float width = std::max(x_long ? a.size.y : a.size.x, 1e-3f);
+    if (len < 1.25f * width) return 1.0f;
+    const glm::vec3 d = c.center - a.center;
+    const float along = std::abs(x_long ? d.x : d.y) / (0.5f * len);
+    const float across = std::abs(x_long ? d.y : d.x) / (0.5f * width);
+    return sigmoid((along - 0.8f) / 0.1f) * std::exp(-std::max(0.0f, across - 1.0f) / 0.5f);
+}
+
 // Distance from the candidate to the segment joining two anchors, in the floor plane.
 float between_fit(const Box& c, const Box& a, const Box& b) {
     const glm::vec2 p(c.center.x, c.center.y), pa(a.center.x, a.center.y), pb(b.center.x, b.center.y);
@@ -151,6 +164,22 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
                 if (a != c) {
                     any = true;
                     best = std::max(best, opposite_fit(c->box, a->box, in.room));
+                }
+            out.push_back(best);
+        }
+        if (!any) return {};
+        return normalise_max(out);
+    }
+    if (r.kind == K::Near && r.at_end) {
+        std::vector<float> out;
+        bool any = false;
+        for (const Object* c : in.candidates) {
+            float best = 0.0f;
+            for (const Object* a : in.anchors)
+                if (a != c) {
+                    any = true;
+                    const float near = std::exp(-gap(c->box, a->box) / in.params.near_tau);
+                    best = std::max(best, near * end_fit(c->box, a->box));
                 }
             out.push_back(best);
         }

@@ -68,6 +68,7 @@ nlohmann::json QueryStructure::to_json() const {
                        {"excludes_one", r.excludes_one},
                        {"count", r.count},
                        {"within_m", r.within_m},
+                       {"at_end", r.at_end},
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
@@ -114,6 +115,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.excludes_one = r.value("excludes_one", false);
             rel.count = r.value("count", -1);
             rel.within_m = r.value("within_m", 0.0f);
+            rel.at_end = r.value("at_end", false);
             rel.reversed = r.value("reversed", false);
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);

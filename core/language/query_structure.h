@@ -57,6 +57,9 @@ struct Relation {
     static constexpr int kMost = 1000, kFewest = 1001;
     // Near as a region: every candidate within this many metres fits fully ("in the bathroom").
     float within_m = 0.0f;
+    // Near one end of the anchor: "at the end of the table", "at the foot of the bed". (Telling the
+    // head from the foot by which end is nearer a wall lost more than it won on the dev split.)
+    bool at_end = false;
 };
 
 struct TargetPhrase {

@@ -128,6 +128,11 @@ void RelationBinder::add(K kind, std::vector<std::string> anchors, const Trigger
 
 void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float strength) {
     K k = kind;
+    // "closest to the mushroom", a thing no label knows: an anchor was meant, not the viewer.
+    const std::string& last = st_.word(t.end - 1);
+    const std::string& next = st_.word(t.end);
+    const bool viewer = next == "you" || next == "me" || next == "us" || next == "viewer";
+    if ((kind == K::Closest || kind == K::Farthest) && (last == "to" || last == "from") && !viewer) return;
     if (kind == K::Closest) k = K::Front; // "the closest one": to the viewer
     if (kind == K::Farthest) k = K::Behind;
     if (kind == K::Near || kind == K::On || kind == K::Above || kind == K::Under || kind == K::Inside ||
@@ -156,7 +161,7 @@ int RelationBinder::described_neighbour(const Trigger& t) const {
         const auto& m = st_.mentions[k];
         if (m.end != t.begin || !other(int(k))) continue;
         for (size_t i = m.begin, n = 0; i > 0 && n < 3; ++n)
-            if (st_.word(--i) == "with") return int(k);
+            if (const std::string& w = st_.word(--i); w == "with" || w == "has" || w == "have") return int(k);
     }
     return -1;
 }
@@ -196,6 +201,10 @@ void RelationBinder::bind(const Trigger& t) {
                 a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
                 return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
         }
+        // "a dresser with a television on top": the television is on the dresser.
+        if (t.kind == K::Highest && join_text(st_.tokens, t.begin, t.end) == "on top")
+            if (const int a = described_neighbour(t); a >= 0)
+                return add(K::On, {phrase_of(a)}, t, negated, true, 0, t.strength);
         if (is_view_kind(t.kind))
             if (const int a = described_neighbour(t); a >= 0)
                 return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
@@ -240,12 +249,22 @@ void RelationBinder::bind(const Trigger& t) {
             if (phrase_of(b) != anchors[0]) anchors.push_back(phrase_of(b));
     }
     add(t.kind, anchors, t, negated, false, ordinal_before(t.begin), t.strength);
+    // "at the head of the table": the words between the relation and its anchor name an end.
+    out_.back().at_end = t.kind == K::Near && names_an_end(t.end, m.begin);
     if (auto it = selectors_.find(a); it != selectors_.end() && anchors.size() == 1)
         out_.back().anchor_selectors = it->second;
     // Only possession counts ("with two monitors", "has no chairs"); "between the two beds" and
     // "closest to the two doors" just describe the anchors.
     if (!same_as_target(a) && t.kind == K::Near && t.strength < 0.5f)
         out_.back().count = count_before(st_.mentions[size_t(a)].begin, t.end);
+}
+
+bool RelationBinder::names_an_end(size_t begin, size_t end) const {
+    for (size_t i = begin; i < end && i < st_.tokens.size(); ++i) {
+        const std::string& w = st_.word(i);
+        if (w == "end" || w == "ends" || w == "head" || w == "foot") return true;
+    }
+    return false;
 }
 
 // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.

@@ -102,8 +102,11 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
         const int a = anchor_after(st_, m.end + 1, 5);
         // "on the side of the table" is beside it, not on it.
         const bool beside = name == "side" && (t.kind == K::On || t.kind == K::Inside);
-        if (a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
-            return add(beside ? K::Near : t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
+        if (a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a)) {
+            add(beside ? K::Near : t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
+            out_.back().at_end = out_.back().kind == K::Near && names_an_end(m.begin, m.end);
+            return;
+        }
     }
     if (is_view_kind(t.kind) || t.kind == K::Closest || t.kind == K::Farthest)
         bind_unary(t.kind, t, negated, t.strength);

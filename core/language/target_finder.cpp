@@ -29,13 +29,14 @@ bool is_introduced_anchor(const ParseState& st, int m) {
 int demonstrative_mention(const ParseState& st) {
     for (size_t i = 0; i + 1 < st.tokens.size(); ++i) {
         const std::string& w = st.word(i);
-        if ((w != "this" && w != "these") || st.in_viewpoint[i] || i == 0 ||
-            st.tokens[i - 1].is_punctuation())
-            continue; // sentence-initial "this chair is ..." is the plain first mention anyway
+        if ((w != "this" && w != "these") || st.in_viewpoint[i]) continue;
+        // Sentence-initial "this desk is ..." is the plain first mention; a later "in front of this
+        // table" then names the same object again, by another word.
+        const bool opens = i == 0 || st.tokens[i - 1].is_punctuation();
         for (size_t j = i + 1; j < st.tokens.size() && j < i + 4; ++j) {
             const int m = st.mention_at(j);
             if (m >= 0) {
-                if (st.is_object(st.mentions[size_t(m)]) && !st.is_viewpoint(m)) return m;
+                if (st.is_object(st.mentions[size_t(m)]) && !st.is_viewpoint(m)) return opens ? -1 : m;
                 break;
             }
             if (st.tokens[j].is_punctuation() || st.trigger_at(j) >= 0 || st.word(j) == "is") break;

@@ -98,6 +98,15 @@ bool starts_sentence(const ParseState& st, size_t i) {
     return i == 0 || st.tokens[i - 1].is_punctuation() || !st.same_sentence(i - 1, i);
 }
 
+// "it is facing the table", "that faces the door": the described object faces something; no viewer.
+bool describes_the_target(const ParseState& st, size_t i) {
+    static const std::set<std::string> kSubjects = {"it", "they", "that", "this", "which", "who", "its"};
+    static const std::set<std::string> kCopulas = {"is", "are", "'s", "s"};
+    const std::string& prev = st.word(i - 1);
+    if (kSubjects.count(prev) && prev != "this") return true;
+    return i > 1 && kCopulas.count(prev) && kSubjects.count(st.word(i - 2));
+}
+
 // A cue opens a viewpoint clause when it starts a sentence or follows "when", "if you are", ...;
 // "the chair facing the window" is a relation of the chair instead.
 bool opens_clause(const ParseState& st, size_t i) {
@@ -105,6 +114,7 @@ bool opens_clause(const ParseState& st, size_t i) {
                                                    "and",   "then",  "standing", "stand", "sitting", "we",
                                                    "i",     "am",    "now",      "again", "first",   "before",
                                                    "after", "youre", "once",     "from",  "just",    "be"};
+    if (i > 0 && describes_the_target(st, i)) return false;
     if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1)) || st.in_viewpoint[i - 1]) return true;
     for (const auto& m : st.mentions)
         if (m.end <= i && st.same_sentence(m.begin, i) && st.is_object(m)) return false;
