@@ -72,6 +72,29 @@ TEST_CASE("at the end of the table is off a short side, not along a long one", "
     CHECK(ask(s, "the chair on the long side of the table") != 4);
 }
 
+TEST_CASE("duplicate detections are one candidate when asked to be", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "chair", {-1.0f, 1.0f, 0.45f}, {0.3f, 0.3f, 0.5f})); // a fragment of 2
+    s.objects.push_back(box_object(2, "chair", {-1.0f, 1.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(3, "chair", {1.0f, 1.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    const auto choose = [&](const ScoringParams& p) {
+        OfflineAgent agent(p);
+        const auto t = sg::test::ground_no_render(s, QueryText{"q", s.name, "the chair"}, agent);
+        return t.predicted_id;
+    };
+    // Kept apart (the fragment overlaps by IoU 0.2 only), the first-listed box wins the tie.
+    CHECK(choose(ScoringParams{}) == 1);
+    ScoringParams p;
+    p.duplicate_contained = 0.6f;
+    CHECK(choose(p) == 2);
+    // Two boxes of one chair by the default IoU rule: the larger stands for both.
+    s.objects[0].box.size = {0.48f, 0.48f, 0.88f};
+    CHECK(choose(ScoringParams{}) == 2);
+    p = ScoringParams{};
+    p.duplicate_iou = 0.0f;
+    CHECK(choose(p) == 1);
+}
+
 TEST_CASE("between, on, under and above", "[agent][relations]") {
     Scene s = test::room_scene();
     s.objects.push_back(box_object(1, "table", {-2.0f, 0.0f, 0.4f}, {1.0f, 1.0f, 0.8f}));

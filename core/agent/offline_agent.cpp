@@ -2,6 +2,7 @@
 
 #include "agent/attributes.h"
 #include "agent/candidate_ranking.h"
+#include "agent/duplicate_detections.h"
 #include "agent/evidence.h"
 #include "agent/fragment_prior.h"
 #include "agent/object_lookup.h"
@@ -117,6 +118,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     if (candidates.empty())
         for (const auto& o : ctx.scene.objects)
             candidates.push_back(&o);
+    candidates = without_duplicate_detections(candidates, params_.duplicate_iou, params_.duplicate_contained);
 
     Exchange e;
     e.stage = "choose";

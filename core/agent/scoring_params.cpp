@@ -33,7 +33,9 @@ std::vector<std::pair<const char*, float ScoringParams::*>> scalar_fields() {
             {"pick_pool_margin", &ScoringParams::pick_pool_margin},
             {"pool_label_share", &ScoringParams::pool_label_share},
             {"fragment_weight", &ScoringParams::fragment_weight},
-            {"fragment_ratio", &ScoringParams::fragment_ratio}};
+            {"fragment_ratio", &ScoringParams::fragment_ratio},
+            {"duplicate_iou", &ScoringParams::duplicate_iou},
+            {"duplicate_contained", &ScoringParams::duplicate_contained}};
 }
 } // namespace
 

@@ -36,6 +36,10 @@ struct ScoringParams {
     // Detector fragments: per factor e a box is smaller than fragment_ratio x its label's median volume.
     float fragment_weight = 0.3f;
     float fragment_ratio = 0.2f;
+    // Duplicate detections: the smaller of two same-label boxes overlapping this much (IoU, or the
+    // share of the smaller inside the larger) is left out. 0 keeps both.
+    float duplicate_iou = 0.4f;
+    float duplicate_contained = 0.0f;
 
     ScoringParams();
     [[nodiscard]] float weight(RelationKind kind) const;
