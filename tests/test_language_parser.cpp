@@ -230,3 +230,18 @@ TEST_CASE("parser: at the end of the table is near one end of it", "[language][p
     const auto q = parse_query("the chair at the end of the table", kLabels);
     CHECK(QueryStructure::from_json(q.to_json()).to_json() == q.to_json());
 }
+
+TEST_CASE("parser: between two others is between objects of the target's kind", "[language][parser]") {
+    for (const char* u : {"the chair is between two others", "the door between the other two"}) {
+        INFO(u);
+        const auto q = parse_query(u, kLabels);
+        const std::string kind = label_of(q.target.phrase);
+        CHECK(std::any_of(q.relations.begin(), q.relations.end(), [&](const Relation& r) {
+            return r.kind == RelationKind::Between && r.anchors.size() == 1 && label_of(r.anchors[0]) == kind;
+        }));
+    }
+    // Other things are not others of its kind.
+    const auto q = parse_query("a white monitor on the floor between many other things", kLabels);
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Between; }));
+}

@@ -235,6 +235,9 @@ void RelationBinder::bind(const Trigger& t) {
         a = (w == "to" || w == "from") ? anchor_after(st_, st_.mentions[size_t(a)].end + 1) : -1;
         if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
     }
+    // "between two others", "between the other two": the target's own kind on either side.
+    if (a < 0 && t.kind == K::Between && target_ && names_others(t.end))
+        return add(K::Between, {target_->text}, t, negated, false, 0, t.strength);
     if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
     const Mention& m = st_.mentions[size_t(a)];
     if (m.structural) return bind_structural(t, m, negated);
@@ -257,6 +260,16 @@ void RelationBinder::bind(const Trigger& t) {
     // "closest to the two doors" just describe the anchors.
     if (!same_as_target(a) && t.kind == K::Near && t.strength < 0.5f)
         out_.back().count = count_before(st_.mentions[size_t(a)].begin, t.end);
+}
+
+bool RelationBinder::names_others(size_t begin) const {
+    for (size_t i = begin; i < begin + 4 && i < st_.tokens.size(); ++i) {
+        if (st_.tokens[i].is_punctuation()) return false;
+        const std::string& w = st_.word(i);
+        const std::string& next = st_.word(i + 1);
+        if (w == "others" || (w == "other" && (next == "two" || next == "ones"))) return true;
+    }
+    return false;
 }
 
 bool RelationBinder::names_an_end(size_t begin, size_t end) const {

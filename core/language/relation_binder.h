@@ -71,6 +71,7 @@ class RelationBinder {
     void bind(const Trigger& t);
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
     [[nodiscard]] bool names_an_end(size_t begin, size_t end) const;
+    [[nodiscard]] bool names_others(size_t begin) const;
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
     void bind_ordinal_from_anchor();
