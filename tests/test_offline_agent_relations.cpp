@@ -88,7 +88,8 @@ TEST_CASE("duplicate detections are one candidate when asked to be", "[agent][re
     p.duplicate_contained = 0.6f;
     CHECK(choose(p) == 2);
     // Two boxes of one chair by the default IoU rule: the larger stands for both.
-    s.objects[0].box.size = {0.48f, 0.48f, 0.88f};
+    for (auto& o : s.objects)
+        if (o.id == 1) o.box.size = {0.48f, 0.48f, 0.88f};
     CHECK(choose(ScoringParams{}) == 2);
     p = ScoringParams{};
     p.duplicate_iou = 0.0f;
