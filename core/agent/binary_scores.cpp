@@ -149,43 +149,37 @@ std::vector<float> score_count(const Relation& r, const RelationInput& in) {
     }
     return out;
 }
+
+// Each candidate's fit with its best anchor (never itself), scaled to a best of 1; empty when no
+// candidate has an anchor but itself.
+template <class Fit> std::vector<float> best_anchor_fit(const RelationInput& in, Fit fit) {
+    std::vector<float> out;
+    bool any = false;
+    for (const Object* c : in.candidates) {
+        float best = 0.0f;
+        for (const Object* a : in.anchors)
+            if (a != c) {
+                any = true;
+                best = std::max(best, fit(c->box, a->box));
+            }
+        out.push_back(best);
+    }
+    if (!any) return {};
+    return normalise_max(out);
+}
+
 } // namespace
 
 std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     const float inf = std::numeric_limits<float>::max();
     if (r.kind == K::Between) return score_between(r, in);
     if (r.count >= 0) return score_count(r, in);
-    if (r.kind == K::Opposite && r.ordinal == 0) {
-        std::vector<float> out;
-        bool any = false;
-        for (const Object* c : in.candidates) {
-            float best = 0.0f;
-            for (const Object* a : in.anchors)
-                if (a != c) {
-                    any = true;
-                    best = std::max(best, opposite_fit(c->box, a->box, in.room));
-                }
-            out.push_back(best);
-        }
-        if (!any) return {};
-        return normalise_max(out);
-    }
-    if (r.kind == K::Near && r.at_end) {
-        std::vector<float> out;
-        bool any = false;
-        for (const Object* c : in.candidates) {
-            float best = 0.0f;
-            for (const Object* a : in.anchors)
-                if (a != c) {
-                    any = true;
-                    const float near = std::exp(-gap(c->box, a->box) / in.params.near_tau);
-                    best = std::max(best, near * end_fit(c->box, a->box));
-                }
-            out.push_back(best);
-        }
-        if (!any) return {};
-        return normalise_max(out);
-    }
+    if (r.kind == K::Opposite && r.ordinal == 0)
+        return best_anchor_fit(in, [&](const Box& c, const Box& a) { return opposite_fit(c, a, in.room); });
+    if (r.kind == K::Near && r.at_end)
+        return best_anchor_fit(in, [&](const Box& c, const Box& a) {
+            return std::exp(-gap(c, a) / in.params.near_tau) * end_fit(c, a);
+        });
     const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
                              r.kind == K::Farthest || r.kind == K::Opposite;
     std::vector<float> values;
