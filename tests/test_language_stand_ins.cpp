@@ -29,3 +29,28 @@ TEST_CASE("a reference the scene lacks is found through its stand-in", "[agent][
         sg::test::ground_no_render(s, QueryText{"q", s.name, "the lamp next to the window"}, agent);
     CHECK(t.predicted_id == 2);
 }
+
+TEST_CASE("a stand-in matches by its own name: a closet door is not any door", "[language][stand_ins]") {
+    const auto door = labels_or_stand_in("closet", {"door", "closet wall"}, kMinLabelScore);
+    REQUIRE(door.size() == 1);
+    CHECK(door.front().label == "closet wall");
+    CHECK(labels_or_stand_in("closet", {"door", "bed"}, kMinLabelScore).empty());
+    // A label the phrase names comes first, at its own score.
+    const auto bed = labels_or_stand_in("bed", {"bed", "pillow"}, kMinLabelScore);
+    REQUIRE(!bed.empty());
+    CHECK(bed.front().score == 1.0f);
+}
+
+TEST_CASE("a target the scene lacks is looked for under its stand-in", "[agent][stand_ins]") {
+    Scene s = test::room_scene();
+    // A detector called the blinds "window"; the one by the door is meant.
+    s.objects.push_back(box_object(1, "window", {-2.9f, 0.0f, 1.5f}, {0.1f, 1.2f, 1.2f}));
+    s.objects.push_back(box_object(2, "window", {2.9f, -2.0f, 1.5f}, {0.1f, 1.2f, 1.2f}));
+    s.objects.push_back(box_object(3, "door", {2.5f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(4, "chair", {0.0f, 0.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    OfflineAgent agent;
+    const auto t = sg::test::ground_no_render(
+        s, QueryText{"q", s.name, "these blinds are brown . they are close to the door ."}, agent);
+    CHECK(t.candidate_ids == std::vector<int>{1, 2});
+    CHECK(t.predicted_id == 2);
+}

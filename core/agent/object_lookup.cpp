@@ -7,10 +7,6 @@
 
 namespace sg {
 
-namespace {
-constexpr float kStandInScore = 0.85f; // the stand-in's own name or a synonym, not a kind of it
-}
-
 std::vector<std::string> distinct_labels(const Scene& scene) {
     std::vector<std::string> out;
     for (const auto& o : scene.objects)
@@ -33,15 +29,8 @@ glm::vec3 mean_centre(const std::vector<const Object*>& objects) {
 
 std::vector<const Object*> objects_named(const Scene& scene, const std::vector<std::string>& labels,
                                          const std::string& phrase, float margin) {
-    auto scored = score_labels(phrase, labels);
-    // Nothing here is called that: the first stand-in the scene has ("the window" -> its curtain),
-    // by its own name only: "closet door" must not become every door.
-    if (scored.empty())
-        for (const auto& alt : stand_ins(phrase)) {
-            scored = score_labels(alt, labels);
-            std::erase_if(scored, [](const LabelScore& s) { return s.score < kStandInScore; });
-            if (!scored.empty()) break;
-        }
+    // Nothing here is called that: the first stand-in the scene has ("the window" -> its curtain).
+    const auto scored = labels_or_stand_in(phrase, labels, kMinLabelScore);
     std::vector<const Object*> out;
     if (scored.empty()) return out;
     const float cut = scored.front().score - margin;

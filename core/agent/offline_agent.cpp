@@ -9,6 +9,7 @@
 #include "agent/viewer.h"
 #include "language/label_match.h"
 #include "language/query_parser.h"
+#include "language/stand_ins.h"
 #include "view/strategy.h"
 
 #include <algorithm>
@@ -130,7 +131,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     }
 
     std::vector<float> label_scores(candidates.size(), 0.0f);
-    const auto scored = score_labels(s.target.phrase, labels);
+    const auto scored = labels_or_stand_in(s.target.phrase, labels, kMinLabelScore);
     for (size_t i = 0; i < candidates.size(); ++i)
         for (const auto& l : scored)
             if (l.label == candidates[i]->label) label_scores[i] = l.score;

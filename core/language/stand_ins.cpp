@@ -2,6 +2,7 @@
 
 #include "language/label_match.h"
 
+#include <algorithm>
 #include <map>
 
 namespace sg {
@@ -18,6 +19,9 @@ const std::map<std::string, std::vector<std::string>>& table() {
         {"sink", {"bathroom vanity", "faucet", "counter"}},
         {"door", {"doorframe"}},
         {"stove", {"oven", "range hood"}},
+        {"blinds", {"window", "curtain"}},
+        {"bucket", {"trash can", "bin", "basket"}},
+        {"poster", {"picture", "bulletin board"}},
     };
     return t;
 }
@@ -34,6 +38,26 @@ std::vector<std::string> stand_ins(const std::string& phrase) {
     const auto scored = score_labels(phrase, keys);
     if (scored.empty() || scored.front().score < 0.85f) return {};
     return table().at(scored.front().label);
+}
+
+} // namespace sg
+
+namespace sg {
+
+std::vector<LabelScore> labels_or_stand_in(const std::string& phrase, const std::vector<std::string>& labels,
+                                           float stand_in_score) {
+    constexpr float kOwnName = 0.85f; // the stand-in's own name or a synonym, not a kind of it
+    auto scored = score_labels(phrase, labels);
+    if (!scored.empty()) return scored;
+    for (const auto& alt : stand_ins(phrase)) {
+        scored = score_labels(alt, labels);
+        std::erase_if(scored, [&](const LabelScore& s) { return s.score < kOwnName; });
+        if (scored.empty()) continue;
+        for (auto& s : scored)
+            s.score = stand_in_score;
+        return scored;
+    }
+    return {};
 }
 
 } // namespace sg

@@ -1,6 +1,7 @@
 #include "pipeline/pipeline.h"
 
 #include "language/label_match.h"
+#include "language/stand_ins.h"
 #include "prompt/spatial_text.h"
 #include "prompt/visibility.h"
 #include "render/frame_buffers.h"
@@ -49,7 +50,9 @@ void parse_and_match(const Scene& scene, const QueryText& query, Agent& agent, G
     t.times.parse_ms = ms_since(t0);
 
     t0 = Clock::now();
-    t.target_labels = match_labels(t.parse.target, labels);
+    t.target_labels.clear();
+    for (const auto& l : labels_or_stand_in(t.parse.target, labels, kMinLabelScore))
+        t.target_labels.push_back(l.label);
     t.candidate_ids = ids_with_labels(scene, t.target_labels);
     if (t.candidate_ids.empty()) // no target match: every object is a candidate
         for (const auto& o : scene.objects)
