@@ -232,7 +232,8 @@ TEST_CASE("parser: at the end of the table is near one end of it", "[language][p
 }
 
 TEST_CASE("parser: between two others is between objects of the target's kind", "[language][parser]") {
-    for (const char* u : {"the chair is between two others", "the door between the other two"}) {
+    for (const char* u : {"the chair is between two others", "the door between the other two",
+                          "it is the chair in the middle of two others"}) {
         INFO(u);
         const auto q = parse_query(u, kLabels);
         const std::string kind = label_of(q.target.phrase);

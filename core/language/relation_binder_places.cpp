@@ -113,6 +113,9 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
 }
 
 void RelationBinder::bind_middle(const Trigger& t, bool negated) {
+    // "in the middle of two others": between objects of its own kind.
+    if (t.kind == K::Middle && st_.word(t.end) == "of" && target_ && names_others(t.end + 1))
+        return add(K::Between, {target_->text}, t, negated, false, 0, t.strength);
     if (st_.word(t.end) == "of") {
         const int a = anchor_after(st_, t.end + 1, 5);
         if (a >= 0) {
