@@ -69,9 +69,9 @@ class RelationBinder {
     [[nodiscard]] int object_after_pronoun(const Trigger& t) const;
     [[nodiscard]] int described_neighbour(const Trigger& t) const; // "to the right is a chair"
     void bind(const Trigger& t);
+    [[nodiscard]] bool names_an_end(size_t begin, size_t end) const; // "the end / head / foot of"
+    [[nodiscard]] bool names_others(size_t begin) const;             // "two others", "the other two"
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
-    [[nodiscard]] bool names_an_end(size_t begin, size_t end) const;
-    [[nodiscard]] bool names_others(size_t begin) const;
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
     void bind_ordinal_from_anchor();

@@ -40,10 +40,6 @@ std::vector<std::string> stand_ins(const std::string& phrase) {
     return table().at(scored.front().label);
 }
 
-} // namespace sg
-
-namespace sg {
-
 std::vector<LabelScore> labels_or_stand_in(const std::string& phrase, const std::vector<std::string>& labels,
                                            float stand_in_score) {
     constexpr float kOwnName = 0.85f; // the stand-in's own name or a synonym, not a kind of it

@@ -100,11 +100,12 @@ bool starts_sentence(const ParseState& st, size_t i) {
 
 // "it is facing the table", "that faces the door": the described object faces something; no viewer.
 bool describes_the_target(const ParseState& st, size_t i) {
-    static const std::set<std::string> kSubjects = {"it", "they", "that", "this", "which", "who", "its"};
+    static const std::set<std::string> kSubjects = {"it", "its", "they", "that", "which", "who"};
     static const std::set<std::string> kCopulas = {"is", "are", "'s", "s"};
     const std::string& prev = st.word(i - 1);
-    if (kSubjects.count(prev) && prev != "this") return true;
-    return i > 1 && kCopulas.count(prev) && kSubjects.count(st.word(i - 2));
+    if (kSubjects.count(prev)) return true; // "that faces", "its facing"
+    const std::string& subject = i > 1 ? st.word(i - 2) : std::string();
+    return kCopulas.count(prev) && (kSubjects.count(subject) || subject == "this"); // "this is facing"
 }
 
 // A cue opens a viewpoint clause when it starts a sentence or follows "when", "if you are", ...;
