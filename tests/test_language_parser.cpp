@@ -246,3 +246,37 @@ TEST_CASE("parser: between two others is between objects of the target's kind", 
     CHECK(std::none_of(q.relations.begin(), q.relations.end(),
                        [](const Relation& r) { return r.kind == RelationKind::Between; }));
 }
+
+TEST_CASE("parser: colours joined by and stay with their object", "[language][parser]") {
+    CHECK(has_relation(parse_query("the chair next to a blue and black box", kLabels), RelationKind::Near,
+                       "box"));
+    // A real clause break still stops the anchor search.
+    CHECK_FALSE(has_relation(parse_query("the chair next to it and the box is blue", kLabels),
+                             RelationKind::Near, "box"));
+}
+
+TEST_CASE("parser: the corner of a table is at the table, not a room corner", "[language][parser]") {
+    const auto q = parse_query("this is a monitor on the corner of the desk", kLabels);
+    CHECK(std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+        return r.kind == RelationKind::Near && r.at_corner && r.anchors.size() == 1 &&
+               label_of(r.anchors[0]) == "desk";
+    }));
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Corner; }));
+    CHECK(QueryStructure::from_json(q.to_json()).to_json() == q.to_json());
+    // The room's corner is still one.
+    CHECK(has_relation(parse_query("the chair in the corner of the room", kLabels), RelationKind::Corner));
+}
+
+TEST_CASE("parser: the upper left corner is the far one, not the highest", "[language][parser]") {
+    const auto q = parse_query("facing the door the box in the upper left corner", kLabels);
+    const auto corner = std::find_if(q.relations.begin(), q.relations.end(),
+                                     [](const Relation& r) { return r.kind == RelationKind::Corner; });
+    REQUIRE(corner != q.relations.end());
+    CHECK(std::count(corner->anchor_selectors.begin(), corner->anchor_selectors.end(),
+                     RelationKind::Behind) == 1);
+    CHECK(std::count(corner->anchor_selectors.begin(), corner->anchor_selectors.end(), RelationKind::Left) ==
+          1);
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Highest; }));
+}

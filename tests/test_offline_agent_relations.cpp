@@ -139,3 +139,25 @@ TEST_CASE("across from the door is over the room from it, not the farthest corne
     CHECK(ask(s, "the window across from the door") == 2);
     CHECK(ask(s, "the window opposite the door") == 2);
 }
+
+TEST_CASE("at the corner of the table is by a corner of its top, not in a room corner",
+          "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "table", {0.0f, 0.0f, 0.4f}, {2.4f, 1.0f, 0.8f}));
+    s.objects.push_back(box_object(2, "chair", {0.0f, 0.8f, 0.45f}, {0.5f, 0.5f, 0.9f}));   // mid long side
+    s.objects.push_back(box_object(3, "chair", {1.35f, 0.65f, 0.45f}, {0.5f, 0.5f, 0.9f})); // at a corner
+    s.objects.push_back(box_object(4, "chair", {-2.6f, -2.6f, 0.45f}, {0.5f, 0.5f, 0.9f})); // room corner
+    CHECK(ask(s, "this is a black chair . it is at the corner of the table .") == 3);
+    CHECK(ask(s, "the chair in the corner of the room") == 4);
+}
+
+TEST_CASE("a corner named by one side is either corner on that side", "[agent][relations]") {
+    // Facing the bed (+y) from the room centre, both corners at x > 0 are on the right.
+    Scene s = bedroom();
+    // The far right corner: the near one is as far right, and used to be the only one tried.
+    s.objects.push_back(box_object(5, "box", {2.6f, 2.6f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    s.objects.push_back(box_object(6, "box", {2.6f, -0.5f, 0.2f}, {0.4f, 0.4f, 0.4f})); // mid right wall
+    s.objects.push_back(box_object(7, "box", {-2.7f, 1.5f, 0.2f}, {0.4f, 0.4f, 0.4f})); // left wall
+    CHECK(ask(s, "facing the bed the box in the right corner") == 5);
+    CHECK(ask(s, "facing the bed the box in the far left corner") == 7);
+}

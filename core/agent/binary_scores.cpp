@@ -92,6 +92,14 @@ float end_fit(const Box& c, const Box& a) {
     return sigmoid((along - 0.8f) / 0.1f) * std::exp(-std::max(0.0f, across - 1.0f) / 0.5f);
 }
 
+// "at the corner of the table": how close the candidate's centre is to a corner of the anchor's
+// footprint, in the floor plane.
+float corner_fit(const Box& c, const Box& a) {
+    const float dx = std::abs(std::abs(c.center.x - a.center.x) - 0.5f * a.size.x);
+    const float dy = std::abs(std::abs(c.center.y - a.center.y) - 0.5f * a.size.y);
+    return std::exp(-std::sqrt(dx * dx + dy * dy) / 0.5f);
+}
+
 // Distance from the candidate to the segment joining two anchors, in the floor plane.
 float between_fit(const Box& c, const Box& a, const Box& b) {
     const glm::vec2 p(c.center.x, c.center.y), pa(a.center.x, a.center.y), pb(b.center.x, b.center.y);
@@ -179,6 +187,10 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     if (r.kind == K::Near && r.at_end)
         return best_anchor_fit(in, [&](const Box& c, const Box& a) {
             return std::exp(-gap(c, a) / in.params.near_tau) * end_fit(c, a);
+        });
+    if (r.kind == K::Near && r.at_corner)
+        return best_anchor_fit(in, [&](const Box& c, const Box& a) {
+            return std::exp(-gap(c, a) / in.params.near_tau) * corner_fit(c, a);
         });
     const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
                              r.kind == K::Farthest || r.kind == K::Opposite;

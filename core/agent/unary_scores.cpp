@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace sg::relation_detail {
 
@@ -25,26 +27,30 @@ float corner_distance(const Box& b, const Box& room) {
 }
 
 // "the back left corner": of the room's four corners, the one furthest that way for the viewer.
-glm::vec3 named_corner(const std::vector<RelationKind>& sides, const Box& room, const ViewerFrame& v) {
+// "the right corner" names a side only: either corner on that side.
+std::vector<glm::vec3> named_corners(const std::vector<RelationKind>& sides, const Box& room,
+                                     const ViewerFrame& v) {
     const glm::vec3 lo = room.min(), hi = room.max();
-    const glm::vec3 corners[4] = {
-        {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}};
-    glm::vec3 best = corners[0];
-    float best_score = -1e9f;
-    for (const auto& c : corners) {
+    std::vector<std::pair<float, glm::vec3>> scored;
+    bool lateral = false, depth = false;
+    for (const glm::vec3 c : {glm::vec3{lo.x, lo.y, lo.z}, glm::vec3{hi.x, lo.y, lo.z},
+                              glm::vec3{hi.x, hi.y, lo.z}, glm::vec3{lo.x, hi.y, lo.z}}) {
         float s = 0.0f;
         for (RelationKind k : sides) {
+            lateral |= k == RelationKind::Left || k == RelationKind::Right;
+            depth |= k == RelationKind::Behind || k == RelationKind::Front;
             if (k == RelationKind::Left) s -= v.lateral(c);
             if (k == RelationKind::Right) s += v.lateral(c);
             if (k == RelationKind::Behind) s += v.depth(c);
             if (k == RelationKind::Front) s -= v.depth(c);
         }
-        if (s > best_score) {
-            best_score = s;
-            best = c;
-        }
+        scored.emplace_back(s, c);
     }
-    return best;
+    std::stable_sort(scored.begin(), scored.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<glm::vec3> out{scored[0].second};
+    if (lateral != depth) out.push_back(scored[1].second);
+    return out;
 }
 
 float floor_distance(const glm::vec3& a, const glm::vec3& b) {
@@ -98,8 +104,13 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
         return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, p.level_tau);
     case K::Corner:
         if (!r.anchor_selectors.empty()) {
-            const glm::vec3 corner = named_corner(r.anchor_selectors, in.room, in.viewer);
-            return prefer_low(each([&](const Box& b) { return floor_distance(b.center, corner); }),
+            const auto corners = named_corners(r.anchor_selectors, in.room, in.viewer);
+            return prefer_low(each([&](const Box& b) {
+                                  float d = std::numeric_limits<float>::max();
+                                  for (const auto& c : corners)
+                                      d = std::min(d, floor_distance(b.center, c));
+                                  return d;
+                              }),
                               2.0f * p.corner_tau);
         }
         return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), p.corner_tau);

@@ -1,6 +1,7 @@
 #include "language/query_parser.h"
 
 #include "language/label_match.h"
+#include "language/mentions.h"
 #include "language/parse_state.h"
 
 #include <set>
@@ -16,6 +17,13 @@ bool is_anchor_barrier(const std::string& w) {
     return kBarrier.count(w) > 0;
 }
 
+namespace {
+// "next to a blue and black backpack": the "and" is inside one object's description, not a new clause.
+bool joins_colours(const ParseState& st, size_t i) {
+    return i > 0 && st.word(i) == "and" && is_color_word(st.word(i - 1)) && is_color_word(st.word(i + 1));
+}
+} // namespace
+
 int anchor_after(const ParseState& st, size_t pos, size_t max_words) {
     for (size_t i = pos; i < st.tokens.size() && i < pos + max_words; ++i) {
         if (st.tokens[i].is_punctuation()) return -1;
@@ -23,7 +31,7 @@ int anchor_after(const ParseState& st, size_t pos, size_t max_words) {
         // Adjectives that are also relation words ("next to the [tall] desk") do not end the search.
         if (const int t = st.trigger_at(i); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary)
             return -1;
-        if (is_anchor_barrier(st.word(i))) return -1;
+        if (is_anchor_barrier(st.word(i)) && !joins_colours(st, i)) return -1;
     }
     return -1;
 }

@@ -69,6 +69,7 @@ nlohmann::json QueryStructure::to_json() const {
                        {"count", r.count},
                        {"within_m", r.within_m},
                        {"at_end", r.at_end},
+                       {"at_corner", r.at_corner},
                        {"reversed", r.reversed},
                        {"ordinal", r.ordinal},
                        {"strength", r.strength},
@@ -116,6 +117,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
             rel.count = r.value("count", -1);
             rel.within_m = r.value("within_m", 0.0f);
             rel.at_end = r.value("at_end", false);
+            rel.at_corner = r.value("at_corner", false);
             rel.reversed = r.value("reversed", false);
             rel.ordinal = r.value("ordinal", 0);
             rel.strength = r.value("strength", 1.0f);

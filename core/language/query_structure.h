@@ -60,6 +60,8 @@ struct Relation {
     // Near one end of the anchor: "at the end of the table", "at the foot of the bed". (Telling the
     // head from the foot by which end is nearer a wall lost more than it won on the dev split.)
     bool at_end = false;
+    // Near one corner of the anchor's footprint: "at the corner of the table" (not a room corner).
+    bool at_corner = false;
 };
 
 struct TargetPhrase {

@@ -48,6 +48,8 @@ void RelationBinder::collect_selectors() {
             corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest  ? K::Behind
                                                            : side.kind == K::Lowest ? K::Front
                                                                                     : side.kind);
+            // "the top left corner" is the far one; the target is not the highest for it.
+            if (side.kind == K::Highest || side.kind == K::Lowest) consumed_.insert(side.begin);
         }
     }
     // "facing left": which way an object faces, not where it is.
@@ -93,7 +95,17 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
             return;
         }
     }
-    if (name == "corner") return add(K::Corner, {}, t, negated != far, false, 0, t.strength);
+    if (name == "corner") {
+        // "on the corner of the desk" is at the desk (the "corner" word binds that), not in a room corner.
+        if (st_.word(m.end) == "of") {
+            const int a = anchor_after(st_, m.end + 1, 5);
+            if (a >= 0 && st_.is_object(st_.mentions[size_t(a)])) return;
+        }
+        add(K::Corner, {}, t, negated != far, false, 0, t.strength);
+        if (auto it = corner_sides_.find(m.begin); it != corner_sides_.end())
+            out_.back().anchor_selectors = it->second;
+        return;
+    }
     if (name == "entrance") return add(t.kind, {"door"}, t, negated, false, 0, t.strength);
     if (name == "middle") return; // the "middle" word itself decides what it is the middle of
     // room / side / end: "at the end of the table", "across the room from the door".
@@ -128,7 +140,9 @@ void RelationBinder::bind_middle(const Trigger& t, bool negated) {
                     if (b >= 0 && st_.is_object(st_.mentions[size_t(b)]))
                         return add(K::Between, {phrase_of(a), phrase_of(b)}, t, negated, false, 0, 1);
                 }
-                return add(K::Near, {phrase_of(a)}, t, negated, false, 0, 0.8f);
+                add(K::Near, {phrase_of(a)}, t, negated, false, 0, 0.8f);
+                out_.back().at_corner = t.kind == K::Corner;
+                return;
             }
         }
     }
