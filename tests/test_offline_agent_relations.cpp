@@ -1,5 +1,6 @@
 // The offline agent on hand-built scenes whose answer is known.
 #include "agent/offline_agent.h"
+#include "agent/relation_scores.h"
 #include "agent/viewer.h"
 #include "ground_no_render.h"
 #include "scene_builders.h"
@@ -160,4 +161,23 @@ TEST_CASE("a corner named by one side is either corner on that side", "[agent][r
     s.objects.push_back(box_object(7, "box", {-2.7f, 1.5f, 0.2f}, {0.4f, 0.4f, 0.4f})); // left wall
     CHECK(ask(s, "facing the bed the box in the right corner") == 5);
     CHECK(ask(s, "facing the bed the box in the far left corner") == 7);
+}
+
+TEST_CASE("a pillow on a bed below its headboard is on the bed", "[agent][relations]") {
+    // The bed's box reaches up to its headboard; both pillows lie on the mattress, one by the headboard.
+    const Object bed = box_object(1, "bed", {0.0f, 0.0f, 0.6f}, {2.0f, 1.6f, 1.2f});
+    const Object by_headboard = box_object(2, "pillow", {-0.7f, 0.0f, 1.0f}, {0.4f, 0.6f, 0.2f});
+    const Object mid_bed = box_object(3, "pillow", {0.2f, 0.3f, 0.75f}, {0.4f, 0.6f, 0.2f});
+    const Object on_floor = box_object(4, "pillow", {1.6f, 1.4f, 0.1f}, {0.4f, 0.6f, 0.2f});
+    const std::vector<const Object*> candidates{&by_headboard, &mid_bed, &on_floor}, anchors{&bed};
+    Relation on;
+    on.kind = RelationKind::On;
+    on.anchors = {"bed"};
+    const ViewerFrame viewer = ViewerFrame::standing_at({0.0f, -3.0f, 1.5f}, {0.0f, 0.0f, 0.5f}, "test");
+    const Box room = bed.box;
+    const ScoringParams params;
+    const auto s = score_relation(on, {candidates, anchors, viewer, room, params});
+    REQUIRE(s.size() == 3);
+    CHECK(s[1] >= 0.75f * s[0]);
+    CHECK(s[2] < 0.1f * s[0]);
 }

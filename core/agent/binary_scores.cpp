@@ -40,8 +40,13 @@ float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const
     case K::On: {
         const float overlap = footprint_overlap(ref, s);
         const float dz = s.min().z - ref.max().z;
-        const float resting =
-            s.center.z > ref.center.z ? std::exp(-std::max(0.0f, std::abs(dz) - 0.1f) / 0.3f) : 0.05f;
+        // A pillow on a bed sits below the headboard, inside the bed's box: within the upper half
+        // of the anchor and over it counts as resting on it, however tall the anchor's back is.
+        const bool within_upper = s.center.z > ref.center.z && s.center.z < ref.max().z && overlap > 0.5f;
+        const float on_top = std::exp(-std::max(0.0f, std::abs(dz) - 0.1f) / 0.3f);
+        const float resting = within_upper                ? std::max(0.8f, on_top)
+                              : s.center.z > ref.center.z ? on_top
+                                                          : 0.05f;
         return (0.1f + 0.9f * overlap) * resting * std::exp(-footprint_gap(s, ref) / 0.3f);
     }
     case K::Above: {
