@@ -280,3 +280,31 @@ TEST_CASE("parser: the upper left corner is the far one, not the highest", "[lan
     CHECK(std::none_of(q.relations.begin(), q.relations.end(),
                        [](const Relation& r) { return r.kind == RelationKind::Highest; }));
 }
+
+TEST_CASE("parser: the farthest corner is the far one and farthest towards a thing is nearest it",
+          "[language][parser]") {
+    const auto corners = [](const std::string& u) {
+        std::vector<Relation> out;
+        for (const auto& r : parse_query(u, kLabels).relations)
+            if (r.kind == RelationKind::Corner) out.push_back(r);
+        return out;
+    };
+    const auto far_corner = corners("the towel in the farthest corner of the room");
+    REQUIRE(far_corner.size() == 1);
+    CHECK_FALSE(far_corner[0].negated);
+    CHECK(far_corner[0].anchor_selectors == std::vector<RelationKind>{RelationKind::Behind});
+    const auto towards = corners("the chair farthest towards the corner of the room");
+    REQUIRE(towards.size() == 1);
+    CHECK_FALSE(towards[0].negated);
+    // One corner relation, the negated one: the corner word is its anchor, not a second relation.
+    const auto away = corners("the chair farthest from the corner");
+    REQUIRE(away.size() == 1);
+    CHECK(away[0].negated);
+    const auto not_in = corners("the chair that is not in the corner");
+    REQUIRE(not_in.size() == 1);
+    CHECK(not_in[0].negated);
+    CHECK(has_relation(parse_query("the darker pillow farthest to the foot of the bed", kLabels),
+                       RelationKind::Closest, "bed"));
+    CHECK(has_relation(parse_query("the pillow farthest from the bed", kLabels), RelationKind::Farthest,
+                       "bed"));
+}

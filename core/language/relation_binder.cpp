@@ -251,7 +251,9 @@ void RelationBinder::bind(const Trigger& t) {
         if (const int b = anchor_after(st_, m.end + 1, 5); b >= 0 && st_.is_object(st_.mentions[size_t(b)]))
             if (phrase_of(b) != anchors[0]) anchors.push_back(phrase_of(b));
     }
-    add(t.kind, anchors, t, negated, false, ordinal_before(t.begin), t.strength);
+    // "the pillow farthest to the foot of the bed" is the one furthest towards it: the closest.
+    const K kind = t.kind == K::Farthest && goes_towards(t) ? K::Closest : t.kind;
+    add(kind, anchors, t, negated, false, ordinal_before(t.begin), t.strength);
     // "at the head of the table": the words between the relation and its anchor name an end.
     out_.back().at_end = t.kind == K::Near && names_an_end(t.end, m.begin);
     if (auto it = selectors_.find(a); it != selectors_.end() && anchors.size() == 1)
@@ -270,6 +272,11 @@ bool RelationBinder::names_others(size_t begin) const {
         if (w == "others" || (w == "other" && (next == "two" || next == "ones"))) return true;
     }
     return false;
+}
+
+bool RelationBinder::goes_towards(const Trigger& t) const {
+    const std::string& w = st_.word(t.end);
+    return w == "to" || w == "towards" || w == "toward";
 }
 
 bool RelationBinder::names_an_end(size_t begin, size_t end) const {

@@ -101,6 +101,14 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
             const int a = anchor_after(st_, m.end + 1, 5);
             if (a >= 0 && st_.is_object(st_.mentions[size_t(a)])) return;
         }
+        // The corner word is this relation's anchor; it says nothing more of its own.
+        consumed_.insert(m.begin);
+        // "the farthest corner" is the far one; "farthest towards the corner" is in it.
+        if (far && (m.begin == t.end || goes_towards(t))) {
+            add(K::Corner, {}, t, negated, false, 0, t.strength);
+            if (m.begin == t.end) out_.back().anchor_selectors = {K::Behind};
+            return;
+        }
         add(K::Corner, {}, t, negated != far, false, 0, t.strength);
         if (auto it = corner_sides_.find(m.begin); it != corner_sides_.end())
             out_.back().anchor_selectors = it->second;
@@ -132,8 +140,12 @@ void RelationBinder::bind_middle(const Trigger& t, bool negated) {
         const int a = anchor_after(st_, t.end + 1, 5);
         if (a >= 0) {
             const auto& m = st_.mentions[size_t(a)];
-            if (m.structural && structural_name(m) == "room")
-                return add(t.kind == K::Corner ? K::Corner : K::RoomCenter, {}, t, negated, false, 0, 1);
+            if (m.structural && structural_name(m) == "room") {
+                add(t.kind == K::Corner ? K::Corner : K::RoomCenter, {}, t, negated, false, 0, 1);
+                if (auto it = corner_sides_.find(t.begin); t.kind == K::Corner && it != corner_sides_.end())
+                    out_.back().anchor_selectors = it->second;
+                return;
+            }
             if (st_.is_object(m) && !same_as_target(a)) {
                 if (st_.word(m.end) == "and") {
                     const int b = anchor_after(st_, m.end + 1, 5);
