@@ -308,3 +308,17 @@ TEST_CASE("parser: the farthest corner is the far one and farthest towards a thi
     CHECK(has_relation(parse_query("the pillow farthest from the bed", kLabels), RelationKind::Farthest,
                        "bed"));
 }
+
+TEST_CASE("parser: next to the door and the dresser is near both", "[language][parser]") {
+    const auto q = parse_query("the trash can next to the door and desk", kLabels);
+    CHECK(has_relation(q, RelationKind::Near, "door"));
+    CHECK(has_relation(q, RelationKind::Near, "desk"));
+    const auto closest = parse_query("the small shelf closest to the window and the whiteboard", kLabels);
+    CHECK(has_relation(closest, RelationKind::Closest, "window"));
+    CHECK(has_relation(closest, RelationKind::Closest, "whiteboard"));
+    // A new clause or a counted second object is not a second anchor.
+    CHECK_FALSE(has_relation(parse_query("the chair next to the table and the lamp is on", kLabels),
+                             RelationKind::Near, "lamp"));
+    CHECK_FALSE(has_relation(parse_query("the table with five chairs and no lamp", kLabels),
+                             RelationKind::Near, "lamp"));
+}

@@ -262,6 +262,16 @@ void RelationBinder::bind(const Trigger& t) {
     // "closest to the two doors" just describe the anchors.
     if (!same_as_target(a) && t.kind == K::Near && t.strength < 0.5f)
         out_.back().count = count_before(st_.mentions[size_t(a)].begin, t.end);
+    // "next to the door and the dresser": near both, not only the first.
+    if (t.kind != K::Between && st_.word(m.end) == "and")
+        if (const int b = anchor_after(st_, m.end + 1, 4); b >= 0 && !is_target(b) && !same_as_target(b)) {
+            const Mention& mb = st_.mentions[size_t(b)];
+            const std::string& after = st_.word(mb.end);
+            const bool new_clause = after == "is" || after == "are" || after == "was" || after == "were";
+            const bool counted = count_before(mb.begin, m.end + 1) >= 0; // "five chairs and no plant"
+            if (st_.is_object(mb) && !mb.structural && !new_clause && !counted && phrase_of(b) != anchors[0])
+                add(kind, {phrase_of(b)}, t, negated, false, 0, t.strength);
+        }
 }
 
 bool RelationBinder::names_others(size_t begin) const {
