@@ -322,3 +322,23 @@ TEST_CASE("parser: next to the door and the dresser is near both", "[language][p
     CHECK_FALSE(has_relation(parse_query("the table with five chairs and no lamp", kLabels),
                              RelationKind::Near, "lamp"));
 }
+
+TEST_CASE("parser: looking in from the door stands at the door", "[language][parser]") {
+    for (const char* u : {"looking in from the door the table on the right",
+                          "if looking from the door the front left chair"}) {
+        INFO(u);
+        const auto q = parse_query(u, kLabels);
+        CHECK(label_of(q.viewpoint.standing_at) == "door");
+        CHECK(label_of(q.target.phrase) != "door");
+    }
+}
+
+TEST_CASE("parser: a faced thing the scene lacks does not take the next object", "[language][parser]") {
+    const auto q = parse_query("facing the mural the third chair from the left", kLabels);
+    CHECK(label_of(q.target.phrase) == "chair");
+    CHECK(q.viewpoint.facing.empty());
+    // "the foot of the bed" is still one phrase.
+    CHECK(
+        label_of(parse_query("facing the foot of the bed the door on the left", kLabels).viewpoint.facing) ==
+        "bed");
+}

@@ -81,6 +81,13 @@ std::vector<Cue> build_cues() {
         {"coming in", C::StandingAt},
         {"walk through", C::StandingAt},
         {"walking through", C::StandingAt},
+        {"looking from", C::StandingAt},
+        {"look from", C::StandingAt},
+        {"looking in from", C::StandingAt},
+        {"look in from", C::StandingAt},
+        {"looking out from", C::StandingAt},
+        {"viewed from", C::StandingAt},
+        {"seen from", C::StandingAt},
         {"from", C::FromStart},
     };
     std::vector<Cue> out;
@@ -141,8 +148,14 @@ bool matches(const ParseState& st, size_t i, const Cue& c) {
 // Returns -1 for none; sets `part_of` when the viewer is at a part of it ("the foot of the bed").
 int cue_anchor(const ParseState& st, size_t i, size_t cue_end, bool& part_of, size_t& end) {
     end = cue_end;
+    bool determined = false;
     for (size_t j = cue_end; j < st.tokens.size() && j < cue_end + 8 && st.same_sentence(i, j); ++j) {
         const std::string& w = st.word(j);
+        // "facing the mural the third chair": a second noun phrase starts; the mural is not in the scene.
+        if (w == "the" || w == "a" || w == "an") {
+            if (determined && st.word(j - 1) != "of") break;
+            determined = true;
+        }
         if (w == "foot" || w == "end" || w == "head") part_of = true;
         const int m = st.mention_at(j);
         if (m >= 0 && st.is_object(st.mentions[size_t(m)])) {
