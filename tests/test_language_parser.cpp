@@ -342,3 +342,19 @@ TEST_CASE("parser: a faced thing the scene lacks does not take the next object",
         label_of(parse_query("facing the foot of the bed the door on the left", kLabels).viewpoint.facing) ==
         "bed");
 }
+
+TEST_CASE("parser: what a faced or passed object has on it is not the target's", "[language][parser]") {
+    const auto faced =
+        parse_query("the monitor on the right when facing the table with monitors on it", kLabels);
+    CHECK(label_of(faced.viewpoint.facing) == "table");
+    CHECK(std::none_of(faced.relations.begin(), faced.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::On; }));
+    const auto passed = parse_query("the couch in front of the table with magazines on it", kLabels);
+    CHECK(has_relation(passed, RelationKind::Front, "table"));
+    CHECK(std::none_of(passed.relations.begin(), passed.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::On; }));
+    // The target's own "with ... on it" still reverses.
+    const auto own = parse_query("the table with a lamp on it", kLabels);
+    CHECK(std::any_of(own.relations.begin(), own.relations.end(),
+                      [](const Relation& r) { return r.kind == RelationKind::On && r.reversed; }));
+}

@@ -214,6 +214,8 @@ void RelationBinder::bind(const Trigger& t) {
     const std::string& next = st_.word(t.end);
     if (next == "it" || next == "them" || next == "itself" || (next == "of" && st_.word(t.end + 1) == "it")) {
         if (const int a = previous_object(t.begin); a >= 0) {
+            // "in front of the table with magazines on it": "it" is the table, which has them.
+            if (st_.word(st_.mentions[size_t(a)].end) == "with") return;
             add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
                 t.strength);
             const size_t from = st_.mentions[size_t(a)].begin >= 4 ? st_.mentions[size_t(a)].begin - 4 : 0;

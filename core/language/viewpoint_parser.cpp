@@ -210,6 +210,13 @@ void detect_viewpoint(ParseState& st) {
             continue;
         }
         if (facing ? have_facing : have_standing) continue; // a later "look at the X" names the target
+        // "facing the table with monitors on it": what the faced thing has is part of the viewpoint.
+        if (anchor >= 0 && st.word(end) == "with")
+            for (size_t j = end + 1; j < st.tokens.size() && j < end + 6 && st.same_sentence(i, j); ++j)
+                if (st.word(j) == "it" || st.word(j) == "top") {
+                    end = j + 1;
+                    break;
+                }
         for (size_t j = i; j < end; ++j)
             st.in_viewpoint[j] = true;
         const std::string phrase = anchor >= 0 ? st.mentions[size_t(anchor)].text : "door";
