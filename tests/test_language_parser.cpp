@@ -358,3 +358,19 @@ TEST_CASE("parser: what a faced or passed object has on it is not the target's",
     CHECK(std::any_of(own.relations.begin(), own.relations.end(),
                       [](const Relation& r) { return r.kind == RelationKind::On && r.reversed; }));
 }
+
+TEST_CASE("parser: the bathroom door is a door by the bathroom's fixtures", "[language][parser]") {
+    for (const char* u : {"the bathroom door not the other doors", "the door that leads to the bathroom",
+                          "the door to the bathroom"}) {
+        INFO(u);
+        const auto q = parse_query(u, kLabels);
+        CHECK(label_of(q.target.phrase) == "door");
+        CHECK(std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+            return r.kind == RelationKind::Near && r.within_m > 0.0f &&
+                   std::find(r.anchors.begin(), r.anchors.end(), "toilet") != r.anchors.end();
+        }));
+    }
+    const auto plain = parse_query("the door next to the sink", kLabels);
+    CHECK(std::none_of(plain.relations.begin(), plain.relations.end(),
+                       [](const Relation& r) { return r.within_m > 0.0f; }));
+}

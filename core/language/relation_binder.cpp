@@ -17,6 +17,7 @@ std::vector<Relation> RelationBinder::run() {
         bind(st_.triggers[k]);
     bind_ordinal_from_anchor();
     bind_isolation();
+    bind_room_of_target();
     std::vector<Relation> unique;
     for (const auto& r : out_) {
         const bool dup = std::any_of(unique.begin(), unique.end(), [&](const Relation& u) {

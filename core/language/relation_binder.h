@@ -77,6 +77,7 @@ class RelationBinder {
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
     void bind_ordinal_from_anchor();
     void bind_isolation();
+    void bind_room_of_target();
 };
 
 } // namespace sg

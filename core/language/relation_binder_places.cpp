@@ -196,6 +196,30 @@ void RelationBinder::bind_isolation() {
         }
 }
 
+// "the bathroom door", "the door that leads to the bathroom": a door of that part of the room, known
+// by its fixtures.
+void RelationBinder::bind_room_of_target() {
+    if (!target_) return;
+    const auto add_room = [&](size_t at) {
+        const auto fixtures = room_fixtures(st_.word(at));
+        if (fixtures.empty() || st_.in_viewpoint[at]) return false;
+        Trigger t{at, at + 1, K::Near, Arity::Binary, 0.8f, true};
+        add(K::Near, fixtures, t, false, false, 0, 0.8f);
+        out_.back().within_m = 1.5f;
+        return true;
+    };
+    if (target_->begin > 0 && add_room(target_->begin - 1)) return;
+    size_t i = target_->end;
+    for (const char* skip : {"that", "which"})
+        if (st_.word(i) == skip) ++i;
+    static const std::set<std::string> kLeads = {"leads", "leading", "goes", "going", "opens", "opening"};
+    if (kLeads.count(st_.word(i))) ++i;
+    if (st_.word(i) != "to") return;
+    ++i;
+    if (st_.word(i) == "the" || st_.word(i) == "a") ++i;
+    add_room(i);
+}
+
 void RelationBinder::bind_ordinal_from_anchor() {
     for (size_t i = 0; i < st_.tokens.size(); ++i) {
         const int v = ordinal_value(st_.word(i));
