@@ -374,3 +374,15 @@ TEST_CASE("parser: the bathroom door is a door by the bathroom's fixtures", "[la
     CHECK(std::none_of(plain.relations.begin(), plain.relations.end(),
                        [](const Relation& r) { return r.within_m > 0.0f; }));
 }
+
+TEST_CASE("parser: a room corner's side words are the corner's alone", "[language][parser]") {
+    const auto q = parse_query("facing the door the box in the upper right corner", kLabels);
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+        return r.kind == RelationKind::Right || r.kind == RelationKind::Highest;
+    }));
+    // An object's corner keeps them: "the left corner of the desk" is on the desk's left.
+    CHECK(has_relation(parse_query("the chair at the left corner of the desk", kLabels), RelationKind::Left));
+    // "overhead" is up.
+    CHECK(has_relation(parse_query("the overhead cabinet closest to the sink", kLabels),
+                       RelationKind::Highest));
+}

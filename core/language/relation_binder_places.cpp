@@ -40,6 +40,10 @@ void RelationBinder::collect_selectors() {
     // "the back left corner": the side words also say which corner of the room.
     for (size_t k = 0; k < st_.triggers.size(); ++k) {
         if (st_.triggers[k].kind != K::Corner) continue;
+        // "the left corner of the tv" is at the tv, on its left: the side word stays a relation.
+        const size_t after = st_.triggers[k].end;
+        const int of = st_.word(after) == "of" ? anchor_after(st_, after + 1, 5) : -1;
+        const bool of_object = of >= 0 && st_.is_object(st_.mentions[size_t(of)]);
         for (size_t j = k; j > 0;) {
             const Trigger& side = st_.triggers[--j];
             if (side.arity != Arity::Unary || !is_size_or_height_kind(side.kind) ||
@@ -48,8 +52,9 @@ void RelationBinder::collect_selectors() {
             corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest  ? K::Behind
                                                            : side.kind == K::Lowest ? K::Front
                                                                                     : side.kind);
-            // "the top left corner" is the far one; the target is not the highest for it.
-            if (side.kind == K::Highest || side.kind == K::Lowest) consumed_.insert(side.begin);
+            // "the top left corner" of a room is the far one; the target is not the highest for
+            // it, nor the leftmost: the corner says where it is.
+            if (!of_object || side.kind == K::Highest || side.kind == K::Lowest) consumed_.insert(side.begin);
         }
     }
     // "facing left": which way an object faces, not where it is.

@@ -246,6 +246,7 @@ std::vector<RelationPattern> build_patterns() {
         {"highest", K::Highest, U, 1, true},
         {"top", K::Highest, U, 0.8f, true},
         {"upper", K::Highest, U, 0.8f, true},
+        {"overhead", K::Highest, U, 0.8f, true},
         {"uppermost", K::Highest, U, 1, true},
         {"topmost", K::Highest, U, 1, true},
         {"higher", K::Highest, U, 1, true},
