@@ -386,3 +386,16 @@ TEST_CASE("parser: a room corner's side words are the corner's alone", "[languag
     CHECK(has_relation(parse_query("the overhead cabinet closest to the sink", kLabels),
                        RelationKind::Highest));
 }
+
+TEST_CASE("parser: one before a noun is a number and not the target", "[language][parser]") {
+    const auto q = parse_query("the table with only one chair", kLabels);
+    CHECK(label_of(q.target.phrase) == "table");
+    CHECK(std::any_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+        return r.kind == RelationKind::Near && r.count == 1 && r.anchors.size() == 1 &&
+               label_of(r.anchors[0]) == "chair";
+    }));
+    // Alone, it still stands for the target's kind.
+    const auto alone = parse_query("the chair is the one by the door", kLabels);
+    CHECK(label_of(alone.target.phrase) == "chair");
+    CHECK(has_relation(alone, RelationKind::Near, "door"));
+}

@@ -90,7 +90,18 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
         // "the others", "the rest of them": the target's own kind, like "the other ones".
         const bool group =
             (tokens[i].text == "others" || tokens[i].text == "rest") && i > 0 && tokens[i - 1].text == "the";
-        if (tokens[i].text == "one" || tokens[i].text == "ones" || group) {
+        // "only one chair" counts chairs; "the one by the door" stands for the target.
+        const auto names_object_at = [&](size_t j) {
+            for (size_t len = 1; j < tokens.size() && len <= std::min(longest, tokens.size() - j); ++len) {
+                if (crosses_punctuation(tokens, j, j + len) ||
+                    (len > 1 && has_function_word(tokens, j, j + len)))
+                    continue;
+                const std::string key = span_key(tokens, j, j + len);
+                if (label_keys.count(key) || !vocab.find(key).empty()) return true;
+            }
+            return false;
+        };
+        if ((tokens[i].text == "one" && !names_object_at(i + 1)) || tokens[i].text == "ones" || group) {
             Mention m;
             m.begin = i;
             m.end = i + 1;
