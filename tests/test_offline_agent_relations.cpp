@@ -181,3 +181,11 @@ TEST_CASE("a pillow on a bed below its headboard is on the bed", "[agent][relati
     CHECK(s[1] >= 0.75f * s[0]);
     CHECK(s[2] < 0.1f * s[0]);
 }
+
+TEST_CASE("across from a door near a corner is the wall facing it and not the diagonal", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "door", {-2.3f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "window", {-2.2f, 2.95f, 1.5f}, {0.8f, 0.1f, 1.0f})); // facing it
+    s.objects.push_back(box_object(3, "window", {2.3f, 2.95f, 1.5f}, {0.8f, 0.1f, 1.0f}));  // the diagonal
+    CHECK(ask(s, "the window across from the door") == 2);
+}

@@ -70,18 +70,20 @@ float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const
     }
 }
 
-// "across from the door": the two face each other over the open room, so the line between them runs
-// through its middle; a neighbour of the anchor is not across from it. (Farthest-from-the-anchor, the
-// old reading, picks a far corner instead of the object facing it.)
+// "across from the door": on the far side of the room from the wall the door is on, facing it. The
+// anchor's nearest wall says which way is across; the candidate should be past the room's middle
+// that way and not far to one side. (A line through the room's middle, the old reading, and the
+// farthest object, the one before, both pick wrong more often on Nr3D.)
 float opposite_fit(const Box& c, const Box& a, const Box& room) {
-    const glm::vec2 p(c.center.x, c.center.y), q(a.center.x, a.center.y), m(room.center.x, room.center.y);
-    const glm::vec2 pq = q - p;
-    const float len2 = glm::dot(pq, pq);
-    if (len2 < 1e-4f) return 0.0f;
-    const float t = std::clamp(glm::dot(m - p, pq) / len2, 0.0f, 1.0f);
-    const float off = glm::length(m - (p + t * pq));
-    const float scale = 0.25f * std::max(glm::length(glm::vec2(room.size.x, room.size.y)), 1.0f);
-    return sigmoid((std::sqrt(len2) - 1.0f) / 0.3f) * std::exp(-off / scale);
+    const glm::vec3 lo = room.min(), hi = room.max();
+    const float to_wall[4] = {a.center.x - lo.x, hi.x - a.center.x, a.center.y - lo.y, hi.y - a.center.y};
+    const int wall = int(std::min_element(to_wall, to_wall + 4) - to_wall);
+    const int across = wall < 2 ? 0 : 1, along = 1 - across;
+    const float away = wall % 2 == 0 ? 1.0f : -1.0f; // anchor on the low wall: across is towards high
+    const float half = std::max(0.5f * room.size[across], 0.25f);
+    const float beyond = (c.center[across] - room.center[across]) * away / half;
+    const float aside = std::abs(c.center[along] - a.center[along]) / std::max(0.5f, 0.5f * room.size[along]);
+    return sigmoid(beyond / 0.3f) * std::exp(-aside);
 }
 
 // "at the end of the table": off one of the anchor's short sides and within its width. A round or
