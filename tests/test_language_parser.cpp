@@ -226,6 +226,9 @@ TEST_CASE("parser: at the end of the table is near one end of it", "[language][p
     };
     CHECK(at_end("this is a chair . it is at the end of the table ."));
     CHECK(at_end("the chair at the head of the table"));
+    // A bare "at the end" is the end of the object named before, here or in an earlier sentence.
+    CHECK(at_end("this is a chair . it is at the table . it is on the end"));
+    CHECK(at_end("the chair at the table at the end"));
     CHECK_FALSE(at_end("the chair next to the table"));
     const auto q = parse_query("the chair at the end of the table", kLabels);
     CHECK(QueryStructure::from_json(q.to_json()).to_json() == q.to_json());

@@ -20,11 +20,17 @@ std::vector<Relation> RelationBinder::run() {
     bind_room_of_target();
     std::vector<Relation> unique;
     for (const auto& r : out_) {
-        const bool dup = std::any_of(unique.begin(), unique.end(), [&](const Relation& u) {
+        const auto dup = std::find_if(unique.begin(), unique.end(), [&](const Relation& u) {
             return u.kind == r.kind && u.anchors == r.anchors && u.negated == r.negated &&
                    u.reversed == r.reversed;
         });
-        if (!dup) unique.push_back(r);
+        if (dup == unique.end()) {
+            unique.push_back(r);
+            continue;
+        }
+        // "at the table ... at the end": the repeat says which part of the table.
+        dup->at_end = dup->at_end || r.at_end;
+        dup->at_corner = dup->at_corner || r.at_corner;
     }
     return unique;
 }

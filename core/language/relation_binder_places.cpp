@@ -133,6 +133,19 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
             return;
         }
     }
+    // "it is at the table . it is on the end": the end of the table named before.
+    if ((t.kind == K::Near || t.kind == K::On) && names_an_end(m.begin, m.end) && next != "of") {
+        int a = -1;
+        for (size_t k = 0; k < st_.mentions.size(); ++k)
+            if (st_.mentions[k].end <= t.begin && st_.is_object(st_.mentions[k]) && !is_target(int(k)) &&
+                !same_as_target(int(k)) && !st_.is_viewpoint(int(k)))
+                a = int(k);
+        if (a >= 0) {
+            add(K::Near, {phrase_of(a)}, t, negated, false, 0, t.strength);
+            out_.back().at_end = true;
+            return;
+        }
+    }
     if (is_view_kind(t.kind) || t.kind == K::Closest || t.kind == K::Farthest)
         bind_unary(t.kind, t, negated, t.strength);
 }
