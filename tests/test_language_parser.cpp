@@ -402,3 +402,14 @@ TEST_CASE("parser: one before a noun is a number and not the target", "[language
     CHECK(label_of(alone.target.phrase) == "chair");
     CHECK(has_relation(alone, RelationKind::Near, "door"));
 }
+
+TEST_CASE("parser: the furthest to the right is the rightmost and not also the farthest away",
+          "[language][parser]") {
+    const auto q = parse_query("this is the chair furthest to the right", kLabels);
+    CHECK(has_relation(q, RelationKind::Right));
+    CHECK(std::none_of(q.relations.begin(), q.relations.end(), [](const Relation& r) {
+        return r.kind == RelationKind::Behind || r.kind == RelationKind::Farthest;
+    }));
+    CHECK(has_relation(parse_query("the chair furthest from the door", kLabels), RelationKind::Farthest,
+                       "door"));
+}

@@ -247,6 +247,8 @@ void RelationBinder::bind(const Trigger& t) {
     // "between two others", "between the other two": the target's own kind on either side.
     if (a < 0 && t.kind == K::Between && target_ && names_others(t.end))
         return add(K::Between, {target_->text}, t, negated, false, 0, t.strength);
+    // "the furthest to the right", "the furthest left picture": the side word says which way.
+    if (a < 0 && t.kind == K::Farthest && side_follows(t)) return;
     if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
     const Mention& m = st_.mentions[size_t(a)];
     if (m.structural) return bind_structural(t, m, negated);
@@ -290,6 +292,14 @@ bool RelationBinder::names_others(size_t begin) const {
         const std::string& next = st_.word(i + 1);
         if (w == "others" || (w == "other" && (next == "two" || next == "ones"))) return true;
     }
+    return false;
+}
+
+bool RelationBinder::side_follows(const Trigger& t) const {
+    for (size_t i = t.end; i < t.end + 3 && i < st_.tokens.size(); ++i)
+        if (const int s = st_.trigger_at(i);
+            s >= 0 && (st_.triggers[size_t(s)].kind == K::Left || st_.triggers[size_t(s)].kind == K::Right))
+            return true;
     return false;
 }
 

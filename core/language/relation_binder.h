@@ -72,6 +72,7 @@ class RelationBinder {
     [[nodiscard]] bool names_an_end(size_t begin, size_t end) const; // "the end / head / foot of"
     [[nodiscard]] bool names_others(size_t begin) const;             // "two others", "the other two"
     [[nodiscard]] bool goes_towards(const Trigger& t) const;         // "farthest [to / towards] the bed"
+    [[nodiscard]] bool side_follows(const Trigger& t) const;         // "furthest [to the right]"
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.
