@@ -412,4 +412,10 @@ TEST_CASE("parser: the furthest to the right is the rightmost and not also the f
     }));
     CHECK(has_relation(parse_query("the chair furthest from the door", kLabels), RelationKind::Farthest,
                        "door"));
+    const auto named = parse_query("it is the furthest box to the right", kLabels);
+    CHECK(has_relation(named, RelationKind::Right));
+    CHECK(std::none_of(named.relations.begin(), named.relations.end(),
+                       [](const Relation& r) { return r.kind == RelationKind::Behind; }));
+    // A side word further on belongs to something else: "the farthest box under the left desk".
+    CHECK(has_relation(parse_query("the farthest box under the left desk", kLabels), RelationKind::Behind));
 }

@@ -239,9 +239,13 @@ void RelationBinder::bind(const Trigger& t) {
         return; // "farthest, away from the window": the next words carry the anchor
     int a = anchor_after(st_, t.end);
     if (a >= 0 && is_target(a)) {
-        // "the closest chair to the door"
-        const std::string& w = st_.word(st_.mentions[size_t(a)].end);
-        a = (w == "to" || w == "from") ? anchor_after(st_, st_.mentions[size_t(a)].end + 1) : -1;
+        // "the closest chair to the door"; "the furthest keyboard to the right" is the rightmost.
+        const size_t after = st_.mentions[size_t(a)].end;
+        const std::string& w = st_.word(after);
+        a = (w == "to" || w == "from") ? anchor_after(st_, after + 1) : -1;
+        if (a < 0 && t.kind == K::Farthest &&
+            side_follows(Trigger{after, after, t.kind, t.arity, 1.0f, false}))
+            return;
         if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
     }
     // "between two others", "between the other two": the target's own kind on either side.
@@ -296,11 +300,9 @@ bool RelationBinder::names_others(size_t begin) const {
 }
 
 bool RelationBinder::side_follows(const Trigger& t) const {
-    for (size_t i = t.end; i < t.end + 3 && i < st_.tokens.size(); ++i)
-        if (const int s = st_.trigger_at(i);
-            s >= 0 && (st_.triggers[size_t(s)].kind == K::Left || st_.triggers[size_t(s)].kind == K::Right))
-            return true;
-    return false;
+    // Right after it: in "the farthest tower under the left desk" the side word is the desk's.
+    const int s = st_.trigger_at(t.end);
+    return s >= 0 && (st_.triggers[size_t(s)].kind == K::Left || st_.triggers[size_t(s)].kind == K::Right);
 }
 
 bool RelationBinder::goes_towards(const Trigger& t) const {
