@@ -81,40 +81,10 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
         spaced_labels.insert(s);
         longest = std::max(longest, size_t(std::count(s.begin(), s.end(), ' ') + 1));
     }
-    std::vector<Mention> out;
-    for (size_t i = 0; i < tokens.size();) {
-        if (tokens[i].is_punctuation() || is_shade_modifier(tokens, i)) {
-            ++i;
-            continue;
-        }
-        // "the others", "the rest of them": the target's own kind, like "the other ones".
-        const bool group =
-            (tokens[i].text == "others" || tokens[i].text == "rest") && i > 0 && tokens[i - 1].text == "the";
-        // "only one chair" counts chairs; "the one by the door" stands for the target.
-        const auto names_object_at = [&](size_t j) {
-            for (size_t len = 1; j < tokens.size() && len <= std::min(longest, tokens.size() - j); ++len) {
-                if (crosses_punctuation(tokens, j, j + len) ||
-                    (len > 1 && has_function_word(tokens, j, j + len)))
-                    continue;
-                const std::string key = span_key(tokens, j, j + len);
-                if (label_keys.count(key) || !vocab.find(key).empty()) return true;
-            }
-            return false;
-        };
-        if ((tokens[i].text == "one" && !names_object_at(i + 1)) || tokens[i].text == "ones" || group) {
-            Mention m;
-            m.begin = i;
-            m.end = i + 1;
-            m.text = tokens[i].text;
-            m.key = "one";
-            m.pronoun = true;
-            out.push_back(m);
-            ++i;
-            continue;
-        }
-        size_t matched = 0;
-        Mention best;
-        for (size_t len = std::min(longest, tokens.size() - i); len >= 1; --len) {
+    // The longest object phrase starting at token i, its length (0 for none) and mention in `m`.
+    const auto object_at = [&](size_t i, Mention& m) -> size_t {
+        const size_t left = i < tokens.size() ? tokens.size() - i : 0;
+        for (size_t len = std::min(longest, left); len >= 1; --len) {
             if (crosses_punctuation(tokens, i, i + len)) continue;
             const std::string key = span_key(tokens, i, i + len);
             bool is_label = label_keys.count(key) > 0;
@@ -127,17 +97,42 @@ std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
             }
             if (!is_label && concepts.empty()) continue;
             if (len == 1 && is_inflected_verb(tokens[i])) continue;
-            best.begin = i;
-            best.end = i + len;
-            best.text = join_text(tokens, i, i + len);
-            best.key = key;
-            best.concepts = concepts;
-            best.is_scene_label = is_label;
-            best.structural = !is_label && std::all_of(concepts.begin(), concepts.end(),
-                                                       [&](int c) { return vocab.concept_at(c).structural; });
-            matched = len;
-            break;
+            m.begin = i;
+            m.end = i + len;
+            m.text = join_text(tokens, i, i + len);
+            m.key = key;
+            m.concepts = concepts;
+            m.is_scene_label = is_label;
+            m.structural = !is_label && std::all_of(concepts.begin(), concepts.end(),
+                                                    [&](int c) { return vocab.concept_at(c).structural; });
+            return len;
         }
+        return 0;
+    };
+    std::vector<Mention> out;
+    for (size_t i = 0; i < tokens.size();) {
+        if (tokens[i].is_punctuation() || is_shade_modifier(tokens, i)) {
+            ++i;
+            continue;
+        }
+        // "the others", "the rest of them": the target's own kind, like "the other ones".
+        const bool group =
+            (tokens[i].text == "others" || tokens[i].text == "rest") && i > 0 && tokens[i - 1].text == "the";
+        // "only one chair" counts chairs; "the one by the door" stands for the target.
+        Mention next;
+        if ((tokens[i].text == "one" && object_at(i + 1, next) == 0) || tokens[i].text == "ones" || group) {
+            Mention m;
+            m.begin = i;
+            m.end = i + 1;
+            m.text = tokens[i].text;
+            m.key = "one";
+            m.pronoun = true;
+            out.push_back(m);
+            ++i;
+            continue;
+        }
+        Mention best;
+        size_t matched = object_at(i, best);
         // "the small can": a trash can; "you can see" is a verb.
         if (matched == 0 && tokens[i].text == "can" && i > 0 && is_can_noun_context(tokens[i - 1].text)) {
             best.begin = i;
