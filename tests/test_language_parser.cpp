@@ -419,3 +419,18 @@ TEST_CASE("parser: the furthest to the right is the rightmost and not also the f
     // A side word further on belongs to something else: "the farthest box under the left desk".
     CHECK(has_relation(parse_query("the farthest box under the left desk", kLabels), RelationKind::Behind));
 }
+
+TEST_CASE("parser: a definite description with a modifier presupposes several of its kind",
+          "[language][parser]") {
+    CHECK(parse_query("the table between the two chairs", kLabels).target.restrictive);
+    CHECK(parse_query("it is the small brown table closest to the door", kLabels).target.restrictive);
+    CHECK(parse_query("choose the chair that is by the window", kLabels).target.restrictive);
+    // Describing the one object named, not telling it from others of its kind:
+    CHECK_FALSE(parse_query("the table is brown . it is near the door", kLabels).target.restrictive);
+    CHECK_FALSE(parse_query("there is a table closest to the door", kLabels).target.restrictive);
+    CHECK_FALSE(parse_query("a brown table .", kLabels).target.restrictive);
+    CHECK_FALSE(parse_query("the table", kLabels).target.restrictive);
+    // It survives the round trip the engine hands back to the agent.
+    const auto q = parse_query("the chair next to the bed", kLabels);
+    CHECK(QueryStructure::from_json(q.to_json()).target.restrictive);
+}

@@ -182,10 +182,32 @@ TEST_CASE("a pillow on a bed below its headboard is on the bed", "[agent][relati
     CHECK(s[2] < 0.1f * s[0]);
 }
 
-TEST_CASE("across from a door near a corner is the wall facing it and not the diagonal", "[agent][relations]") {
+TEST_CASE("across from a door near a corner is the wall facing it and not the diagonal",
+          "[agent][relations]") {
     Scene s = test::room_scene();
     s.objects.push_back(box_object(1, "door", {-2.3f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
     s.objects.push_back(box_object(2, "window", {-2.2f, 2.95f, 1.5f}, {0.8f, 0.1f, 1.0f})); // facing it
     s.objects.push_back(box_object(3, "window", {2.3f, 2.95f, 1.5f}, {0.8f, 0.1f, 1.0f}));  // the diagonal
     CHECK(ask(s, "the window across from the door") == 2);
+}
+
+TEST_CASE("the table closest to the door may be a desk when only one box is called table",
+          "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "door", {0.0f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "desk", {0.5f, -2.0f, 0.4f}, {1.2f, 0.6f, 0.8f}));
+    s.objects.push_back(box_object(3, "table", {-1.5f, 2.0f, 0.4f}, {1.2f, 0.8f, 0.8f}));
+    // "The table closest to ..." implies more than one table: the detector called the other a desk.
+    CHECK(ask(s, "the table closest to the door") == 2);
+    OfflineAgent agent;
+    const GroundingTrace t =
+        sg::test::ground_no_render(s, QueryText{"q", s.name, "the table closest to the door"}, agent);
+    CHECK(t.exchanges.back().meta["related_labels_widened"] == true);
+    ScoringParams off;
+    off.lone_label_gap = 1.0f;
+    OfflineAgent strict(off);
+    CHECK(sg::test::ground_no_render(s, QueryText{"q", s.name, "the table closest to the door"}, strict)
+              .predicted_id == 3);
+    // A description of the one table keeps the label.
+    CHECK(ask(s, "the table is the closest to the door") == 3);
 }

@@ -39,6 +39,24 @@ std::vector<float> unnamed_target_prior(const QueryStructure& s, const std::vect
     return prior;
 }
 
+// A restrictive description ("the bar above the toilet") presupposes several of its kind; when a
+// single box holds the best label, the others are probably there under related labels.
+// Returns whether it did.
+bool widen_lone_label(const TargetPhrase& target, const ScoringParams& params, std::vector<float>& scores) {
+    if (!target.restrictive || scores.empty()) return false;
+    const float best = *std::max_element(scores.begin(), scores.end());
+    const auto holders =
+        std::count_if(scores.begin(), scores.end(), [&](float x) { return x >= best - 1e-4f; });
+    if (best <= 0.0f || holders != 1) return false;
+    bool widened = false;
+    for (float& x : scores)
+        if (x < best - 1e-4f && x >= params.lone_label_floor) {
+            x = best - params.lone_label_gap * (best - x);
+            widened = true;
+        }
+    return widened;
+}
+
 std::string summarise(const QueryStructure& s) {
     std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
     out += " (" + s.target_reason + ")\n";
@@ -135,6 +153,7 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     for (size_t i = 0; i < candidates.size(); ++i)
         for (const auto& l : scored)
             if (l.label == candidates[i]->label) label_scores[i] = l.score;
+    const bool widened = widen_lone_label(s.target, params_, label_scores);
 
     const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
     const Box room = ctx.scene.bounds();
@@ -160,11 +179,15 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     }
     e.request += "\nviewer: " + viewer.source;
     e.response = describe(ranking);
+    if (widened)
+        e.response += "\nonly one box has the best label for a description that implies several: related "
+                      "labels count nearly as much";
     e.meta = to_json(ranking);
     e.meta["viewer"] = {{"source", viewer.source},
                         {"eye", {viewer.eye.x, viewer.eye.y, viewer.eye.z}},
                         {"forward", {viewer.forward.x, viewer.forward.y}}};
     e.meta["colors_known"] = attrs.colors_known;
+    e.meta["related_labels_widened"] = widened;
     e.latency_ms = ms_since(t0);
     log.push_back(std::move(e));
     return {ranking.candidates[size_t(ranking.best)].id, explain_best(ranking)};

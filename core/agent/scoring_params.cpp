@@ -32,6 +32,8 @@ std::vector<std::pair<const char*, float ScoringParams::*>> scalar_fields() {
             {"negation_weight", &ScoringParams::negation_weight},
             {"pick_pool_margin", &ScoringParams::pick_pool_margin},
             {"pool_label_share", &ScoringParams::pool_label_share},
+            {"lone_label_gap", &ScoringParams::lone_label_gap},
+            {"lone_label_floor", &ScoringParams::lone_label_floor},
             {"fragment_weight", &ScoringParams::fragment_weight},
             {"fragment_ratio", &ScoringParams::fragment_ratio},
             {"duplicate_iou", &ScoringParams::duplicate_iou},

@@ -33,6 +33,11 @@ struct ScoringParams {
     float negation_weight = 1.0f;  // "not the one by the door" counts this much more than the plain relation
     float pick_pool_margin = 0.5f; // picks ("leftmost") are judged among candidates within this of the best
     float pool_label_share = 1.0f; // how much of the label score counts towards that pool
+    // "The table between the chairs" when only one box carries the best label: the detector likely
+    // named the other tables differently, so related labels (score >= the floor) keep this share of
+    // their gap to the best. 1 turns it off.
+    float lone_label_gap = 0.4f;
+    float lone_label_floor = 0.5f;
     // Detector fragments: per factor e a box is smaller than fragment_ratio x its label's median volume.
     float fragment_weight = 0.3f;
     float fragment_ratio = 0.2f;

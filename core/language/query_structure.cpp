@@ -80,7 +80,8 @@ nlohmann::json QueryStructure::to_json() const {
          {{"phrase", target.phrase},
           {"colors", target.colors},
           {"shapes", target.shapes},
-          {"negated_colors", target.negated_colors}}},
+          {"negated_colors", target.negated_colors},
+          {"restrictive", target.restrictive}}},
         {"relations", rel},
         {"viewpoint",
          {{"facing", viewpoint.facing}, {"standing_at", viewpoint.standing_at}, {"text", viewpoint.text}}},
@@ -103,6 +104,7 @@ QueryStructure QueryStructure::from_json(const nlohmann::json& j) {
         q.target.colors = strings(*t, "colors");
         q.target.shapes = strings(*t, "shapes");
         q.target.negated_colors = strings(*t, "negated_colors");
+        q.target.restrictive = t->value("restrictive", false);
     }
     if (auto rs = j.find("relations"); rs != j.end() && rs->is_array())
         for (const auto& r : *rs) {

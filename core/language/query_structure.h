@@ -69,6 +69,9 @@ struct TargetPhrase {
     std::vector<std::string> colors;         // "brown", "dark"
     std::vector<std::string> shapes;         // "round", "square", "rectangular"
     std::vector<std::string> negated_colors; // "not the white one"
+    // "the table [between the chairs]": a definite description narrowed by a modifier presupposes
+    // several objects of its kind ("the table is brown" does not).
+    bool restrictive = false;
 };
 
 // Where the speaker imagines standing and what they face: "standing on the rug facing the doors".

@@ -1,5 +1,6 @@
 // The target's own attributes: colour and shape words next to it ("the round brown table", "the chair
-// is black") and colours ruled out ("not the white one").
+// is black"), colours ruled out ("not the white one"), and whether the description narrows a kind
+// down ("the table by the door") or just describes the one object ("the table is brown").
 #include "language/mentions.h"
 #include "language/parse_state.h"
 
@@ -27,6 +28,17 @@ void collect_target_attributes(const ParseState& st, TargetPhrase& target) {
     // "the chair is black", "which is white in color"
     for (size_t i = m.end; i + 1 < st.tokens.size() && i < m.end + 4; ++i)
         if ((st.word(i) == "is" || st.word(i) == "are") && st.same_sentence(i, m.begin)) take(i + 1);
+    static const std::set<std::string> kDescribing = {"is",   "are",   "was",  "were",   "has",
+                                                      "have", "looks", "sits", "stands", "'s"};
+    // "the [small brown] table": describing words may come between the article and the noun.
+    size_t article = m.begin;
+    while (article > 0 && m.begin - article < 3 && st.word(article - 1) != "the" &&
+           st.mention_at(article - 1) < 0 && !st.tokens[article - 1].is_punctuation())
+        --article;
+    const bool definite = article > 0 && st.word(article - 1) == "the";
+    const bool narrowed = m.end < st.tokens.size() && !st.tokens[m.end].is_punctuation() &&
+                          kDescribing.count(st.word(m.end)) == 0;
+    target.restrictive = definite && narrowed;
     for (size_t i = 0; i + 1 < st.tokens.size(); ++i)
         if (is_negation_word(st.word(i)))
             for (size_t j = i + 1; j < st.tokens.size() && j < i + 4; ++j)
