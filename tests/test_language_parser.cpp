@@ -10,9 +10,9 @@ using namespace sg;
 
 namespace {
 const std::vector<std::string> kLabels = {
-    "chair",  "door",  "nightstand", "bed",       "lamp",    "desk",       "table",
-    "window", "couch", "pillow",     "trash can", "monitor", "shelf",      "bookshelf",
-    "box",    "towel", "sink",       "toilet",    "cabinet", "whiteboard", "picture"};
+    "chair", "door",   "nightstand", "bed",        "lamp",    "desk",      "table", "window",
+    "couch", "pillow", "trash can",  "monitor",    "shelf",   "bookshelf", "box",   "towel",
+    "sink",  "toilet", "cabinet",    "whiteboard", "picture", "curtain"};
 
 std::string label_of(const std::string& phrase) {
     const auto m = match_labels(phrase, kLabels);
@@ -433,4 +433,13 @@ TEST_CASE("parser: a definite description with a modifier presupposes several of
     // It survives the round trip the engine hands back to the agent.
     const auto q = parse_query("the chair next to the bed", kLabels);
     CHECK(QueryStructure::from_json(q.to_json()).target.restrictive);
+}
+
+TEST_CASE("parser: fixed to and covering and diagonal to are near and the viewer is the viewer",
+          "[language][parser]") {
+    CHECK(has_relation(parse_query("the shelf is attached to the wall", kLabels), RelationKind::NearWall));
+    CHECK(has_relation(parse_query("it is a curtain . it covers the window", kLabels), RelationKind::Near,
+                       "window"));
+    CHECK(has_relation(parse_query("the chair diagonal to the table", kLabels), RelationKind::Near, "table"));
+    CHECK(has_relation(parse_query("this chair is closest to the viewer", kLabels), RelationKind::Front));
 }

@@ -138,7 +138,8 @@ void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float st
     // "closest to the mushroom", a thing no label knows: an anchor was meant, not the viewer.
     const std::string& last = st_.word(t.end - 1);
     const std::string& next = st_.word(t.end);
-    const bool viewer = next == "you" || next == "me" || next == "us" || next == "viewer";
+    const std::string& noun = next == "the" ? st_.word(t.end + 1) : next;
+    const bool viewer = noun == "you" || noun == "me" || noun == "us" || noun == "viewer";
     if ((kind == K::Closest || kind == K::Farthest) && (last == "to" || last == "from") && !viewer) return;
     if (kind == K::Closest) k = K::Front; // "the closest one": to the viewer
     if (kind == K::Farthest) k = K::Behind;
