@@ -443,3 +443,17 @@ TEST_CASE("parser: fixed to and covering and diagonal to are near and the viewer
     CHECK(has_relation(parse_query("the chair diagonal to the table", kLabels), RelationKind::Near, "table"));
     CHECK(has_relation(parse_query("this chair is closest to the viewer", kLabels), RelationKind::Front));
 }
+
+TEST_CASE("parser: between an object and the wall is by the object and against the wall",
+          "[language][parser]") {
+    for (const char* u :
+         {"the chair is between the cabinet and the wall", "the chair is between the wall and the cabinet"}) {
+        const auto q = parse_query(u, kLabels);
+        CHECK(has_relation(q, RelationKind::Near, "cabinet"));
+        CHECK(has_relation(q, RelationKind::NearWall));
+        CHECK(std::none_of(q.relations.begin(), q.relations.end(),
+                           [](const Relation& r) { return r.kind == RelationKind::Between; }));
+    }
+    CHECK(has_relation(parse_query("the chair is between the desk and the bed", kLabels),
+                       RelationKind::Between, "bed"));
+}

@@ -264,8 +264,16 @@ void RelationBinder::bind(const Trigger& t) {
     if (is_view_kind(t.kind) && same_as_target(a) && group) return bind_unary(t.kind, t, negated, t.strength);
     std::vector<std::string> anchors{phrase_of(a)};
     if (t.kind == K::Between && (st_.word(m.end) == "and" || st_.word(m.end) == "&")) {
-        if (const int b = anchor_after(st_, m.end + 1, 5); b >= 0 && st_.is_object(st_.mentions[size_t(b)]))
-            if (phrase_of(b) != anchors[0]) anchors.push_back(phrase_of(b));
+        const int b = anchor_after(st_, m.end + 1, 5);
+        // "between the cabinet and the wall": by the cabinet, against the wall.
+        if (b >= 0 && st_.mentions[size_t(b)].structural &&
+            structural_name(st_.mentions[size_t(b)]) == "wall") {
+            add(K::Near, anchors, t, negated, false, 0, t.strength);
+            add(K::NearWall, {}, t, negated, false, 0, t.strength);
+            return;
+        }
+        if (b >= 0 && st_.is_object(st_.mentions[size_t(b)]) && phrase_of(b) != anchors[0])
+            anchors.push_back(phrase_of(b));
     }
     // "the pillow farthest to the foot of the bed" is the one furthest towards it: the closest.
     const K kind = t.kind == K::Farthest && goes_towards(t) ? K::Closest : t.kind;
