@@ -457,3 +457,14 @@ TEST_CASE("parser: between an object and the wall is by the object and against t
     CHECK(has_relation(parse_query("the chair is between the desk and the bed", kLabels),
                        RelationKind::Between, "bed"));
 }
+
+TEST_CASE("parser: the closest one to the door is closest to the door and not to its own kind",
+          "[language][parser]") {
+    const auto q = parse_query("the chair is the closest one to the door", kLabels);
+    CHECK(has_relation(q, RelationKind::Closest, "door"));
+    CHECK_FALSE(has_relation(q, RelationKind::Closest, "chair"));
+    CHECK(has_relation(parse_query("it is the second farthest one from the window", kLabels),
+                       RelationKind::Farthest, "window"));
+    // After another relation, "one" is another of the target's kind: "the lamp above the white one".
+    CHECK(has_relation(parse_query("the lamp above the white one", kLabels), RelationKind::Above, "lamp"));
+}

@@ -239,7 +239,12 @@ void RelationBinder::bind(const Trigger& t) {
          st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Farthest))
         return; // "farthest, away from the window": the next words carry the anchor
     int a = anchor_after(st_, t.end);
-    if (a >= 0 && is_target(a)) {
+    // "the closest one to the door": a bare superlative's "one" is the target's kind, not an anchor.
+    const std::string& last_word = st_.word(t.end - 1);
+    const bool target_one = a >= 0 && (t.kind == K::Closest || t.kind == K::Farthest) &&
+                            st_.mentions[size_t(a)].pronoun && last_word != "to" && last_word != "from" &&
+                            last_word != "of";
+    if (a >= 0 && (is_target(a) || target_one)) {
         // "the closest chair to the door"; "the furthest keyboard to the right" is the rightmost.
         const size_t after = st_.mentions[size_t(a)].end;
         const std::string& w = st_.word(after);
