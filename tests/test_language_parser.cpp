@@ -468,3 +468,13 @@ TEST_CASE("parser: the closest one to the door is closest to the door and not to
     // After another relation, "one" is another of the target's kind: "the lamp above the white one".
     CHECK(has_relation(parse_query("the lamp above the white one", kLabels), RelationKind::Above, "lamp"));
 }
+
+TEST_CASE("parser: behind and to the left of the couch puts both relations on the couch",
+          "[language][parser]") {
+    const auto q = parse_query("the bookshelf is behind and to the left of the couch", kLabels);
+    CHECK(has_relation(q, RelationKind::Behind, "couch"));
+    CHECK(has_relation(q, RelationKind::Left, "couch"));
+    const auto partly = parse_query("the picture is above , and partially to the right of the bed", kLabels);
+    CHECK(has_relation(partly, RelationKind::Above, "bed"));
+    CHECK(has_relation(partly, RelationKind::Right, "bed"));
+}

@@ -239,6 +239,19 @@ void RelationBinder::bind(const Trigger& t) {
          st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Farthest))
         return; // "farthest, away from the window": the next words carry the anchor
     int a = anchor_after(st_, t.end);
+    // "behind and to the left of the couch": both relations take the couch.
+    if (a < 0 && t.arity == Arity::Binary) {
+        size_t i = t.end + (st_.word(t.end) == "," ? 1 : 0);
+        if (st_.word(i) == "and") {
+            ++i;
+            while (i < st_.tokens.size() && i < t.end + 5 && st_.trigger_at(i) < 0 && st_.mention_at(i) < 0 &&
+                   !st_.tokens[i].is_punctuation())
+                ++i; // "and partially to the left of"
+            if (const int n = st_.trigger_at(i); n >= 0 && st_.triggers[size_t(n)].begin == i &&
+                                                 st_.triggers[size_t(n)].arity == Arity::Binary)
+                a = anchor_after(st_, st_.triggers[size_t(n)].end);
+        }
+    }
     // "the closest one to the door": a bare superlative's "one" is the target's kind, not an anchor.
     const std::string& last_word = st_.word(t.end - 1);
     const bool target_one = a >= 0 && (t.kind == K::Closest || t.kind == K::Farthest) &&
