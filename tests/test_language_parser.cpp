@@ -478,3 +478,10 @@ TEST_CASE("parser: behind and to the left of the couch puts both relations on th
     CHECK(has_relation(partly, RelationKind::Above, "bed"));
     CHECK(has_relation(partly, RelationKind::Right, "bed"));
 }
+
+TEST_CASE("parser: placed on the side of the wall is against the wall", "[language][parser]") {
+    CHECK(has_relation(parse_query("there is a chair . placed on the side of the wall .", kLabels),
+                       RelationKind::NearWall));
+    CHECK(has_relation(parse_query("the chair is on the side of the table", kLabels), RelationKind::Near,
+                       "table"));
+}

@@ -134,6 +134,11 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
         const int a = anchor_after(st_, m.end + 1, 5);
         // "on the side of the table" is beside it, not on it.
         const bool beside = name == "side" && (t.kind == K::On || t.kind == K::Inside);
+        // "placed on the side of the wall": along it.
+        if (a >= 0 && beside && st_.mentions[size_t(a)].structural) {
+            const std::string of = structural_name(st_.mentions[size_t(a)]);
+            if (of == "wall") return add(K::NearWall, {}, t, negated, false, 0, t.strength);
+        }
         if (a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a)) {
             add(beside ? K::Near : t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
             out_.back().at_end = out_.back().kind == K::Near && names_an_end(m.begin, m.end);
