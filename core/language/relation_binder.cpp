@@ -283,13 +283,9 @@ void RelationBinder::bind(const Trigger& t) {
     std::vector<std::string> anchors{phrase_of(a)};
     if (t.kind == K::Between && (st_.word(m.end) == "and" || st_.word(m.end) == "&")) {
         const int b = anchor_after(st_, m.end + 1, 5);
-        // "between the cabinet and the wall": by the cabinet, against the wall.
         if (b >= 0 && st_.mentions[size_t(b)].structural &&
-            structural_name(st_.mentions[size_t(b)]) == "wall") {
-            add(K::Near, anchors, t, negated, false, 0, t.strength);
-            add(K::NearWall, {}, t, negated, false, 0, t.strength);
-            return;
-        }
+            structural_name(st_.mentions[size_t(b)]) == "wall")
+            return add_between_object_and_wall(t, anchors[0], negated);
         if (b >= 0 && st_.is_object(st_.mentions[size_t(b)]) && phrase_of(b) != anchors[0])
             anchors.push_back(phrase_of(b));
     }

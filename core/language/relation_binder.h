@@ -63,6 +63,8 @@ class RelationBinder {
     void bind_unary(K kind, const Trigger& t, bool negated, float strength);
     // Room words as anchors become place relations.
     void bind_structural(const Trigger& t, const Mention& m, bool negated);
+    // "between the cabinet and the wall" (either order): by the object and against the wall.
+    void add_between_object_and_wall(const Trigger& t, const std::string& object, bool negated);
     void bind_middle(const Trigger& t, bool negated);
     [[nodiscard]] bool points_back(const Trigger& t) const;
     // "to the left of it is [a blue chair]": the object named after the pronoun, or -1.

@@ -64,6 +64,11 @@ void RelationBinder::collect_selectors() {
             consumed_.insert(t.begin);
 }
 
+void RelationBinder::add_between_object_and_wall(const Trigger& t, const std::string& object, bool negated) {
+    add(K::Near, {object}, t, negated, false, 0, t.strength);
+    add(K::NearWall, {}, t, negated, false, 0, t.strength);
+}
+
 // Room words as anchors become place relations.
 namespace {
 // What makes a part of a scan that room; matched against the scene's labels like any anchor.
@@ -82,13 +87,10 @@ void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool ne
     const bool far = t.kind == K::Farthest || t.kind == K::Opposite;
     if (name == "wall") {
         if (is_view_kind(t.kind)) return bind_unary(t.kind, t, negated, t.strength);
-        // "between the wall and the desk": against the wall, by the desk.
         if (t.kind == K::Between && st_.word(m.end) == "and")
             if (const int b = anchor_after(st_, m.end + 1, 5);
-                b >= 0 && st_.is_object(st_.mentions[size_t(b)]) && !st_.mentions[size_t(b)].structural) {
-                add(K::NearWall, {}, t, negated, false, 0, t.strength);
-                return add(K::Near, {phrase_of(b)}, t, negated, false, 0, t.strength);
-            }
+                b >= 0 && st_.is_object(st_.mentions[size_t(b)]))
+                return add_between_object_and_wall(t, phrase_of(b), negated);
         if (t.kind == K::Above || t.kind == K::Under || t.kind == K::Between) return;
         return add(K::NearWall, {}, t, negated != far, false, 0, t.kind == K::On ? 0.3f : t.strength);
     }
