@@ -27,7 +27,7 @@ int cmd_compare(const Argv& argv) {
     if (a.positional().size() != 2) throw Error("compare", "expected SCENE and a quoted query");
     const std::filesystem::path out = a.get_or("out", "out/compare");
     GroundingOptions options = grounding_options(a);
-    const Scene scene = load_scene(a.positional()[0]);
+    const Scene scene = load_scene_for(a, a.positional()[0]);
     if (!options.render) throw Error("compare", "--no-render leaves nothing to compare");
     const int target = a.int_or("target", -1);
     auto agent = make_agent_from_args(a, out);

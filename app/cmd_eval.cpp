@@ -36,6 +36,8 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
   --olt DIR          boxes-only scenes DIR/<scene_id>.json (SeeGround OLT)
   --scenes DIR       scene folders DIR/<scene_id> (points / mesh) used when present
   --gt-olt DIR       ground-truth OLT for files without boxes (ScanRefer, Nr3D CSV); default --olt
+  --ranked-olt       the --olt tables list a detector's boxes best first (SeeGround's Mask3D tables
+                     do); boxes without a "score" field are scored by that order
   --out DIR          results.jsonl, summary.json, summary.md, charts/, config.json (default out/eval)
   --resume           continue a stopped run in --out (refused when its configuration differs)
   --jobs N           queries in flight (default 1); VLM runs: requests in flight, with a few
@@ -98,6 +100,7 @@ struct RunContext {
     int workers = 0; // 0: --jobs times the agent's workers per request
     bool resume = false;
     std::vector<std::string> problems;
+    bool ranked_olt = false; // applies to --olt only, never to the ground truth
 };
 
 // One run into dir; returns its summary.
@@ -117,6 +120,8 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     config["olt_name"] = olt_name(olt);
     config["scenes"] = ctx.scenes ? std::filesystem::absolute(*ctx.scenes).lexically_normal().string() : "";
     config["gt_olt"] = std::filesystem::absolute(ctx.gt_olt).lexically_normal().string();
+    const bool ranked = ctx.ranked_olt && olt == ctx.olt;
+    config["ranked_olt"] = ranked;
     config["match"] = ctx.match == Nr3dMatch::ById ? "id" : "iou";
     config["options"] = grounding_options_json(options);
     config["variant"] = variant ? variant->name : "";
@@ -138,7 +143,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     spec.make_agent = agent.make;
     spec.make_renderer = [] { return make_renderer(); };
     if (variant) spec.transform = variant->transform;
-    EvalSceneSource scenes(olt, ctx.scenes);
+    EvalSceneSource scenes(olt, ctx.scenes, ranked);
     const std::string label = variant ? "eval " + variant->name : "eval";
     ProgressPrinter printer(label);
     if (log.previous().size())
@@ -200,6 +205,7 @@ int cmd_eval(const Argv& argv) {
     RunContext ctx{args, file, file.queries, *args.get("olt"), std::nullopt,        {},
                    {},   {},   jobs,         workers,          args.flag("resume"), file.problems};
     if (auto s = args.get("scenes")) ctx.scenes = std::filesystem::path(*s);
+    ctx.ranked_olt = args.flag("ranked-olt");
     ctx.gt_olt = args.get_or("gt-olt", *args.get("olt"));
     ctx.match = match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou;
     ctx.options = grounding_options(args);

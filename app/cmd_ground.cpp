@@ -36,7 +36,7 @@ int cmd_ground(const Argv& argv) {
     const std::filesystem::path out = a.get_or("out", "out/ground");
 
     const GroundingOptions options = grounding_options(a);
-    const Scene scene = load_scene(a.positional()[0]);
+    const Scene scene = load_scene_for(a, a.positional()[0]);
     auto agent = make_agent_from_args(a, out);
     std::unique_ptr<Renderer> renderer;
     if (options.render) renderer = make_renderer();

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "scene/io.h"
+
 #include <cstdio>
 #include <sstream>
 
@@ -9,13 +11,13 @@ const std::set<std::string> kRenderOptionNames = {"size",           "fov",      
                                                   "point-px",       "point-radius", "ceiling-cut",
                                                   "no-ceiling-cut", "background",   "no-texture"};
 const std::set<std::string> kGroundingOptionNames = {
-    "view",   "placement",  "agent",           "no-render",     "no-positions", "layout",
-    "no-fam", "no-pam",     "markers",         "text",          "corner",       "back",
-    "rise",   "eye-height", "depth-tolerance", "min-visible-px"};
+    "view",   "placement",  "agent",           "no-render",      "no-positions", "layout",
+    "no-fam", "no-pam",     "markers",         "text",           "corner",       "back",
+    "rise",   "eye-height", "depth-tolerance", "min-visible-px", "ranked-olt"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
 const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render", "no-positions",
                                           "layout",         "no-fam",     "no-pam",    "help",
-                                          "json",           "no-cache",   "replay"};
+                                          "json",           "no-cache",   "replay",    "ranked-olt"};
 
 const char* kRenderHelp = R"(rendering:
   --size W[xH]          image size (default 1000x1000)
@@ -41,12 +43,20 @@ const char* kGroundingHelp = R"(grounding:
   ablations (paper, Table 3): --no-positions --layout --no-texture --no-fam --no-pam
   --depth-tolerance M   visibility depth test tolerance (default 0.1)
   --min-visible-px N    fewer visible pixels means no marker (default 8)
+  --ranked-olt          the OLT lists a detector's boxes best first (SeeGround's Mask3D tables do): boxes
+                        without a "score" field are scored by that order
 )";
 const char* kSnapshotHelp = R"(snapshot checks (for your CI):
   --reference PNG       compare the image with PNG: exit 1 on mismatch and write <name>.diff.png beside the
                         output; a missing reference is written and reported
   --threshold T         share of pixels allowed to differ by more than 8 levels (default 0.002)
 )";
+
+Scene load_scene_for(const Args& args, const std::filesystem::path& path) {
+    Scene scene = load_scene(path);
+    if (args.flag("ranked-olt")) score_by_listing_order(scene.objects);
+    return scene;
+}
 
 std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
                             std::initializer_list<std::string> extra) {

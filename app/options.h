@@ -25,6 +25,8 @@ std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
 glm::vec3 parse_vec3(const std::string& text, const std::string& option);
 void apply_render_options(const Args& args, ViewOptions& view, RenderOptions& render);
 GroundingOptions grounding_options(const Args& args);
+// load_scene, then --ranked-olt.
+Scene load_scene_for(const Args& args, const std::filesystem::path& path);
 
 // Runs the --reference check when asked; returns the exit code contribution (0 ok, 1 mismatch).
 int snapshot_check(const Args& args, const ImageRgb& image, const std::filesystem::path& output);

@@ -24,7 +24,8 @@ Scene two_object_scene() {
     chair.label = "chair";
     chair.box = Box::from_min_max({0, 0, 0}, {1, 1, 0});
     chair.point_indices = {0, 1, 2};
-    chair.extra["score"] = 0.75;
+    chair.extra["source"] = "scan";
+    chair.score = 0.75f;
     Object lamp;
     lamp.id = 11;
     lamp.label = "lamp";
@@ -60,7 +61,9 @@ TEST_CASE("scene folder round trip keeps geometry, objects and their points", "[
         CHECK(back.objects[i].point_indices == original.objects[i].point_indices);
         CHECK(back.objects[i].box.center == original.objects[i].box.center);
     }
-    CHECK(back.objects[0].extra["score"] == 0.75);
+    CHECK(back.objects[0].extra["source"] == "scan");
+    CHECK(back.objects[0].score == 0.75f);
+    CHECK_FALSE(back.objects[1].score);
 
     // Writing a mesh-less scene over it must not leave the old mesh behind.
     Scene no_mesh = original;

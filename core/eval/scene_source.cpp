@@ -6,8 +6,8 @@
 namespace sg {
 
 EvalSceneSource::EvalSceneSource(std::filesystem::path olt_dir,
-                                 std::optional<std::filesystem::path> scenes_dir)
-    : olt_dir_(std::move(olt_dir)), scenes_dir_(std::move(scenes_dir)) {}
+                                 std::optional<std::filesystem::path> scenes_dir, bool ranked)
+    : olt_dir_(std::move(olt_dir)), scenes_dir_(std::move(scenes_dir)), ranked_(ranked) {}
 
 std::shared_ptr<const Scene> EvalSceneSource::load(const std::string& scene_id) const {
     if (scene_id.empty() || scene_id.find('/') != std::string::npos ||
@@ -28,6 +28,7 @@ std::shared_ptr<const Scene> EvalSceneSource::load(const std::string& scene_id) 
     s->name = scene_id;
     s->source = olt.string();
     s->objects = read_olt(olt);
+    if (ranked_) score_by_listing_order(s->objects);
     return s;
 }
 

@@ -16,7 +16,9 @@ namespace sg {
 
 class EvalSceneSource {
   public:
-    EvalSceneSource(std::filesystem::path olt_dir, std::optional<std::filesystem::path> scenes_dir);
+    // `ranked`: the OLTs list a detector's boxes best first (score_by_listing_order).
+    EvalSceneSource(std::filesystem::path olt_dir, std::optional<std::filesystem::path> scenes_dir,
+                    bool ranked = false);
 
     // Throws sg::Error naming the paths it tried.
     std::shared_ptr<const Scene> get(const std::string& scene_id);
@@ -26,6 +28,7 @@ class EvalSceneSource {
 
     std::filesystem::path olt_dir_;
     std::optional<std::filesystem::path> scenes_dir_;
+    bool ranked_ = false;
     std::mutex mutex_;
     std::map<std::string, std::variant<std::shared_ptr<const Scene>, std::string>> cache_;
 };

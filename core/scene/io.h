@@ -44,6 +44,10 @@ std::vector<Object> read_olt(const fs::path& path);
 // OLT JSON text already in memory (read_olt is this plus the file read); errors start with `name`.
 std::vector<Object> read_olt_text(std::string_view text, const std::string& name);
 void write_olt(const fs::path& path, const std::vector<Object>& objects);
+// A detector's table that lists its boxes best first but keeps no scores (Mask3D's output order, which
+// SeeGround's predicted OLTs keep): each box without a score gets 1 - position / count, so the first
+// listed scores 1. Boxes that have a score keep it.
+void score_by_listing_order(std::vector<Object>& objects);
 
 Scene read_scene_folder(const fs::path& dir);
 Scene read_scannet_folder(const fs::path& dir);

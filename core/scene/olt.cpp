@@ -24,8 +24,13 @@ Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
     for (int i = 3; i < 6; ++i)
         if (v[i] < 0.0f) throw Error(ctx + ".bbox_3d", "negative box size");
     o.box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    if (const auto it = e.find("score"); it != e.end()) {
+        if (!it->is_number() || !std::isfinite(it->get<double>()))
+            throw Error(ctx + ".score", "expected a finite number (the detector's confidence)");
+        o.score = it->get<float>();
+    }
     for (auto it = e.begin(); it != e.end(); ++it)
-        if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d")
+        if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d" && it.key() != "score")
             o.extra[it.key()] = it.value();
     return o;
 }
@@ -52,6 +57,12 @@ std::vector<Object> read_olt_text(std::string_view text, const std::string& name
     return objects_from_json(parse_json_text(text, name), name);
 }
 
+void score_by_listing_order(std::vector<Object>& objects) {
+    const float n = float(objects.size());
+    for (size_t i = 0; i < objects.size(); ++i)
+        if (!objects[i].score) objects[i].score = 1.0f - float(i) / n;
+}
+
 void write_olt(const fs::path& path, const std::vector<Object>& objects) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& o : objects) {
@@ -60,6 +71,7 @@ void write_olt(const fs::path& path, const std::vector<Object>& objects) {
         e["target"] = o.label;
         e["bbox_3d"] = {o.box.center.x, o.box.center.y, o.box.center.z,
                         o.box.size.x,   o.box.size.y,   o.box.size.z};
+        if (o.score) e["score"] = *o.score;
         j.push_back(e);
     }
     write_text_atomic(path, j.dump(1) + "\n");

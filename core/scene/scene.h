@@ -34,6 +34,9 @@ struct Object {
     std::string label;
     Box box;
     std::vector<uint32_t> point_indices; // into Scene::points; empty when unknown (boxes-only OLT)
+    // A detector's confidence in this box (OLT field "score"), or one derived from the order a detector
+    // listed its boxes in (score_by_listing_order); none for annotated boxes.
+    std::optional<float> score = std::nullopt;
     nlohmann::json extra = nlohmann::json::object(); // optional OLT fields kept verbatim for writers
 };
 
