@@ -44,7 +44,8 @@ const char* kGroundingHelp = R"(grounding:
   --depth-tolerance M   visibility depth test tolerance (default 0.1)
   --min-visible-px N    fewer visible pixels means no marker (default 8)
   --ranked-olt          the OLT lists a detector's boxes best first (SeeGround's Mask3D tables do): boxes
-                        without a "score" field are scored by that order
+                        without a "score" field are scored by that order, and the offline agent trusts
+                        the early ones more
 )";
 const char* kSnapshotHelp = R"(snapshot checks (for your CI):
   --reference PNG       compare the image with PNG: exit 1 on mismatch and write <name>.diff.png beside the

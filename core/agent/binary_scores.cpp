@@ -2,6 +2,8 @@
 // takes its best anchor (any of the three doors will do for "next to the door").
 #include "agent/relation_scores.h"
 
+#include "agent/detection_confidence.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,6 +21,15 @@ float sigmoid(float x) {
 // among several touching objects the one that sits closest still wins.
 float proximity_distance(const Box& a, const Box& b, float centre_share) {
     return gap(a, b) + centre_share * glm::length(a.center - b.center);
+}
+
+// A doubted detection is a weaker reference: its fits count for less ...
+float trusted_fit(float fit, const Object& anchor, const ScoringParams& p) {
+    return fit * (1.0f - p.anchor_doubt_share * doubt(anchor));
+}
+// ... and it seems farther away than it is.
+float trusted_distance(float distance, const Object& anchor, const ScoringParams& p) {
+    return distance + p.anchor_doubt_m * doubt(anchor);
 }
 
 float horizontal_centre_distance(const Box& a, const Box& b) {
@@ -131,7 +142,8 @@ std::vector<float> score_between(const Relation& r, const RelationInput& in) {
                 if (a == c || b == c) continue;
                 // Two named anchors ("between the bed and the desk") pair across, not within.
                 if (r.anchors.size() == 2 && a->label == b->label && in.anchors.size() > 2) continue;
-                best = std::max(best, between_fit(c->box, a->box, b->box));
+                const float fit = between_fit(c->box, a->box, b->box);
+                best = std::max(best, trusted_fit(trusted_fit(fit, *a, in.params), *b, in.params));
             }
         out.push_back(best);
     }
@@ -175,7 +187,7 @@ template <class Fit> std::vector<float> best_anchor_fit(const RelationInput& in,
         for (const Object* a : in.anchors)
             if (a != c) {
                 any = true;
-                best = std::max(best, fit(c->box, a->box));
+                best = std::max(best, trusted_fit(fit(c->box, a->box), *a, in.params));
             }
         out.push_back(best);
     }
@@ -211,11 +223,14 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
             if (r.kind == K::Farthest || r.kind == K::Opposite)
                 v = std::min(v, horizontal_centre_distance(c->box, a->box));
             else if (by_distance)
-                v = std::min(v, proximity_distance(c->box, a->box, in.params.centre_share));
+                v = std::min(v, trusted_distance(proximity_distance(c->box, a->box, in.params.centre_share),
+                                                 *a, in.params));
             else if (r.reversed)
-                v = std::max(v, pair_fit(r.kind, a->box, c->box, in.viewer, in.params));
+                v = std::max(
+                    v, trusted_fit(pair_fit(r.kind, a->box, c->box, in.viewer, in.params), *a, in.params));
             else
-                v = std::max(v, pair_fit(r.kind, c->box, a->box, in.viewer, in.params));
+                v = std::max(
+                    v, trusted_fit(pair_fit(r.kind, c->box, a->box, in.viewer, in.params), *a, in.params));
         }
         values.push_back(v);
     }

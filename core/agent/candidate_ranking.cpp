@@ -24,6 +24,7 @@ Ranking rank_candidates(const std::vector<const Object*>& candidates, const std:
         CandidateScore c;
         c.id = candidates[i]->id;
         c.label = candidates[i]->label;
+        c.detector_score = candidates[i]->score;
         c.label_score = i < label_scores.size() ? label_scores[i] : 0.0f;
         c.total = label_weight * c.label_score + (i < attribute_scores.size() ? attribute_scores[i] : 0.0f);
         for (const auto& e : r.evidence)
@@ -52,9 +53,12 @@ nlohmann::json to_json(const Ranking& r) {
                        {"note", e.note}});
     }
     nlohmann::json cands = nlohmann::json::array();
-    for (const auto& c : r.candidates)
-        cands.push_back(
-            {{"id", c.id}, {"label", c.label}, {"label_score", c.label_score}, {"total", c.total}});
+    for (const auto& c : r.candidates) {
+        nlohmann::json j = {
+            {"id", c.id}, {"label", c.label}, {"label_score", c.label_score}, {"total", c.total}};
+        if (c.detector_score) j["detector_score"] = *c.detector_score;
+        cands.push_back(std::move(j));
+    }
     return {{"relations", rel},
             {"candidates", cands},
             {"chosen", r.best >= 0 ? nlohmann::json(r.candidates[size_t(r.best)].id) : nlohmann::json()}};
@@ -93,6 +97,10 @@ std::string describe(const Ranking& r) {
         std::snprintf(buf, sizeof buf, "%s id %d %s: label %.2f", int(i) == r.best ? "*" : " ", c.id,
                       c.label.c_str(), c.label_score);
         s += buf;
+        if (c.detector_score) {
+            std::snprintf(buf, sizeof buf, ", detector %.2f", *c.detector_score);
+            s += buf;
+        }
         for (const auto& e : r.evidence)
             if (i < e.scores.size()) {
                 std::snprintf(buf, sizeof buf, ", %s %.2f", to_string(e.relation.kind).c_str(), e.scores[i]);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct CandidateScore {
     std::string label;
     float label_score = 0.0f;
     float total = 0.0f;
+    std::optional<float> detector_score; // the box's score when a detector gave one
 };
 
 struct Ranking {

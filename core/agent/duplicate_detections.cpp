@@ -23,7 +23,10 @@ std::vector<const Object*> without_duplicate_detections(const std::vector<const 
             if (a.label != b.label) continue;
             const bool same = (iou_cut > 0.0f && iou(a.box, b.box) > iou_cut) ||
                               (contained_cut > 0.0f && share_inside_smaller(a.box, b.box) > contained_cut);
-            if (same) dropped[a.box.volume() < b.box.volume() ? i : j] = true;
+            if (!same) continue;
+            // The detector's own ranking says which copy it meant; without one, the fuller box.
+            const bool drop_a = a.score && b.score ? *a.score < *b.score : a.box.volume() < b.box.volume();
+            dropped[drop_a ? i : j] = true;
         }
     std::vector<const Object*> out;
     for (size_t i = 0; i < candidates.size(); ++i)

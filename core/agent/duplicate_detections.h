@@ -8,8 +8,9 @@
 
 namespace sg {
 
-// The candidates without the smaller box of each same-label pair that overlaps by more than `iou`
-// or whose smaller box lies more than `contained` inside the larger. Order is kept.
+// The candidates without one box of each same-label pair that overlaps by more than `iou` or whose
+// smaller box lies more than `contained` inside the larger: the lower-scored one when both have a
+// detector's score, else the smaller. Order is kept.
 std::vector<const Object*> without_duplicate_detections(const std::vector<const Object*>& candidates,
                                                         float iou, float contained);
 

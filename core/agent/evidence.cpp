@@ -125,15 +125,20 @@ std::vector<RelationEvidence> gather_evidence(const std::vector<Relation>& relat
         for (size_t i = 0; i < evidence[k].scores.size(); ++i)
             standing[i] += evidence[k].weight * evidence[k].scores[i];
     }
-    // Then picks, among those still close to the best.
+    // Then picks, among those still close to the best: "the leftmost" of the boxes the detector
+    // believes in, as a doubtful box at the edge of the room would win every such pick.
     const float top = standing.empty() ? 0.0f : *std::max_element(standing.begin(), standing.end());
     std::vector<const Object*> pool;
     std::vector<size_t> pool_index;
-    for (size_t i = 0; i < in.candidates.size(); ++i)
-        if (standing[i] >= top - in.params.pick_pool_margin) {
-            pool.push_back(in.candidates[i]);
-            pool_index.push_back(i);
-        }
+    for (bool trusted_only : {true, false}) {
+        for (size_t i = 0; i < in.candidates.size(); ++i)
+            if (standing[i] >= top - in.params.pick_pool_margin &&
+                (!trusted_only || in.candidates[i]->score.value_or(1.0f) >= in.params.pick_min_score)) {
+                pool.push_back(in.candidates[i]);
+                pool_index.push_back(i);
+            }
+        if (!pool.empty()) break;
+    }
     for (size_t k = 0; k < relations.size(); ++k)
         if (is_pick(relations[k]) && evidence[k].note.empty())
             judge(evidence[k], pool, pool_index, anchors[k], in);

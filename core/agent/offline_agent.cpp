@@ -2,6 +2,7 @@
 
 #include "agent/attributes.h"
 #include "agent/candidate_ranking.h"
+#include "agent/detection_confidence.h"
 #include "agent/duplicate_detections.h"
 #include "agent/evidence.h"
 #include "agent/fragment_prior.h"
@@ -160,8 +161,9 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
     AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
     const auto fragments =
         fragment_prior(ctx.scene, candidates, params_.fragment_weight, params_.fragment_ratio);
+    const auto doubted = detection_prior(candidates, params_.detection_weight);
     for (size_t i = 0; i < candidates.size(); ++i)
-        attrs.scores[i] += fragments[i];
+        attrs.scores[i] += fragments[i] + doubted[i];
     if (std::all_of(label_scores.begin(), label_scores.end(), [](float x) { return x == 0.0f; }))
         label_scores = unnamed_target_prior(s, labels, candidates);
     std::vector<float> base(candidates.size());

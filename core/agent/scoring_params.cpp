@@ -37,7 +37,11 @@ std::vector<std::pair<const char*, float ScoringParams::*>> scalar_fields() {
             {"fragment_weight", &ScoringParams::fragment_weight},
             {"fragment_ratio", &ScoringParams::fragment_ratio},
             {"duplicate_iou", &ScoringParams::duplicate_iou},
-            {"duplicate_contained", &ScoringParams::duplicate_contained}};
+            {"duplicate_contained", &ScoringParams::duplicate_contained},
+            {"detection_weight", &ScoringParams::detection_weight},
+            {"anchor_doubt_m", &ScoringParams::anchor_doubt_m},
+            {"anchor_doubt_share", &ScoringParams::anchor_doubt_share},
+            {"pick_min_score", &ScoringParams::pick_min_score}};
 }
 } // namespace
 

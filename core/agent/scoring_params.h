@@ -41,10 +41,19 @@ struct ScoringParams {
     // Detector fragments: per factor e a box is smaller than fragment_ratio x its label's median volume.
     float fragment_weight = 0.3f;
     float fragment_ratio = 0.2f;
-    // Duplicate detections: the smaller of two same-label boxes overlapping this much (IoU, or the
-    // share of the smaller inside the larger) is left out. 0 keeps both.
+    // Duplicate detections: of two same-label boxes overlapping this much (IoU, or the share of the
+    // smaller inside the larger), the one with the lower score, or else the smaller, is left out.
+    // 0 keeps both.
     float duplicate_iou = 0.4f;
     float duplicate_contained = 0.0f;
+    // Boxes with a detector's score (detection_confidence.h), per unit of doubt (1 - score): taken off
+    // a candidate's total; metres added to the distance to an anchor ("next to the table"); share of an
+    // anchor's fit lost ("on the table"). Picks ("the leftmost") are judged among the candidates that
+    // score at least pick_min_score, when any of those is in the running.
+    float detection_weight = 0.3f;
+    float anchor_doubt_m = 0.4f;
+    float anchor_doubt_share = 0.5f;
+    float pick_min_score = 0.2f;
 
     ScoringParams();
     [[nodiscard]] float weight(RelationKind kind) const;
