@@ -24,6 +24,7 @@ default: the first shipped scene, else the procedural room). `seeground` alone d
   --screenshots DIR     where the script's screenshots go (default screenshots)
   --window-log FILE     write which windows were drawn each frame (JSON), for smoke tests
   --timeout S           fail a script that runs longer than S seconds (default 60)
+  --ranked-olt          the scenes' objects are a detector's boxes listed best first (as for eval)
 )";
 
 std::filesystem::path config_dir() {
@@ -64,7 +65,8 @@ int cmd_gui(const Argv& argv) {
         std::printf("%s", kUsage);
         return 0;
     }
-    a.allow_only({"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout"});
+    a.allow_only(
+        {"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout", "ranked-olt"});
     if (a.positional().size() > 1) throw Error("gui", "expected at most one SCENE (see --help)");
     ui::InspectorOptions o;
     if (!a.positional().empty()) o.scene = a.positional()[0];
@@ -75,6 +77,7 @@ int cmd_gui(const Argv& argv) {
             throw Error("--size", "expected WxH of at least 640x400, got '" + *size + "'");
     }
     o.light_theme = a.flag("light");
+    o.ranked_olt = a.flag("ranked-olt");
     o.script = a.get_or("script", "");
     o.screenshots_dir = a.get_or("screenshots", "screenshots");
     o.window_log = a.get_or("window-log", "");

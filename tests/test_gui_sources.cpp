@@ -1,4 +1,5 @@
 // Where the inspector's scenes come from: paths, the default scene, scenes named by results, recents.
+#include "scene_test_files.h"
 #include "sources/scene_source.h"
 #include "util/error.h"
 
@@ -52,4 +53,15 @@ TEST_CASE("loading: the procedural room by name, and a missing path names itself
     REQUIRE(s.scene);
     CHECK(s.scene->objects.size() == 9);
     CHECK_THROWS_WITH(load_scene_source("/no/such/scene"), Catch::Contains("/no/such/scene"));
+}
+
+TEST_CASE("loading a detector's table ranked scores its boxes by their order") {
+    const sg::test::TempDir dir("gui_ranked");
+    std::ofstream(dir / "pred.json") << R"([{"bbox_id": 3, "target": "chair", "bbox_3d": [0,0,0,1,1,1]},
+                                           {"bbox_id": 1, "target": "table", "bbox_3d": [2,0,0,1,1,1]}])";
+    const LoadedScene plain = load_scene_source((dir / "pred.json").string());
+    CHECK_FALSE(plain.scene->objects[0].score);
+    const LoadedScene ranked = load_scene_source((dir / "pred.json").string(), true);
+    CHECK(ranked.scene->objects[0].score == Approx(1.0f));
+    CHECK(ranked.scene->objects[1].score == Approx(0.5f));
 }

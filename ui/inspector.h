@@ -34,6 +34,7 @@ struct InspectorOptions {
     std::filesystem::path config_dir; // recent files and window layout; empty: nothing persisted
     std::filesystem::path data_dir;   // shipped data (data/scenes/*)
     double script_timeout_s = 60.0;   // a script that runs longer fails instead of hanging CI
+    bool ranked_olt = false;          // scenes' objects are a detector's, listed best first
 };
 
 // Returns the process exit code: 0, or 1 when a scripted run failed (the reason is on stderr and in

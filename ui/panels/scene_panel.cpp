@@ -105,7 +105,13 @@ void object_table(AppState& app, ScenePanelState& st, const Scene& s) {
             ImGui::SetScrollHereY(0.5f);
             st.scrolled_to = o.id;
         }
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", o.label.c_str(), box_text(o.box).c_str());
+        if (ImGui::IsItemHovered()) {
+            if (o.score)
+                ImGui::SetTooltip("%s\n%s\ndetector score %.2f", o.label.c_str(), box_text(o.box).c_str(),
+                                  *o.score);
+            else
+                ImGui::SetTooltip("%s\n%s", o.label.c_str(), box_text(o.box).c_str());
+        }
         ImGui::TableSetColumnIndex(1);
         ImGui::TextUnformatted(o.label.c_str());
         ImGui::TableSetColumnIndex(2);

@@ -117,7 +117,9 @@ void open_scene(AppState& app, const std::string& path) {
     app.scene_error.clear();
     // Overwriting a std::async future would block until its load ends: park it instead.
     if (app.scene_loading.valid()) app.abandoned_loads.push_back(std::move(app.scene_loading));
-    app.scene_loading = std::async(std::launch::async, [path] { return load_scene_source(path); });
+    app.scene_loading = std::async(std::launch::async, [path, ranked = app.options.ranked_olt] {
+        return load_scene_source(path, ranked);
+    });
 }
 
 void select_object(AppState& app, int id, bool fly) {

@@ -13,7 +13,7 @@ namespace sg::ui {
 
 namespace fs = std::filesystem;
 
-LoadedScene load_scene_source(const std::string& path) {
+LoadedScene load_scene_source(const std::string& path, bool ranked) {
     LoadedScene out;
     out.path = path;
     if (path == kProceduralPath || path == std::string("procedural:procedural_room")) {
@@ -23,7 +23,9 @@ LoadedScene load_scene_source(const std::string& path) {
         return out;
     }
     if (!fs::exists(path)) throw Error(path, "no such file or folder");
-    out.scene = std::make_shared<const Scene>(load_scene(path));
+    Scene scene = load_scene(path);
+    if (ranked) score_by_listing_order(scene.objects);
+    out.scene = std::make_shared<const Scene>(std::move(scene));
     out.bounds = out.scene->bounds();
     const fs::path queries = fs::is_directory(path) ? fs::path(path) / "queries.jsonl" : fs::path();
     if (!queries.empty() && fs::exists(queries)) {

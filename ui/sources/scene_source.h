@@ -22,8 +22,9 @@ struct LoadedScene {
     std::string queries_error;         // why queries.jsonl could not be read, when it could not
 };
 
-// Throws sg::Error naming the path and the problem.
-LoadedScene load_scene_source(const std::string& path);
+// Throws sg::Error naming the path and the problem. `ranked`: the objects are a detector's, listed best
+// first (score_by_listing_order), as with `--ranked-olt`.
+LoadedScene load_scene_source(const std::string& path, bool ranked = false);
 
 // What seeground demo opens: the first scene of data/scenes/index.json, else the first scene folder
 // (sorted by name) that has queries.jsonl, else the procedural room.
