@@ -479,6 +479,18 @@ TEST_CASE("parser: behind and to the left of the couch puts both relations on th
     CHECK(has_relation(partly, RelationKind::Right, "bed"));
 }
 
+TEST_CASE("parser: at the front left of the table puts both relations on the table", "[language][parser]") {
+    const auto q = parse_query("the chair is at the front left of the table", kLabels);
+    CHECK(has_relation(q, RelationKind::Front, "table"));
+    CHECK(has_relation(q, RelationKind::Left, "table"));
+    CHECK(has_relation(parse_query("the chair at the back - right of the desk", kLabels),
+                       RelationKind::Behind, "desk"));
+    // Of the room, both stay places in the room.
+    const auto room = parse_query("the chair is in the back right of the room", kLabels);
+    CHECK(has_relation(room, RelationKind::Behind));
+    CHECK(has_relation(room, RelationKind::Right));
+}
+
 TEST_CASE("parser: placed on the side of the wall is against the wall", "[language][parser]") {
     CHECK(has_relation(parse_query("there is a chair . placed on the side of the wall .", kLabels),
                        RelationKind::NearWall));

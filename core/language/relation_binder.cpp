@@ -216,6 +216,14 @@ void RelationBinder::bind(const Trigger& t) {
         if (is_view_kind(t.kind))
             if (const int a = described_neighbour(t); a >= 0)
                 return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
+        // "at the front left of the table": the depth word shares the side's anchor.
+        if (t.kind == K::Front || t.kind == K::Behind)
+            if (const int n = st_.trigger_at(t.end + (st_.word(t.end) == "-" ? 1 : 0));
+                n >= 0 && st_.triggers[size_t(n)].arity == Arity::Binary &&
+                (st_.triggers[size_t(n)].kind == K::Left || st_.triggers[size_t(n)].kind == K::Right))
+                if (const int a = anchor_after(st_, st_.triggers[size_t(n)].end);
+                    a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
+                    return add(t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
         return bind_unary(t.kind, t, negated, t.strength);
     }
 
