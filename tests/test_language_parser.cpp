@@ -491,6 +491,19 @@ TEST_CASE("parser: at the front left of the table puts both relations on the tab
     CHECK(has_relation(room, RelationKind::Right));
 }
 
+TEST_CASE("parser: with its back to the wall is against the wall", "[language][parser]") {
+    CHECK(has_relation(parse_query("a chair sits with it 's back to the wall .", kLabels),
+                       RelationKind::NearWall));
+    CHECK(
+        has_relation(parse_query("the chair . its back is to the wall .", kLabels), RelationKind::NearWall));
+    CHECK(has_relation(parse_query("the chair with its back to the desk", kLabels), RelationKind::Near,
+                       "desk"));
+    // The viewer's back is the viewpoint, not a relation of the chair.
+    const auto viewer = parse_query("with your back to the door , the chair on the left", kLabels);
+    CHECK_FALSE(has_relation(viewer, RelationKind::Near, "door"));
+    CHECK(has_relation(viewer, RelationKind::Left));
+}
+
 TEST_CASE("parser: placed on the side of the wall is against the wall", "[language][parser]") {
     CHECK(has_relation(parse_query("there is a chair . placed on the side of the wall .", kLabels),
                        RelationKind::NearWall));

@@ -47,6 +47,8 @@ std::vector<RelationPattern> build_patterns() {
         {"along", K::Near, B, 0.8f, false},
         {"touching", K::Near, B, 1, false},
         {"against", K::Near, B, 1, false},
+        {"back to", K::Near, B, 1, false}, // "with its back to the wall" (relation_words.cpp)
+        {"back is to", K::Near, B, 1, false},
         {"at", K::Near, B, 0.6f, false},
         {"around", K::Near, B, 0.7f, false},
         {"surrounding", K::Near, B, 0.7f, false},

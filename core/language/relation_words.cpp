@@ -32,6 +32,13 @@ bool is_back_of_room(const std::vector<Token>& t, size_t i) {
     if (next == "of") return i >= 2 && (t[i - 2].text == "in" || t[i - 2].text == "at"); // "at the back of"
     return kBefore.count(prev) > 0;
 }
+// "with its back to the wall" says where the object stands; "with your back to the door" is where the
+// viewer stands, which the viewpoint parser reads.
+bool is_own_back_to(const std::vector<Token>& t, size_t i) {
+    if (i == 0) return false;
+    const std::string& prev = t[i - 1].text;
+    return prev == "its" || prev == "their" || (prev == "s" && i >= 2 && t[i - 2].text == "it"); // "it 's"
+}
 } // namespace
 
 int ordinal_value(const std::string& w) {
@@ -63,7 +70,9 @@ std::vector<Trigger> find_triggers(const std::vector<Token>& tokens, const std::
         }
         if (!best ||
             (best->words[0] == "right" && best->words.size() == 1 && is_intensifying_right(tokens, i)) ||
-            (best->words[0] == "back" && best->words.size() == 1 && !is_back_of_room(tokens, i))) {
+            (best->words[0] == "back" && best->words.size() == 1 && !is_back_of_room(tokens, i)) ||
+            (best->words[0] == "back" && best->words.size() > 1 && best->words.back() == "to" &&
+             !is_own_back_to(tokens, i))) {
             ++i;
             continue;
         }
