@@ -35,4 +35,6 @@ TEST_CASE("OLT scores are read and written and listing order can stand in for th
 
     write_file(path, R"([{"bbox_id": 0, "target": "chair", "bbox_3d": [0,0,0,1,1,1], "score": "high"}])");
     CHECK_THROWS_WITH(read_olt(path), Contains(path.string() + "[0].score") && Contains("finite number"));
+    write_file(path, R"([{"bbox_id": 0, "target": "chair", "bbox_3d": [0,0,0,1,1,1], "score": 1e300}])");
+    CHECK_THROWS_WITH(read_olt(path), Contains(path.string() + "[0].score"));
 }

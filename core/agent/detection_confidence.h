@@ -1,9 +1,9 @@
 #pragma once
 // Predicted boxes come with a detector's confidence, or the order it listed them in. About half of the
 // boxes a detector ranks last are not real objects, against one in nine of those it ranks first
-// (measured on SeeGround's Mask3D tables). So a box the detector doubted starts a little behind, counts
-// a little less as a reference, and takes no part in picks such as "the leftmost". Annotated boxes have
-// no score and are never doubted.
+// (measured on SeeGround's Mask3D tables). So a box the detector doubted starts a little behind and
+// counts a little less as a reference; one it hardly believed in takes no part in picks such as "the
+// leftmost" (ScoringParams). Annotated boxes have no score and are never doubted.
 #include "scene/scene.h"
 
 #include <algorithm>

@@ -4,6 +4,7 @@
 #include "util/json_file.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace sg {
@@ -25,9 +26,10 @@ Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
         if (v[i] < 0.0f) throw Error(ctx + ".bbox_3d", "negative box size");
     o.box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
     if (const auto it = e.find("score"); it != e.end()) {
-        if (!it->is_number() || !std::isfinite(it->get<double>()))
+        const double score = it->is_number() ? it->get<double>() : NAN;
+        if (!std::isfinite(score) || std::abs(score) > std::numeric_limits<float>::max())
             throw Error(ctx + ".score", "expected a finite number (the detector's confidence)");
-        o.score = it->get<float>();
+        o.score = float(score);
     }
     for (auto it = e.begin(); it != e.end(); ++it)
         if (it.key() != "bbox_id" && it.key() != "target" && it.key() != "bbox_3d" && it.key() != "score")
