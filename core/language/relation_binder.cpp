@@ -218,7 +218,7 @@ void RelationBinder::bind(const Trigger& t) {
                 return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
         // "at the front left of the table": the depth word shares the side's anchor.
         if (t.kind == K::Front || t.kind == K::Behind)
-            if (const int n = st_.trigger_at(t.end + (st_.word(t.end) == "-" ? 1 : 0));
+            if (const int n = st_.trigger_at(t.end); // "back - right": the tokenizer drops hyphens
                 n >= 0 && st_.triggers[size_t(n)].arity == Arity::Binary &&
                 (st_.triggers[size_t(n)].kind == K::Left || st_.triggers[size_t(n)].kind == K::Right))
                 if (const int a = anchor_after(st_, st_.triggers[size_t(n)].end);
