@@ -9,6 +9,7 @@
 #include "args.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
+#include "eval/prompt_ceiling.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "options.h"
@@ -166,6 +167,8 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
         "SeeGround Inspector evaluation" + (variant ? " — " + variant->name : std::string());
     write_report(summary, dir, title);
     std::printf("%s", summary.value("table_text", std::string()).c_str());
+    if (const std::string c = ceiling_line(summary["prompt_ceiling"]); !c.empty())
+        std::printf("%s\n", c.c_str());
     std::printf("%zu queries run, %zu resumed, %zu errors, %.2f s -> %s\n", outcome.ran, outcome.resumed,
                 outcome.errors, outcome.wall_s, (dir / "summary.md").c_str());
     return summary;

@@ -11,13 +11,14 @@ const std::set<std::string> kRenderOptionNames = {"size",           "fov",      
                                                   "point-px",       "point-radius", "ceiling-cut",
                                                   "no-ceiling-cut", "background",   "no-texture"};
 const std::set<std::string> kGroundingOptionNames = {
-    "view",   "placement",  "agent",           "no-render",      "no-positions", "layout",
-    "no-fam", "no-pam",     "markers",         "text",           "corner",       "back",
-    "rise",   "eye-height", "depth-tolerance", "min-visible-px", "ranked-olt"};
+    "view",           "placement",  "agent",  "no-render",    "no-positions",
+    "layout",         "no-fam",     "no-pam", "markers",      "text",
+    "corner",         "back",       "rise",   "eye-height",   "depth-tolerance",
+    "min-visible-px", "ranked-olt", "views",  "no-free-space"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
-const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render", "no-positions",
-                                          "layout",         "no-fam",     "no-pam",    "help",
-                                          "json",           "no-cache",   "replay",    "ranked-olt"};
+const std::set<std::string> kFlagNames = {
+    "no-ceiling-cut", "no-texture", "no-render", "no-positions", "layout",     "no-fam",       "no-pam",
+    "help",           "json",       "no-cache",  "replay",       "ranked-olt", "no-free-space"};
 
 const char* kRenderHelp = R"(rendering:
   --size W[xH]          image size (default 1000x1000)
@@ -33,7 +34,11 @@ const char* kRenderHelp = R"(rendering:
 const char* kGroundingHelp = R"(grounding:
   --agent NAME          offline (default) | vlm
   --view NAME           query (default, Perspective Adaptation) | bev | center2corner | edge2center | corner2center
-  --placement P         paper (default) | release: how the query-aligned camera is placed
+  --placement P         how the query-aligned camera is placed: framed (default: the paper's pose and
+                        its neighbours, scored by how much of the candidates and an anchor a probe render
+                        shows) | paper (the paper's pose exactly) | release (the public code's)
+  --views N             1 (default), 2 or 4 views of the query, with the same marker ids (framed placement)
+  --no-free-space       static strategies keep their eye where the bounding box puts it, even in a wall
   --back M --rise M     paper placement: step back / up from the scene centre (default 1.0 / 1.0)
   --eye-height M        height of the scene centre above the floor (default 1.5)
   --corner K            corner / edge index 0-3 of the static strategies
@@ -111,14 +116,15 @@ GroundingOptions grounding_options(const Args& a) {
     GroundingOptions o;
     apply_render_options(a, o.view_options, o.render_options);
     o.view = parse_view_strategy(a.get_or("view", "query"));
-    const std::string placement = a.get_or("placement", "paper");
-    if (placement != "paper" && placement != "release")
-        throw Error("--placement", "expected paper or release, got '" + placement + "'");
-    o.view_options.placement = placement == "paper" ? Placement::Paper : Placement::Release;
+    o.view_options.placement = parse_placement(a.get_or("placement", "framed"));
     o.view_options.back_m = float(a.number_or("back", o.view_options.back_m));
     o.view_options.rise_m = float(a.number_or("rise", o.view_options.rise_m));
     o.view_options.eye_height_m = float(a.number_or("eye-height", o.view_options.eye_height_m));
     o.view_options.corner = a.int_or("corner", 0);
+    o.views = a.int_or("views", 1);
+    if (o.views != 1 && o.views != 2 && o.views != 4)
+        throw Error("--views", "expected 1, 2 or 4, got " + std::to_string(o.views));
+    o.free_space = !a.flag("no-free-space");
     o.render = !a.flag("no-render");
     o.positions_in_text = !a.flag("no-positions");
     o.layout = a.flag("layout");

@@ -29,12 +29,13 @@ class InstantAgent : public Agent {
     }
 };
 
-void BM_Query(benchmark::State& state, size_t n) {
+void BM_Query(benchmark::State& state, size_t n, Placement placement) {
     const Scene& scene = room_with_points(n);
     auto renderer = make_renderer();
     InstantAgent agent;
     const QueryText q{"bench_q0", scene.name, "the chair next to the table"};
-    const GroundingOptions options;
+    GroundingOptions options;
+    options.view_options.placement = placement;
     ground(scene, q, agent, options, renderer.get()); // upload once, as an evaluation over one scene does
     StageTimes sum;
     for (auto _ : state) {
@@ -61,7 +62,10 @@ void BM_Query(benchmark::State& state, size_t n) {
 }
 
 [[maybe_unused]] const bool registered = [] {
-    timed(benchmark::RegisterBenchmark("query_overhead/200000", BM_Query, size_t(200000)));
+    // The default (framed) placement: its view_ms is the view search's probe renders.
+    timed(benchmark::RegisterBenchmark("query_overhead/200000", BM_Query, size_t(200000), Placement::Framed));
+    timed(benchmark::RegisterBenchmark("query_overhead/200000/paper", BM_Query, size_t(200000),
+                                       Placement::Paper));
     return true;
 }();
 

@@ -274,7 +274,11 @@ TEST_CASE("experiments: Table 3 rows switch the modules - robustness drops ancho
     CHECK((d.render && d.fam && !d.pam));
     CHECK((!e.positions_in_text && e.pam && e.fam));
     CHECK((f.render && f.positions_in_text && f.fam && f.pam && f.texture && !f.layout));
-    CHECK(strategy_variants().size() == 5);
+    const auto views = strategy_variants();
+    REQUIRE(views.size() == 6); // Table 4's five, and the query view with the paper's own placement
+    GroundingOptions paper;
+    views[5].apply(paper);
+    CHECK((paper.view == ViewStrategy::QueryAligned && paper.view_options.placement == Placement::Paper));
 
     Scene s;
     s.objects = {box_object(1, "bed", {0, 2, 0.3f}, {1.6f, 2, 0.6f}),

@@ -39,7 +39,11 @@ struct ChoiceContext {
     Camera camera;                   // the view the image was rendered from
     const ImageRgb* image = nullptr; // prompted image; null when rendering is switched off
     std::string spatial_text;
-    std::vector<int> marked_ids; // objects that received a visible marker
+    std::vector<int> marked_ids;                   // objects that received a visible marker (in any view)
+    std::vector<const ImageRgb*> more_images = {}; // views 2..N of the same scene, same marker ids
+    // The frame view words are judged in by an agent that reads boxes: the strategy's pose before
+    // framing (the paper's PAM camera). Unset: `camera`.
+    std::optional<Camera> frame_camera = std::nullopt;
 };
 
 struct Choice {

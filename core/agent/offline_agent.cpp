@@ -156,7 +156,8 @@ Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log
             if (l.label == candidates[i]->label) label_scores[i] = l.score;
     const bool widened = widen_lone_label(s.target, params_, label_scores);
 
-    const ViewerFrame viewer = viewer_for(s, ctx.scene, labels, candidates, ctx.camera);
+    const ViewerFrame viewer =
+        viewer_for(s, ctx.scene, labels, candidates, ctx.frame_camera ? *ctx.frame_camera : ctx.camera);
     const Box room = ctx.scene.bounds();
     AttributeEvidence attrs = score_attributes(ctx.scene, candidates, s.target);
     const auto fragments =

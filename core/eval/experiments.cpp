@@ -56,7 +56,7 @@ std::vector<EvalVariant> strategy_variants() {
                               {"edge2center", "Edge2Center"},
                               {"corner2center", "Corner2Center"},
                               {"bev", "bird's-eye view"},
-                              {"query", "query-aligned (Perspective Adaptation)"}}) {
+                              {"query", "query-aligned (PAM), framed placement"}}) {
         const ViewStrategy v = parse_view_strategy(name);
         out.push_back({name,
                        note,
@@ -67,6 +67,15 @@ std::vector<EvalVariant> strategy_variants() {
                        {},
                        {}});
     }
+    out.push_back({"query-paper",
+                   "query-aligned (PAM), the paper's placement",
+                   [](GroundingOptions& o) {
+                       o.view = ViewStrategy::QueryAligned;
+                       o.view_options.placement = Placement::Paper;
+                       o.pam = true;
+                   },
+                   {},
+                   {}});
     return out;
 }
 
@@ -109,7 +118,9 @@ nlohmann::json grounding_options_json(const GroundingOptions& o) {
     const auto& v = o.view_options;
     const auto& r = o.render_options;
     return {{"view", to_string(o.view)},
-            {"placement", v.placement == Placement::Paper ? "paper" : "release"},
+            {"placement", to_string(v.placement)},
+            {"views", o.views},
+            {"free_space", o.free_space},
             {"eye_height_m", v.eye_height_m},
             {"back_m", v.back_m},
             {"rise_m", v.rise_m},

@@ -1,6 +1,7 @@
 #include "eval/report.h"
 
 #include "eval/chart.h"
+#include "eval/prompt_ceiling.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
 
@@ -46,6 +47,12 @@ const nlohmann::json& at_path(const nlohmann::json& j, std::initializer_list<con
         cur = &(*cur)[k];
     }
     return *cur;
+}
+
+// A share from a summary's prompt-ceiling table, "–" for runs that did not render.
+std::string ceiling_cell(const nlohmann::json& summary, const char* key) {
+    const auto& o = at_path(summary, {"prompt_ceiling", "overall"});
+    return o.contains(key) ? fixed(o.value(key, 0.0)) : std::string("–");
 }
 } // namespace
 
@@ -97,6 +104,7 @@ nlohmann::json summarize(const ReportInput& in) {
     for (const auto& [k, v] : by_scene)
         j["by_scene"][k] = v.to_json();
     j["errors"] = errors;
+    j["prompt_ceiling"] = summarize_ceiling(in.records);
     j["usage"] = {{"requests", requests},
                   {"attempts", attempts},
                   {"cache_hits", cache_hits},
@@ -166,6 +174,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     if (a.contains("other"))
         md += "## Accuracy by id\n\n" + pct(at_path(a, {"other", "overall"})) + " % of " +
               std::to_string(at_path(a, {"other", "overall"}).value("total", 0)) + " queries\n\n";
+    md += ceiling_markdown(at_path(s, {"prompt_ceiling"}));
     const auto& u = at_path(s, {"usage"});
     if (u.value("requests", 0) > 0)
         md += "## Requests\n\n" + std::to_string(u.value("requests", 0)) + " requests (" +
@@ -243,8 +252,9 @@ std::string experiment_markdown(const std::string& title, const std::vector<std:
                                 const std::vector<std::string>& notes) {
     std::string md =
         "# " + title +
-        "\n\n| # | Setting | Headline | Nr3D overall | ScanRefer @0.25 | ScanRefer @0.5 | ms/query |\n";
-    md += "|---|---|---:|---:|---:|---:|---:|\n";
+        "\n\n| # | Setting | Headline | Nr3D overall | ScanRefer @0.25 | ScanRefer @0.5 | Target marked | "
+        "All candidates marked | An anchor marked | ms/query |\n";
+    md += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (size_t i = 0; i < rows.size() && i < summaries.size(); ++i) {
         const auto& a = at_path(summaries[i], {"accuracy"});
         auto cell = [&](std::initializer_list<const char*> p) {
@@ -254,7 +264,10 @@ std::string experiment_markdown(const std::string& title, const std::vector<std:
         md += "| " + rows[i] + " | " + (i < notes.size() ? notes[i] : "") + " | " +
               fixed(headline_percent(summaries[i])) + " | " + cell({"nr3d", "overall"}) + " | " +
               cell({"scanrefer", "acc25", "overall"}) + " | " + cell({"scanrefer", "acc50", "overall"}) +
-              " | " + fixed(summaries[i].value("mean_query_ms", 0.0), "%.2f") + " |\n";
+              " | " + ceiling_cell(summaries[i], "target_marked") + " | " +
+              ceiling_cell(summaries[i], "all_candidates_marked") + " | " +
+              ceiling_cell(summaries[i], "anchor_marked") + " | " +
+              fixed(summaries[i].value("mean_query_ms", 0.0), "%.2f") + " |\n";
     }
     md += "\nEach row's full report is in its own folder (summary.md, results.jsonl).\n";
     return md;

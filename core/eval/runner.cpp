@@ -1,5 +1,6 @@
 #include "eval/runner.h"
 
+#include "eval/prompt_ceiling.h"
 #include "render/frame_buffers.h"
 #include "util/error.h"
 #include "util/scratch_pool.h"
@@ -85,6 +86,9 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
     j["pseudo_anchor"] = t.pseudo_anchor;
     j["marked"] = t.markers.size();
     j["hidden_ids"] = t.hidden_ids;
+    j["render_mode"] = t.prompted_image.empty() ? "none" : to_string(t.render_mode);
+    if (const auto c = query_ceiling(t, q.truth.target_id)) j["ceiling"] = c->to_json();
+    if (!t.notes.empty()) j["notes"] = t.notes;
     for (const auto& e : t.exchanges)
         if (e.stage == "choose") j["choose"] = e.meta;
     j["usage"] = usage_json(t.exchanges);

@@ -2,6 +2,7 @@
 
 #include "language/label_match.h"
 #include "language/stand_ins.h"
+#include "pipeline/view_search.h"
 #include "prompt/spatial_text.h"
 #include "prompt/visibility.h"
 #include "render/frame_buffers.h"
@@ -54,9 +55,11 @@ void parse_and_match(const Scene& scene, const QueryText& query, Agent& agent, G
     for (const auto& l : labels_or_stand_in(t.parse.target, labels, kMinLabelScore))
         t.target_labels.push_back(l.label);
     t.candidate_ids = ids_with_labels(scene, t.target_labels);
-    if (t.candidate_ids.empty()) // no target match: every object is a candidate
+    if (t.candidate_ids.empty()) { // no target match: every object is a candidate
         for (const auto& o : scene.objects)
             t.candidate_ids.push_back(o.id);
+        t.notes.push_back("no object labelled like '" + t.parse.target + "'; choosing among all objects");
+    }
     for (const auto& phrase : t.parse.anchors) {
         if (phrase == t.parse.target) continue; // "the chair next to the other chair": anchors are candidates
         for (const auto& l : match_labels(phrase, labels))
@@ -67,64 +70,117 @@ void parse_and_match(const Scene& scene, const QueryText& query, Agent& agent, G
     t.times.match_ms = ms_since(t0);
 }
 
-// Step 3: Perspective Adaptation (or a static strategy).
+// Step 3: Perspective Adaptation (or a static strategy): the strategy's own pose. The framed placement
+// refines it in frame_views, once a renderer can probe the scene.
 void choose_view(const Scene& scene, const GroundingOptions& o, GroundingTrace& t) {
     const auto t0 = Clock::now();
     t.pseudo_anchor = t.anchor_ids.empty();
     t.anchor_point = mean_centre(scene, t.pseudo_anchor ? t.candidate_ids : t.anchor_ids);
     t.view = o.pam ? o.view : ViewStrategy::BirdsEye;
     const Box bounds = scene.bounds();
+    ViewOptions vo = o.view_options;
+    if (vo.placement == Placement::Framed) vo.placement = Placement::Paper;
     t.camera = t.view == ViewStrategy::QueryAligned
-                   ? query_aligned_camera(bounds, scene_center(scene), t.anchor_point, o.view_options)
-                   : static_camera(t.view, bounds, o.view_options);
+                   ? query_aligned_camera(bounds, scene_center(scene), t.anchor_point, vo)
+                   : static_camera(t.view, bounds, vo);
+    t.frame_camera = t.camera;
     t.times.view_ms = ms_since(t0);
 }
 
-// Steps 4-5: render, depth-tested visibility, markers.
-void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& renderer, GroundingTrace& t) {
-    const CpuSlot slot;
+bool looks_across_the_room(ViewStrategy v) {
+    return v == ViewStrategy::Center2Corner || v == ViewStrategy::Edge2Center ||
+           v == ViewStrategy::Corner2Center;
+}
+
+// The cameras to render: the framed search's choice (several with --views), or the strategy's pose with
+// its eye out of the walls.
+std::vector<Camera> frame_views(const Scene& scene, const GroundingOptions& o, const RenderOptions& ro,
+                                Renderer& renderer, GroundingTrace& t) {
+    const auto t0 = Clock::now();
+    std::vector<Camera> cameras{t.camera};
+    if (t.view == ViewStrategy::QueryAligned && o.view_options.placement == Placement::Framed) {
+        const ViewSearchResult found =
+            search_query_views({scene, t.candidate_ids, t.anchor_ids, o.view_options, ro}, o.views, renderer);
+        t.view_search = found.to_json();
+        if (!found.chosen.empty()) cameras.clear();
+        for (const auto& pose : found.chosen)
+            cameras.push_back(pose.camera);
+    } else if (o.free_space && looks_across_the_room(t.view)) {
+        cameras[0] = free_space_camera(scene, t.camera, ro, renderer);
+    }
+    t.camera = cameras[0];
+    t.times.view_ms += ms_since(t0);
+    return cameras;
+}
+
+// Steps 4-5 for one view: render, depth-tested visibility, markers.
+PromptView render_view(const Scene& scene, const GroundingOptions& o, const RenderOptions& ro,
+                       const std::vector<int>& scope, const Camera& camera, Renderer& renderer,
+                       GroundingTrace& t) {
+    PromptView v;
+    v.camera = camera;
     auto t0 = Clock::now();
-    RenderOptions ro = o.render_options;
-    if (o.layout) ro.mode = RenderMode::Boxes;
-    ro.texture = ro.texture && o.texture;
-    RenderResult r = renderer.render(scene, t.camera, ro);
+    RenderResult r = renderer.render(scene, camera, ro);
     t.render_mode = r.mode;
-    t.raw_image = std::move(r.color);
-    t.depth = std::move(r.depth);
-    t.times.render_ms = ms_since(t0);
+    v.raw_image = std::move(r.color);
+    v.depth = std::move(r.depth);
+    t.times.render_ms += ms_since(t0);
 
     t0 = Clock::now();
-    std::vector<int> scope;
-    for (const auto& obj : scene.objects)
-        if (o.markers == Scope::All || contains(t.candidate_ids, obj.id) || contains(t.anchor_ids, obj.id))
-            scope.push_back(obj.id);
     VisibilityOptions vo;
     vo.depth_tolerance_m = o.depth_tolerance_m;
     vo.clip_z = r.clip_z;
     vo.depth_test = o.fam;
     vo.use_box_samples = r.mode == RenderMode::Boxes;
-    const auto visibility = compute_visibility(scene, t.camera, t.depth, scope, vo);
-    t.times.visibility_ms = ms_since(t0);
+    const auto visibility = compute_visibility(scene, camera, v.depth, scope, vo);
+    t.times.visibility_ms += ms_since(t0);
 
     t0 = Clock::now();
-    t.markers = place_markers(visibility, t.camera.width, t.camera.height, o.min_visible_pixels);
-    for (auto& m : t.markers) {
+    v.markers = place_markers(visibility, camera.width, camera.height, o.min_visible_pixels);
+    for (auto& m : v.markers) {
         m.is_candidate = contains(t.candidate_ids, m.id);
         m.is_anchor = contains(t.anchor_ids, m.id);
     }
-    for (const auto& v : visibility)
-        if (std::none_of(t.markers.begin(), t.markers.end(), [&](const Marker& m) { return m.id == v.id; }))
-            t.hidden_ids.push_back(v.id);
     if (o.keep_frames) {
-        t.prompted_image = t.raw_image;
+        v.prompted_image = v.raw_image;
     } else {
-        t.prompted_image = std::move(t.raw_image);
-        t.raw_image = {};
-        frame_buffers::recycle(std::move(t.depth));
-        t.depth = {};
+        v.prompted_image = std::move(v.raw_image);
+        v.raw_image = {};
+        frame_buffers::recycle(std::move(v.depth));
+        v.depth = {};
     }
-    draw_markers(t.prompted_image, t.markers);
-    t.times.markers_ms = ms_since(t0);
+    draw_markers(v.prompted_image, v.markers);
+    t.times.markers_ms += ms_since(t0);
+    return v;
+}
+
+void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& renderer, GroundingTrace& t) {
+    const CpuSlot slot;
+    RenderOptions ro = o.render_options;
+    if (o.layout) ro.mode = RenderMode::Boxes;
+    ro.texture = ro.texture && o.texture;
+    std::vector<int> scope;
+    for (const auto& obj : scene.objects)
+        if (o.markers == Scope::All || contains(t.candidate_ids, obj.id) || contains(t.anchor_ids, obj.id))
+            scope.push_back(obj.id);
+
+    const std::vector<Camera> cameras = frame_views(scene, o, ro, renderer, t);
+    std::set<int> marked;
+    for (size_t i = 0; i < cameras.size(); ++i) {
+        PromptView v = render_view(scene, o, ro, scope, cameras[i], renderer, t);
+        for (const auto& m : v.markers)
+            marked.insert(m.id);
+        if (i == 0) {
+            t.raw_image = std::move(v.raw_image);
+            t.prompted_image = std::move(v.prompted_image);
+            t.depth = std::move(v.depth);
+            t.markers = std::move(v.markers);
+        } else {
+            t.extra_views.push_back(std::move(v));
+        }
+    }
+    for (int id : scope)
+        if (!marked.count(id)) t.hidden_ids.push_back(id);
 }
 } // namespace
 
@@ -199,10 +255,18 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, 
                       o.render ? &t.prompted_image : nullptr,
                       t.spatial_text,
                       {}};
-    if (o.render)
+    ctx.frame_camera = t.frame_camera;
+    for (const auto& v : t.extra_views)
+        ctx.more_images.push_back(&v.prompted_image);
+    if (o.render) {
+        std::set<int> marked;
         for (const auto& m : t.markers)
-            ctx.marked_ids.push_back(m.id);
-    else
+            marked.insert(m.id);
+        for (const auto& v : t.extra_views)
+            for (const auto& m : v.markers)
+                marked.insert(m.id);
+        ctx.marked_ids.assign(marked.begin(), marked.end());
+    } else
         for (const auto& obj : scene.objects)
             ctx.marked_ids.push_back(obj.id);
     try {

@@ -27,6 +27,8 @@ struct GroundingOptions {
     bool texture = true;           // colour in the render
     bool fam = true;               // Fusion Alignment: depth-tested markers (off: box centres, no depth test)
     bool pam = true;               // Perspective Adaptation (off: bird's-eye view)
+    int views = 1;                 // query-aligned views handed to the agent (framed placement): 1, 2 or 4
+    bool free_space = true;        // static strategies: move an eye that sits in a wall into the room
     Scope markers = Scope::All;
     Scope text = Scope::All;
     float depth_tolerance_m = 0.1f; // a projected point is visible when within this of the depth buffer
@@ -44,6 +46,15 @@ struct StageTimes {
            text_ms = 0, choose_ms = 0, total_ms = 0;
 };
 
+// A view beyond the first (--views N): its own camera and image, the same marker ids.
+struct PromptView {
+    Camera camera;
+    ImageRgb raw_image; // empty unless the options keep frames
+    ImageRgb prompted_image;
+    DepthImage depth;
+    std::vector<Marker> markers;
+};
+
 struct GroundingTrace {
     QueryText query;
     std::string agent;
@@ -55,13 +66,18 @@ struct GroundingTrace {
     bool pseudo_anchor = false; // anchor point is the centroid of the candidates
     glm::vec3 anchor_point{0.0f};
     ViewStrategy view = ViewStrategy::QueryAligned;
-    Camera camera;
+    Camera camera;       // the (first) view rendered
+    Camera frame_camera; // the strategy's pose before framing: the frame agents that read boxes judge
+                         // view words in (the paper's PAM camera for the query-aligned view)
+    nlohmann::json view_search = nlohmann::json::object(); // poses the framed placement scored
+    std::vector<PromptView> extra_views;                   // views 2..N
+    std::vector<std::string> notes; // what a researcher should know (no label matched the target, ...)
     RenderMode render_mode = RenderMode::Auto;
     ImageRgb raw_image;      // empty when rendering is off
     ImageRgb prompted_image; // raw image + markers
     DepthImage depth;
     std::vector<Marker> markers;
-    std::vector<int> hidden_ids; // objects in scope with no visible pixel
+    std::vector<int> hidden_ids; // objects in scope with no marker in any view
     std::string spatial_text;
     std::vector<Exchange> exchanges;
     Choice choice;

@@ -10,6 +10,24 @@ nlohmann::json vec3(const glm::vec3& v) {
 nlohmann::json box_json(const Box& b) {
     return {b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z};
 }
+nlohmann::json camera_json(const Camera& c) {
+    return {{"eye", vec3(c.eye)},       {"target", vec3(c.target)}, {"up", vec3(c.up)},
+            {"fov_y_deg", c.fov_y_deg}, {"width", c.width},         {"height", c.height}};
+}
+nlohmann::json markers_json(const std::vector<Marker>& markers) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& m : markers)
+        j.push_back({{"id", m.id},
+                     {"x", m.x},
+                     {"y", m.y},
+                     {"anchor_x", m.anchor_x},
+                     {"anchor_y", m.anchor_y},
+                     {"visible_pixels", m.visible_pixels},
+                     {"projected_pixels", m.projected_pixels},
+                     {"candidate", m.is_candidate},
+                     {"anchor", m.is_anchor}});
+    return j;
+}
 } // namespace
 
 nlohmann::json GroundingTrace::to_json() const {
@@ -24,22 +42,16 @@ nlohmann::json GroundingTrace::to_json() const {
     j["pseudo_anchor"] = pseudo_anchor;
     j["anchor_point"] = vec3(anchor_point);
     j["view"] = to_string(view);
-    j["camera"] = {{"eye", vec3(camera.eye)}, {"target", vec3(camera.target)},
-                   {"up", vec3(camera.up)},   {"fov_y_deg", camera.fov_y_deg},
-                   {"width", camera.width},   {"height", camera.height}};
-    j["render_mode"] = raw_image.empty() ? "none" : to_string(render_mode);
-    j["markers"] = nlohmann::json::array();
-    for (const auto& m : markers)
-        j["markers"].push_back({{"id", m.id},
-                                {"x", m.x},
-                                {"y", m.y},
-                                {"anchor_x", m.anchor_x},
-                                {"anchor_y", m.anchor_y},
-                                {"visible_pixels", m.visible_pixels},
-                                {"projected_pixels", m.projected_pixels},
-                                {"candidate", m.is_candidate},
-                                {"anchor", m.is_anchor}});
+    j["camera"] = camera_json(camera);
+    j["frame_camera"] = camera_json(frame_camera);
+    j["render_mode"] = prompted_image.empty() ? "none" : to_string(render_mode);
+    j["markers"] = markers_json(markers);
+    j["more_views"] = nlohmann::json::array();
+    for (const auto& v : extra_views)
+        j["more_views"].push_back({{"camera", camera_json(v.camera)}, {"markers", markers_json(v.markers)}});
+    if (!view_search.empty()) j["view_search"] = view_search;
     j["hidden_ids"] = hidden_ids;
+    j["notes"] = notes;
     j["exchanges"] = nlohmann::json::array();
     for (const auto& e : exchanges)
         j["exchanges"].push_back({{"stage", e.stage},

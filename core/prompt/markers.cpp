@@ -119,4 +119,28 @@ void draw_markers(ImageRgb& image, const std::vector<Marker>& markers, const Mar
     }
 }
 
+std::vector<bool> legible_markers(const std::vector<Marker>& markers, int w, int h) {
+    std::vector<bool> legible(markers.size(), true);
+    for (size_t i = 0; i < markers.size(); ++i) {
+        const Marker& m = markers[i];
+        if (m.x - float(m.width) / 2 < 0 || m.y - float(m.height) / 2 < 0 ||
+            m.x + float(m.width) / 2 > float(w) || m.y + float(m.height) / 2 > float(h))
+            legible[i] = false;
+        for (size_t j = i + 1; j < markers.size() && legible[i]; ++j)
+            if (m.overlaps(markers[j], 0)) legible[i] = false;
+    }
+    return legible;
+}
+
+int overlapping_markers(const std::vector<Marker>& markers) {
+    int n = 0;
+    for (size_t i = 0; i < markers.size(); ++i)
+        for (size_t j = 0; j < markers.size(); ++j)
+            if (i != j && markers[i].overlaps(markers[j], 0)) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
 } // namespace sg

@@ -30,4 +30,10 @@ std::vector<Marker> place_markers(const std::vector<ObjectVisibility>& visibilit
                                   int image_height, int min_visible_pixels, const MarkerStyle& style = {});
 void draw_markers(ImageRgb& image, const std::vector<Marker>& markers, const MarkerStyle& style = {});
 
+// Which markers a reader can use: inside the image and not covered by a marker drawn after it
+// (draw_markers paints in order). A crowded placement keeps a marker on its object even when it overlaps.
+std::vector<bool> legible_markers(const std::vector<Marker>& markers, int image_width, int image_height);
+// Markers that touch another marker's box, drawn before or after.
+int overlapping_markers(const std::vector<Marker>& markers);
+
 } // namespace sg

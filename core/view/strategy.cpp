@@ -32,6 +32,25 @@ std::string to_string(ViewStrategy s) {
     return "query";
 }
 
+Placement parse_placement(const std::string& name) {
+    if (name == "framed") return Placement::Framed;
+    if (name == "paper") return Placement::Paper;
+    if (name == "release") return Placement::Release;
+    throw Error("--placement", "expected framed, paper or release, got '" + name + "'");
+}
+
+std::string to_string(Placement p) {
+    switch (p) {
+    case Placement::Framed:
+        return "framed";
+    case Placement::Paper:
+        return "paper";
+    case Placement::Release:
+        return "release";
+    }
+    return "framed";
+}
+
 std::vector<ViewStrategy> all_view_strategies() {
     return {ViewStrategy::Center2Corner, ViewStrategy::Edge2Center, ViewStrategy::Corner2Center,
             ViewStrategy::BirdsEye, ViewStrategy::QueryAligned};

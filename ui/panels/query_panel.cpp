@@ -111,8 +111,8 @@ void view_settings(GroundingOptions& o, std::string& backend) {
     for (int i = 0; i < 5; ++i)
         if (kStrategies[i] == o.view) s = i;
     if (ImGui::Combo("view", &s, kStrategyLabels, 5)) o.view = kStrategies[s];
-    int placement = o.view_options.placement == Placement::Paper ? 0 : 1;
-    if (ImGui::Combo("placement", &placement, "paper\0release\0"))
+    int placement = int(o.view_options.placement);
+    if (ImGui::Combo("placement", &placement, "framed\0paper\0release\0"))
         o.view_options.placement = Placement(placement);
     help_marker("paper: start at the scene centre facing the anchor, step back and up.\n"
                 "release: eye = centre + (centre - anchor), centre raised 1.5 m.");

@@ -1,0 +1,178 @@
+#include "eval/prompt_ceiling.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+namespace sg {
+
+namespace {
+struct ViewMarks {
+    const std::vector<Marker>* markers;
+    int width, height;
+};
+
+std::vector<ViewMarks> rendered_views(const GroundingTrace& t) {
+    std::vector<ViewMarks> views;
+    if (t.prompted_image.empty()) return views;
+    views.push_back({&t.markers, t.camera.width, t.camera.height});
+    for (const auto& v : t.extra_views)
+        views.push_back({&v.markers, v.camera.width, v.camera.height});
+    return views;
+}
+
+bool contains(const std::vector<int>& ids, int id) {
+    return std::binary_search(ids.begin(), ids.end(), id);
+}
+
+double share(int part, int whole) {
+    return whole ? 100.0 * part / whole : 0.0;
+}
+
+// One split's running counts.
+struct CeilingCount {
+    int queries = 0, with_target = 0, target_marked = 0, all_candidates = 0, with_anchor = 0,
+        anchor_marked = 0, markers = 0, overlapping = 0;
+
+    void add(const nlohmann::json& c) {
+        ++queries;
+        if (c["target_marked"].is_boolean()) {
+            ++with_target;
+            target_marked += c["target_marked"].get<bool>();
+        }
+        all_candidates += c.value("all_candidates_marked", false);
+        if (c["anchor_marked"].is_boolean()) {
+            ++with_anchor;
+            anchor_marked += c["anchor_marked"].get<bool>();
+        }
+        markers += c.value("markers", 0);
+        overlapping += c.value("overlapping_markers", 0);
+    }
+    [[nodiscard]] nlohmann::json to_json() const {
+        return {{"queries", queries},
+                {"target_marked", share(target_marked, with_target)},
+                {"all_candidates_marked", share(all_candidates, queries)},
+                {"anchor_marked", share(anchor_marked, with_anchor)},
+                {"queries_with_anchor", with_anchor},
+                {"mean_markers", queries ? double(markers) / queries : 0.0},
+                {"overlapping_markers", share(overlapping, markers)}};
+    }
+};
+
+std::string fixed(double v, const char* fmt = "%.1f") {
+    char b[48];
+    std::snprintf(b, sizeof b, fmt, v);
+    return b;
+}
+
+// The splits a record belongs to beyond "overall", named as in the accuracy tables.
+std::vector<std::string> splits_of(const nlohmann::json& r) {
+    std::vector<std::string> s;
+    const std::string dataset = r.value("dataset", std::string());
+    auto flag = [&](const char* key) -> std::optional<bool> {
+        auto it = r.find(key);
+        if (it == r.end() || !it->is_boolean()) return std::nullopt;
+        return it->get<bool>();
+    };
+    if (dataset == "nr3d") {
+        if (auto e = flag("easy")) s.push_back(*e ? "nr3d easy" : "nr3d hard");
+        if (auto v = flag("view_dep")) s.push_back(*v ? "nr3d view-dep" : "nr3d view-indep");
+    } else if (dataset == "scanrefer") {
+        if (auto u = flag("unique")) s.push_back(*u ? "scanrefer unique" : "scanrefer multiple");
+    }
+    return s;
+}
+} // namespace
+
+nlohmann::json QueryCeiling::to_json() const {
+    return {{"marked_ids", marked_ids},
+            {"target_marked", target_marked ? nlohmann::json(*target_marked) : nlohmann::json()},
+            {"target_visible_pixels", target_visible_pixels},
+            {"candidates", candidates},
+            {"candidates_marked", candidates_marked},
+            {"all_candidates_marked", all_candidates_marked()},
+            {"anchor_marked", anchor_marked ? nlohmann::json(*anchor_marked) : nlohmann::json()},
+            {"markers", markers},
+            {"overlapping_markers", overlapping_markers},
+            {"views", views}};
+}
+
+std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t, std::optional<int> target_id) {
+    const auto views = rendered_views(t);
+    if (views.empty()) return std::nullopt;
+    QueryCeiling c;
+    c.views = int(views.size());
+    std::set<int> marked;
+    for (const auto& v : views) {
+        const auto legible = legible_markers(*v.markers, v.width, v.height);
+        c.markers += int(v.markers->size());
+        c.overlapping_markers += overlapping_markers(*v.markers);
+        for (size_t i = 0; i < v.markers->size(); ++i) {
+            const Marker& m = (*v.markers)[i];
+            if (!legible[i]) continue;
+            marked.insert(m.id);
+            if (target_id && m.id == *target_id)
+                c.target_visible_pixels = std::max(c.target_visible_pixels, m.visible_pixels);
+        }
+    }
+    c.marked_ids.assign(marked.begin(), marked.end());
+    if (target_id) c.target_marked = contains(c.marked_ids, *target_id);
+    c.candidates = int(t.candidate_ids.size());
+    for (int id : t.candidate_ids)
+        c.candidates_marked += contains(c.marked_ids, id);
+    if (!t.anchor_ids.empty())
+        c.anchor_marked = std::any_of(t.anchor_ids.begin(), t.anchor_ids.end(),
+                                      [&](int id) { return contains(c.marked_ids, id); });
+    return c;
+}
+
+nlohmann::json summarize_ceiling(const std::vector<nlohmann::json>& records) {
+    CeilingCount overall;
+    std::map<std::string, CeilingCount> splits;
+    for (const auto& r : records) {
+        const auto it = r.find("ceiling");
+        if (it == r.end() || !it->is_object()) continue;
+        overall.add(*it);
+        for (const auto& s : splits_of(r))
+            splits[s].add(*it);
+    }
+    if (!overall.queries) return nlohmann::json::object();
+    nlohmann::json j = {{"overall", overall.to_json()}, {"splits", nlohmann::json::object()}};
+    for (const auto& [name, count] : splits)
+        j["splits"][name] = count.to_json();
+    return j;
+}
+
+std::string ceiling_markdown(const nlohmann::json& c) {
+    if (!c.contains("overall")) return {};
+    std::string md = "## Prompt ceiling (what the model can see)\n\n"
+                     "A model can only name an object with a legible marker. Target marked caps any agent's "
+                     "accuracy on these images.\n\n"
+                     "| Split | Queries | Target marked | All candidates marked | An anchor marked | "
+                     "Markers per query | Overlapping markers |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    auto row = [&](const std::string& name, const nlohmann::json& s) {
+        md += "| " + name + " | " + std::to_string(s.value("queries", 0)) + " | " +
+              fixed(s.value("target_marked", 0.0)) + " % | " + fixed(s.value("all_candidates_marked", 0.0)) +
+              " % | " + fixed(s.value("anchor_marked", 0.0)) + " % (of " +
+              std::to_string(s.value("queries_with_anchor", 0)) + ") | " +
+              fixed(s.value("mean_markers", 0.0)) + " | " + fixed(s.value("overlapping_markers", 0.0)) +
+              " % |\n";
+    };
+    row("overall", c["overall"]);
+    for (const auto& [name, s] : c["splits"].items())
+        row(name, s);
+    return md + "\n";
+}
+
+std::string ceiling_line(const nlohmann::json& c) {
+    if (!c.contains("overall")) return {};
+    const auto& o = c["overall"];
+    return "prompt ceiling: target marked " + fixed(o.value("target_marked", 0.0)) + " %, all candidates " +
+           fixed(o.value("all_candidates_marked", 0.0)) + " %, an anchor " +
+           fixed(o.value("anchor_marked", 0.0)) + " %, " + fixed(o.value("mean_markers", 0.0)) +
+           " markers per query (" + fixed(o.value("overlapping_markers", 0.0)) + " % overlapping), over " +
+           std::to_string(o.value("queries", 0)) + " rendered queries";
+}
+
+} // namespace sg
