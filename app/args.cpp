@@ -1,5 +1,8 @@
 #include "args.h"
 
+#include <climits>
+#include <cmath>
+
 namespace sg::app {
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names) {
@@ -39,19 +42,19 @@ std::string Args::get_or(const std::string& name, const std::string& fallback) c
 
 double Args::number_or(const std::string& name, double fallback) const {
     const auto v = get(name);
-    if (!v) return fallback;
-    try {
-        size_t used = 0;
-        const double d = std::stod(*v, &used);
-        if (used == v->size()) return d;
-    } catch (...) {
-    }
-    throw Error("--" + name, "expected a number, got '" + *v + "'");
+    return v ? parse_number(*v, "--" + name) : fallback; // finite or refused: "nan" is not a number here
+}
+
+double Args::number_in(const std::string& name, double fallback, const NumberRange& range) const {
+    return check_range(number_or(name, fallback), range, "--" + name);
 }
 
 int Args::int_or(const std::string& name, int fallback) const {
     const double d = number_or(name, fallback);
-    if (d != double(int(d))) throw Error("--" + name, "expected a whole number");
+    // Range first: int(1e20) is undefined behaviour, not an error.
+    if (!(d >= double(INT_MIN) && d <= double(INT_MAX)))
+        throw Error("--" + name, "expected a whole number that fits 32 bits, got " + number_text(d));
+    if (d != std::floor(d)) throw Error("--" + name, "expected a whole number, got " + number_text(d));
     return int(d);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line arguments of one subcommand: positionals, `--key value` / `--key=value` options and
 // `--flag` switches. Which names are flags is declared by the command, so `--flag positional` works.
+#include "util/checked_number.h"
 #include "util/error.h"
 
 #include <map>
@@ -19,7 +20,10 @@ class Args {
     [[nodiscard]] bool flag(const std::string& name) const { return flags_.count(name) > 0; }
     [[nodiscard]] std::optional<std::string> get(const std::string& name) const;
     [[nodiscard]] std::string get_or(const std::string& name, const std::string& fallback) const;
+    // A finite number or sg::Error naming the option ("nan", "inf" and "1e999" are refused).
     [[nodiscard]] double number_or(const std::string& name, double fallback) const;
+    // The same, inside range (checked before any cast to float, so 1e39 is named as given).
+    [[nodiscard]] double number_in(const std::string& name, double fallback, const NumberRange& range) const;
     [[nodiscard]] int int_or(const std::string& name, int fallback) const;
     // Throws when an option was given that the command does not know (typos must not pass silently).
     void allow_only(const std::set<std::string>& names) const;

@@ -3,6 +3,7 @@
 #include "options.h"
 #include "render/renderer.h"
 #include "scene/io.h"
+#include "scene/scene_limits.h"
 
 #include <cstdio>
 
@@ -38,13 +39,17 @@ int cmd_render(const Argv& argv) {
     ViewOptions view;
     RenderOptions render;
     apply_render_options(a, view, render);
-    view.corner = a.int_or("corner", 0);
     const Scene scene = load_scene(a.positional()[0]);
     Camera cam;
     if (a.get("eye") || a.get("at")) {
         if (!a.get("eye") || !a.get("at")) throw Error("render", "--eye and --at go together");
         cam.eye = parse_vec3(*a.get("eye"), "eye");
         cam.target = parse_vec3(*a.get("at"), "at");
+        if (!within_coordinate_limit(cam.eye) || !within_coordinate_limit(cam.target))
+            throw Error("render", "--eye and --at must lie within " + number_text(kMaxCoordinateM) +
+                                      " metres of the origin (kMaxCoordinateM)");
+        if (glm::length(cam.target - cam.eye) < 1e-4f)
+            throw Error("render", "--eye and --at are the same point: the camera has no direction");
         cam.fov_y_deg = view.fov_y_deg;
         cam.width = view.width;
         cam.height = view.height;

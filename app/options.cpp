@@ -1,9 +1,10 @@
 #include "options.h"
 
+#include "pipeline/option_limits.h"
 #include "scene/io.h"
+#include "util/terminal_text.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace sg::app {
 
@@ -68,57 +69,33 @@ std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
     return out;
 }
 
-glm::vec3 parse_vec3(const std::string& text, const std::string& option) {
-    glm::vec3 v;
-    char c1 = 0, c2 = 0;
-    std::istringstream in(text);
-    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || !in.eof())
-        throw Error("--" + option, "expected x,y,z, got '" + text + "'");
-    return v;
+namespace {
+float option_float(const Args& a, const char* name, float fallback, const NumberRange& range) {
+    return float(a.number_in(name, fallback, range));
 }
+} // namespace
 
 void apply_render_options(const Args& a, ViewOptions& view, RenderOptions& render) {
-    if (auto s = a.get("size")) {
-        int w = 0, h = 0;
-        char x = 0;
-        std::istringstream in(*s);
-        in >> w;
-        if (in >> x)
-            in >> h;
-        else
-            h = w;
-        if (w < 16 || h < 16 || w > 8192 || h > 8192 || (x && x != 'x'))
-            throw Error("--size", "expected W or WxH between 16 and 8192, got '" + *s + "'");
-        view.width = w;
-        view.height = h;
-    }
-    view.fov_y_deg = float(a.number_or("fov", view.fov_y_deg));
-    if (view.fov_y_deg <= 1.0f || view.fov_y_deg >= 179.0f)
-        throw Error("--fov", "must be between 1 and 179 degrees");
+    apply_view_args(a, view);
     render.mode = parse_render_mode(a.get_or("mode", "auto"));
-    render.point_px = float(a.number_or("point-px", render.point_px));
-    render.point_radius_m = float(a.number_or("point-radius", render.point_radius_m));
-    render.ceiling_cut_m = float(a.number_or("ceiling-cut", render.ceiling_cut_m));
+    render.point_px = option_float(a, "point-px", render.point_px, limits::kPointPx);
+    render.point_radius_m = option_float(a, "point-radius", render.point_radius_m, limits::kPointRadius);
+    render.ceiling_cut_m = option_float(a, "ceiling-cut", render.ceiling_cut_m, limits::kCeilingCut);
     render.ceiling_cut = !a.flag("no-ceiling-cut");
     render.texture = !a.flag("no-texture");
     if (auto bg = a.get("background")) {
         const glm::vec3 c = parse_vec3(*bg, "background");
-        render.background = Rgb8(glm::clamp(c, glm::vec3(0.0f), glm::vec3(255.0f)));
+        for (int i = 0; i < 3; ++i)
+            check_range(c[i], {0, 255, "(a colour channel)"}, "--background");
+        render.background = Rgb8(c);
     }
+    limits::check_render_options(render, "--");
 }
 
 GroundingOptions grounding_options(const Args& a) {
     GroundingOptions o;
     apply_render_options(a, o.view_options, o.render_options);
     o.view = parse_view_strategy(a.get_or("view", "query"));
-    const std::string placement = a.get_or("placement", "paper");
-    if (placement != "paper" && placement != "release")
-        throw Error("--placement", "expected paper or release, got '" + placement + "'");
-    o.view_options.placement = placement == "paper" ? Placement::Paper : Placement::Release;
-    o.view_options.back_m = float(a.number_or("back", o.view_options.back_m));
-    o.view_options.rise_m = float(a.number_or("rise", o.view_options.rise_m));
-    o.view_options.eye_height_m = float(a.number_or("eye-height", o.view_options.eye_height_m));
-    o.view_options.corner = a.int_or("corner", 0);
     o.render = !a.flag("no-render");
     o.positions_in_text = !a.flag("no-positions");
     o.layout = a.flag("layout");
@@ -129,12 +106,13 @@ GroundingOptions grounding_options(const Args& a) {
         const std::string s = a.get_or(name, "all");
         if (s == "all") return Scope::All;
         if (s == "candidates") return Scope::CandidatesAndAnchors;
-        throw Error(std::string("--") + name, "expected all or candidates, got '" + s + "'");
+        throw Error(std::string("--") + name, "expected all or candidates, got '" + printable(s) + "'");
     };
     o.markers = scope("markers");
     o.text = scope("text");
-    o.depth_tolerance_m = float(a.number_or("depth-tolerance", o.depth_tolerance_m));
+    o.depth_tolerance_m = option_float(a, "depth-tolerance", o.depth_tolerance_m, limits::kDepthTolerance);
     o.min_visible_pixels = a.int_or("min-visible-px", o.min_visible_pixels);
+    limits::check_grounding_options(o, "--"); // the defaults too, and the fields set above
     return o;
 }
 
@@ -142,7 +120,7 @@ int snapshot_check(const Args& a, const ImageRgb& image, const std::filesystem::
     const auto ref = a.get("reference");
     if (!ref) return 0;
     SnapshotMetric m;
-    m.threshold = a.number_or("threshold", m.threshold);
+    m.threshold = a.number_in("threshold", m.threshold, {0, 1, "(a share of pixels)"});
     const auto dir = output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
     const SnapshotResult r = check_snapshot(image, *ref, dir, m);
     std::printf("snapshot: %s\n", r.message.c_str());

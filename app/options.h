@@ -4,6 +4,7 @@
 #include "args.h"
 #include "pipeline/pipeline.h"
 #include "render/snapshot.h"
+#include "view_args.h"
 
 #include <optional>
 #include <set>
@@ -22,7 +23,6 @@ extern const char* kSnapshotHelp;
 std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
                             std::initializer_list<std::string> extra = {});
 
-glm::vec3 parse_vec3(const std::string& text, const std::string& option);
 void apply_render_options(const Args& args, ViewOptions& view, RenderOptions& render);
 GroundingOptions grounding_options(const Args& args);
 // load_scene, then --ranked-olt.

@@ -13,7 +13,8 @@ JOBS=${JOBS:-2}
 # Seconds one input may take before it counts as a hang. Generous: on a loaded machine at nice 19 a
 # run of a few milliseconds was once reported at 10 s (it reran in 1 ms), and a real hang takes forever.
 TIMEOUT=${FUZZ_TIMEOUT:-30}
-all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse fuzz_lenient_json)
+all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse fuzz_lenient_json
+             fuzz_view_options)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 
@@ -48,12 +49,14 @@ seed() {
       done
       ;;
     fuzz_lenient_json) cp fuzz/corpus/json/* "$corpus/" ;;
+    fuzz_view_options) cp fuzz/corpus/view/* "$corpus/" ;;
   esac
 }
 dict_for() {
   case "$1" in
     fuzz_ply) echo fuzz/ply.dict ;;
     fuzz_nr3d) echo fuzz/csv.dict ;;
+    fuzz_view_options) echo fuzz/view.dict ;;
     *) echo fuzz/json.dict ;;
   esac
 }

@@ -1,6 +1,8 @@
 #include "eval/query.h"
 
+#include "scene/scene_limits.h"
 #include "util/error.h"
+#include "util/input_file.h"
 #include "util/json_file.h"
 
 #include <fstream>
@@ -25,17 +27,11 @@ LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
         q.text.scene_id = require_string(j, "scene_id", ctx);
         q.text.utterance = require_string(j, "utterance", ctx);
         q.truth.dataset = j.value("dataset", std::string());
-        q.truth.target_id = require_int(j, "target_id", ctx);
+        q.truth.target_id = checked_object_id(require_int(j, "target_id", ctx), ctx + ".target_id");
         q.truth.target_label = j.value("target_label", std::string());
         if (auto it = j.find("gt_box"); it != j.end()) {
-            if (!it->is_array() || it->size() != 6)
-                throw Error(ctx + ".gt_box", "expected [cx,cy,cz,dx,dy,dz]");
-            float v[6];
-            for (int i = 0; i < 6; ++i) {
-                if (!(*it)[i].is_number()) throw Error(ctx + ".gt_box", "expected numbers");
-                v[i] = (*it)[i].get<float>();
-            }
-            q.truth.gt_box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+            // A negative or infinite size would score every answer IoU 0 without a word.
+            q.truth.gt_box = checked_box_json(*it, ctx + ".gt_box");
             q.truth.has_gt_box = true;
         }
         q.truth.unique = optional_bool(j, "unique");
@@ -48,6 +44,7 @@ LabeledQuery query_from_json(const nlohmann::json& j, const std::string& ctx) {
 }
 
 std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) {
+    require_regular_file(path);
     std::ifstream f(path);
     if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
     std::vector<LabeledQuery> out;

@@ -62,7 +62,8 @@ std::vector<ObjectVisibility> compute_visibility(const Scene& scene, const Camer
         for (const auto& p : samples) {
             if (p.z > opt.clip_z) continue;
             const glm::vec3 q = project(p);
-            if (q.z <= camera.near_plane || q.x < 0 || q.y < 0 || q.x >= float(w) || q.y >= float(h))
+            // Written so that NaN fails (it compares false both ways): int(NaN) as an index crashed.
+            if (!(q.z > camera.near_plane && q.x >= 0 && q.y >= 0 && q.x < float(w) && q.y < float(h)))
                 continue;
             const int px = int(q.x), py = int(q.y);
             const size_t idx = size_t(py) * w + px;

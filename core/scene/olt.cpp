@@ -1,5 +1,6 @@
 // SeeGround Object Lookup Table: [{"bbox_id": int, "target": str, "bbox_3d": [cx,cy,cz,dx,dy,dz]}, ...]
 #include "scene/io.h"
+#include "scene/scene_limits.h"
 #include "util/error.h"
 #include "util/json_file.h"
 
@@ -12,19 +13,9 @@ namespace sg {
 namespace {
 Object object_from_json(const nlohmann::json& e, const std::string& ctx) {
     Object o;
-    o.id = require_int(e, "bbox_id", ctx);
+    o.id = checked_object_id(require_int(e, "bbox_id", ctx), ctx + ".bbox_id");
     o.label = require_string(e, "target", ctx);
-    const auto& b = require_field(e, "bbox_3d", ctx);
-    if (!b.is_array() || b.size() != 6) throw Error(ctx + ".bbox_3d", "expected [cx,cy,cz,dx,dy,dz]");
-    float v[6];
-    for (int i = 0; i < 6; ++i) {
-        if (!b[i].is_number()) throw Error(ctx + ".bbox_3d[" + std::to_string(i) + "]", "expected a number");
-        v[i] = b[i].get<float>();
-        if (!std::isfinite(v[i])) throw Error(ctx + ".bbox_3d[" + std::to_string(i) + "]", "not finite");
-    }
-    for (int i = 3; i < 6; ++i)
-        if (v[i] < 0.0f) throw Error(ctx + ".bbox_3d", "negative box size");
-    o.box = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    o.box = checked_box_json(require_field(e, "bbox_3d", ctx), ctx + ".bbox_3d");
     if (const auto it = e.find("score"); it != e.end()) {
         const double score = it->is_number() ? it->get<double>() : NAN;
         if (!std::isfinite(score) || std::abs(score) > std::numeric_limits<float>::max())

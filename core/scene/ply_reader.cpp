@@ -3,7 +3,9 @@
 #include "scene/io.h"
 #include "scene/ply_cursor.h"
 #include "scene/ply_format.h"
+#include "scene/scene_limits.h"
 #include "util/error.h"
+#include "util/input_file.h"
 
 #include <algorithm>
 #include <array>
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <type_traits>
 
 namespace sg {
 
@@ -27,6 +30,7 @@ constexpr std::array<std::string_view, 5> kInstanceNames = {"instance", "instanc
 enum class Role : uint8_t { Skip, X, Y, Z, Red, Green, Blue, Instance };
 
 std::string read_whole_file(const fs::path& path) {
+    require_regular_file(path);
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     if (!f) throw Error(path.string(), fs::exists(path) ? "cannot open" : "no such file or directory");
     const auto end = f.tellg();
@@ -57,8 +61,13 @@ float color_scale(Scalar type) {
     return 1.0f;
 }
 
-int32_t to_instance(double value) {
-    if (!std::isfinite(value) || value < INT32_MIN || value > INT32_MAX) return -1;
+// Below 0 means "no object" (-1 by convention); otherwise the id must be a whole number that fits an
+// int: 2^40 + 100 is refused, not truncated to 100, and NaN is not quietly "no object".
+template <class Cursor> int32_t to_instance(Cursor& c, double value, size_t vertex) {
+    if (value < 0.0 && value >= INT32_MIN && value == std::floor(value)) return -1;
+    if (!(value >= 0.0 && value <= INT32_MAX) || value != std::floor(value))
+        c.fail("vertex " + std::to_string(vertex) + " has instance id " + number_text(value) +
+               ", not a whole number from 0 to 2147483647 (or negative for no object)");
     return static_cast<int32_t>(value);
 }
 
@@ -136,7 +145,7 @@ void read_vertices(Cursor& c, const Element& e, const std::string& file, PlyCont
     if (layout.has_instance) out.instance_ids.reserve(hint);
     for (size_t i = 0; i < e.count; ++i) {
         c.begin_record(e, i);
-        glm::vec3 p(0.0f);
+        std::array<double, 3> xyz{0.0, 0.0, 0.0};
         std::array<double, 3> rgb{0.0, 0.0, 0.0};
         double instance = -1.0;
         for (size_t k = 0; k < e.properties.size(); ++k) {
@@ -150,13 +159,13 @@ void read_vertices(Cursor& c, const Element& e, const std::string& file, PlyCont
                 c.skip_items(prop.type, 1);
                 break;
             case Role::X:
-                p.x = static_cast<float>(c.read(prop.type));
+                xyz[0] = c.read(prop.type);
                 break;
             case Role::Y:
-                p.y = static_cast<float>(c.read(prop.type));
+                xyz[1] = c.read(prop.type);
                 break;
             case Role::Z:
-                p.z = static_cast<float>(c.read(prop.type));
+                xyz[2] = c.read(prop.type);
                 break;
             case Role::Red:
                 rgb[0] = c.read(prop.type);
@@ -172,15 +181,47 @@ void read_vertices(Cursor& c, const Element& e, const std::string& file, PlyCont
                 break;
             }
         }
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            c.fail("vertex " + std::to_string(i) + " has a non-finite coordinate (" + std::to_string(p.x) +
-                   ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+        // A coordinate is read as a double: a float cast of 1e39 would already be infinite.
+        if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+            c.fail("vertex " + std::to_string(i) + " has a non-finite coordinate (" + number_text(xyz[0]) +
+                   ", " + number_text(xyz[1]) + ", " + number_text(xyz[2]) + ")");
+        for (int a = 0; a < 3; ++a)
+            if (std::abs(xyz[a]) > kMaxCoordinateM)
+                c.fail("vertex " + std::to_string(i) + " has coordinate " + number_text(xyz[a]) +
+                       ", beyond the limit of " + number_text(kMaxCoordinateM) + " metres (kMaxCoordinateM)");
+        const glm::vec3 p(static_cast<float>(xyz[0]), static_cast<float>(xyz[1]), static_cast<float>(xyz[2]));
         out.positions.push_back(p);
         if (layout.has_color)
             out.colors.emplace_back(to_color(rgb[0], layout.color_scale[0]),
                                     to_color(rgb[1], layout.color_scale[1]),
                                     to_color(rgb[2], layout.color_scale[2]));
-        if (layout.has_instance) out.instance_ids.push_back(to_instance(instance));
+        if (layout.has_instance) out.instance_ids.push_back(to_instance(c, instance, i));
+    }
+}
+
+// How many triangles the faces fan out to, so the vector is allocated once: grown by doubling, its last
+// copy held 1.5 times the triangles (a 102 MB file of 255-sided faces peaked at 604 MB). Binary files are
+// counted exactly in a first pass, which reads only the list lengths; text would be parsed twice, so
+// there the reader guesses one triangle per face, as before.
+template <class Cursor> size_t triangle_count(Cursor c, const Element& e, int index_property) {
+    if constexpr (std::is_same_v<Cursor, ply::AsciiCursor>) {
+        return c.capacity_hint(e);
+    } else {
+        size_t triangles = 0;
+        for (size_t f = 0; f < e.count; ++f) {
+            c.begin_record(e, f);
+            for (size_t k = 0; k < e.properties.size(); ++k) {
+                const Property& prop = e.properties[k];
+                if (!prop.is_list) {
+                    c.skip_items(prop.type, 1);
+                    continue;
+                }
+                const size_t n = list_length(c, prop);
+                if (static_cast<int>(k) == index_property && n >= 3) triangles += n - 2;
+                c.skip_items(prop.type, n);
+            }
+        }
+        return triangles;
     }
 }
 
@@ -191,7 +232,7 @@ void read_faces(Cursor& c, const Element& e, size_t vertex_count, const std::str
     if (index_property < 0 || !e.properties[index_property].is_list)
         throw Error(file, "line " + std::to_string(e.line) +
                               ": element 'face' has no 'vertex_indices' (or 'vertex_index') list");
-    out.faces.reserve(c.capacity_hint(e));
+    out.faces.reserve(triangle_count(c, e, index_property));
     std::vector<uint32_t> polygon;
     for (size_t f = 0; f < e.count; ++f) {
         c.begin_record(e, f);

@@ -2,6 +2,7 @@
 // and the axis alignment from the scan's .txt metadata, combined into one axis-aligned Scene.
 #include "scene/io.h"
 #include "scene/scene_assembly.h"
+#include "scene/scene_limits.h"
 #include "util/error.h"
 #include "util/json_file.h"
 
@@ -92,7 +93,9 @@ std::vector<SegGroup> read_seg_groups(const fs::path& path) {
     std::vector<SegGroup> out;
     for (size_t i = 0; i < groups.size(); ++i) {
         const std::string ctx = path.string() + ".segGroups[" + std::to_string(i) + "]";
-        SegGroup g{require_int(groups[i], "objectId", ctx), require_string(groups[i], "label", ctx), {}};
+        SegGroup g{checked_object_id(require_int(groups[i], "objectId", ctx), ctx + ".objectId"),
+                   require_string(groups[i], "label", ctx),
+                   {}};
         const auto& segments = require_field(groups[i], "segments", ctx);
         if (!segments.is_array()) throw Error(ctx + ".segments", "expected a list of integers");
         for (const auto& s : segments) {
@@ -122,8 +125,14 @@ Scene read_scannet_folder(const fs::path& dir) {
     const glm::mat4 align = read_axis_alignment(txt_path);
 
     PlyContent ply = read_ply(mesh_path);
-    for (auto& p : ply.positions)
+    for (size_t i = 0; i < ply.positions.size(); ++i) {
+        auto& p = ply.positions[i];
         p = glm::vec3(align * glm::vec4(p, 1.0f));
+        // The alignment matrix comes from a text file: a huge or NaN entry moves every vertex off the map.
+        if (!within_coordinate_limit(p))
+            throw Error(txt_path.string(), "axisAlignment moves vertex " + std::to_string(i) +
+                                               " beyond the coordinate limit (kMaxCoordinateM) or to NaN");
+    }
     const auto segment_of_vertex = read_segment_indices(segs_path, ply.positions.size());
     const auto groups = read_seg_groups(aggregation_path);
 
@@ -131,7 +140,7 @@ Scene read_scannet_folder(const fs::path& dir) {
     scene.name = scan;
     scene.source = dir.string();
     scene.points = point_cloud_from(ply);
-    scene.mesh = mesh_from(ply);
+    scene.mesh = mesh_from(std::move(ply)); // last use of ply
 
     std::unordered_map<int64_t, std::vector<size_t>> groups_of_segment;
     for (size_t g = 0; g < groups.size(); ++g)

@@ -1,9 +1,13 @@
 #include "util/json_file.h"
 
 #include "util/atomic_file.h"
+#include "util/checked_number.h"
 #include "util/error.h"
+#include "util/input_file.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +24,7 @@ Error json_error(const std::string& file, const nlohmann::json::exception& e) {
 } // namespace
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
+    require_regular_file(path);
     std::ifstream f(path);
     if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
     try {
@@ -60,16 +65,17 @@ double require_number(const nlohmann::json& obj, const std::string& field, const
 
 int require_int(const nlohmann::json& obj, const std::string& field, const std::string& context) {
     const auto& v = require_field(obj, field, context);
-    if (v.is_number_integer()) return v.get<int>();
-    if (v.is_string()) { // some releases store ids as strings
-        try {
-            size_t used = 0;
-            const int i = std::stoi(v.get<std::string>(), &used);
-            if (used == v.get<std::string>().size()) return i;
-        } catch (...) {
-        }
-    }
-    throw Error(context + "." + field, "expected an integer, got " + v.dump());
+    const std::string name = context + "." + field;
+    // In int's range or refused: get<int>() would truncate 2^40 + 100 to 100 without a word.
+    auto fit = [&](int64_t i) {
+        return int(check_range(i, {double(INT32_MIN), double(INT32_MAX), "(32 bits)"}, name));
+    };
+    if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX))
+        throw Error(name, "expected a whole number that fits 32 bits, got " + v.dump());
+    if (v.is_number_integer()) return fit(v.get<int64_t>());
+    if (v.is_string()) return fit(parse_integer(v.get_ref<const std::string&>(), name)); // some releases
+    throw Error(name, "expected an integer, got " +
+                          v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 std::string require_string(const nlohmann::json& obj, const std::string& field, const std::string& context) {

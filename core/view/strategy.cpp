@@ -46,6 +46,18 @@ Camera base_camera(const ViewOptions& o) {
     return c;
 }
 
+// A scene of one zero-sized box with --eye-height 0 --rise 0 puts the eye on its target, and one with no
+// footprint puts it straight above the corner it looks at: either way the look-at basis is degenerate and
+// the camera turns NaN. Look ahead and down instead, and tilt "up" off the view axis, as the query-aligned
+// camera does.
+Camera with_direction(Camera cam) {
+    if (glm::length(cam.target - cam.eye) < 1e-3f) cam.target = cam.eye + glm::vec3(0.0f, 1.0f, -0.5f);
+    const glm::vec3 f = glm::normalize(cam.target - cam.eye);
+    if (std::abs(glm::dot(f, glm::normalize(cam.up))) > 0.99f)
+        cam.up = std::abs(f.y) > 0.9f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+    return cam;
+}
+
 glm::vec3 horizontal_dir(const glm::vec3& from, const glm::vec3& to) {
     glm::vec3 d(to.x - from.x, to.y - from.y, 0.0f);
     const float len = glm::length(d);
@@ -89,7 +101,7 @@ Camera static_camera(ViewStrategy s, const Box& bounds, const ViewOptions& o) {
         cam.eye = glm::vec3(ctr.x, ctr.y, hi.z + dist);
         cam.target = floor_centre;
         cam.up = {0.0f, 1.0f, 0.0f};
-        return cam;
+        return with_direction(cam);
     }
     case ViewStrategy::Center2Corner:
         cam.eye = glm::vec3(ctr.x, ctr.y, eye_z);
@@ -112,7 +124,7 @@ Camera static_camera(ViewStrategy s, const Box& bounds, const ViewOptions& o) {
         throw Error("static_camera", "the query-aligned view needs an anchor: use query_aligned_camera");
     }
     cam.up = {0.0f, 0.0f, 1.0f};
-    return cam;
+    return with_direction(cam);
 }
 
 } // namespace sg
