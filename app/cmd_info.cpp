@@ -18,10 +18,13 @@ int cmd_info(const Argv& argv) {
     a.allow_only({"help", "json"});
     if (a.positional().size() != 1) throw Error("info", "expected one SCENE path");
     const Scene scene = load_scene(a.positional()[0]);
-    if (a.flag("json"))
-        std::printf("%s\n", describe_scene_json(scene).dump(2).c_str());
-    else
-        std::printf("%s", describe_scene(scene).c_str());
+    if (a.flag("json")) {
+        std::puts(
+            describe_scene_json(scene).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    } else {
+        const std::string text = describe_scene(scene); // escaped: no NUL can cut it short
+        std::fwrite(text.data(), 1, text.size(), stdout);
+    }
     return 0;
 }
 

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "util/allocator.h"
 #include "util/error.h"
+#include "util/terminal_text.h"
 
 #include <cstdio>
 #include <cstring>
@@ -58,10 +59,12 @@ int main(int argc, char** argv) {
         try {
             return c.run(args);
         } catch (const sg::Error& e) {
-            std::fprintf(stderr, "seeground %s: error: %s\n", c.name, e.what());
+            // Messages quote labels, file names and server replies: escaped for the terminal.
+            std::fprintf(stderr, "seeground %s: error: %s\n", c.name, sg::printable_lines(e.what()).c_str());
             return 1;
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "seeground %s: unexpected error: %s\n", c.name, e.what());
+            std::fprintf(stderr, "seeground %s: unexpected error: %s\n", c.name,
+                         sg::printable_lines(e.what()).c_str());
             return 1;
         }
     }

@@ -1,6 +1,7 @@
 #include "run_output.h"
 
 #include "util/json_file.h"
+#include "util/terminal_text.h"
 
 namespace sg::app {
 
@@ -12,13 +13,16 @@ void write_trace_artifacts(const GroundingTrace& t, const std::filesystem::path&
         write_png(dir / "depth.png", depth_to_image(t.depth));
     }
     write_text_atomic(dir / "spatial_text.txt", t.spatial_text);
-    write_text_atomic(dir / "result.json", t.to_json().dump(2) + "\n");
+    // replace: a query typed as $'\xff', or a folder name, may hold bytes that are not UTF-8.
+    write_text_atomic(dir / "result.json",
+                      t.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 std::string describe_answer(const GroundingTrace& t, const Scene& scene) {
-    if (!t.predicted_id) return "no answer: " + t.error;
+    // For the terminal: the label and the error (a server's message) are shown escaped.
+    if (!t.predicted_id) return "no answer: " + printable(t.error);
     const Object* o = scene.find(*t.predicted_id);
-    return "id " + std::to_string(*t.predicted_id) + " (" + (o ? o->label : "?") + ")";
+    return "id " + std::to_string(*t.predicted_id) + " (" + (o ? printable(o->label) : "?") + ")";
 }
 
 } // namespace sg::app

@@ -1,6 +1,10 @@
 #include "eval/dataset_readers.h"
 
+#include "scene/scene_limits.h"
+#include "util/checked_number.h"
 #include "util/error.h"
+#include "util/input_file.h"
+#include "util/utf8.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +18,9 @@ namespace sg {
 
 namespace {
 std::ifstream open_or_throw(const std::filesystem::path& path) {
+    require_regular_file(path);
     std::ifstream f(path, std::ios::binary);
-    if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
+    if (!f) throw Error(path.string(), "cannot open");
     return f;
 }
 
@@ -41,23 +46,18 @@ std::string lower(std::string s) {
     return s;
 }
 
-int to_int(const nlohmann::json& v, const std::string& ctx) {
-    if (v.is_number_integer()) return v.get<int>();
-    if (v.is_string()) {
-        const auto& s = v.get_ref<const std::string&>();
-        size_t used = 0;
-        try {
-            const int n = std::stoi(s, &used);
-            if (used == s.size()) return n;
-        } catch (const std::exception&) {
-        }
-    }
+// Ids fit int or are refused with the field's name: get<int>() truncated 2^32 + 3 to 3.
+int to_id(const nlohmann::json& v, const std::string& ctx) {
+    if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX))
+        throw Error(ctx, "expected an object id, got " + v.dump());
+    if (v.is_number_integer()) return checked_object_id(v.get<int64_t>(), ctx);
+    if (v.is_string()) return checked_object_id(parse_integer(v.get_ref<const std::string&>(), ctx), ctx);
     throw Error(ctx, "expected an integer, got " +
                          v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 int to_int(const std::string& s, const std::string& ctx) {
-    return to_int(nlohmann::json(s), ctx);
+    return int(check_range(parse_integer(s, ctx), {double(INT32_MIN), double(INT32_MAX), "(32 bits)"}, ctx));
 }
 } // namespace
 
@@ -114,12 +114,12 @@ QueryFile read_scanrefer_json(const std::filesystem::path& path) {
             LabeledQuery q;
             q.text.scene_id = field("scene_id").is_string() ? field("scene_id").get<std::string>() : "";
             if (q.text.scene_id.empty()) throw Error(ctx + ".scene_id", "expected a scene id string");
-            q.truth.target_id = to_int(field("object_id"), ctx + ".object_id");
+            q.truth.target_id = to_id(field("object_id"), ctx + ".object_id");
             const auto& desc = field("description");
             if (!desc.is_string() || desc.get_ref<const std::string&>().empty())
                 throw Error(ctx + ".description", "expected a non-empty string");
             q.text.utterance = desc.get<std::string>();
-            const int ann = e.contains("ann_id") ? to_int(e["ann_id"], ctx + ".ann_id") : int(i);
+            const int ann = e.contains("ann_id") ? to_id(e["ann_id"], ctx + ".ann_id") : int(i);
             q.truth.dataset = "scanrefer";
             if (auto it = e.find("object_name"); it != e.end() && it->is_string()) {
                 q.truth.target_label = it->get<std::string>();
@@ -215,6 +215,9 @@ QueryFile read_nr3d_csv(const std::filesystem::path& path) {
     } catch (const Error& e) {
         throw e.within(path.string());
     }
+    // A spreadsheet's export starts with a byte order mark, which would make the first column
+    // "\xEF\xBB\xBFstimulus_id".
+    if (!header.empty()) header[0] = std::string(without_utf8_bom(header[0]));
     std::map<std::string, size_t> col;
     for (size_t i = 0; i < header.size(); ++i)
         col[lower(header[i])] = i;
@@ -231,6 +234,10 @@ QueryFile read_nr3d_csv(const std::filesystem::path& path) {
             break; // an unterminated quote swallows the rest of the file: nothing after it is reliable
         }
         if (row.size() == 1 && row[0].empty()) continue;
+        // Invalid bytes (Latin-1 exports) become U+FFFD here, once: the id in memory is then the id that
+        // results.jsonl holds, so a resumed run finds it, and every JSON writer gets valid UTF-8.
+        for (auto& field : row)
+            field = valid_utf8(field);
         try {
             if (row.size() != header.size())
                 throw Error(ctx, std::to_string(row.size()) + " fields, the header has " +
@@ -243,7 +250,8 @@ QueryFile read_nr3d_csv(const std::filesystem::path& path) {
             const std::string stimulus = get("stimulus_id");
             q.text.utterance = get("utterance");
             if (q.text.utterance.empty()) throw Error(ctx + ".utterance", "empty");
-            q.truth.target_id = to_int(get("target_id"), ctx + ".target_id");
+            q.truth.target_id =
+                checked_object_id(parse_integer(get("target_id"), ctx + ".target_id"), ctx + ".target_id");
             q.text.scene_id = get("scan_id");
             if (q.text.scene_id.empty()) q.text.scene_id = stimulus.substr(0, stimulus.find('-'));
             q.truth.dataset = "nr3d";

@@ -210,7 +210,8 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
 
 std::vector<std::filesystem::path> write_report(const nlohmann::json& s, const std::filesystem::path& dir,
                                                 const std::string& title) {
-    write_file_atomic_shared(dir / "summary.json", s.dump(2) + "\n");
+    write_file_atomic_shared(dir / "summary.json",
+                             s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     write_file_atomic_shared(dir / "summary.md", summary_markdown(s, title));
     std::vector<std::filesystem::path> charts;
     const auto& a = at_path(s, {"accuracy"});

@@ -1,10 +1,27 @@
 #include "prompt/contact_sheet.h"
 
 #include "prompt/font.h"
+#include "util/terminal_text.h"
 
 #include <algorithm>
 
 namespace sg {
+
+namespace {
+// A caption cut to fit its tile with "..." (at a UTF-8 character boundary): a long label drew on into the
+// neighbouring tile's caption. Control characters are shown escaped, like on the terminal.
+std::string clipped_caption(const Font& font, const std::string& caption, float px, int width) {
+    std::string text = printable(caption);
+    if (font.measure(text, px).first <= width) return text;
+    while (!text.empty()) {
+        while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80)
+            text.pop_back(); // continuation bytes, then the character's first byte
+        if (!text.empty()) text.pop_back();
+        if (font.measure(text + "...", px).first <= width) return text + "...";
+    }
+    return text;
+}
+} // namespace
 
 ImageRgb contact_sheet(const std::vector<Tile>& tiles, int columns, int tile_width) {
     if (tiles.empty()) return {};
@@ -32,10 +49,13 @@ ImageRgb contact_sheet(const std::vector<Tile>& tiles, int columns, int tile_wid
                         if (x0 + x >= 0 && y0 + y >= 0 && x0 + x < sheet.width && y0 + y < sheet.height)
                             std::copy(c, c + 3, sheet.at(x0 + x, y0 + y));
             }
-            for (int y = 0; y < h; ++y) std::copy(scaled.at(0, y), scaled.at(0, y) + 3 * tile_width, sheet.at(x0, y0 + y));
+            for (int y = 0; y < h; ++y)
+                std::copy(scaled.at(0, y), scaled.at(0, y) + 3 * tile_width, sheet.at(x0, y0 + y));
         }
-        font.draw(sheet, x0, y0 + tile_h + 6, t.caption, 20.0f, dark);
-        font.draw(sheet, x0, y0 + tile_h + 29, t.subcaption, 16.0f, grey);
+        font.draw(sheet, x0, y0 + tile_h + 6, clipped_caption(font, t.caption, 20.0f, tile_width), 20.0f,
+                  dark);
+        font.draw(sheet, x0, y0 + tile_h + 29, clipped_caption(font, t.subcaption, 16.0f, tile_width), 16.0f,
+                  grey);
     }
     return sheet;
 }

@@ -1,5 +1,7 @@
 #include "scene/describe.h"
 
+#include "util/terminal_text.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -45,8 +47,10 @@ double megabytes(size_t bytes) {
 std::string describe_scene(const Scene& scene) {
     const Box b = scene.bounds();
     std::string out;
-    out += "name:    " + scene.name + "\n";
-    out += "source:  " + scene.source + "\n";
+    // Names and labels come from files and paths: escaped, so a label cannot drive the terminal, and a
+    // NUL in one cannot cut the listing short.
+    out += "name:    " + printable(scene.name) + "\n";
+    out += "source:  " + printable(scene.source) + "\n";
     out += "points:  " + std::to_string(scene.points.size()) + "\n";
     if (scene.mesh)
         out += "mesh:    " + std::to_string(scene.mesh->positions.size()) + " vertices, " +
@@ -60,7 +64,7 @@ std::string describe_scene(const Scene& scene) {
     const auto labels = label_counts(scene);
     out += "labels:  " + std::to_string(labels.size()) + (labels.empty() ? "\n" : " distinct\n");
     for (const auto& l : labels)
-        out += "  " + std::to_string(l.count) + "  " + l.label + "\n";
+        out += "  " + std::to_string(l.count) + "  " + printable(l.label) + "\n";
     char memory[64];
     std::snprintf(memory, sizeof memory, "memory:  %.2f MB\n", megabytes(scene.memory_bytes()));
     return out + memory;
