@@ -15,6 +15,7 @@
 #include "progress.h"
 #include "render/renderer.h"
 #include "util/atomic_file.h"
+#include "util/folder_lock.h"
 #include "util/json_file.h"
 
 #include <atomic>
@@ -70,7 +71,10 @@ std::vector<std::string> differing_keys(const nlohmann::json& a, const nlohmann:
     return out;
 }
 
-void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& config, bool resume) {
+void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& raw, bool resume) {
+    // Compared and written as valid UTF-8 (a path may hold any bytes), so a resume sees the same text.
+    const nlohmann::json config =
+        nlohmann::json::parse(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     const auto path = dir / "config.json";
     if (resume && std::filesystem::exists(path)) {
         const nlohmann::json old = read_json_file(path);
@@ -227,6 +231,7 @@ int cmd_eval(const Argv& argv) {
 
     std::signal(SIGINT, on_interrupt);
     const std::filesystem::path out = args.get_or("out", "out/eval");
+    const FolderLock out_lock(out); // before anything is written there
     std::vector<EvalVariant> variants;
     std::string experiment;
     if (args.flag("ablation")) variants = ablation_variants(), experiment = "Ablation (paper Table 3)";

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace sg {
@@ -62,15 +63,28 @@ ResultsLog::~ResultsLog() {
 void ResultsLog::append(const nlohmann::json& record) {
     const std::string line = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     std::lock_guard lock(mutex_);
+    if (!failure_.empty()) throw Error(path_.string(), failure_);
+    struct stat before {};
+    const bool known_size = ::fstat(fd_, &before) == 0;
     size_t done = 0;
     while (done < line.size()) {
         const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
         if (n < 0) {
             if (errno == EINTR) continue;
-            throw Error(path_.string(), std::string("cannot append a result: ") + std::strerror(errno));
+            failure_ = std::string("cannot append a result: ") + std::strerror(errno);
+            // A partial line would be cut on --resume anyway; cutting it now keeps the file whole.
+            if (done > 0 && known_size && ::ftruncate(fd_, before.st_size) != 0) {
+            }
+            throw Error(path_.string(), failure_);
         }
         done += size_t(n);
     }
+    ++appended_;
+}
+
+size_t ResultsLog::kept() const {
+    std::lock_guard lock(mutex_);
+    return previous_.size() + appended_;
 }
 
 } // namespace sg

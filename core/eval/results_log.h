@@ -28,12 +28,19 @@ class ResultsLog {
     [[nodiscard]] bool repaired_tail() const { return repaired_tail_; }
     [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
-    void append(const nlohmann::json& record); // thread-safe
+    // Thread-safe. A failed write (ENOSPC, EIO, EFBIG) is cut back off the file, so it still holds only
+    // whole records, and throws sg::Error; every later append throws too, since the disk that refused
+    // one record should not get the next one glued to a gap.
+    void append(const nlohmann::json& record);
+    // Records the file holds: those found on opening plus those appended since.
+    [[nodiscard]] size_t kept() const;
 
   private:
     std::filesystem::path path_;
     int fd_ = -1;
-    std::mutex mutex_;
+    mutable std::mutex mutex_;
+    size_t appended_ = 0;
+    std::string failure_; // the first write error; non-empty: no more appends
     std::map<std::string, nlohmann::json> previous_;
     std::vector<std::string> problems_;
     bool repaired_tail_ = false;

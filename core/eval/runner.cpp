@@ -173,6 +173,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     std::atomic<bool> abort{false};
     std::mutex failure_mutex;
     std::string worker_failure; // a failure outside any one query (agent construction): ends the run
+    std::string write_failure;  // the results log refused a record (ENOSPC, EIO): ends the run
 
     // Workers share the renderers: a VLM run has more workers than cores (they wait on requests), and
     // a renderer per worker would fault in its frame buffers once per worker.
@@ -212,7 +213,14 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                 record = error_record(q, e.what());
             }
             if (!record["error"].get<std::string>().empty()) ++errors;
-            log.append(record);
+            try {
+                log.append(record);
+            } catch (const std::exception& e) { // disk full: stop every worker, keep what is written
+                std::lock_guard lock(failure_mutex);
+                if (write_failure.empty()) write_failure = e.what();
+                abort = true;
+                break;
+            }
             fresh[pending[k]] = std::move(record);
             ++done;
         }
@@ -236,6 +244,11 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     for (auto& t : threads)
         t.join();
     if (!worker_failure.empty()) throw Error("evaluation", worker_failure);
+    if (!write_failure.empty())
+        throw Error("evaluation stopped", write_failure + "; " + std::to_string(log.kept()) + " of " +
+                                              std::to_string(spec.queries.size()) + " results are kept in " +
+                                              log.path().string() +
+                                              "; make room and run again with --resume to finish");
     report();
 
     out.ran = done.load();
