@@ -1,6 +1,7 @@
 #include "render/image.h"
 
 #include "util/error.h"
+#include "util/input_file.h"
 
 #include <stb_image.h>
 #include <stb_image_resize.h>
@@ -13,6 +14,9 @@
 namespace sg {
 
 namespace {
+// The largest image any reader decodes: the largest --size. Larger ones are refused before decoding.
+constexpr int64_t kMaxImagePixels = int64_t(8192) * 8192;
+
 void append_bytes(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<uint8_t>*>(context);
     auto* bytes = static_cast<uint8_t*>(data);
@@ -41,6 +45,12 @@ void write_png(const std::filesystem::path& path, const ImageRgb& image) {
 
 ImageRgb decode_image(const std::vector<uint8_t>& bytes) {
     int w = 0, h = 0, n = 0;
+    // The header's size before any pixel: a 1 MB PNG of zeros can claim 20000 x 20000 and inflate to 1 GB.
+    if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n) &&
+        int64_t(w) * int64_t(h) > kMaxImagePixels)
+        throw Error("the image is " + std::to_string(w) + " x " + std::to_string(h) +
+                    " pixels, over the limit of " + std::to_string(kMaxImagePixels) +
+                    " (kMaxImagePixels, 8192 x 8192)");
     uint8_t* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 3);
     if (!data) throw Error(std::string("cannot decode image: ") + stbi_failure_reason());
     ImageRgb img;
@@ -52,6 +62,7 @@ ImageRgb decode_image(const std::vector<uint8_t>& bytes) {
 }
 
 ImageRgb read_png(const std::filesystem::path& path) {
+    require_regular_file(path); // a FIFO would block the open forever
     std::ifstream f(path, std::ios::binary);
     if (!f) throw Error(path.string(), "cannot open image");
     std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());

@@ -18,10 +18,10 @@ std::string lower_extension(const fs::path& path) {
 
 // A bare PLY: a mesh when it has faces, and objects from the per-vertex instance id when present.
 Scene scene_from_ply(const fs::path& path) {
-    const PlyContent ply = read_ply(path);
+    PlyContent ply = read_ply(path);
     Scene scene;
     scene.points = point_cloud_from(ply);
-    if (!ply.faces.empty()) scene.mesh = mesh_from(ply);
+    if (!ply.faces.empty()) scene.mesh = mesh_from(std::move(ply)); // keeps instance_ids
     for (auto& [id, indices] : indices_by_instance(ply.instance_ids)) {
         Object o;
         o.id = id;

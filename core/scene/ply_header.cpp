@@ -3,6 +3,7 @@
 #include "util/error.h"
 
 #include <charconv>
+#include <unordered_map>
 
 namespace sg::ply {
 
@@ -107,10 +108,11 @@ class HeaderParser {
             fail("element '" + e.name + "' has an invalid count '" + std::string(words[2]) + "'");
         // A second 'vertex' would append to the first one's positions but not to its colours, and faces
         // are checked against one vertex count: found by fuzzing, refused here for every element.
-        for (const auto& previous : header_.elements)
-            if (previous.name == e.name)
-                fail("element '" + e.name + "' is declared twice (first on line " +
-                     std::to_string(previous.line) + ")");
+        // One lookup per element: comparing with every earlier one took half an hour on a 17 MB header of
+        // 10^6 elements.
+        if (const auto [it, fresh] = declared_.emplace(e.name, e.line); !fresh)
+            fail("element '" + e.name + "' is declared twice (first on line " + std::to_string(it->second) +
+                 ")");
         header_.elements.push_back(std::move(e));
     }
 
@@ -140,6 +142,7 @@ class HeaderParser {
     std::string_view data_;
     const std::string& file_;
     Header header_;
+    std::unordered_map<std::string, size_t> declared_; // element name -> its header line
     size_t pos_ = 0;
     size_t line_number_ = 0;
     std::string_view line_;

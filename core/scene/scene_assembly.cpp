@@ -29,6 +29,14 @@ Mesh mesh_from(const PlyContent& ply) {
     return mesh;
 }
 
+Mesh mesh_from(PlyContent&& ply) {
+    Mesh mesh;
+    mesh.positions = ply.positions; // the points need them too
+    mesh.colors = ply.colors.empty() ? std::vector<Rgb8>(ply.positions.size(), kDefaultColor) : ply.colors;
+    mesh.faces = std::move(ply.faces);
+    return mesh;
+}
+
 std::map<int32_t, std::vector<uint32_t>> indices_by_instance(const std::vector<int32_t>& instance_ids) {
     std::map<int32_t, std::vector<uint32_t>> groups;
     for (size_t i = 0; i < instance_ids.size(); ++i)

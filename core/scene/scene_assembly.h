@@ -14,6 +14,9 @@ std::string folder_name(const fs::path& dir);
 // Colourless inputs get a neutral grey so every PointCloud/Mesh keeps one colour per vertex.
 PointCloud point_cloud_from(const PlyContent& ply);
 Mesh mesh_from(const PlyContent& ply);
+// The same, taking the faces instead of copying them: a mesh's triangles are most of a large scan (a 1 GB
+// PLY of 255-sided faces fans out to 3 GB of them), and a second copy doubled the peak.
+Mesh mesh_from(PlyContent&& ply);
 
 // Vertex indices grouped by their instance id; negative ids mean "no object" and are left out.
 std::map<int32_t, std::vector<uint32_t>> indices_by_instance(const std::vector<int32_t>& instance_ids);

@@ -43,11 +43,11 @@ Scene read_scene_folder(const fs::path& dir) {
     }
     if (fs::exists(mesh_path)) {
         PlyContent ply = read_ply(mesh_path);
-        scene.mesh = mesh_from(ply);
         if (scene.points.empty()) { // a mesh-only folder: its vertices are the points objects refer to
             scene.points = point_cloud_from(ply);
             instance_ids = std::move(ply.instance_ids);
         }
+        scene.mesh = mesh_from(std::move(ply));
     }
     assign_point_indices(scene.objects, scene.points.positions, instance_ids);
     return scene;
