@@ -4,6 +4,7 @@
 #include "eval/query.h"
 #include "pipeline/option_limits.h"
 #include "prompt/spatial_text.h"
+#include "render/image.h"
 #include "scene/io.h"
 #include "scene/scene_limits.h"
 #include "scene_test_files.h"
@@ -211,4 +212,24 @@ TEST_CASE("a label cannot start a new line of the spatial text", "[hardening][es
     const std::string long_text = spatial_text(s, {});
     CHECK(long_text.back() == '\n');
     CHECK_THAT(long_text, Contains(std::string(600, 'x') + ", size (w 0.00"));
+}
+
+TEST_CASE("an image claiming more than 8192 x 8192 pixels is refused before it is inflated",
+          "[hardening][png]") {
+    // Only the header matters: a zlib bomb's IDAT would inflate to gigabytes once decoding began.
+    const auto be32 = [](std::vector<uint8_t>& out, uint32_t v) {
+        for (int s = 24; s >= 0; s -= 8)
+            out.push_back(uint8_t(v >> s));
+    };
+    std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    be32(png, 13);
+    for (char c : std::string("IHDR"))
+        png.push_back(uint8_t(c));
+    be32(png, 20000);
+    be32(png, 20000);
+    for (uint8_t b : {8, 0, 0, 0, 0})
+        png.push_back(b);
+    be32(png, 0); // CRC: not checked before the size is
+    CHECK_THAT(error_of([&] { (void)decode_image(png); }),
+               Contains("20000 x 20000") && Contains("kMaxImagePixels"));
 }
