@@ -17,6 +17,7 @@
 #include "util/atomic_file.h"
 #include "util/folder_lock.h"
 #include "util/json_file.h"
+#include "util/terminal_text.h"
 
 #include <atomic>
 #include <csignal>
@@ -220,7 +221,7 @@ int cmd_eval(const Argv& argv) {
         std::fprintf(stderr, "%s: %zu problem(s) in the query file, skipped:\n", args.get("queries")->c_str(),
                      file.problems.size());
         for (size_t i = 0; i < file.problems.size() && i < 10; ++i)
-            std::fprintf(stderr, "  %s\n", file.problems[i].c_str());
+            std::fprintf(stderr, "  %s\n", printable(file.problems[i]).c_str()); // quotes the file's text
     }
     if (!file.has_boxes || std::any_of(ctx.queries.begin(), ctx.queries.end(), [](const LabeledQuery& q) {
             return q.truth.dataset == "scanrefer" && !q.truth.unique;

@@ -147,7 +147,7 @@ TEST_CASE("PLY coordinates: NaN, infinities and 1e38 name the vertex in all thre
         }
 }
 
-TEST_CASE("--fov 1 and 179 are accepted, as the message says", "[hardening][cli]") {
+TEST_CASE("render accepts a field of view of 1 and of 179 degrees, as the message says", "[hardening][cli]") {
     test::TempDir dir("hard_fov");
     test::write_file(dir / "s.json", kGoodOlt);
     for (const char* fov : {"1", "179"}) {

@@ -3,6 +3,7 @@
 #include "eval/dataset_readers.h"
 #include "eval/query.h"
 #include "pipeline/option_limits.h"
+#include "prompt/contact_sheet.h"
 #include "prompt/spatial_text.h"
 #include "render/image.h"
 #include "scene/io.h"
@@ -232,4 +233,26 @@ TEST_CASE("an image claiming more than 8192 x 8192 pixels is refused before it i
     be32(png, 0); // CRC: not checked before the size is
     CHECK_THAT(error_of([&] { (void)decode_image(png); }),
                Contains("20000 x 20000") && Contains("kMaxImagePixels"));
+}
+
+TEST_CASE("a long caption is clipped to its tile, not drawn over the next one",
+          "[hardening][escape][sheet]") {
+    Tile long_caption, empty;
+    long_caption.image = ImageRgb(100, 50, 0);
+    long_caption.caption = "query: id 7 (" + std::string(80, 'w') + ")";
+    long_caption.subcaption = std::string(80, 'm');
+    empty.image = ImageRgb(100, 50, 0);
+    const ImageRgb sheet = contact_sheet({long_caption, empty}, 2, 100);
+    const int pad = 12, tile_h = 50;
+    int inked_left = 0, inked_right = 0;
+    for (int y = pad + tile_h; y < sheet.height; ++y)
+        for (int x = 0; x < sheet.width; ++x) {
+            const bool ink = sheet.at(x, y)[0] != 245;
+            if (x < pad + 100)
+                inked_left += ink;
+            else
+                inked_right += ink;
+        }
+    CHECK(inked_left > 100); // the caption is there...
+    CHECK(inked_right == 0); // ...and stops at its tile's edge
 }
