@@ -176,3 +176,18 @@ TEST_CASE("whole-number options beyond 32 bits are errors, not undefined casts",
         CHECK_THAT(r.output, Catch::Contains(name + ": expected a"));
     }
 }
+
+TEST_CASE("a static view of one zero-sized box from eye height 0 keeps a direction",
+          "[hardening][cli][camera]") {
+    // Every value legal, yet the eye landed on the box it looked at: NaN camera, exit 139 at 1819a42.
+    test::TempDir dir("hard_zero_view");
+    test::write_file(dir / "s.json", R"([{"bbox_id":0,"target":"lamp","bbox_3d":[0,0,0,0,0,0]}])");
+    for (const char* view : {"center2corner", "edge2center", "corner2center", "bev"}) {
+        const auto r =
+            test::run_cli("ground " + (dir / "s.json").string() + " 'the lamp' --out " +
+                          (dir / "o").string() + " --size 48 --eye-height 0 --rise 0 --view " + view);
+        INFO(view << "\n" << r.output);
+        CHECK(r.exit_code == 0);
+        CHECK_THAT(r.output, Catch::Contains("answer: id 0 (lamp)"));
+    }
+}
