@@ -16,7 +16,9 @@
 #include "progress.h"
 #include "render/renderer.h"
 #include "util/atomic_file.h"
+#include "util/folder_lock.h"
 #include "util/json_file.h"
+#include "util/terminal_text.h"
 
 #include <atomic>
 #include <csignal>
@@ -71,7 +73,10 @@ std::vector<std::string> differing_keys(const nlohmann::json& a, const nlohmann:
     return out;
 }
 
-void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& config, bool resume) {
+void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& raw, bool resume) {
+    // Compared and written as valid UTF-8 (a path may hold any bytes), so a resume sees the same text.
+    const nlohmann::json config =
+        nlohmann::json::parse(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     const auto path = dir / "config.json";
     if (resume && std::filesystem::exists(path)) {
         const nlohmann::json old = read_json_file(path);
@@ -219,7 +224,7 @@ int cmd_eval(const Argv& argv) {
         std::fprintf(stderr, "%s: %zu problem(s) in the query file, skipped:\n", args.get("queries")->c_str(),
                      file.problems.size());
         for (size_t i = 0; i < file.problems.size() && i < 10; ++i)
-            std::fprintf(stderr, "  %s\n", file.problems[i].c_str());
+            std::fprintf(stderr, "  %s\n", printable(file.problems[i]).c_str()); // quotes the file's text
     }
     if (!file.has_boxes || std::any_of(ctx.queries.begin(), ctx.queries.end(), [](const LabeledQuery& q) {
             return q.truth.dataset == "scanrefer" && !q.truth.unique;
@@ -230,6 +235,7 @@ int cmd_eval(const Argv& argv) {
 
     std::signal(SIGINT, on_interrupt);
     const std::filesystem::path out = args.get_or("out", "out/eval");
+    const FolderLock out_lock(out); // before anything is written there
     std::vector<EvalVariant> variants;
     std::string experiment;
     if (args.flag("ablation")) variants = ablation_variants(), experiment = "Ablation (paper Table 3)";
