@@ -16,6 +16,8 @@ const char* kUsage = R"(usage: seeground ground SCENE "query" [options]
 Writes raw.png, prompted.png, depth.png, spatial_text.txt and result.json (parse, candidates, camera,
 markers with visible-pixel counts, every agent exchange, the answer and its box, per-stage times).
   --out DIR             output folder (default out/ground)
+  --require-alignment   a ScanNet scan without axisAlignment in its .txt is an error (default: warn)
+Exits 1 when there is no answer (the reason is printed and in result.json), after writing the artifacts.
 )";
 } // namespace
 
@@ -25,8 +27,8 @@ int cmd_ground(const Argv& argv) {
         std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
         return 0;
     }
-    a.allow_only(
-        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames}, {"out"}));
+    a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
+                       {"out", "require-alignment"}));
     if (a.positional().size() != 2) throw Error("ground", "expected SCENE and a quoted query (see --help)");
     const std::string query_text = a.positional()[1];
     if (query_text.find_first_not_of(" \t\r\n") == std::string::npos)
@@ -54,6 +56,11 @@ int cmd_ground(const Argv& argv) {
     if (!t.prompted_image.empty()) std::printf("image:  %s\n", (out / "prompted.png").c_str());
     std::printf("trace:  %s (%.1f ms)\n", (out / "result.json").c_str(), t.times.total_ms);
     int rc = t.prompted_image.empty() ? 0 : snapshot_check(a, t.prompted_image, out / "prompted.png");
+    if (!t.predicted_id) {
+        // Scripts must not take an answer-less run for a result.
+        std::fprintf(stderr, "seeground ground: error: no answer: %s\n", t.error.c_str());
+        return 1;
+    }
     return rc;
 }
 

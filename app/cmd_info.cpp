@@ -11,13 +11,14 @@ namespace sg::app {
 int cmd_info(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::puts("usage: seeground info SCENE [--json]\n\nCounts, bounds, labels with counts and memory of "
-                  "a scene.");
+        std::puts("usage: seeground info SCENE [--json] [--require-alignment]\n\nCounts, bounds, labels with "
+                  "counts, memory and the loader's warnings of a scene.\n  --require-alignment  a ScanNet "
+                  "scan without axisAlignment in its .txt is an error (default: read unaligned, warn)");
         return 0;
     }
-    a.allow_only({"help", "json"});
+    a.allow_only({"help", "json", "require-alignment"});
     if (a.positional().size() != 1) throw Error("info", "expected one SCENE path");
-    const Scene scene = load_scene(a.positional()[0]);
+    const Scene scene = load_scene(a.positional()[0], LoadOptions{a.flag("require-alignment")});
     if (a.flag("json"))
         std::printf("%s\n", describe_scene_json(scene).dump(2).c_str());
     else

@@ -15,9 +15,9 @@ const std::set<std::string> kGroundingOptionNames = {
     "no-fam", "no-pam",     "markers",         "text",           "corner",       "back",
     "rise",   "eye-height", "depth-tolerance", "min-visible-px", "ranked-olt"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
-const std::set<std::string> kFlagNames = {"no-ceiling-cut", "no-texture", "no-render", "no-positions",
-                                          "layout",         "no-fam",     "no-pam",    "help",
-                                          "json",           "no-cache",   "replay",    "ranked-olt"};
+const std::set<std::string> kFlagNames = {
+    "no-ceiling-cut", "no-texture", "no-render", "no-positions", "layout",     "no-fam",           "no-pam",
+    "help",           "json",       "no-cache",  "replay",       "ranked-olt", "require-alignment"};
 
 const char* kRenderHelp = R"(rendering:
   --size W[xH]          image size (default 1000x1000)
@@ -54,7 +54,7 @@ const char* kSnapshotHelp = R"(snapshot checks (for your CI):
 )";
 
 Scene load_scene_for(const Args& args, const std::filesystem::path& path) {
-    Scene scene = load_scene(path);
+    Scene scene = load_scene(path, LoadOptions{args.flag("require-alignment")});
     if (args.flag("ranked-olt")) score_by_listing_order(scene.objects);
     return scene;
 }

@@ -70,7 +70,7 @@ TEST_CASE("a VLM that answers garbage gives a recorded failure and a clear exit 
         test::run_cli("ground " + shipped_scene().string() + " \"the sofa\" --agent vlm --vlm-url " +
                       server.base_url() + " --model m --size 300 --no-cache --out " + (dir / "o").string());
     INFO(r.output);
-    CHECK(r.exit_code == 0);
+    CHECK(r.exit_code == 1); // a script must not take it for an answer
     CHECK_THAT(r.output, Catch::Contains("no answer"));
     CHECK(std::filesystem::exists(dir / "o" / "result.json"));
 }

@@ -1,35 +1,15 @@
+#include "scan_folder_builder.h"
 #include "scene/io.h"
-#include "scene_test_files.h"
 
 #include <catch2/catch.hpp>
 
 using namespace sg;
+using Catch::Contains;
 using sg::test::TempDir;
 using sg::test::write_file;
+using sg::test::write_tiny_scan;
 
 namespace {
-
-// Eight vertices: a chair over segments 10 and 11, a table over segment 20, one loose vertex, and an
-// annotated object whose segment the mesh does not have (real scans contain those).
-fs::path write_tiny_scan(const TempDir& dir, const std::string& txt) {
-    const fs::path scan = dir / "scene0999_00";
-    PlyContent mesh;
-    mesh.positions = {{0, 0, 0}, {1, 0, 0},    {1, 2, 0}, {0, 2, 1},
-                      {3, 3, 0}, {4, 3, 0.5f}, {3, 4, 1}, {9, 9, 9}};
-    for (uint8_t i = 0; i < 8; ++i)
-        mesh.colors.emplace_back(i * 10, 100, 200);
-    mesh.faces = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}};
-    write_ply(scan / "scene0999_00_vh_clean_2.ply", mesh);
-    write_file(
-        scan / "scene0999_00_vh_clean_2.0.010000.segs.json",
-        R"({"params": {}, "sceneId": "scene0999_00", "segIndices": [10, 10, 11, 11, 20, 20, 20, 30]})");
-    write_file(scan / "scene0999_00.aggregation.json", R"({"sceneId": "scannet.scene0999_00", "segGroups": [
-        {"id": 0, "objectId": 5, "label": "chair", "segments": [10, 11]},
-        {"id": 1, "objectId": 7, "label": "table", "segments": [20]},
-        {"id": 2, "objectId": 9, "label": "ghost", "segments": [99]}]})");
-    write_file(scan / "scene0999_00.txt", txt);
-    return scan;
-}
 
 void check_box(const Box& box, glm::vec3 center, glm::vec3 size) {
     for (int k = 0; k < 3; ++k) {
@@ -72,9 +52,12 @@ TEST_CASE("a ScanNet scan folder is axis-aligned and split into its objects", "[
     CHECK(table->point_indices == std::vector<uint32_t>{4, 5, 6});
     check_box(table->box, {-2.5f, 5.5f, 3.5f}, {1.0f, 1.0f, 1.0f});
     CHECK(scene.find(9) == nullptr);
+    // Aligned and complete but for the ghost: that is the only thing said.
+    REQUIRE(scene.load_warnings.size() == 1);
+    CHECK_THAT(scene.load_warnings[0], Contains("object 9 (ghost) has no vertices"));
 }
 
-TEST_CASE("a ScanNet scan without an axisAlignment line keeps its frame", "[scene][scannet]") {
+TEST_CASE("a ScanNet v1 scan (no axisAlignment line) keeps its frame and says so", "[scene][scannet]") {
     TempDir dir("scannet_noalign");
     const fs::path scan = write_tiny_scan(dir, "sceneType = Bedroom\n");
     const Scene scene = read_scannet_folder(scan / ""); // a trailing slash still names the scan
@@ -83,4 +66,71 @@ TEST_CASE("a ScanNet scan without an axisAlignment line keeps its frame", "[scen
     const Object* table = scene.find(7);
     REQUIRE(table);
     check_box(table->box, {3.5f, 3.5f, 0.5f}, {1.0f, 1.0f, 1.0f});
+    REQUIRE(scene.load_warnings.size() == 2); // the missing alignment, then the ghost
+    CHECK_THAT(scene.load_warnings[0], Contains("scene0999_00.txt") && Contains("no axisAlignment") &&
+                                           Contains("unaligned") && Contains("--require-alignment"));
+    // load_scene, the path every command takes, carries the warning too.
+    CHECK(load_scene(scan).load_warnings == scene.load_warnings);
+}
+
+TEST_CASE("require_alignment makes a scan without axisAlignment an error", "[scene][scannet]") {
+    TempDir dir("scannet_require");
+    const fs::path scan = write_tiny_scan(dir, "sceneType = Bedroom\n");
+    CHECK_THROWS_WITH(load_scene(scan, LoadOptions{true}), Contains((scan / "scene0999_00.txt").string()) &&
+                                                               Contains("no axisAlignment") &&
+                                                               Contains("required"));
+    // An aligned scan passes the requirement.
+    write_file(scan / "scene0999_00.txt", sg::test::kIdentityAlignment);
+    CHECK(load_scene(scan, LoadOptions{true}).objects.size() == 2);
+}
+
+TEST_CASE("an all-zero or singular axisAlignment is an error, not a flattened scene", "[scene][scannet]") {
+    TempDir dir("scannet_singular");
+    const fs::path scan = write_tiny_scan(dir, "axisAlignment = 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n");
+    CHECK_THROWS_WITH(read_scannet_folder(scan),
+                      Contains("scene0999_00.txt: line 1: axisAlignment") && Contains("all zeros"));
+    // Rows two and three equal: the scan would collapse onto a plane. A translation alone does not help.
+    write_file(scan / "scene0999_00.txt",
+               "sceneType = Office\naxisAlignment = 1 0 0 5 0 1 0 0 0 1 0 0 0 0 0 1\n");
+    CHECK_THROWS_WITH(read_scannet_folder(scan), Contains("line 2: axisAlignment") && Contains("singular"));
+    // A mirror (determinant -1) is odd but not singular: it loads.
+    write_file(scan / "scene0999_00.txt", "axisAlignment = -1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n");
+    CHECK(read_scannet_folder(scan).points.positions[5] == glm::vec3(-4, 3, 0.5f));
+}
+
+TEST_CASE("the _vh_clean aggregation is read when the scan has no .aggregation.json", "[scene][scannet]") {
+    TempDir dir("scannet_vh_clean_agg");
+    const fs::path scan =
+        write_tiny_scan(dir, sg::test::kIdentityAlignment, "scene0999_00_vh_clean.aggregation.json");
+    const Scene scene = load_scene(scan);
+    REQUIRE(scene.objects.size() == 2);
+    CHECK(scene.find(5)->label == "chair");
+    CHECK(scene.find(7)->point_indices == std::vector<uint32_t>{4, 5, 6});
+    REQUIRE_FALSE(scene.load_warnings.empty());
+    CHECK_THAT(scene.load_warnings[0], Contains("no scene0999_00.aggregation.json") &&
+                                           Contains("scene0999_00_vh_clean.aggregation.json"));
+
+    SECTION("the primary file wins when both are there") {
+        write_file(scan / "scene0999_00.aggregation.json",
+                   R"({"segGroups": [{"objectId": 1, "label": "sofa", "segments": [10, 11, 20]}]})");
+        const Scene both = load_scene(scan);
+        REQUIRE(both.objects.size() == 1);
+        CHECK(both.objects[0].label == "sofa");
+        CHECK(both.load_warnings.empty());
+    }
+    SECTION("an aggregation over another segmentation is flagged") {
+        write_file(scan / "scene0999_00_vh_clean.aggregation.json",
+                   R"({"segmentsFile": "scannet.scene0999_00_vh_clean.segs.json",
+                       "segGroups": [{"objectId": 1, "label": "sofa", "segments": [10]}]})");
+        const Scene other = load_scene(scan);
+        CHECK(other.load_warnings.size() == 2);
+        CHECK_THAT(other.load_warnings.back(), Contains("scene0999_00_vh_clean.segs.json") &&
+                                                   Contains("objects may be missing or wrong"));
+    }
+    SECTION("neither file: the error names both") {
+        fs::remove(scan / "scene0999_00_vh_clean.aggregation.json");
+        CHECK_THROWS_WITH(load_scene(scan), Contains("scene0999_00.aggregation.json") &&
+                                                Contains("no such file") &&
+                                                Contains("scene0999_00_vh_clean.aggregation.json"));
+    }
 }

@@ -63,7 +63,10 @@ std::string describe_scene(const Scene& scene) {
         out += "  " + std::to_string(l.count) + "  " + l.label + "\n";
     char memory[64];
     std::snprintf(memory, sizeof memory, "memory:  %.2f MB\n", megabytes(scene.memory_bytes()));
-    return out + memory;
+    out += memory;
+    for (const auto& w : scene.load_warnings)
+        out += "warning: " + w + "\n";
+    return out;
 }
 
 nlohmann::json describe_scene_json(const Scene& scene) {
@@ -83,6 +86,7 @@ nlohmann::json describe_scene_json(const Scene& scene) {
         {"bounds", {{"min", vec_json(b.min())}, {"max", vec_json(b.max())}, {"size", vec_json(b.size)}}},
         {"labels", labels},
         {"memory_bytes", scene.memory_bytes()},
+        {"warnings", scene.load_warnings},
     };
 }
 

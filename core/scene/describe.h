@@ -8,7 +8,8 @@
 
 namespace sg {
 
-// Human-readable, several lines: name, source, counts, bounds, labels by frequency, memory.
+// Human-readable, several lines: name, source, counts, bounds, labels by frequency, memory, then the
+// loader's warnings.
 std::string describe_scene(const Scene& scene);
 // The same facts as JSON, for scripts.
 nlohmann::json describe_scene_json(const Scene& scene);

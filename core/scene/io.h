@@ -18,7 +18,12 @@ namespace fs = std::filesystem;
 //   *.ply                                              -> points (or mesh when it has faces), objects from
 //                                                         a per-vertex instance id when present
 //   *.json                                             -> SeeGround OLT: a boxes-only scene
-Scene load_scene(const fs::path& path);
+// Doubtful but readable input loads with a note in Scene::load_warnings (also printed to stderr).
+struct LoadOptions {
+    // A ScanNet scan whose .txt has no axisAlignment (v1 scans, test scans) is an error, not a warning.
+    bool require_alignment = false;
+};
+Scene load_scene(const fs::path& path, const LoadOptions& options = {});
 
 // Raw PLY content: vertices with optional colour and instance id, optional faces.
 struct PlyContent {
@@ -50,7 +55,8 @@ void write_olt(const fs::path& path, const std::vector<Object>& objects);
 void score_by_listing_order(std::vector<Object>& objects);
 
 Scene read_scene_folder(const fs::path& dir);
-Scene read_scannet_folder(const fs::path& dir);
+// Reads <scan>_vh_clean.aggregation.json when <scan>.aggregation.json is absent.
+Scene read_scannet_folder(const fs::path& dir, const LoadOptions& options = {});
 // points.ply (with instance ids), mesh.ply when present, objects.json.
 void write_scene_folder(const fs::path& dir, const Scene& scene);
 

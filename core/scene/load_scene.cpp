@@ -33,12 +33,12 @@ Scene scene_from_ply(const fs::path& path) {
     return scene;
 }
 
-Scene scene_from_folder(const fs::path& dir) {
+Scene scene_from_folder(const fs::path& dir, const LoadOptions& options) {
     const bool has_project_files =
         fs::exists(dir / "objects.json") || fs::exists(dir / "points.ply") || fs::exists(dir / "mesh.ply");
     if (has_project_files) return read_scene_folder(dir);
     const std::string scan = folder_name(dir);
-    if (fs::exists(dir / (scan + "_vh_clean_2.ply"))) return read_scannet_folder(dir);
+    if (fs::exists(dir / (scan + "_vh_clean_2.ply"))) return read_scannet_folder(dir, options);
     throw Error(dir.string(), "not a scene folder: looked for points.ply or mesh.ply with objects.json "
                               "(project scene folder) and for " +
                                   scan + "_vh_clean_2.ply with " + scan +
@@ -47,14 +47,14 @@ Scene scene_from_folder(const fs::path& dir) {
 
 } // namespace
 
-Scene load_scene(const fs::path& path) {
+Scene load_scene(const fs::path& path, const LoadOptions& options) {
     std::error_code ec;
     const auto status = fs::status(path, ec);
     if (!fs::exists(status)) throw Error(path.string(), "no such file or directory");
 
     Scene scene;
     if (fs::is_directory(status)) {
-        scene = scene_from_folder(path);
+        scene = scene_from_folder(path, options);
     } else if (const std::string ext = lower_extension(path); ext == ".ply") {
         scene = scene_from_ply(path);
         scene.name = path.stem().string();

@@ -5,10 +5,12 @@
 #include "util/error.h"
 #include "util/json_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <unordered_map>
 
 namespace sg {
@@ -25,9 +27,9 @@ std::string_view trim(std::string_view s) {
     return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
 }
 
-// Row-major 4x4 from "axisAlignment = m00 m01 ... m33"; identity when the scan has no such line
-// (some ScanNet test scans are released unaligned).
-glm::mat4 read_axis_alignment(const fs::path& txt) {
+// Row-major 4x4 from "axisAlignment = m00 m01 ... m33"; none when the scan has no such line (ScanNet v1
+// scans and some test scans are released unaligned). A matrix that would flatten the scan is an error.
+std::optional<glm::mat4> read_axis_alignment(const fs::path& txt) {
     require_exists(txt, "scan metadata");
     std::ifstream f(txt);
     if (!f) throw Error(txt.string(), "cannot open");
@@ -51,13 +53,20 @@ glm::mat4 read_axis_alignment(const fs::path& txt) {
         if (values.size() != 16)
             throw Error(ctx,
                         "expected 16 numbers (a row-major 4x4 matrix), got " + std::to_string(values.size()));
+        if (std::all_of(values.begin(), values.end(), [](float v) { return v == 0.0f; }))
+            throw Error(ctx, "is all zeros: it would collapse the scan to a point (a placeholder left "
+                             "by an export?)");
         glm::mat4 m(1.0f);
         for (int row = 0; row < 4; ++row)
             for (int col = 0; col < 4; ++col)
                 m[col][row] = values[row * 4 + col]; // glm is column-major
+        // A rotation has determinant 1; near 0 the scan would be flattened onto a plane or a line.
+        if (const float det = glm::determinant(glm::mat3(m)); !(std::fabs(det) > 1e-6f))
+            throw Error(ctx, "is singular (determinant of its rotation part " + std::to_string(det) +
+                                 "): it would flatten the scan");
         return m;
     }
-    return glm::mat4(1.0f);
+    return std::nullopt;
 }
 
 std::vector<int64_t> read_segment_indices(const fs::path& path, size_t vertex_count) {
@@ -84,7 +93,12 @@ struct SegGroup {
     std::vector<int64_t> segments;
 };
 
-std::vector<SegGroup> read_seg_groups(const fs::path& path) {
+struct Aggregation {
+    std::vector<SegGroup> groups;
+    std::string segments_file; // the segmentation it annotates ("segmentsFile"), empty when not said
+};
+
+Aggregation read_aggregation(const fs::path& path) {
     require_exists(path, "ScanNet aggregation");
     const auto j = read_json_file(path);
     const auto& groups = require_field(j, "segGroups", path.string());
@@ -104,32 +118,67 @@ std::vector<SegGroup> read_seg_groups(const fs::path& path) {
                 throw Error(ctx + ".objectId", "duplicate objectId " + std::to_string(g.object_id));
         out.push_back(std::move(g));
     }
-    return out;
+    const auto it = j.find("segmentsFile");
+    return {std::move(out), it != j.end() && it->is_string() ? it->get<std::string>() : std::string()};
+}
+
+// The scan's annotation: <scan>.aggregation.json, else the _vh_clean one that some downloads carry alone.
+fs::path find_aggregation(const fs::path& dir, const std::string& scan) {
+    const fs::path primary = dir / (scan + ".aggregation.json");
+    const fs::path fallback = dir / (scan + "_vh_clean.aggregation.json");
+    if (fs::exists(primary)) return primary;
+    if (fs::exists(fallback)) return fallback;
+    throw Error(primary.string(),
+                "missing ScanNet aggregation (no such file, nor " + fallback.filename().string() + ")");
+}
+
+void warn(Scene& scene, std::string message) {
+    std::cerr << "warning: " << message << "\n";
+    scene.load_warnings.push_back(std::move(message));
 }
 
 } // namespace
 
-Scene read_scannet_folder(const fs::path& dir) {
+Scene read_scannet_folder(const fs::path& dir, const LoadOptions& options) {
     const std::string scan = folder_name(dir);
     const fs::path mesh_path = dir / (scan + "_vh_clean_2.ply");
     require_exists(mesh_path, "ScanNet mesh");
-    const fs::path aggregation_path = dir / (scan + ".aggregation.json");
     const fs::path segs_path = dir / (scan + "_vh_clean_2.0.010000.segs.json");
     const fs::path txt_path = dir / (scan + ".txt");
     // Check every companion file before the (slow) mesh parse, so a broken folder fails fast.
-    require_exists(aggregation_path, "ScanNet aggregation");
+    const fs::path aggregation_path = find_aggregation(dir, scan);
     require_exists(segs_path, "ScanNet segmentation");
-    const glm::mat4 align = read_axis_alignment(txt_path);
-
-    PlyContent ply = read_ply(mesh_path);
-    for (auto& p : ply.positions)
-        p = glm::vec3(align * glm::vec4(p, 1.0f));
-    const auto segment_of_vertex = read_segment_indices(segs_path, ply.positions.size());
-    const auto groups = read_seg_groups(aggregation_path);
+    const std::optional<glm::mat4> align = read_axis_alignment(txt_path);
+    if (!align && options.require_alignment)
+        throw Error(txt_path.string(),
+                    "no axisAlignment line, and alignment is required "
+                    "(--require-alignment): an unaligned scan's floor and walls are tilted");
 
     Scene scene;
     scene.name = scan;
     scene.source = dir.string();
+    if (!align)
+        warn(scene, txt_path.string() +
+                        ": no axisAlignment line: the scan is read in its own unaligned frame, "
+                        "so 'up', the floor and the walls may be tilted and directions off "
+                        "(ScanNet v1 and test scans ship so); --require-alignment makes this "
+                        "an error");
+    if (aggregation_path.filename() != scan + ".aggregation.json")
+        warn(scene, dir.string() + ": no " + scan + ".aggregation.json: read the objects from " +
+                        aggregation_path.filename().string());
+
+    PlyContent ply = read_ply(mesh_path);
+    if (align)
+        for (auto& p : ply.positions)
+            p = glm::vec3(*align * glm::vec4(p, 1.0f));
+    const auto segment_of_vertex = read_segment_indices(segs_path, ply.positions.size());
+    const Aggregation aggregation = read_aggregation(aggregation_path);
+    const auto& groups = aggregation.groups;
+    const std::string segs_name = segs_path.filename().string();
+    // ScanNet names it "scannet.<file>"; the _vh_clean aggregation of a v2 scan annotates the hi-res mesh.
+    if (const std::string& named = aggregation.segments_file; !named.empty() && !named.ends_with(segs_name))
+        warn(scene, aggregation_path.string() + ": annotates the segments of '" + named + "', read against " +
+                        segs_name + ": objects may be missing or wrong");
     scene.points = point_cloud_from(ply);
     scene.mesh = mesh_from(ply);
 
@@ -145,8 +194,8 @@ Scene read_scannet_folder(const fs::path& dir) {
 
     for (size_t g = 0; g < groups.size(); ++g) {
         if (members[g].empty()) { // happens in real scans: annotations on segments the cleaned mesh lost
-            std::cerr << "warning: " << aggregation_path.string() << ": object " << groups[g].object_id
-                      << " (" << groups[g].label << ") has no vertices in the mesh; skipped\n";
+            warn(scene, aggregation_path.string() + ": object " + std::to_string(groups[g].object_id) + " (" +
+                            groups[g].label + ") has no vertices in the mesh; skipped");
             continue;
         }
         Object o;

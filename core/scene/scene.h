@@ -46,6 +46,9 @@ struct Scene {
     PointCloud points;
     std::optional<Mesh> mesh;
     std::vector<Object> objects;
+    // What the loader accepted but the user must hear about (an unaligned ScanNet scan, annotated
+    // objects the mesh lost), one sentence each; the loader also prints them to stderr.
+    std::vector<std::string> load_warnings;
 
     [[nodiscard]] bool boxes_only() const { return points.empty() && (!mesh || mesh->empty()); }
     [[nodiscard]] const Object* find(int id) const {
