@@ -276,3 +276,26 @@ TEST_CASE("cpu backend reports missing geometry like GL", "[render][cpu][errors]
     CHECK_THROWS_WITH(make_renderer("cpu")->render(s, query_camera(s, 64, 64), o),
                       Catch::Contains("has no mesh"));
 }
+
+TEST_CASE("cpu boxes match GL: see-through boxes, the floor, an eye inside a box", "[render][cpu]") {
+    Scene s = boxes_only();
+    // A room-scale box around the whole layout and a cabinet around the table: both see-through.
+    const Box all = s.bounds();
+    Object room;
+    room.id = 900;
+    room.label = "room";
+    room.box = Box{all.center, all.size * 1.02f};
+    s.objects.push_back(room);
+    Object cabinet;
+    cabinet.id = 901;
+    cabinet.label = "cabinet";
+    cabinet.box = Box{s.find(1)->box.center, s.find(1)->box.size * 1.3f};
+    s.objects.push_back(cabinet);
+    RenderOptions o;
+    require_backends_agree(s, query_camera(s), o); // the eye is inside the room box
+    require_backends_agree(s, view_camera(ViewStrategy::BirdsEye, s), o);
+    for (int corner = 0; corner < 4; ++corner)
+        require_backends_agree(s, view_camera(ViewStrategy::Corner2Center, s, corner), o);
+    o.texture = false;
+    require_backends_agree(s, query_camera(s), o);
+}

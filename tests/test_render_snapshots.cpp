@@ -63,6 +63,20 @@ TEST_CASE("boxes render (layout) matches its golden", "[render][snapshot]") {
     test::require_matches_golden(out.color, "boxes");
 }
 
+TEST_CASE("boxes render with a see-through cabinet around the table matches its golden",
+          "[render][snapshot]") {
+    Scene s = make_procedural_room();
+    s.points = {};
+    s.mesh.reset();
+    Object cabinet; // holds the table, so the table and its chairs show through it
+    cabinet.id = 900;
+    cabinet.label = "cabinet";
+    cabinet.box = Box{s.find(1)->box.center, s.find(1)->box.size * glm::vec3(1.6f, 1.6f, 1.4f)};
+    s.objects.push_back(cabinet);
+    const RenderResult out = make_renderer()->render(s, test_camera(s), RenderOptions{});
+    test::require_matches_golden(out.color, "boxes_see_through");
+}
+
 TEST_CASE("ceiling cut removes the ceiling seen from above", "[render][snapshot]") {
     const Scene s = make_procedural_room();
     ViewOptions vo;

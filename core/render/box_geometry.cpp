@@ -14,14 +14,22 @@ constexpr int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                               {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
 constexpr int kEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+// Outward normals of kQuads, in order.
+constexpr glm::vec3 kNormals[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 0}};
+
 } // namespace
 
-ColoredVertices box_faces(const std::vector<Object>& objects) {
+ColoredVertices box_faces_toward(const std::vector<Object>& objects, const std::vector<bool>& include,
+                                 const glm::vec3& eye) {
     ColoredVertices out;
-    out.positions.reserve(objects.size() * 36);
-    for (const auto& o : objects) {
+    for (size_t i = 0; i < objects.size(); ++i) {
+        if (!include[i]) continue;
+        const Object& o = objects[i];
         const Rgb8 c = label_color(o.label);
-        for (const auto& q : kQuads) {
+        for (int f = 0; f < 6; ++f) {
+            const auto& q = kQuads[f];
+            // Strictly in front of the face plane; a face seen edge-on covers no pixel anyway.
+            if (!(glm::dot(kNormals[f], eye - corner(o.box, q[0])) > 0.0f)) continue;
             for (int k : {0, 1, 2, 0, 2, 3}) {
                 out.positions.push_back(corner(o.box, q[k]));
                 out.colors.push_back(c);

@@ -3,7 +3,7 @@
 // bands of rows), then draw every band start to end on one thread, straight into the result's arrays.
 #include "render/cpu_renderer.h"
 
-#include "render/box_geometry.h"
+#include "render/box_layout.h"
 #include "render/cpu_lines.h"
 #include "render/cpu_triangles.h"
 #include "render/frame_buffers.h"
@@ -48,8 +48,7 @@ class CpuRenderer final : public Renderer {
 
         const glm::mat4 view = camera.view(), proj = camera.projection();
         const float clip = cut ? result.clip_z : 1e30f;
-        faces_ = {};
-        edges_ = {};
+        layout_ = {};
         switch (result.mode) {
         case RenderMode::Points:
             points_.prepare(scene.points, point_params(camera, view, proj, options, clip), f, pool_);
@@ -61,25 +60,28 @@ class CpuRenderer final : public Renderer {
                 triangle_params(camera, view, proj, options, clip, false), f, pool_);
             break;
         }
-        default:
+        default: {
+            layout_ = box_layout(scene.objects, camera.eye, options.box_wireframe);
+            if (!layout_.glass.empty()) draw_glass(camera, view, proj, options);
             // Faces are tested with polygon offset (so their own edges win) but report their true depth,
             // so the tested depth lives in a buffer of its own.
             test_.assign(size_t(w) * h, 0.0f);
             f.test = test_.data();
-            faces_ = box_faces(scene.objects);
-            triangles_.prepare({faces_.positions.data(), faces_.colors.data(), faces_.positions.size(),
-                                nullptr, faces_.positions.size() / 3},
+            const ColoredVertices &floor = layout_.floor, &solid = layout_.solid, &edges = layout_.edges;
+            floor_.prepare({floor.positions.data(), floor.colors.data(), floor.positions.size(), nullptr,
+                            floor.positions.size() / 3},
+                           floor_params(camera, view, proj), f, pool_);
+            triangles_.prepare({solid.positions.data(), solid.colors.data(), solid.positions.size(), nullptr,
+                                solid.positions.size() / 3},
                                triangle_params(camera, view, proj, options, 1e30f, true), f, pool_);
-            if (options.box_wireframe) {
-                edges_ = box_edges(scene.objects);
-                lines_.prepare(edges_.positions.data(), edges_.colors.data(), edges_.positions.size(),
-                               line_params(camera, view, proj, options), f);
-            }
+            lines_.prepare(edges.positions.data(), edges.colors.data(), edges.positions.size(),
+                           line_params(camera, view, proj, options), f);
             break;
+        }
         }
 
         const RenderMode mode = result.mode;
-        const bool edges = !edges_.positions.empty();
+        const bool boxes = mode == RenderMode::Boxes, floor = boxes && !layout_.floor.positions.empty();
         pool_.parallel_for(size_t(f.bands()), [&](size_t i) {
             thread_local std::vector<uint32_t> rgb; // per thread, so it stays in that core's cache
             const int b = int(i);
@@ -87,11 +89,18 @@ class CpuRenderer final : public Renderer {
             if (mode == RenderMode::Points) {
                 points_.draw_band(b, band);
             } else {
+                if (floor) { // colour only: the floor is out of the depth image, and hides nothing
+                    floor_.draw_band(b, band);
+                    std::fill(band.depth + band.pixel(0, band.y0), band.depth + band.pixel(0, band.y1), 0.0f);
+                    std::fill(band.test + band.pixel(0, band.y0), band.test + band.pixel(0, band.y1), 0.0f);
+                }
                 triangles_.draw_band(b, band);
-                if (edges) lines_.draw_band(b, band);
+                if (boxes) lines_.draw_band(b, band);
             }
             cpu::end_band(f, band);
         });
+        if (boxes && !layout_.glass.empty())
+            composite_glass(result.color, result.depth, glass_color_, glass_depth_);
         return result;
     }
 
@@ -149,6 +158,38 @@ class CpuRenderer final : public Renderer {
         return p;
     }
 
+    // The see-through faces alone, into glass_color_ / glass_depth_.
+    void draw_glass(const Camera& cam, const glm::mat4& view, const glm::mat4& proj, const RenderOptions& o) {
+        const int w = cam.width, h = cam.height;
+        glass_color_.width = glass_depth_.width = w;
+        glass_color_.height = glass_depth_.height = h;
+        glass_color_.pixels.resize(size_t(w) * h * 3);
+        glass_depth_.meters.assign(size_t(w) * h, 0.0f);
+        cpu::Frame g;
+        g.width = w;
+        g.height = h;
+        g.color = glass_color_.pixels.data();
+        g.depth = g.test = glass_depth_.meters.data();
+        const ColoredVertices& glass = layout_.glass;
+        glass_.prepare({glass.positions.data(), glass.colors.data(), glass.positions.size(), nullptr,
+                        glass.positions.size() / 3},
+                       triangle_params(cam, view, proj, o, 1e30f, false), g, pool_);
+        pool_.parallel_for(size_t(g.bands()), [&](size_t i) {
+            thread_local std::vector<uint32_t> rgb;
+            const cpu::Band band = cpu::begin_band(g, int(i), rgb);
+            glass_.draw_band(int(i), band);
+            cpu::end_band(g, band);
+        });
+    }
+
+    // The floor keeps its own colour in the texture ablation: it is a reading aid, not scene geometry.
+    [[nodiscard]] cpu::TriangleParams floor_params(const Camera& cam, const glm::mat4& view,
+                                                   const glm::mat4& proj) const {
+        RenderOptions o;
+        o.texture = true;
+        return triangle_params(cam, view, proj, o, 1e30f, false);
+    }
+
     static cpu::LineParams line_params(const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
                                        const RenderOptions& o) {
         cpu::LineParams p;
@@ -166,8 +207,11 @@ class CpuRenderer final : public Renderer {
     cpu::PointSplatter points_;
     cpu::TriangleRaster triangles_;
     cpu::LineRaster lines_;
-    ColoredVertices faces_, edges_; // box geometry of the frame being drawn
+    cpu::TriangleRaster floor_, glass_;
+    BoxLayout layout_; // box geometry of the frame being drawn
     std::vector<float> test_;
+    ImageRgb glass_color_; // the see-through faces alone, before composite_glass()
+    DepthImage glass_depth_;
 };
 
 } // namespace

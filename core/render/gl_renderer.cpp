@@ -1,6 +1,6 @@
 // The GL renderer: points, meshes and layout boxes into an offscreen framebuffer with a colour and a
 // float view-depth attachment, read back to the CPU. Same code on an OSMesa or a GLFW context.
-#include "render/box_geometry.h"
+#include "render/box_layout.h"
 #include "render/gl_backend.h"
 #include "render/gl_program.h"
 #include "render/osmesa_context.h"
@@ -84,7 +84,7 @@ class GlRenderer final : public Renderer {
     }
     ~GlRenderer() override {
         activate();
-        for (auto* s : {&points_gpu_, &mesh_gpu_, &box_faces_gpu_, &box_edges_gpu_})
+        for (auto* s : {&points_gpu_, &mesh_gpu_, &floor_gpu_, &solid_gpu_, &glass_gpu_, &edges_gpu_})
             s->release();
         release_framebuffer();
     }
@@ -105,12 +105,7 @@ class GlRenderer final : public Renderer {
         ensure_framebuffer(camera.width, camera.height);
         g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
         g.Viewport(0, 0, camera.width, camera.height);
-        const float bg[4] = {options.background.x / 255.0f, options.background.y / 255.0f,
-                             options.background.z / 255.0f, 1.0f};
-        const float zero[4] = {0, 0, 0, 0};
-        g.ClearBufferfv(GL_COLOR, 0, bg);
-        g.ClearBufferfv(GL_COLOR, 1, zero);
-        g.Clear(GL_DEPTH_BUFFER_BIT);
+        clear(options.background);
         g.Enable(GL_DEPTH_TEST);
         g.DepthFunc(GL_LESS);
 
@@ -124,10 +119,12 @@ class GlRenderer final : public Renderer {
             draw_triangles(mesh_gpu_, view, proj, options, clip, true);
             break;
         default:
-            draw_boxes(view, proj, options);
+            draw_boxes(scene, camera, view, proj, options);
             break;
         }
         read_back(camera.width, camera.height, result);
+        if (result.mode == RenderMode::Boxes && glass_gpu_.count > 0)
+            composite_glass(result.color, result.depth, glass_.color, glass_.depth);
         g.BindFramebuffer(GL_FRAMEBUFFER, 0);
         return result;
     }
@@ -145,9 +142,6 @@ class GlRenderer final : public Renderer {
         if (s.mesh && !s.mesh->empty())
             mesh_gpu_.upload(s.mesh->positions.data(), s.mesh->colors.data(), s.mesh->positions.size(),
                              s.mesh->faces.data(), s.mesh->faces.size());
-        const auto faces = box_faces(s.objects), edges = box_edges(s.objects);
-        box_faces_gpu_.upload(faces.positions.data(), faces.colors.data(), faces.positions.size());
-        box_edges_gpu_.upload(edges.positions.data(), edges.colors.data(), edges.positions.size());
         key_ = k;
         uploaded_ = true;
     }
@@ -186,17 +180,47 @@ class GlRenderer final : public Renderer {
             g.DrawArrays(GL_TRIANGLES, 0, s.count);
     }
 
-    void draw_boxes(const glm::mat4& view, const glm::mat4& proj, const RenderOptions& o) {
+    // Colour to the background, view depth to 0, depth buffer cleared.
+    void clear(Rgb8 background) {
         auto& g = gl();
+        const float bg[4] = {background.x / 255.0f, background.y / 255.0f, background.z / 255.0f, 1.0f};
+        const float zero[4] = {0, 0, 0, 0};
+        g.ClearBufferfv(GL_COLOR, 0, bg);
+        g.ClearBufferfv(GL_COLOR, 1, zero);
+        g.Clear(GL_DEPTH_BUFFER_BIT);
+    }
+
+    // The passes of render/box_layout.h; the glass is drawn alone first and read back for the composite.
+    void draw_boxes(const Scene& s, const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
+                    const RenderOptions& o) {
+        auto& g = gl();
+        const BoxLayout l = box_layout(s.objects, cam.eye, o.box_wireframe);
+        for (auto [stream, v] : {std::pair{&floor_gpu_, &l.floor}, std::pair{&solid_gpu_, &l.solid},
+                                 std::pair{&glass_gpu_, &l.glass}, std::pair{&edges_gpu_, &l.edges}})
+            stream->upload(v->positions.data(), v->colors.data(), v->positions.size());
+        if (glass_gpu_.count > 0) {
+            draw_triangles(glass_gpu_, view, proj, o, 1e30f, false);
+            read_back(cam.width, cam.height, glass_);
+            clear(o.background);
+        }
+        if (floor_gpu_.count > 0) {
+            RenderOptions floor_options = o; // the floor keeps its colour in the texture ablation
+            floor_options.texture = true;
+            draw_triangles(floor_gpu_, view, proj, floor_options, 1e30f, false);
+            // Out of the depth image and the depth buffer: painted first, it hides nothing.
+            const float zero[4] = {0, 0, 0, 0};
+            g.ClearBufferfv(GL_COLOR, 1, zero);
+            g.Clear(GL_DEPTH_BUFFER_BIT);
+        }
         // Faces pushed back a little so their own edges win the depth test.
         g.Enable(GL_POLYGON_OFFSET_FILL);
         g.PolygonOffset(1.0f, 1.0f);
-        draw_triangles(box_faces_gpu_, view, proj, o, 1e30f, false);
+        draw_triangles(solid_gpu_, view, proj, o, 1e30f, false);
         g.Disable(GL_POLYGON_OFFSET_FILL);
-        if (!o.box_wireframe) return;
+        if (edges_gpu_.count == 0) return;
         g.Uniform1i(mesh_.uniform("u_shade"), 0);
-        g.BindVertexArray(box_edges_gpu_.vao);
-        g.DrawArrays(GL_LINES, 0, box_edges_gpu_.count);
+        g.BindVertexArray(edges_gpu_.vao);
+        g.DrawArrays(GL_LINES, 0, edges_gpu_.count);
     }
 
     void ensure_framebuffer(int w, int h) {
@@ -230,7 +254,12 @@ class GlRenderer final : public Renderer {
         fbo_ = 0;
     }
 
-    void read_back(int w, int h, RenderResult& r) {
+    struct Frame {
+        ImageRgb color;
+        DepthImage depth;
+    };
+
+    template <class Target> void read_back(int w, int h, Target& r) {
         auto& g = gl();
         rgba_.resize(size_t(w) * h * 4);
         depth_.resize(size_t(w) * h);
@@ -257,7 +286,9 @@ class GlRenderer final : public Renderer {
     std::unique_ptr<OsmesaContext> owned_;
     GlTable table_;
     GlProgram points_, mesh_;
-    GpuStream points_gpu_, mesh_gpu_, box_faces_gpu_, box_edges_gpu_;
+    GpuStream points_gpu_, mesh_gpu_;
+    GpuStream floor_gpu_, solid_gpu_, glass_gpu_, edges_gpu_; // layout boxes, per frame (they face the eye)
+    Frame glass_;                                             // the see-through faces alone
     SceneKey key_;
     bool uploaded_ = false;
     GLuint fbo_ = 0, rbo_[3] = {0, 0, 0};

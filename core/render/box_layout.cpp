@@ -1,0 +1,83 @@
+#include "render/box_layout.h"
+
+#include <algorithm>
+
+namespace sg {
+
+namespace {
+
+// A box whose largest side reaches this is room-scale (a counter along a wall, a bed, a "floor" box):
+// drawn solid it would fill much of a view and hide everything behind it.
+constexpr float kRoomScaleSide_m = 2.5f;
+// A box holds another when it holds that one's centre and is at least this many times its volume: a
+// chair and the backpack on it, not two overlapping chairs.
+constexpr float kHolderVolumeRatio = 2.0f;
+// The floor reaches this far beyond the layout, and lies this far below its lowest box (never level with
+// a box bottom, whose depth it must not fight).
+constexpr float kFloorMargin_m = 0.3f, kFloorDrop_m = 0.01f;
+// Glass tint, of 256, and how far in front of a solid surface glass must be to tint it (a box's own
+// front edges lie on its faces and stay untinted in both backends).
+constexpr int kGlassAlpha = 77;
+constexpr float kGlassInFront_m = 0.02f;
+const Rgb8 kFloorColor{236, 234, 228};
+
+} // namespace
+
+std::vector<bool> see_through_boxes(const std::vector<Object>& objects) {
+    std::vector<bool> out(objects.size(), false);
+    for (size_t i = 0; i < objects.size(); ++i) {
+        const Box& b = objects[i].box;
+        if (std::max({b.size.x, b.size.y, b.size.z}) >= kRoomScaleSide_m) {
+            out[i] = true;
+            continue;
+        }
+        for (size_t j = 0; j < objects.size() && !out[i]; ++j)
+            out[i] = j != i && b.volume() >= kHolderVolumeRatio * objects[j].box.volume() &&
+                     b.contains(objects[j].box.center);
+    }
+    return out;
+}
+
+BoxLayout box_layout(const std::vector<Object>& objects, const glm::vec3& eye, bool wireframe) {
+    BoxLayout l;
+    if (objects.empty()) return l;
+    const std::vector<bool> glass = see_through_boxes(objects);
+    std::vector<bool> solid(glass.size());
+    for (size_t i = 0; i < glass.size(); ++i)
+        solid[i] = !glass[i];
+    l.solid = box_faces_toward(objects, solid, eye);
+    l.glass = box_faces_toward(objects, glass, eye);
+    if (wireframe) l.edges = box_edges(objects);
+
+    Box bounds = objects.front().box;
+    for (const auto& o : objects)
+        bounds = bounds.united(o.box);
+    const glm::vec3 lo = bounds.min() - kFloorMargin_m, hi = bounds.max() + kFloorMargin_m;
+    const float z = bounds.min().z - kFloorDrop_m;
+    if (eye.z > z) {
+        const glm::vec3 c[4] = {{lo.x, lo.y, z}, {hi.x, lo.y, z}, {hi.x, hi.y, z}, {lo.x, hi.y, z}};
+        for (int k : {0, 1, 2, 0, 2, 3}) {
+            l.floor.positions.push_back(c[k]);
+            l.floor.colors.push_back(kFloorColor);
+        }
+    }
+    return l;
+}
+
+void composite_glass(ImageRgb& color, DepthImage& depth, const ImageRgb& glass_color,
+                     const DepthImage& glass_depth) {
+    const size_t n = depth.meters.size();
+    for (size_t i = 0; i < n; ++i) {
+        const float g = glass_depth.meters[i];
+        if (!(g > 0.0f)) continue;
+        float& d = depth.meters[i];
+        if (d > 0.0f && !(g < d - kGlassInFront_m)) continue;
+        uint8_t* px = &color.pixels[3 * i];
+        const uint8_t* gx = &glass_color.pixels[3 * i];
+        for (int k = 0; k < 3; ++k)
+            px[k] = uint8_t((int(px[k]) * (256 - kGlassAlpha) + int(gx[k]) * kGlassAlpha + 128) >> 8);
+        if (d == 0.0f) d = g;
+    }
+}
+
+} // namespace sg

@@ -1,0 +1,37 @@
+#pragma once
+// What a layout render (RenderMode::Boxes, an OLT without geometry) draws, so that a model can read it:
+//   - a light floor under the layout, drawn first and kept out of the depth image (it lies below every
+//     box, so painting it first is right for any eye above it, and it hides nothing);
+//   - solid boxes, faces lit as meshes are, edges on top;
+//   - see-through boxes: those that hold a smaller object (a bookshelf and its books, a table and the
+//     chairs under it) or are room-scale. Their camera-facing faces tint, like glass, whatever is inside
+//     or behind them, and enter the depth image only where nothing solid was drawn, so the markers of
+//     the objects they hold pass the depth test while their own exposed faces still carry theirs.
+// Every face is culled by its plane against the eye, so a box around the eye draws no face at all.
+// Both backends draw these same primitives and share composite_glass(), so they agree as for any render.
+#include "render/box_geometry.h"
+#include "render/image.h"
+
+#include <vector>
+
+namespace sg {
+
+// Per object: whether it is drawn see-through.
+std::vector<bool> see_through_boxes(const std::vector<Object>& objects);
+
+struct BoxLayout {
+    ColoredVertices floor; // two triangles, or none when the eye is not above the floor
+    ColoredVertices solid; // faces toward the eye of the solid boxes
+    ColoredVertices glass; // faces toward the eye of the see-through boxes
+    ColoredVertices edges; // every box, when the wireframe is on
+};
+
+BoxLayout box_layout(const std::vector<Object>& objects, const glm::vec3& eye, bool wireframe);
+
+// Finishes a frame drawn as floor, then solid faces and edges (`color`, `depth`), with the glass drawn
+// alone into `glass_color` / `glass_depth`: tints where glass lies in front of what was drawn, and gives
+// the glass depth to the pixels where nothing solid was.
+void composite_glass(ImageRgb& color, DepthImage& depth, const ImageRgb& glass_color,
+                     const DepthImage& glass_depth);
+
+} // namespace sg
