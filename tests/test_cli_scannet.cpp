@@ -8,7 +8,7 @@
 using namespace sg;
 using Catch::Contains;
 
-TEST_CASE("info and ground warn about a scan without axisAlignment; --require-alignment refuses it",
+TEST_CASE("info and ground warn about a scan without axisAlignment, --require-alignment refuses it",
           "[cli][scannet]") {
     test::TempDir dir("cli_scan_v1");
     const std::string scan = test::write_tiny_scan(dir, "sceneType = Bedroom\n").string();
