@@ -41,13 +41,15 @@ int visible_pixels(const Scene& s, const RenderResult& r, int id) {
 
 } // namespace
 
-TEST_CASE("boxes that hold a smaller object or are room-scale are see-through", "[render][layout]") {
+TEST_CASE("boxes that hold a smaller object, are room-scale or large are see-through", "[render][layout]") {
     Scene s = shelf_scene();
     s.objects.push_back(box_object(5, "chair", {3, 0, 0.5f}, {0.6f, 0.6f, 1.0f}));
     s.objects.push_back(box_object(6, "chair", {3.2f, 0, 0.5f}, {0.6f, 0.6f, 1.0f})); // overlaps 5
     s.objects.push_back(box_object(7, "kitchen counter", {0, 3, 0.45f}, {3.0f, 0.6f, 0.9f}));
+    s.objects.push_back(box_object(8, "bed", {-3, 3, 0.3f}, {2.0f, 1.4f, 0.6f}));   // 2.8 m^2
+    s.objects.push_back(box_object(9, "desk", {-3, -3, 0.4f}, {1.6f, 0.8f, 0.8f})); // 1.28 m^2
     const std::vector<bool> glass = see_through_boxes(s.objects);
-    CHECK(glass == std::vector<bool>{true, false, false, false, false, false, true});
+    CHECK(glass == std::vector<bool>{true, false, false, false, false, false, true, true, false});
 }
 
 TEST_CASE("a see-through box lets the markers of what it holds pass, solid boxes still hide",

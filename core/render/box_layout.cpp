@@ -6,9 +6,10 @@ namespace sg {
 
 namespace {
 
-// A box whose largest side reaches this is room-scale (a counter along a wall, a bed, a "floor" box):
-// drawn solid it would fill much of a view and hide everything behind it.
-constexpr float kRoomScaleSide_m = 2.5f;
+// A box whose largest side reaches this is room-scale (a counter along a wall, a "floor" box), and one
+// whose footprint reaches this is large (a bed, a big table): drawn solid either would fill much of a
+// view and hide everything behind it.
+constexpr float kRoomScaleSide_m = 2.5f, kLargeFootprint_m2 = 2.0f;
 // A box holds another when it holds that one's centre and is at least this many times its volume: a
 // chair and the backpack on it, not two overlapping chairs.
 constexpr float kHolderVolumeRatio = 2.0f;
@@ -27,7 +28,8 @@ std::vector<bool> see_through_boxes(const std::vector<Object>& objects) {
     std::vector<bool> out(objects.size(), false);
     for (size_t i = 0; i < objects.size(); ++i) {
         const Box& b = objects[i].box;
-        if (std::max({b.size.x, b.size.y, b.size.z}) >= kRoomScaleSide_m) {
+        if (std::max({b.size.x, b.size.y, b.size.z}) >= kRoomScaleSide_m ||
+            b.size.x * b.size.y >= kLargeFootprint_m2) {
             out[i] = true;
             continue;
         }

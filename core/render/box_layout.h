@@ -4,9 +4,10 @@
 //     box, so painting it first is right for any eye above it, and it hides nothing);
 //   - solid boxes, faces lit as meshes are, edges on top;
 //   - see-through boxes: those that hold a smaller object (a bookshelf and its books, a table and the
-//     chairs under it) or are room-scale. Their camera-facing faces tint, like glass, whatever is inside
-//     or behind them, and enter the depth image only where nothing solid was drawn, so the markers of
-//     the objects they hold pass the depth test while their own exposed faces still carry theirs.
+//     chairs under it), are room-scale (a side of 2.5 m) or large (a footprint of 2 m^2: a bed). Their
+//     camera-facing faces tint, like glass, whatever is inside or behind them, and enter the depth image only
+//     where nothing solid was drawn, so the markers of the objects they hold pass the depth test while their
+//     own exposed faces still carry theirs.
 // Every face is culled by its plane against the eye, so a box around the eye draws no face at all.
 // Both backends draw these same primitives and share composite_glass(), so they agree as for any render.
 #include "render/box_geometry.h"
