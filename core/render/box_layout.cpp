@@ -16,10 +16,6 @@ constexpr float kHolderVolumeRatio = 2.0f;
 // The floor reaches this far beyond the layout, and lies this far below its lowest box (never level with
 // a box bottom, whose depth it must not fight).
 constexpr float kFloorMargin_m = 0.3f, kFloorDrop_m = 0.01f;
-// Glass tint, of 256, and how far in front of a solid surface glass must be to tint it (a box's own
-// front edges lie on its faces and stay untinted in both backends).
-constexpr int kGlassAlpha = 77;
-constexpr float kGlassInFront_m = 0.02f;
 const Rgb8 kFloorColor{236, 234, 228};
 
 } // namespace
@@ -68,16 +64,12 @@ BoxLayout box_layout(const std::vector<Object>& objects, const glm::vec3& eye, b
 
 void composite_glass(ImageRgb& color, DepthImage& depth, const ImageRgb& glass_color,
                      const DepthImage& glass_depth) {
-    const size_t n = depth.meters.size();
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < depth.meters.size(); ++i) {
         const float g = glass_depth.meters[i];
-        if (!(g > 0.0f)) continue;
         float& d = depth.meters[i];
-        if (d > 0.0f && !(g < d - kGlassInFront_m)) continue;
-        uint8_t* px = &color.pixels[3 * i];
-        const uint8_t* gx = &glass_color.pixels[3 * i];
-        for (int k = 0; k < 3; ++k)
-            px[k] = uint8_t((int(px[k]) * (256 - kGlassAlpha) + int(gx[k]) * kGlassAlpha + 128) >> 8);
+        if (!glass_tints(g, d)) continue;
+        for (size_t k = 3 * i; k < 3 * i + 3; ++k)
+            color.pixels[k] = glass_tint(color.pixels[k], glass_color.pixels[k]);
         if (d == 0.0f) d = g;
     }
 }

@@ -13,6 +13,7 @@
 #include "render/box_geometry.h"
 #include "render/image.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace sg {
@@ -29,9 +30,19 @@ struct BoxLayout {
 
 BoxLayout box_layout(const std::vector<Object>& objects, const glm::vec3& eye, bool wireframe);
 
-// Finishes a frame drawn as floor, then solid faces and edges (`color`, `depth`), with the glass drawn
-// alone into `glass_color` / `glass_depth`: tints where glass lies in front of what was drawn, and gives
-// the glass depth to the pixels where nothing solid was.
+// The composite, one pixel: the frame was drawn as floor, then solid faces and edges (colour, view
+// depth `solid`, 0 where nothing), and the glass alone (its colour, view depth `glass`). Glass tints a
+// pixel where it lies in front of what was drawn (by a margin, so a box's own front edges, which lie on
+// its faces, stay untinted in both backends), and gives its depth where nothing solid was drawn.
+inline bool glass_tints(float glass, float solid) {
+    constexpr float kInFront_m = 0.02f;
+    return glass > 0.0f && (solid == 0.0f || glass < solid - kInFront_m);
+}
+inline uint8_t glass_tint(uint8_t solid, uint8_t glass) {
+    constexpr int kAlpha = 77; // of 256
+    return uint8_t((int(solid) * (256 - kAlpha) + int(glass) * kAlpha + 128) >> 8);
+}
+// The same over whole frames (the GL backend; the CPU backend applies it band by band).
 void composite_glass(ImageRgb& color, DepthImage& depth, const ImageRgb& glass_color,
                      const DepthImage& glass_depth);
 

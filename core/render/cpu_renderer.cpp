@@ -62,7 +62,7 @@ class CpuRenderer final : public Renderer {
         }
         default: {
             layout_ = box_layout(scene.objects, camera.eye, options.box_wireframe);
-            if (!layout_.glass.empty()) draw_glass(camera, view, proj, options);
+            if (!layout_.glass.empty()) prepare_glass(f, camera, view, proj, options);
             // Faces are tested with polygon offset (so their own edges win) but report their true depth,
             // so the tested depth lives in a buffer of its own.
             test_.assign(size_t(w) * h, 0.0f);
@@ -81,11 +81,20 @@ class CpuRenderer final : public Renderer {
         }
 
         const RenderMode mode = result.mode;
-        const bool boxes = mode == RenderMode::Boxes, floor = boxes && !layout_.floor.positions.empty();
+        const bool boxes = mode == RenderMode::Boxes, floor = boxes && !layout_.floor.empty(),
+                   glass = boxes && !layout_.glass.empty();
         pool_.parallel_for(size_t(f.bands()), [&](size_t i) {
             thread_local std::vector<uint32_t> rgb; // per thread, so it stays in that core's cache
+            thread_local std::vector<uint32_t> glass_rgb;
             const int b = int(i);
             const cpu::Band band = cpu::begin_band(f, b, rgb);
+            cpu::Band glass_band;
+            if (glass) { // drawn alone first, composited once the band is drawn
+                glass_band = cpu::begin_band(glass_frame_, b, glass_rgb);
+                std::fill(glass_band.depth + band.pixel(0, band.y0),
+                          glass_band.depth + band.pixel(0, band.y1), 0.0f);
+                glass_.draw_band(b, glass_band);
+            }
             if (mode == RenderMode::Points) {
                 points_.draw_band(b, band);
             } else {
@@ -96,11 +105,10 @@ class CpuRenderer final : public Renderer {
                 }
                 triangles_.draw_band(b, band);
                 if (boxes) lines_.draw_band(b, band);
+                if (glass) composite_band(band, glass_band);
             }
             cpu::end_band(f, band);
         });
-        if (boxes && !layout_.glass.empty())
-            composite_glass(result.color, result.depth, glass_color_, glass_depth_);
         return result;
     }
 
@@ -158,28 +166,36 @@ class CpuRenderer final : public Renderer {
         return p;
     }
 
-    // The see-through faces alone, into glass_color_ / glass_depth_.
-    void draw_glass(const Camera& cam, const glm::mat4& view, const glm::mat4& proj, const RenderOptions& o) {
-        const int w = cam.width, h = cam.height;
-        glass_color_.width = glass_depth_.width = w;
-        glass_color_.height = glass_depth_.height = h;
-        glass_color_.pixels.resize(size_t(w) * h * 3);
-        glass_depth_.meters.assign(size_t(w) * h, 0.0f);
-        cpu::Frame g;
-        g.width = w;
-        g.height = h;
-        g.color = glass_color_.pixels.data();
-        g.depth = g.test = glass_depth_.meters.data();
-        const ColoredVertices& glass = layout_.glass;
-        glass_.prepare({glass.positions.data(), glass.colors.data(), glass.positions.size(), nullptr,
-                        glass.positions.size() / 3},
-                       triangle_params(cam, view, proj, o, 1e30f, false), g, pool_);
-        pool_.parallel_for(size_t(g.bands()), [&](size_t i) {
-            thread_local std::vector<uint32_t> rgb;
-            const cpu::Band band = cpu::begin_band(g, int(i), rgb);
-            glass_.draw_band(int(i), band);
-            cpu::end_band(g, band);
-        });
+    // The see-through faces are drawn alone, band by band, into a depth array of their own and a band
+    // colour buffer; the frame gives only the size and the bands.
+    void prepare_glass(const cpu::Frame& f, const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
+                       const RenderOptions& o) {
+        glass_depth_.resize(size_t(f.width) * f.height); // zeroed band by band
+        glass_frame_ = f;
+        glass_frame_.color = nullptr;
+        glass_frame_.depth = glass_frame_.test = glass_depth_.data();
+        const ColoredVertices& g = layout_.glass;
+        glass_.prepare(
+            {g.positions.data(), g.colors.data(), g.positions.size(), nullptr, g.positions.size() / 3},
+            triangle_params(cam, view, proj, o, 1e30f, false), glass_frame_, pool_);
+    }
+
+    // composite_glass() on one band, on packed pixels.
+    static void composite_band(const cpu::Band& band, const cpu::Band& glass) {
+        for (int y = band.y0; y < band.y1; ++y) {
+            uint32_t *rgb = band.rgb_row(y), *glass_rgb = glass.rgb_row(y);
+            for (int x = 0; x < band.width; ++x) {
+                const size_t i = band.pixel(x, y);
+                const float g = glass.depth[i];
+                if (!glass_tints(g, band.depth[i])) continue;
+                uint32_t out = 0;
+                for (int shift = 0; shift < 24; shift += 8)
+                    out |= uint32_t(glass_tint(uint8_t(rgb[x] >> shift), uint8_t(glass_rgb[x] >> shift)))
+                           << shift;
+                rgb[x] = out;
+                if (band.depth[i] == 0.0f) band.depth[i] = g;
+            }
+        }
     }
 
     // The floor keeps its own colour in the texture ablation: it is a reading aid, not scene geometry.
@@ -210,8 +226,8 @@ class CpuRenderer final : public Renderer {
     cpu::TriangleRaster floor_, glass_;
     BoxLayout layout_; // box geometry of the frame being drawn
     std::vector<float> test_;
-    ImageRgb glass_color_; // the see-through faces alone, before composite_glass()
-    DepthImage glass_depth_;
+    cpu::Frame glass_frame_;         // the see-through faces alone, before they are composited
+    std::vector<float> glass_depth_; // its depth (colour lives in each band's buffer)
 };
 
 } // namespace
