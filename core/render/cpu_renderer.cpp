@@ -3,7 +3,7 @@
 // bands of rows), then draw every band start to end on one thread, straight into the result's arrays.
 #include "render/cpu_renderer.h"
 
-#include "render/box_geometry.h"
+#include "render/box_layout.h"
 #include "render/cpu_lines.h"
 #include "render/cpu_triangles.h"
 #include "render/frame_buffers.h"
@@ -48,8 +48,7 @@ class CpuRenderer final : public Renderer {
 
         const glm::mat4 view = camera.view(), proj = camera.projection();
         const float clip = cut ? result.clip_z : 1e30f;
-        faces_ = {};
-        edges_ = {};
+        layout_ = {};
         switch (result.mode) {
         case RenderMode::Points:
             points_.prepare(scene.points, point_params(camera, view, proj, options, clip), f, pool_);
@@ -61,34 +60,52 @@ class CpuRenderer final : public Renderer {
                 triangle_params(camera, view, proj, options, clip, false), f, pool_);
             break;
         }
-        default:
+        default: {
+            layout_ = box_layout(scene.objects, camera.eye, options.box_wireframe);
+            if (!layout_.glass.empty()) prepare_glass(f, camera, view, proj, options);
             // Faces are tested with polygon offset (so their own edges win) but report their true depth,
             // so the tested depth lives in a buffer of its own.
             test_.assign(size_t(w) * h, 0.0f);
             f.test = test_.data();
-            faces_ = box_faces(scene.objects);
-            triangles_.prepare({faces_.positions.data(), faces_.colors.data(), faces_.positions.size(),
-                                nullptr, faces_.positions.size() / 3},
+            const ColoredVertices &floor = layout_.floor, &solid = layout_.solid, &edges = layout_.edges;
+            floor_.prepare({floor.positions.data(), floor.colors.data(), floor.positions.size(), nullptr,
+                            floor.positions.size() / 3},
+                           floor_params(camera, view, proj), f, pool_);
+            triangles_.prepare({solid.positions.data(), solid.colors.data(), solid.positions.size(), nullptr,
+                                solid.positions.size() / 3},
                                triangle_params(camera, view, proj, options, 1e30f, true), f, pool_);
-            if (options.box_wireframe) {
-                edges_ = box_edges(scene.objects);
-                lines_.prepare(edges_.positions.data(), edges_.colors.data(), edges_.positions.size(),
-                               line_params(camera, view, proj, options), f);
-            }
+            lines_.prepare(edges.positions.data(), edges.colors.data(), edges.positions.size(),
+                           line_params(camera, view, proj, options), f);
             break;
+        }
         }
 
         const RenderMode mode = result.mode;
-        const bool edges = !edges_.positions.empty();
+        const bool boxes = mode == RenderMode::Boxes, floor = boxes && !layout_.floor.empty(),
+                   glass = boxes && !layout_.glass.empty();
         pool_.parallel_for(size_t(f.bands()), [&](size_t i) {
             thread_local std::vector<uint32_t> rgb; // per thread, so it stays in that core's cache
+            thread_local std::vector<uint32_t> glass_rgb;
             const int b = int(i);
             const cpu::Band band = cpu::begin_band(f, b, rgb);
+            cpu::Band glass_band;
+            if (glass) { // drawn alone first, composited once the band is drawn
+                glass_band = cpu::begin_band(glass_frame_, b, glass_rgb);
+                std::fill(glass_band.depth + band.pixel(0, band.y0),
+                          glass_band.depth + band.pixel(0, band.y1), 0.0f);
+                glass_.draw_band(b, glass_band);
+            }
             if (mode == RenderMode::Points) {
                 points_.draw_band(b, band);
             } else {
+                if (floor) { // colour only: the floor is out of the depth image, and hides nothing
+                    floor_.draw_band(b, band);
+                    std::fill(band.depth + band.pixel(0, band.y0), band.depth + band.pixel(0, band.y1), 0.0f);
+                    std::fill(band.test + band.pixel(0, band.y0), band.test + band.pixel(0, band.y1), 0.0f);
+                }
                 triangles_.draw_band(b, band);
-                if (edges) lines_.draw_band(b, band);
+                if (boxes) lines_.draw_band(b, band);
+                if (glass) composite_band(band, glass_band);
             }
             cpu::end_band(f, band);
         });
@@ -149,6 +166,46 @@ class CpuRenderer final : public Renderer {
         return p;
     }
 
+    // The see-through faces are drawn alone, band by band, into a depth array of their own and a band
+    // colour buffer; the frame gives only the size and the bands.
+    void prepare_glass(const cpu::Frame& f, const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
+                       const RenderOptions& o) {
+        glass_depth_.resize(size_t(f.width) * f.height); // zeroed band by band
+        glass_frame_ = f;
+        glass_frame_.color = nullptr;
+        glass_frame_.depth = glass_frame_.test = glass_depth_.data();
+        const ColoredVertices& g = layout_.glass;
+        glass_.prepare(
+            {g.positions.data(), g.colors.data(), g.positions.size(), nullptr, g.positions.size() / 3},
+            triangle_params(cam, view, proj, o, 1e30f, false), glass_frame_, pool_);
+    }
+
+    // composite_glass() on one band, on packed pixels.
+    static void composite_band(const cpu::Band& band, const cpu::Band& glass) {
+        for (int y = band.y0; y < band.y1; ++y) {
+            uint32_t *rgb = band.rgb_row(y), *glass_rgb = glass.rgb_row(y);
+            for (int x = 0; x < band.width; ++x) {
+                const size_t i = band.pixel(x, y);
+                const float g = glass.depth[i];
+                if (!glass_tints(g, band.depth[i])) continue;
+                uint32_t out = 0;
+                for (int shift = 0; shift < 24; shift += 8)
+                    out |= uint32_t(glass_tint(uint8_t(rgb[x] >> shift), uint8_t(glass_rgb[x] >> shift)))
+                           << shift;
+                rgb[x] = out;
+                if (band.depth[i] == 0.0f) band.depth[i] = g;
+            }
+        }
+    }
+
+    // The floor keeps its own colour in the texture ablation: it is a reading aid, not scene geometry.
+    [[nodiscard]] cpu::TriangleParams floor_params(const Camera& cam, const glm::mat4& view,
+                                                   const glm::mat4& proj) const {
+        RenderOptions o;
+        o.texture = true;
+        return triangle_params(cam, view, proj, o, 1e30f, false);
+    }
+
     static cpu::LineParams line_params(const Camera& cam, const glm::mat4& view, const glm::mat4& proj,
                                        const RenderOptions& o) {
         cpu::LineParams p;
@@ -166,8 +223,11 @@ class CpuRenderer final : public Renderer {
     cpu::PointSplatter points_;
     cpu::TriangleRaster triangles_;
     cpu::LineRaster lines_;
-    ColoredVertices faces_, edges_; // box geometry of the frame being drawn
+    cpu::TriangleRaster floor_, glass_;
+    BoxLayout layout_; // box geometry of the frame being drawn
     std::vector<float> test_;
+    cpu::Frame glass_frame_;         // the see-through faces alone, before they are composited
+    std::vector<float> glass_depth_; // its depth (colour lives in each band's buffer)
 };
 
 } // namespace
