@@ -53,7 +53,8 @@ class TestServer {
     // handler(request, response, index): index counts requests from 0.
     using Handler = std::function<void(const httplib::Request&, httplib::Response&, int)>;
 
-    explicit TestServer(Handler handler) : handler_(std::move(handler)) {
+    // port 0: any free port; otherwise that one (a server that comes up where a run found none).
+    explicit TestServer(Handler handler, int port = 0) : handler_(std::move(handler)) {
         std::signal(SIGPIPE, SIG_IGN); // a client that hung up must not kill the test process
         server_.Post(R"(/v1/chat/completions)", [this](const httplib::Request& req, httplib::Response& res) {
             const int now = ++in_flight_;
@@ -69,7 +70,8 @@ class TestServer {
             handler_(req, res, index);
             --in_flight_;
         });
-        port_ = server_.bind_to_any_port("127.0.0.1");
+        port_ = port > 0 ? (server_.bind_to_port("127.0.0.1", port) ? port : -1)
+                         : server_.bind_to_any_port("127.0.0.1");
         if (port_ <= 0) throw std::runtime_error("test server: cannot bind");
         thread_ = std::thread([this] { server_.listen_after_bind(); });
         while (!server_.is_running())

@@ -4,6 +4,7 @@
 
 #include <curl/curl.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -66,23 +67,58 @@ size_t on_header(char* data, size_t size, size_t count, void* user) {
 // The server's own words for a failed status, short enough for an error message.
 std::string server_message(const std::string& body) {
     try {
-        const auto j = nlohmann::json::parse(body);
-        if (j.is_object()) {
-            if (j.contains("error")) {
-                const auto& e = j["error"];
-                if (e.is_string()) return e.get<std::string>();
-                if (e.is_object() && e.contains("message") && e["message"].is_string())
-                    return e["message"].get<std::string>();
-            }
-            for (const char* key : {"message", "detail"})
-                if (j.contains(key) && j[key].is_string()) return j[key].get<std::string>();
-        }
+        if (std::string m = error_body_message(nlohmann::json::parse(body)); !m.empty()) return m;
     } catch (const nlohmann::json::exception&) {
     }
     std::string text = body.substr(0, 300);
     for (char& c : text)
         if (c == '\n' || c == '\r' || c == '\t') c = ' ';
     return body.size() > 300 ? text + "..." : text;
+}
+
+// scheme and host of a URL, lower-cased; throws naming the URL when it is not http(s)://host...
+struct UrlParts {
+    std::string scheme, host;
+};
+UrlParts url_parts(const std::string& url) {
+    CURLU* u = curl_url();
+    if (!u) throw Error("--vlm-url " + url, "cannot parse (out of memory)");
+    UrlParts out;
+    const CURLUcode rc = curl_url_set(u, CURLUPART_URL, url.c_str(), 0);
+    char* scheme = nullptr;
+    char* host = nullptr;
+    if (rc == CURLUE_OK && curl_url_get(u, CURLUPART_SCHEME, &scheme, 0) == CURLUE_OK &&
+        curl_url_get(u, CURLUPART_HOST, &host, 0) == CURLUE_OK) {
+        out.scheme = scheme;
+        out.host = host;
+    }
+    curl_free(scheme);
+    curl_free(host);
+    curl_url_cleanup(u);
+    for (auto* s : {&out.scheme, &out.host})
+        for (char& c : *s)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (out.scheme != "http" && out.scheme != "https")
+        throw Error("--vlm-url " + valid_utf8(url),
+                    "expected an http:// or https:// URL (e.g. http://127.0.0.1:8000/v1)");
+    if (out.host.empty()) throw Error("--vlm-url " + valid_utf8(url), "the URL names no host");
+    return out;
+}
+
+bool loopback_host(const std::string& host) {
+    return host == "localhost" || host == "[::1]" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+// Transport failures that say the endpoint itself is gone (refused, reset, hung up), as opposed to a
+// slow answer: worth resting the endpoint and trying a replica.
+bool connection_failure(CURLcode code) {
+    return code == CURLE_COULDNT_CONNECT || code == CURLE_COULDNT_RESOLVE_HOST || code == CURLE_GOT_NOTHING ||
+           code == CURLE_RECV_ERROR || code == CURLE_SEND_ERROR;
+}
+
+int on_progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+    const auto* cancel = static_cast<const std::atomic<bool>*>(user);
+    return cancel && cancel->load() ? 1 : 0; // non-zero aborts the transfer
 }
 
 double unit_random() {
@@ -92,11 +128,25 @@ double unit_random() {
 
 } // namespace
 
-std::string ChatConfig::endpoint() const {
-    std::string base = base_url;
+std::string chat_endpoint(std::string base) {
     while (!base.empty() && base.back() == '/')
         base.pop_back();
-    return base + "/chat/completions";
+    const std::string path = "/chat/completions";
+    if (base.size() >= path.size() && base.compare(base.size() - path.size(), path.size(), path) == 0)
+        return base;
+    return base + path;
+}
+
+std::string ChatConfig::endpoint() const {
+    return chat_endpoint(base_url);
+}
+
+std::vector<std::string> ChatConfig::endpoints() const {
+    std::vector<std::string> out{endpoint()};
+    for (const auto& r : replica_urls)
+        if (std::string e = chat_endpoint(r); std::find(out.begin(), out.end(), e) == out.end())
+            out.push_back(e);
+    return out;
 }
 
 struct ChatClient::Transfer {
@@ -111,9 +161,31 @@ struct ChatClient::Transfer {
 
 ChatClient::ChatClient(ChatConfig config) : config_(std::move(config)) {
     init_curl_once();
+    // Checked as given: trimming a slash could turn "http://" into "http:/chat/completions", which
+    // curl would take.
+    std::vector<std::string> urls{config_.base_url};
+    urls.insert(urls.end(), config_.replica_urls.begin(), config_.replica_urls.end());
+    std::vector<UrlParts> parts;
+    for (const auto& u : urls)
+        parts.push_back(url_parts(u));
+    const bool all_https =
+        std::all_of(parts.begin(), parts.end(), [](const UrlParts& p) { return p.scheme == "https"; });
     api_key_ = env_value(config_.api_key_env);
-    if (api_key_.empty()) api_key_ = env_value("OPENAI_API_KEY");
+    // OpenAI's own variable goes to https servers only: a local http server is not OpenAI, and that
+    // key must not end up in its logs.
+    if (api_key_.empty() && all_https) api_key_ = env_value("OPENAI_API_KEY");
+    if (!api_key_.empty() && !config_.allow_insecure_key)
+        for (size_t i = 0; i < urls.size(); ++i)
+            if (parts[i].scheme == "http" && !loopback_host(parts[i].host))
+                throw Error("--vlm-url " + urls[i],
+                            "refusing to send the API key (from " +
+                                std::string(env_value(config_.api_key_env).empty() ? "OPENAI_API_KEY"
+                                                                                   : config_.api_key_env) +
+                                ") over plain http to another host; use https, unset the key, or pass "
+                                "--allow-insecure-key");
     if (config_.max_attempts < 1) config_.max_attempts = 1;
+    endpoints_ = std::make_unique<EndpointSet>(config_.endpoints(), config_.endpoint_limit, config_.rest_ms,
+                                               config_.rest_max_ms);
 }
 
 ChatClient::~ChatClient() {
@@ -122,7 +194,10 @@ ChatClient::~ChatClient() {
 }
 
 std::string ChatClient::describe() const {
-    return "chat request to " + config_.endpoint() + " (model " + config_.model + ")";
+    const size_t replicas = config_.endpoints().size();
+    return "chat request to " + config_.endpoint() +
+           (replicas > 1 ? " and " + std::to_string(replicas - 1) + " replica(s)" : std::string()) +
+           ", model " + config_.model;
 }
 
 std::string ChatClient::redact(std::string text) const {
@@ -134,8 +209,14 @@ std::string ChatClient::redact(std::string text) const {
 }
 
 nlohmann::json ChatClient::parameters() const {
-    nlohmann::json p = {{"temperature", config_.temperature}};
-    if (config_.max_tokens > 0) p["max_tokens"] = config_.max_tokens;
+    return parameters(ChatRequest{});
+}
+
+nlohmann::json ChatClient::parameters(const ChatRequest& request) const {
+    nlohmann::json p = nlohmann::json::object();
+    if (config_.temperature) p["temperature"] = *config_.temperature;
+    if (const int budget = request.max_tokens.value_or(config_.max_tokens); budget > 0)
+        p["max_tokens"] = budget;
     if (config_.seed) p["seed"] = *config_.seed;
     for (const auto& [k, v] : config_.extra_params.items())
         p[k] = v;
@@ -143,7 +224,7 @@ nlohmann::json ChatClient::parameters() const {
 }
 
 nlohmann::json ChatClient::request_body(const ChatRequest& request) const {
-    nlohmann::json body = parameters();
+    nlohmann::json body = parameters(request);
     body["model"] = config_.model;
     body["messages"] = messages_to_json(request.messages, ImageJson::Inline);
     body["stream"] = false;
@@ -169,13 +250,12 @@ void ChatClient::return_handle(void* handle) {
     idle_handles_.push_back(handle);
 }
 
-ChatClient::Transfer ChatClient::perform(const std::string& body) {
+ChatClient::Transfer ChatClient::perform(const std::string& url, const std::string& body) {
     Transfer t;
     CURL* h = static_cast<CURL*>(take_handle());
     curl_easy_reset(h); // options go, the connection cache stays
     char errbuf[CURL_ERROR_SIZE] = {0};
     Sink sink{&t.body, config_.max_response_bytes};
-    const std::string url = config_.endpoint();
     curl_slist* headers = nullptr;
     headers = curl_slist_append(headers, "Content-Type: application/json");
     headers = curl_slist_append(headers, "Expect:"); // no 100-continue round trip for large images
@@ -203,6 +283,11 @@ ChatClient::Transfer ChatClient::perform(const std::string& body) {
     curl_easy_setopt(h, CURLOPT_HEADERFUNCTION, on_header);
     curl_easy_setopt(h, CURLOPT_HEADERDATA, &t.retry_after);
     curl_easy_setopt(h, CURLOPT_ERRORBUFFER, errbuf);
+    if (config_.cancel) {
+        curl_easy_setopt(h, CURLOPT_NOPROGRESS, 0L);
+        curl_easy_setopt(h, CURLOPT_XFERINFOFUNCTION, on_progress);
+        curl_easy_setopt(h, CURLOPT_XFERINFODATA, config_.cancel);
+    }
 
     const auto t0 = Clock::now();
     t.code = curl_easy_perform(h);
@@ -225,22 +310,51 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
     const std::string body = request_body(request).dump();
     const auto t0 = Clock::now();
     std::vector<AttemptRecord> attempts;
+    const auto cancelled = [&] { return config_.cancel && config_.cancel->load(); };
+    auto fail = [&](const std::string& message) {
+        const int n = int(attempts.size());
+        throw ChatError(describe(),
+                        message + " (" + std::to_string(n) + (n == 1 ? " attempt)" : " attempts)"),
+                        std::move(attempts));
+    };
     double wait_ms = 0.0;
     for (int attempt = 1;; ++attempt) {
-        if (wait_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(wait_ms));
-        Transfer t = perform(body);
-        AttemptRecord record{int(t.status), "", t.latency_ms, wait_ms};
+        // Slept in slices, so a Ctrl-C during a long Retry-After ends the wait at once.
+        const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double, std::milli>(wait_ms));
+        while (Clock::now() < until && !cancelled())
+            std::this_thread::sleep_for(
+                std::min<Clock::duration>(until - Clock::now(), std::chrono::milliseconds(20)));
+        const size_t slot = endpoints_->acquire(config_.cancel);
+        if (cancelled()) {
+            if (slot < endpoints_->size()) endpoints_->release(slot, false);
+            fail("cancelled (interrupted)");
+        }
+        const std::string& url = endpoints_->url(slot);
+        Transfer t = perform(url, body);
+        endpoints_->release(slot, t.code != CURLE_OK && connection_failure(t.code));
+        AttemptRecord record{int(t.status), "", t.latency_ms, wait_ms, url};
         bool retry = false;
-        if (t.too_large) {
+        if (t.code == CURLE_ABORTED_BY_CALLBACK && cancelled()) {
+            record.http_status = 0;
+            record.error = "cancelled (interrupted)";
+            attempts.push_back(record);
+            fail(record.error);
+        } else if (t.too_large) {
             // Not retried: the same request would produce the same oversized answer.
             record.error = "response larger than max_response_bytes (" +
                            std::to_string(config_.max_response_bytes) + " bytes); transfer aborted";
         } else if (t.code != CURLE_OK) {
             record.http_status = 0;
-            record.error = redact(t.curl_error);
+            record.error = valid_utf8(redact(t.curl_error));
             retry = true; // refused, reset, timed out, cut short: all worth another try
         } else if (t.status < 200 || t.status > 299) {
-            record.error = "HTTP " + std::to_string(t.status) + ": " + redact(server_message(t.body));
+            record.error =
+                "HTTP " + std::to_string(t.status) + ": " + valid_utf8(redact(server_message(t.body)));
+            if (t.status == 404)
+                record.error += " (" + url +
+                                "); is --vlm-url the API base, as in http://HOST:8000/v1 (vLLM, OpenAI) or "
+                                "http://HOST:11434/v1 (Ollama)?";
             retry = retryable_http_status(t.status);
         } else {
             try {
@@ -248,6 +362,7 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
                 // Every server-controlled string, not just the answer: they all reach the cache and the
                 // transcript, and a server that echoes the key into "model" would otherwise leak it.
                 r.text = redact(r.text);
+                r.reasoning = redact(r.reasoning);
                 r.model = redact(r.model);
                 r.finish_reason = redact(r.finish_reason);
                 attempts.push_back(record);
@@ -255,19 +370,18 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
                 r.latency_ms = ms_since(t0);
                 return r;
             } catch (const Error& e) {
-                record.error = redact(e.what());
+                record.error = valid_utf8(redact(e.what()));
             }
         }
         attempts.push_back(record);
-        if (!retry || attempt >= config_.max_attempts) {
-            const std::string summary =
-                " (" + std::to_string(attempt) + (attempt == 1 ? " attempt)" : " attempts)");
-            throw ChatError(describe(), record.error + summary, std::move(attempts));
-        }
+        if (!retry || attempt >= config_.max_attempts) fail(record.error);
         const auto retry_after = parse_retry_after_ms(t.retry_after, std::time(nullptr));
         wait_ms = retry_after ? std::min(*retry_after, double(config_.retry_after_max_ms))
                               : backoff_delay_ms(attempt, config_.backoff_base_ms, config_.backoff_max_ms,
                                                  unit_random());
+        // A replica that is up takes over from one that hung up, without the backoff meant for a
+        // struggling server.
+        if (t.code != CURLE_OK && connection_failure(t.code) && endpoints_->any_awake()) wait_ms = 0.0;
     }
 }
 

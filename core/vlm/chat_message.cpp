@@ -104,6 +104,7 @@ nlohmann::json to_json(const AttemptRecord& attempt) {
                         {"latency_ms", attempt.latency_ms},
                         {"wait_before_ms", attempt.wait_before_ms}};
     if (!attempt.error.empty()) j["error"] = attempt.error;
+    if (!attempt.endpoint.empty()) j["endpoint"] = attempt.endpoint;
     return j;
 }
 
@@ -112,6 +113,7 @@ nlohmann::json to_json(const ChatResponse& response) {
     for (const auto& a : response.attempts)
         attempts.push_back(to_json(a));
     return {{"text", response.text},
+            {"reasoning", response.reasoning},
             {"finish_reason", response.finish_reason},
             {"model", response.model},
             {"usage", to_json(response.usage)},
@@ -124,6 +126,7 @@ ChatResponse chat_response_from_json(const nlohmann::json& json) {
     try {
         ChatResponse r;
         r.text = json.at("text").get<std::string>();
+        r.reasoning = json.value("reasoning", "");
         r.finish_reason = json.value("finish_reason", "");
         r.model = json.value("model", "");
         const auto& u = json.at("usage");
@@ -132,12 +135,35 @@ ChatResponse chat_response_from_json(const nlohmann::json& json) {
         r.latency_ms = json.value("latency_ms", 0.0);
         for (const auto& a : json.value("attempts", nlohmann::json::array()))
             r.attempts.push_back({a.value("http_status", 0), a.value("error", ""), a.value("latency_ms", 0.0),
-                                  a.value("wait_before_ms", 0.0)});
+                                  a.value("wait_before_ms", 0.0), a.value("endpoint", "")});
         r.cache_hit = json.value("cache_hit", false);
         return r;
     } catch (const nlohmann::json::exception& e) {
         throw Error("chat response", std::string("unexpected shape: ") + e.what());
     }
+}
+
+std::string error_body_message(const nlohmann::json& j) {
+    if (j.is_object()) {
+        if (j.contains("error")) {
+            const auto& e = j["error"];
+            if (e.is_string()) return e.get<std::string>();
+            if (e.is_object() && e.contains("message") && e["message"].is_string())
+                return e["message"].get<std::string>();
+            if (!e.is_null()) return e.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        }
+        for (const char* key : {"message", "detail"})
+            if (j.contains(key) && j[key].is_string()) return j[key].get<std::string>();
+    }
+    return {};
+}
+
+std::string valid_utf8(const std::string& text) {
+    // nlohmann's dump with `replace` substitutes U+FFFD for every invalid byte; parsing it back gives
+    // the repaired text.
+    const std::string quoted =
+        nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return nlohmann::json::parse(quoted).get<std::string>();
 }
 
 namespace {
@@ -154,6 +180,9 @@ ChatResponse parse_completion_body(const std::string& body) {
     } catch (const nlohmann::json::parse_error& e) {
         throw Error("response body", std::string("not JSON: ") + e.what());
     }
+    if (j.is_object() && j.contains("error") && !j["error"].is_null() &&
+        (!j.contains("choices") || !j["choices"].is_array() || j["choices"].empty()))
+        throw Error("response body", "the server answered with an error: " + error_body_message(j));
     if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array() || j["choices"].empty())
         throw Error("response body", "no choices[0]");
     const auto& choice = j["choices"][0];
@@ -171,6 +200,10 @@ ChatResponse parse_completion_body(const std::string& body) {
     } else if (!content.is_null()) {
         throw Error("response body", "choices[0].message.content is neither a string nor an array");
     }
+    // vLLM's reasoning parsers put the thinking here (DeepSeek's API too); newer vLLM says "reasoning".
+    for (const char* key : {"reasoning_content", "reasoning"})
+        if (const auto& m = choice["message"]; m.contains(key) && m[key].is_string() && r.reasoning.empty())
+            r.reasoning = m[key].get<std::string>();
     if (choice.contains("finish_reason") && choice["finish_reason"].is_string())
         r.finish_reason = choice["finish_reason"].get<std::string>();
     if (j.contains("model") && j["model"].is_string()) r.model = j["model"].get<std::string>();

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,7 @@ struct ChatMessage {
 
 struct ChatRequest {
     std::vector<ChatMessage> messages;
+    std::optional<int> max_tokens{}; // overrides the client's budget (a retry after a cut-off answer)
 };
 
 struct TokenUsage {
@@ -57,10 +59,12 @@ struct AttemptRecord {
     std::string error;   // empty for the attempt that succeeded
     double latency_ms = 0.0;
     double wait_before_ms = 0.0; // backoff or Retry-After slept before this attempt
+    std::string endpoint{};      // the URL this attempt went to
 };
 
 struct ChatResponse {
-    std::string text;
+    std::string text;      // message.content as sent, <think> blocks included
+    std::string reasoning; // a separate reasoning_content (or reasoning) field; never read for the answer
     std::string finish_reason;
     std::string model; // as the server names it
     TokenUsage usage;
@@ -83,7 +87,13 @@ nlohmann::json to_json(const ChatResponse& response);
 ChatResponse chat_response_from_json(const nlohmann::json& json);
 
 // Reads an OpenAI chat-completions body: text of choices[0].message.content (a string or an array of
-// text parts), finish reason and usage. Throws sg::Error when there is no choice to read.
+// text parts), reasoning, finish reason and usage. Throws sg::Error when there is no choice to read,
+// with the server's own message when the body is an {"error": ...} object.
 ChatResponse parse_completion_body(const std::string& body);
+// The message of an OpenAI-style error body ({"error": {"message": ...}}, {"error": "..."},
+// {"detail": ...}); empty when there is none.
+std::string error_body_message(const nlohmann::json& body);
+// Text with every invalid UTF-8 byte replaced by U+FFFD (a Latin-1 error page, a token cut mid-character).
+std::string valid_utf8(const std::string& text);
 
 } // namespace sg

@@ -38,7 +38,7 @@ nlohmann::json cache_key_json(const ChatClient& client, const ChatRequest& reque
             {"endpoint", client.config().endpoint()},
             {"model", client.config().model},
             {"messages", messages_to_json(request.messages, ImageJson::Reference)},
-            {"parameters", client.parameters()}};
+            {"parameters", client.parameters(request)}};
 }
 
 // nlohmann::json keeps object keys sorted, so dump() is canonical for the same logical content.

@@ -46,6 +46,7 @@ nlohmann::json transcript_line(const TranscriptEntry& entry) {
     if (entry.response) {
         const auto& r = *entry.response;
         line["response"] = {{"text", r.text}, {"finish_reason", r.finish_reason}, {"model", r.model}};
+        if (!r.reasoning.empty()) line["response"]["reasoning"] = r.reasoning;
         line["latency_ms"] = r.latency_ms;
         line["tokens"] = to_json(r.usage);
         line["cache_hit"] = r.cache_hit;
