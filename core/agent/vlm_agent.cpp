@@ -90,7 +90,7 @@ ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id
                           turn,
                           client_->config().endpoint(),
                           config_.chat.model,
-                          client_->parameters(),
+                          client_->parameters(request),
                           &request,
                           nullptr,
                           "",
@@ -104,6 +104,9 @@ ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id
         ex.meta["cache_hit"] = r.cache_hit;
         ex.meta["attempt_log"] = attempts_json(r.attempts);
         ex.meta["finish_reason"] = r.finish_reason;
+        if (!r.reasoning.empty()) ex.meta["reasoning"] = r.reasoning;
+        if (!r.attempts.empty() && !r.attempts.back().endpoint.empty())
+            ex.meta["endpoint"] = entry.endpoint = r.attempts.back().endpoint;
         entry.response = &r;
         if (transcript_) transcript_->append(entry);
         log.push_back(std::move(ex));
@@ -112,6 +115,8 @@ ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id
         const auto* chat_error = dynamic_cast<const ChatError*>(&e);
         entry.error = e.what();
         if (chat_error) entry.failed_attempts = chat_error->attempts();
+        if (!entry.failed_attempts.empty() && !entry.failed_attempts.back().endpoint.empty())
+            entry.endpoint = entry.failed_attempts.back().endpoint;
         ex.attempts = int(entry.failed_attempts.size());
         ex.meta["error"] = entry.error;
         ex.meta["cache_hit"] = false;
@@ -124,12 +129,37 @@ ChatResponse VlmAgent::ask(const std::string& stage, const std::string& query_id
     }
 }
 
+ChatResponse VlmAgent::ask_whole(const std::string& stage, const std::string& query_id, int turn,
+                                 const ChatRequest& request, std::vector<Exchange>& log) {
+    ChatResponse r = ask(stage, query_id, turn, request, log);
+    if (r.finish_reason != "length") return r;
+    // A reasoning model that ran out of budget mid-thought leaves drafts ("ID 7") that are no answer.
+    const int budget = request.max_tokens.value_or(config_.chat.max_tokens);
+    log.back().meta["truncated"] = true;
+    int last_budget = budget;
+    if (budget > 0 && config_.retry_max_tokens > budget) {
+        last_budget = config_.retry_max_tokens;
+        ChatRequest larger = request;
+        larger.max_tokens = config_.retry_max_tokens;
+        r = ask(stage, query_id, turn, larger, log);
+        log.back().meta["budget_retry"] = config_.retry_max_tokens;
+        if (r.finish_reason != "length") return r;
+        log.back().meta["truncated"] = true;
+    }
+    const std::string why = "the answer was cut off by the token budget (finish_reason \"length\", " +
+                            (last_budget > 0 ? "max_tokens " + std::to_string(last_budget)
+                                             : std::string("the server's own limit")) +
+                            "); raise --max-tokens or --max-tokens-retry";
+    log.back().meta["error"] = why;
+    throw Error(client_->describe(), why);
+}
+
 ParsedQuery VlmAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
                             std::vector<Exchange>& log) {
     const ChatRequest request =
         prompt(*parse_prompt_, {{"query", query.utterance}, {"labels", unique_labels(scene_labels)}});
-    const ChatResponse r = ask("parse", query.id, 0, request, log);
-    const TargetAnchor answer = parse_target_anchor(r.text);
+    const ChatResponse r = ask_whole("parse", query.id, 0, request, log);
+    const TargetAnchor answer = parse_target_anchor(answer_without_thinking(r.text));
     ParsedQuery parsed;
     parsed.target = answer.target;
     parsed.anchors = answer.anchors;
@@ -167,8 +197,9 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
         parts.insert(parts.begin(), ContentPart{"", image}); // picture first, then the question about it
     }
     for (int turn = 0;; ++turn) {
-        const ChatResponse r = ask("choose", context.query.id, turn, request, log);
-        const PredictedId answer = parse_predicted_id(r.text);
+        const ChatResponse r = ask_whole("choose", context.query.id, turn, request, log);
+        const std::string answer_text = answer_without_thinking(r.text);
+        const PredictedId answer = parse_predicted_id(answer_text);
         auto& meta = log.back().meta;
         meta["predicted_id"] = answer.id ? nlohmann::json(*answer.id) : nlohmann::json();
         if (answer.id && std::find(valid.begin(), valid.end(), *answer.id) != valid.end()) {
@@ -187,7 +218,8 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
             return Choice{std::nullopt, reason};
         }
         values["problem"] = problem;
-        request.messages.push_back(ChatMessage::text("assistant", r.text));
+        // The thinking stays out of the history, as reasoning models' chat templates expect.
+        request.messages.push_back(ChatMessage::text("assistant", answer_text));
         request.messages.push_back(ChatMessage::text("user", choose_prompt_->fill("correction", values)));
     }
 }

@@ -26,6 +26,9 @@ struct VlmAgentConfig {
     CacheMode cache_mode = CacheMode::Normal;
     std::filesystem::path transcript_path; // empty: no transcript
     int corrective_turns = 1;              // follow-ups after an unusable id before giving up
+    // An answer cut off by the token budget (finish_reason "length") is asked again once with this
+    // budget when it is larger than the first; otherwise, or cut off again, the exchange is an error.
+    int retry_max_tokens = 0;
 };
 
 class VlmAgent : public Agent {
@@ -39,8 +42,9 @@ class VlmAgent : public Agent {
                       std::shared_ptr<ChatClient> client = nullptr);
 
     [[nodiscard]] std::string name() const override { return "vlm:" + config_.chat.model; }
-    // Request failures (after retries) and replay-cache misses are logged, then rethrown as sg::Error;
-    // an unreadable answer is not a failure: it gives an empty target or a Choice without id.
+    // Request failures (after retries), replay-cache misses and answers cut off by the token budget
+    // are logged (meta "error"), then thrown as sg::Error; an unreadable answer is not a failure: it
+    // gives an empty target or a Choice without id. Think blocks are never read for the answer.
     ParsedQuery parse(const QueryText& query, const std::vector<std::string>& scene_labels,
                       std::vector<Exchange>& log) override;
     Choice choose(const ChoiceContext& context, std::vector<Exchange>& log) override;
@@ -50,6 +54,9 @@ class VlmAgent : public Agent {
   private:
     ChatResponse ask(const std::string& stage, const std::string& query_id, int turn,
                      const ChatRequest& request, std::vector<Exchange>& log);
+    // ask(), then the retry of a truncated answer; returns the whole answer or throws.
+    ChatResponse ask_whole(const std::string& stage, const std::string& query_id, int turn,
+                           const ChatRequest& request, std::vector<Exchange>& log);
     ChatResponse fetch(const ChatRequest& request);
     ChatRequest prompt(const PromptTemplate& templ, const std::map<std::string, std::string>& values) const;
 

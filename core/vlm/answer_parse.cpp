@@ -247,6 +247,15 @@ TargetAnchor parse_target_anchor(const std::string& text) {
     return {};
 }
 
+std::string answer_without_thinking(const std::string& text) {
+    // Tags matched case-insensitively: "<Think>" has been seen from fine-tunes.
+    const std::string low = lower(text);
+    if (const size_t close = low.rfind("</think>"); close != std::string::npos)
+        return text.substr(close + std::string_view("</think>").size());
+    if (const size_t open = low.find("<think>"); open != std::string::npos) return text.substr(0, open);
+    return text;
+}
+
 PredictedId parse_predicted_id(const std::string& text) {
     // Repetitions are bounded: libstdc++ std::regex recurses once per repeated character, and an
     // answer may be megabytes of whitespace.

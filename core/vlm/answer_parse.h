@@ -29,6 +29,12 @@ struct PredictedId {
 // "Predicted ID: 12", "**Predicted ID**: 12", {"predicted_id": 12}; failing those, "ID 12".
 PredictedId parse_predicted_id(const std::string& text);
 
+// What a reasoning model answered once its thinking is set aside: the text after the last </think>
+// (models whose chat template opens the block themselves send only the closing tag), or, when a
+// <think> is never closed, the text before it (usually nothing: the answer never came). Text without
+// think tags is returned as it is.
+std::string answer_without_thinking(const std::string& text);
+
 // JSON with the usual model slips repaired: single-quoted strings, trailing commas, Python literals
 // (None/True/False) and bare words. nullopt when it still does not parse.
 std::optional<nlohmann::json> parse_lenient_json(std::string_view text);
