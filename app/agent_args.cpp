@@ -6,23 +6,55 @@
 #include "util/json_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 
 namespace sg::app {
 
-const std::set<std::string> kAgentOptionNames = {
-    "agent",          "vlm-url",        "model",    "api-key-env",
-    "temperature",    "max-tokens",     "seed",     "timeout",
-    "retries",        "cache",          "no-cache", "replay",
-    "image-format",   "image-max-side", "prompts",  "corrective-turns",
-    "max-response-mb"};
+const std::set<std::string> kAgentOptionNames = {"agent",
+                                                 "vlm-url",
+                                                 "model",
+                                                 "api-key-env",
+                                                 "temperature",
+                                                 "max-tokens",
+                                                 "seed",
+                                                 "timeout",
+                                                 "retries",
+                                                 "cache",
+                                                 "no-cache",
+                                                 "replay",
+                                                 "image-format",
+                                                 "image-max-side",
+                                                 "prompts",
+                                                 "corrective-turns",
+                                                 "max-response-mb",
+                                                 "extra-body",
+                                                 "max-tokens-retry",
+                                                 "endpoint-limit",
+                                                 "allow-insecure-key"};
+
+const std::set<std::string> kAgentFlagNames = {"allow-insecure-key"};
 
 const char* kAgentHelp = R"(agents:
   --agent NAME          offline (default: no network, no model) | vlm (any OpenAI-compatible server)
-  --vlm-url URL         base URL (default http://127.0.0.1:8000/v1: vLLM; Ollama http://127.0.0.1:11434/v1)
+  --vlm-url URL         API base, http or https (default http://127.0.0.1:8000/v1: vLLM; Ollama
+                        http://127.0.0.1:11434/v1). Give it several times for replicas of one model:
+                        each request goes to the least busy one, one that refuses connections is
+                        rested and retried later
+  --endpoint-limit N    at most N requests in flight to each endpoint (default: no limit)
   --model NAME          model name as the server knows it (required for vlm)
-  --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY, then OPENAI_API_KEY)
-  --temperature T --max-tokens N --seed N
+  --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY; OPENAI_API_KEY
+                        is used for https URLs only, or when named here)
+  --allow-insecure-key  send the key over plain http to a host other than this machine (refused otherwise)
+  --temperature T       default 0; `none` leaves it out (models that accept only their own)
+  --max-tokens N        answer budget (default 512); 0 leaves it out (the server decides)
+  --max-tokens-retry N  an answer cut off by the budget (finish_reason "length", e.g. a reasoning
+                        model still thinking) is asked again once with N tokens (default 4 x
+                        --max-tokens; 0: no retry); cut off again, the query is an error, never a guess
+  --extra-body JSON     an object merged into every request body, or @FILE holding one, e.g.
+                        '{"max_completion_tokens": 2048, "top_p": 0.9}' or vLLM's
+                        '{"chat_template_kwargs": {"enable_thinking": false}}'; recorded in config.json
+  --seed N
   --timeout S           per-request timeout in seconds (default 120); --retries N attempts (default 4)
   --max-response-mb N   a larger answer is an error, not a memory hog (default 16)
   --cache DIR           response cache (default ~/.cache/seeground/vlm); --no-cache; --replay (cache only)
@@ -40,15 +72,63 @@ std::filesystem::path default_cache_dir() {
     return ".cache/seeground/vlm";
 }
 
-VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& out_dir) {
+nlohmann::json extra_body(const std::string& value) {
+    const bool from_file = !value.empty() && value[0] == '@';
+    const std::string where = from_file ? "--extra-body " + value : std::string("--extra-body");
+    nlohmann::json j;
+    if (from_file) {
+        j = read_json_file(value.substr(1));
+    } else {
+        j = nlohmann::json::parse(value, nullptr, false);
+        if (j.is_discarded())
+            throw Error(where, "not valid JSON (quote it for the shell: '{\"top_p\": 0.9}')");
+    }
+    if (!j.is_object()) throw Error(where, "expected a JSON object, e.g. {\"top_p\": 0.9}");
+    return j;
+}
+
+// What config.json may show of --extra-body: a field named like a credential is not written out.
+nlohmann::json without_secrets(const nlohmann::json& j) {
+    if (!j.is_object()) return j;
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [k, v] : j.items()) {
+        std::string low = k;
+        for (char& ch : low)
+            ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        const bool secret = low.find("key") != std::string::npos || low.find("secret") != std::string::npos ||
+                            low.find("password") != std::string::npos ||
+                            low.find("auth") != std::string::npos ||
+                            (low.size() >= 5 && low.compare(low.size() - 5, 5, "token") == 0);
+        out[k] = secret ? nlohmann::json("[redacted]") : without_secrets(v);
+    }
+    return out;
+}
+
+VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& out_dir,
+                                    const std::atomic<bool>* cancel = nullptr) {
     VlmAgentConfig c;
-    c.chat.base_url = a.get_or("vlm-url", c.chat.base_url);
+    const auto urls = a.get_all("vlm-url");
+    if (!urls.empty()) c.chat.base_url = urls.front();
+    c.chat.replica_urls.assign(urls.size() > 1 ? urls.begin() + 1 : urls.end(), urls.end());
     c.chat.model = a.get_or("model", "");
     if (c.chat.model.empty())
         throw Error("--model", "the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
     if (auto env = a.get("api-key-env")) c.chat.api_key_env = *env;
-    c.chat.temperature = a.number_or("temperature", c.chat.temperature);
+    c.chat.allow_insecure_key = a.flag("allow-insecure-key");
+    if (a.get("temperature") == std::optional<std::string>("none"))
+        c.chat.temperature.reset();
+    else
+        c.chat.temperature = a.number_or("temperature", *c.chat.temperature);
     c.chat.max_tokens = a.int_or("max-tokens", c.chat.max_tokens);
+    if (c.chat.max_tokens < 0) throw Error("--max-tokens", "expected 0 (leave it out) or a positive count");
+    c.retry_max_tokens = a.int_or("max-tokens-retry", 4 * c.chat.max_tokens);
+    if (c.retry_max_tokens < 0)
+        throw Error("--max-tokens-retry", "expected 0 (no retry) or a positive count");
+    if (auto extra = a.get("extra-body")) c.chat.extra_params = extra_body(*extra);
+    const int limit = a.int_or("endpoint-limit", 0);
+    if (limit < 0) throw Error("--endpoint-limit", "expected 0 (no limit) or a positive count");
+    c.chat.endpoint_limit = size_t(limit);
+    c.chat.cancel = cancel;
     if (a.get("seed")) c.chat.seed = a.int_or("seed", 0);
     c.chat.request_timeout_ms =
         long(1000.0 * a.number_or("timeout", double(c.chat.request_timeout_ms) / 1000.0));
@@ -90,20 +170,24 @@ std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path
 
 // What changes a VLM run's answers (never the key): recorded in config.json, compared on resume.
 nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
-    nlohmann::json j = {{"base_url", c.chat.base_url},
-                        {"model", c.chat.model},
-                        {"temperature", c.chat.temperature},
-                        {"max_tokens", c.chat.max_tokens},
-                        {"image_format", c.image.format == ImageFormat::Png ? "png" : "jpeg"},
-                        {"image_max_side", c.image.max_side},
-                        {"prompts", c.prompts_dir.empty() ? "data/prompts" : c.prompts_dir.string()},
-                        {"corrective_turns", c.corrective_turns}};
+    nlohmann::json j = {
+        {"base_url", c.chat.base_url},
+        {"model", c.chat.model},
+        {"temperature", c.chat.temperature ? nlohmann::json(*c.chat.temperature) : nlohmann::json()},
+        {"max_tokens", c.chat.max_tokens},
+        {"max_tokens_retry", c.retry_max_tokens},
+        {"extra_body", without_secrets(c.chat.extra_params)},
+        {"image_format", c.image.format == ImageFormat::Png ? "png" : "jpeg"},
+        {"image_max_side", c.image.max_side},
+        {"prompts", c.prompts_dir.empty() ? "data/prompts" : c.prompts_dir.string()},
+        {"corrective_turns", c.corrective_turns}};
     j["seed"] = c.chat.seed ? nlohmann::json(*c.chat.seed) : nlohmann::json();
     return j;
 }
 } // namespace
 
-AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_dir, int in_flight) {
+AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_dir, int in_flight,
+                                const std::atomic<bool>* cancel) {
     const std::string name = a.get_or("agent", "offline");
     AgentFactory f;
     if (name == "offline") {
@@ -115,15 +199,15 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
         f.name = OfflineAgent(params).name();
         f.make = [params] { return std::make_unique<OfflineAgent>(params); };
     } else if (name == "vlm") {
-        const VlmAgentConfig c = vlm_config_from_args(a, out_dir);
-        VlmAgent check(c); // fails now, before any worker starts, when a template is broken
+        const VlmAgentConfig c = vlm_config_from_args(a, out_dir, cancel);
+        // Both fail now, before any worker starts: a bad URL, a key that must not go out, a broken
+        // template. The client's endpoints hold the per-endpoint limits; the pool the overall one.
+        auto client = std::make_shared<ChatClient>(c.chat);
+        VlmAgent check(c, nullptr, client);
         copy_templates(c, out_dir);
         auto pool = std::make_shared<RequestPool>(size_t(std::max(1, in_flight)));
-        if (const int limit = a.int_or("endpoint-limit", 0); limit > 0)
-            pool->set_endpoint_limit(c.chat.base_url, size_t(limit));
         f.name = check.name();
         f.config["vlm"] = vlm_config_json(c);
-        auto client = std::make_shared<ChatClient>(c.chat);
         f.make = [c, pool, client] { return std::make_unique<VlmAgent>(c, pool, client); };
         f.workers_per_request = 2;
     } else {

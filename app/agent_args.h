@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -13,6 +14,7 @@
 namespace sg::app {
 
 extern const std::set<std::string> kAgentOptionNames;
+extern const std::set<std::string> kAgentFlagNames; // switches among them (no value follows)
 extern const char* kAgentHelp;
 
 // A maker of agents for the evaluation's workers (one each), sharing one request pool of in_flight
@@ -28,7 +30,9 @@ struct AgentFactory {
     // extra workers cost threads and in-flight traces only).
     int workers_per_request = 1;
 };
-AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight);
+// cancel (Ctrl-C's flag): set, the agents' requests in flight are aborted at once.
+AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight,
+                                const std::atomic<bool>* cancel = nullptr);
 
 // out_dir: where a VLM agent keeps its transcript (and copies of the prompt templates) for this run.
 std::unique_ptr<Agent> make_agent_from_args(const Args& args, const std::filesystem::path& out_dir);

@@ -8,6 +8,7 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& fl
         if (a.size() == 2 && a[0] == '-' && a[1] != '-') { // short option: -o out.png
             if (i + 1 >= argv.size()) throw Error(a, "expects a value");
             options_[a.substr(1)] = argv[++i];
+            in_order_.emplace_back(a.substr(1), argv[i]);
             continue;
         }
         if (a.rfind("--", 0) != 0 || a.size() == 2) {
@@ -17,10 +18,12 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& fl
         std::string key = a.substr(2);
         if (const auto eq = key.find('='); eq != std::string::npos) {
             options_[key.substr(0, eq)] = key.substr(eq + 1);
+            in_order_.emplace_back(key.substr(0, eq), key.substr(eq + 1));
         } else if (flag_names.count(key)) {
             flags_.insert(key);
         } else if (i + 1 < argv.size()) {
             options_[key] = argv[++i];
+            in_order_.emplace_back(key, argv[i]);
         } else {
             throw Error("--" + key, "expects a value");
         }
@@ -31,6 +34,13 @@ std::optional<std::string> Args::get(const std::string& name) const {
     auto it = options_.find(name);
     if (it == options_.end()) return std::nullopt;
     return it->second;
+}
+
+std::vector<std::string> Args::get_all(const std::string& name) const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : in_order_)
+        if (k == name) out.push_back(v);
+    return out;
 }
 
 std::string Args::get_or(const std::string& name, const std::string& fallback) const {

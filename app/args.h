@@ -17,7 +17,9 @@ class Args {
 
     [[nodiscard]] const std::vector<std::string>& positional() const { return positional_; }
     [[nodiscard]] bool flag(const std::string& name) const { return flags_.count(name) > 0; }
-    [[nodiscard]] std::optional<std::string> get(const std::string& name) const;
+    [[nodiscard]] std::optional<std::string> get(const std::string& name) const; // the last one given
+    // Every value of an option that may be repeated (--vlm-url A --vlm-url B), in order.
+    [[nodiscard]] std::vector<std::string> get_all(const std::string& name) const;
     [[nodiscard]] std::string get_or(const std::string& name, const std::string& fallback) const;
     [[nodiscard]] double number_or(const std::string& name, double fallback) const;
     [[nodiscard]] int int_or(const std::string& name, int fallback) const;
@@ -27,6 +29,7 @@ class Args {
   private:
     std::vector<std::string> positional_;
     std::map<std::string, std::string> options_;
+    std::vector<std::pair<std::string, std::string>> in_order_;
     std::set<std::string> flags_;
 };
 

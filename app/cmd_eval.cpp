@@ -1,5 +1,5 @@
 // `seeground eval --queries FILE --olt DIR [--scenes DIR] [--gt-olt DIR] [--agent offline|vlm] [--jobs N]
-//                 [--out DIR] [--resume] [--limit N] [--render]
+//                 [--out DIR] [--resume] [--limit N] [--shard K/N] [--max-error-rate R] [--render]
 //                 [--ablation|--strategies|--robustness|--gt-vs-pred]`
 // Runs the engine over a query file with N workers, one record per query appended to
 // DIR/results.jsonl as it finishes, then writes summary.json / summary.md / charts beside it.
@@ -39,12 +39,17 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
   --ranked-olt       the --olt tables list a detector's boxes best first (SeeGround's Mask3D tables
                      do); boxes without a "score" field are scored by that order
   --out DIR          results.jsonl, summary.json, summary.md, charts/, config.json (default out/eval)
-  --resume           continue a stopped run in --out (refused when its configuration differs)
+  --resume           continue a stopped run in --out (refused when its configuration differs);
+                     queries that failed (requests failed after their retries, answers cut off,
+                     missing scenes) run again, answered ones are kept
   --jobs N           queries in flight (default 1); VLM runs: requests in flight, with a few
                      more queries rendering meanwhile so that N requests stay busy
   --workers N        query workers (default: --jobs; 2 x --jobs for VLM runs)
-  --endpoint-limit N at most N requests at once to the VLM endpoint
   --limit N          the first N queries only
+  --shard K/N        only the K-th of N disjoint parts of the queries (after --limit), for job
+                     arrays; `seeground merge OUT PART_DIR...` joins the parts' folders into one
+  --max-error-rate R failed queries tolerated before the exit status says so: a fraction (0.02) or
+                     a percentage (2%); default 0
   --match id|iou     Nr3D hits by object id (default) or IoU >= 0.5 (ScanRefer always uses IoU)
   --render           render and place markers for the offline agent too (VLM runs always render)
   --agent-options F  offline agent scoring parameters (JSON)
@@ -52,7 +57,29 @@ experiments (each variant in its own folder under --out, plus experiment.md and 
   --ablation         the paper's Table 3 rows a-f       --strategies   Table 4's five view strategies
   --robustness       anchor objects removed from the OLT (incomplete descriptions)
   --gt-vs-pred       the same queries on --gt-olt and on --olt
+exit status: 0 done; 1 an error stopped the run (bad input, a write failed); 3 finished, but more
+  queries failed than --max-error-rate allows (accuracy counts them as misses; run again with
+  --resume to retry them); 130 interrupted (Ctrl-C aborts requests in flight; --resume continues)
 )";
+
+constexpr int kExitFailedQueries = 3;
+
+double parse_error_rate(const std::string& text) {
+    const bool percent = !text.empty() && text.back() == '%';
+    const std::string number = percent ? text.substr(0, text.size() - 1) : text;
+    double v = -1.0;
+    try {
+        size_t used = 0;
+        v = std::stod(number, &used);
+        if (used != number.size()) v = -1.0;
+    } catch (const std::exception&) {
+    }
+    if (percent) v /= 100.0;
+    if (!(v >= 0.0 && v <= 1.0))
+        throw Error("--max-error-rate " + text,
+                    "expected a fraction between 0 and 1 (0.05) or a percentage (5%)");
+    return v;
+}
 
 std::string olt_name(const std::filesystem::path& dir) {
     const auto abs = std::filesystem::absolute(dir).lexically_normal();
@@ -101,6 +128,8 @@ struct RunContext {
     bool resume = false;
     std::vector<std::string> problems;
     bool ranked_olt = false; // applies to --olt only, never to the ground truth
+    std::optional<Shard> shard;
+    size_t failed = 0, finished = 0; // over every run_one, for the exit status
 };
 
 // One run into dir; returns its summary.
@@ -109,13 +138,14 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     if (variant && variant->apply) variant->apply(options);
     const std::filesystem::path olt = variant && variant->olt ? *variant->olt : ctx.olt;
     std::filesystem::create_directories(dir);
-    AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs);
+    AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs, &g_stop);
     if (agent.name != "offline") options.render = true; // the VLM is nothing without its image
 
     nlohmann::json config = agent.config;
     config["queries"] = std::filesystem::absolute(*ctx.args.get("queries")).lexically_normal().string();
     config["queries_format"] = ctx.file.format;
     config["limit"] = ctx.args.int_or("limit", 0);
+    if (ctx.shard) config["shard"] = to_string(*ctx.shard); // `merge` joins parts that differ only here
     config["olt"] = std::filesystem::absolute(olt).lexically_normal().string();
     config["olt_name"] = olt_name(olt);
     config["scenes"] = ctx.scenes ? std::filesystem::absolute(*ctx.scenes).lexically_normal().string() : "";
@@ -162,12 +192,19 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;
     nlohmann::json summary = summarize(in);
-    const std::string title =
-        "SeeGround Inspector evaluation" + (variant ? " — " + variant->name : std::string());
-    write_report(summary, dir, title);
+    write_report(summary, dir, eval_report_title(variant ? variant->name : std::string()));
     std::printf("%s", summary.value("table_text", std::string()).c_str());
-    std::printf("%zu queries run, %zu resumed, %zu errors, %.2f s -> %s\n", outcome.ran, outcome.resumed,
-                outcome.errors, outcome.wall_s, (dir / "summary.md").c_str());
+    const auto& answered = summary["answered"];
+    const size_t failed = answered.value("failed", size_t(0));
+    std::printf("%zu queries run, %zu resumed, %zu errors, %zu failed, %.2f s -> %s\n", outcome.ran,
+                outcome.resumed, outcome.errors, failed, outcome.wall_s, (dir / "summary.md").c_str());
+    if (failed > 0)
+        std::printf("accuracy %.1f %% over all %zu queries, %.1f %% over the %d answered; %zu failed "
+                    "(--resume runs them again)\n",
+                    answered.value("percent_all", 0.0), outcome.records.size(),
+                    answered.value("percent_answered", 0.0), answered.value("answered", 0), failed);
+    ctx.failed += failed;
+    ctx.finished += outcome.records.size();
     return summary;
 }
 } // namespace
@@ -175,15 +212,17 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
 int cmd_eval(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
     flags.insert({"resume", "render", "ablation", "strategies", "robustness", "gt-vs-pred"});
+    flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
     const Args args(argv, flags);
     if (args.flag("help")) {
         std::printf("%s\n%s", kUsage, kAgentHelp);
         return 0;
     }
-    std::set<std::string> allowed = names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
-                                          {"queries", "olt", "scenes", "gt-olt", "limit", "out", "match",
-                                           "resume", "jobs", "workers", "endpoint-limit", "agent-options",
-                                           "render", "ablation", "strategies", "robustness", "gt-vs-pred"});
+    std::set<std::string> allowed =
+        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
+              {"queries", "olt", "scenes", "gt-olt", "limit", "out", "match", "resume", "jobs", "workers",
+               "agent-options", "render", "ablation", "strategies", "robustness", "gt-vs-pred", "shard",
+               "max-error-rate"});
     args.allow_only(allowed);
     if (!args.get("queries") || !args.get("olt")) throw Error("eval", kUsage);
     const std::string match = args.get_or("match", "id");
@@ -202,8 +241,8 @@ int cmd_eval(const Argv& argv) {
             throw Error("--" + std::string(dir) + " " + *d, "not a folder");
 
     const QueryFile file = load_query_file(*args.get("queries"));
-    RunContext ctx{args, file, file.queries, *args.get("olt"), std::nullopt,        {},
-                   {},   {},   jobs,         workers,          args.flag("resume"), file.problems};
+    RunContext ctx{args, file,    file.queries,        *args.get("olt"), std::nullopt, {},           {}, {},
+                   jobs, workers, args.flag("resume"), file.problems,    false,        std::nullopt, 0,  0};
     if (auto s = args.get("scenes")) ctx.scenes = std::filesystem::path(*s);
     ctx.ranked_olt = args.flag("ranked-olt");
     ctx.gt_olt = args.get_or("gt-olt", *args.get("olt"));
@@ -212,6 +251,8 @@ int cmd_eval(const Argv& argv) {
     ctx.options.render = args.flag("render");
     if (const int limit = args.int_or("limit", 0); limit > 0 && size_t(limit) < ctx.queries.size())
         ctx.queries.resize(size_t(limit));
+    const double max_error_rate = parse_error_rate(args.get_or("max-error-rate", "0"));
+    if (auto s = args.get("shard")) ctx.shard = parse_shard(*s);
     if (!file.problems.empty()) {
         std::fprintf(stderr, "%s: %zu problem(s) in the query file, skipped:\n", args.get("queries")->c_str(),
                      file.problems.size());
@@ -224,6 +265,9 @@ int cmd_eval(const Argv& argv) {
         EvalSceneSource gt(ctx.gt_olt, std::nullopt);
         complete_ground_truth(ctx.queries, gt, ctx.problems);
     }
+    // After the truth is completed over every query, so each part reports the same input problems
+    // as an unsplit run and the merged summary equals that run's.
+    if (ctx.shard) ctx.queries = shard_of(ctx.queries, *ctx.shard);
 
     std::signal(SIGINT, on_interrupt);
     const std::filesystem::path out = args.get_or("out", "out/eval");
@@ -257,6 +301,13 @@ int cmd_eval(const Argv& argv) {
         std::fprintf(stderr, "stopped: finished queries are in %s; run again with --resume to continue\n",
                      out.c_str());
         return 130;
+    }
+    if (ctx.failed > 0 && double(ctx.failed) > max_error_rate * double(ctx.finished)) {
+        std::fprintf(stderr,
+                     "%zu of %zu queries failed (more than --max-error-rate %g allows); run again with "
+                     "--resume to retry them\n",
+                     ctx.failed, ctx.finished, max_error_rate);
+        return kExitFailedQueries;
     }
     return 0;
 }

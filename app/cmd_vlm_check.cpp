@@ -23,7 +23,9 @@ std::filesystem::path first_shipped_scene() {
 } // namespace
 
 int cmd_vlm_check(const Argv& argv) {
-    const Args a(argv, kFlagNames);
+    std::set<std::string> flags = kFlagNames;
+    flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
+    const Args a(argv, flags);
     if (a.flag("help")) {
         std::printf(
             "usage: seeground vlm-check --vlm-url URL --model NAME [--scene DIR] [--query TEXT] [--out "
@@ -38,7 +40,7 @@ int cmd_vlm_check(const Argv& argv) {
     if (!a.get("cache") && !a.flag("replay"))
         forwarded.push_back("--no-cache"); // a check must reach the server
     forwarded.push_back("--agent=vlm");
-    const Args agent_args(forwarded, kFlagNames);
+    const Args agent_args(forwarded, flags);
     const std::filesystem::path out = a.get_or("out", "out/vlm-check");
     const Scene scene = load_scene(a.get_or("scene", first_shipped_scene().string()));
     const QueryText query{"vlm-check", scene.name, a.get_or("query", "the chair closest to the door")};

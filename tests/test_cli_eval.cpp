@@ -316,10 +316,10 @@ TEST_CASE("500 queries against a flaky server: each ends with a result or a reco
     const ShippedSet set = shipped_set(dir.path(), 2, 500);
     REQUIRE(set.count == 500);
     const auto out = dir.path() / "run";
-    const auto r =
-        test::run_cli("eval --queries " + q(set.queries) + " --olt " + q(set.olt) +
-                      " --agent vlm --model test-vl --vlm-url " + server.base_url() +
-                      " --size 160 --jobs 12 --timeout 0.5 --retries 3 --no-cache --out " + q(out));
+    const auto r = test::run_cli(
+        "eval --queries " + q(set.queries) + " --olt " + q(set.olt) +
+        " --agent vlm --model test-vl --vlm-url " + server.base_url() +
+        " --size 160 --jobs 12 --timeout 0.5 --retries 3 --no-cache --max-error-rate 20% --out " + q(out));
     INFO(r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0));
     REQUIRE(r.exit_code == 0);
     const auto summary = read_json_file(out / "summary.json");

@@ -87,6 +87,9 @@ nlohmann::json summarize(const ReportInput& in) {
     const size_t n = in.records.size();
     nlohmann::json j;
     j["queries"] = {{"total", in.total_queries}, {"finished", n}, {"with_error", failed}};
+    j["answered"] = answered_summary(in.records, in.nr3d_match);
+    j["queries"]["failed"] = j["answered"]["failed"];
+    if (auto endpoints = endpoint_summary(in.records); !endpoints.empty()) j["endpoints"] = endpoints;
     j["stopped"] = in.stopped;
     j["accuracy"] = table.to_json();
     j["table_text"] = table.format();
@@ -115,6 +118,69 @@ nlohmann::json summarize(const ReportInput& in) {
     j["problems"] = in.problems;
     j["config"] = in.config;
     return j;
+}
+
+nlohmann::json answered_summary(const std::vector<nlohmann::json>& records, Nr3dMatch nr3d_match) {
+    AccuracyTable all(nr3d_match), answered(nr3d_match);
+    int failed = 0;
+    for (const auto& r : records) {
+        const GroundTruth t = truth_from_record(r);
+        const Prediction p = prediction_from_record(r);
+        all.add(t, p);
+        if (record_failed(r))
+            ++failed;
+        else
+            answered.add(t, p);
+    }
+    const nlohmann::json answered_json = answered.to_json();
+    return {{"failed", failed},
+            {"answered", int(records.size()) - failed},
+            {"percent_all", headline_percent({{"accuracy", all.to_json()}})},
+            {"percent_answered", headline_percent({{"accuracy", answered_json}})},
+            {"accuracy", answered_json}};
+}
+
+nlohmann::json endpoint_summary(const std::vector<nlohmann::json>& records) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& r : records)
+        for (const auto& [url, e] : at_path(r, {"usage", "by_endpoint"}).items()) {
+            auto& o = out[url];
+            if (o.is_null()) o = nlohmann::json::object();
+            o["attempts"] = o.value("attempts", 0) + e.value("attempts", 0);
+            o["errors"] = o.value("errors", 0) + e.value("errors", 0);
+            o["latency_ms_total"] = o.value("latency_ms_total", 0.0) + e.value("latency_ms", 0.0);
+        }
+    for (auto& [url, o] : out.items()) {
+        const int n = o.value("attempts", 0);
+        o["latency_ms_mean"] = n ? o.value("latency_ms_total", 0.0) / n : 0.0;
+    }
+    return out;
+}
+
+std::string answered_markdown(const nlohmann::json& s) {
+    const auto& a = at_path(s, {"answered"});
+    if (a.value("failed", 0) == 0) return {};
+    return "## Failed queries\n\n" + std::to_string(a.value("failed", 0)) +
+           " queries failed (requests that failed after their retries, answers cut off, interrupted): " +
+           fixed(a.value("percent_all", 0.0)) + " % over all " +
+           std::to_string(a.value("failed", 0) + a.value("answered", 0)) + " queries, " +
+           fixed(a.value("percent_answered", 0.0)) + " % over the " + std::to_string(a.value("answered", 0)) +
+           " answered. `--resume` runs the failed ones again.\n\n";
+}
+
+std::string endpoints_markdown(const nlohmann::json& s) {
+    const auto& e = at_path(s, {"endpoints"});
+    if (e.empty()) return {};
+    std::string md =
+        "## Endpoints\n\n| Endpoint | Attempts | Errors | ms per attempt |\n|---|---:|---:|---:|\n";
+    for (const auto& [url, o] : e.items())
+        md += "| " + url + " | " + std::to_string(o.value("attempts", 0)) + " | " +
+              std::to_string(o.value("errors", 0)) + " | " + fixed(o.value("latency_ms_mean", 0.0)) + " |\n";
+    return md + "\n";
+}
+
+std::string eval_report_title(const std::string& variant) {
+    return "SeeGround Inspector evaluation" + (variant.empty() ? std::string() : " — " + variant);
 }
 
 double headline_percent(const nlohmann::json& s) {
@@ -166,6 +232,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     if (a.contains("other"))
         md += "## Accuracy by id\n\n" + pct(at_path(a, {"other", "overall"})) + " % of " +
               std::to_string(at_path(a, {"other", "overall"}).value("total", 0)) + " queries\n\n";
+    md += answered_markdown(s);
     const auto& u = at_path(s, {"usage"});
     if (u.value("requests", 0) > 0)
         md += "## Requests\n\n" + std::to_string(u.value("requests", 0)) + " requests (" +
@@ -175,6 +242,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
               std::to_string(u.value("prompt_tokens", int64_t(0))) + " prompt, " +
               std::to_string(u.value("completion_tokens", int64_t(0))) + " completion), " +
               fixed(u.value("latency_ms_per_request", 0.0)) + " ms per request.\n\n";
+    md += endpoints_markdown(s);
     // The labels a researcher looks at first: the most frequent targets.
     std::vector<std::pair<int, std::string>> labels;
     for (const auto& [k, v] : at_path(s, {"by_label"}).items())

@@ -25,6 +25,8 @@ struct ReportInput {
 };
 
 nlohmann::json summarize(const ReportInput& input);
+// The title of an evaluation's summary.md; variant: an experiment's row, or empty.
+std::string eval_report_title(const std::string& variant);
 std::string summary_markdown(const nlohmann::json& summary, const std::string& title);
 // summary.json, summary.md and charts/*.png in dir; returns the chart paths.
 std::vector<std::filesystem::path> write_report(const nlohmann::json& summary,
@@ -39,5 +41,14 @@ void write_experiment_chart(const std::string& title, const std::vector<std::str
 
 // The headline number of a summary: Nr3D overall, else ScanRefer Acc@0.25, else accuracy by id.
 double headline_percent(const nlohmann::json& summary);
+
+// Failed queries beside the answered ones: {failed, answered, percent_all, percent_answered, accuracy
+// (the table over answered queries only)}. summary["accuracy"] stays over all queries, failed ones
+// counting as misses, so a run with failures never looks better than it is.
+nlohmann::json answered_summary(const std::vector<nlohmann::json>& records, Nr3dMatch nr3d_match);
+// Per VLM endpoint: {url: {attempts, errors, latency_ms_mean}}, from the records' attempt logs.
+nlohmann::json endpoint_summary(const std::vector<nlohmann::json>& records);
+std::string answered_markdown(const nlohmann::json& summary);
+std::string endpoints_markdown(const nlohmann::json& summary);
 
 } // namespace sg

@@ -40,7 +40,16 @@ nlohmann::json usage_json(const std::vector<Exchange>& exchanges) {
     int64_t prompt = 0, completion = 0, total = 0;
     int requests = 0, attempts = 0, cache_hits = 0;
     double latency = 0.0;
+    nlohmann::json by_endpoint = nlohmann::json::object();
     for (const auto& e : exchanges) {
+        for (const auto& a : e.meta.value("attempt_log", nlohmann::json::array())) {
+            if (!a.contains("endpoint")) continue;
+            auto& ep = by_endpoint[a["endpoint"].get<std::string>()];
+            if (ep.is_null()) ep = nlohmann::json::object();
+            ep["attempts"] = ep.value("attempts", 0) + 1;
+            ep["errors"] = ep.value("errors", 0) + int(a.contains("error"));
+            ep["latency_ms"] = ep.value("latency_ms", 0.0) + a.value("latency_ms", 0.0);
+        }
         const auto tok = e.meta.find("tokens");
         if (tok == e.meta.end()) continue; // the offline agent makes no requests
         ++requests;
@@ -51,9 +60,17 @@ nlohmann::json usage_json(const std::vector<Exchange>& exchanges) {
         total += tok->value("total", int64_t(0));
         if (e.meta.value("cache_hit", false)) ++cache_hits;
     }
-    return {{"requests", requests},  {"attempts", attempts},    {"cache_hits", cache_hits},
-            {"latency_ms", latency}, {"prompt_tokens", prompt}, {"completion_tokens", completion},
-            {"total_tokens", total}};
+    nlohmann::json j = {{"requests", requests},  {"attempts", attempts},    {"cache_hits", cache_hits},
+                        {"latency_ms", latency}, {"prompt_tokens", prompt}, {"completion_tokens", completion},
+                        {"total_tokens", total}};
+    if (!by_endpoint.empty()) j["by_endpoint"] = by_endpoint;
+    return j;
+}
+
+// A request that failed for good (after retries, or an answer cut off) leaves its error in the meta.
+bool any_request_failed(const std::vector<Exchange>& exchanges) {
+    return std::any_of(exchanges.begin(), exchanges.end(),
+                       [](const Exchange& e) { return e.meta.contains("error"); });
 }
 
 nlohmann::json truth_fields(const LabeledQuery& q) {
@@ -90,6 +107,7 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
     j["usage"] = usage_json(t.exchanges);
     j["times_ms"] = t.to_json()["times_ms"];
     j["error"] = t.error;
+    j["failed"] = any_request_failed(t.exchanges);
     return j;
 }
 
@@ -104,7 +122,44 @@ nlohmann::json error_record(const LabeledQuery& q, const std::string& error) {
     j["correct"] = false;
     j["usage"] = usage_json({});
     j["error"] = error;
+    j["failed"] = false; // an input problem (no scene): a scored miss that a rerun would repeat
     return j;
+}
+
+bool record_failed(const nlohmann::json& record) {
+    const auto it = record.find("failed");
+    return it != record.end() && it->is_boolean() && it->get<bool>();
+}
+
+Shard parse_shard(const std::string& text) {
+    const auto slash = text.find('/');
+    Shard s;
+    try {
+        size_t used = 0;
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        s.index = std::stoi(text.substr(0, slash), &used);
+        if (used != slash) throw std::invalid_argument("junk");
+        s.count = std::stoi(text.substr(slash + 1), &used);
+        if (used != text.size() - slash - 1) throw std::invalid_argument("junk");
+    } catch (const std::exception&) {
+        throw Error("--shard " + text, "expected K/N, e.g. 2/8 (the second of eight parts)");
+    }
+    if (s.count < 1 || s.count > 100000 || s.index < 1 || s.index > s.count)
+        throw Error("--shard " + text, "expected 1 <= K <= N");
+    return s;
+}
+
+std::string to_string(const Shard& s) {
+    return std::to_string(s.index) + "/" + std::to_string(s.count);
+}
+
+std::vector<LabeledQuery> shard_of(const std::vector<LabeledQuery>& queries, const Shard& s) {
+    // Contiguous blocks: query files are grouped by scene, and a block keeps each scene's loads in one
+    // part; concatenating the parts in order gives the file's order back.
+    const size_t n = queries.size();
+    const size_t begin = n * size_t(s.index - 1) / size_t(s.count);
+    const size_t end = n * size_t(s.index) / size_t(s.count);
+    return {queries.begin() + std::ptrdiff_t(begin), queries.begin() + std::ptrdiff_t(end)};
 }
 
 Prediction prediction_from_record(const nlohmann::json& r) {
@@ -163,13 +218,17 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                            double progress_interval_s) {
     const auto t0 = Clock::now();
     EvalOutcome out;
+    // Finished answers are kept; failed queries (and those never run) run again.
     std::vector<size_t> pending;
-    for (size_t i = 0; i < spec.queries.size(); ++i)
-        if (!log.previous().count(spec.queries[i].text.id)) pending.push_back(i);
+    for (size_t i = 0; i < spec.queries.size(); ++i) {
+        const auto it = log.previous().find(spec.queries[i].text.id);
+        if (it == log.previous().end() || record_failed(it->second)) pending.push_back(i);
+        if (it != log.previous().end() && record_failed(it->second)) ++out.rerun;
+    }
     out.resumed = spec.queries.size() - pending.size();
 
     std::vector<nlohmann::json> fresh(spec.queries.size());
-    std::atomic<size_t> next{0}, done{0}, errors{0};
+    std::atomic<size_t> next{0}, done{0}, errors{0}, failed{0};
     std::atomic<bool> abort{false};
     std::mutex failure_mutex;
     std::string worker_failure; // a failure outside any one query (agent construction): ends the run
@@ -212,6 +271,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                 record = error_record(q, e.what());
             }
             if (!record["error"].get<std::string>().empty()) ++errors;
+            if (record_failed(record)) ++failed;
             log.append(record);
             fresh[pending[k]] = std::move(record);
             ++done;
@@ -240,12 +300,13 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
 
     out.ran = done.load();
     out.errors = errors.load();
+    out.failed = failed.load();
     out.stopped = out.ran < pending.size();
     for (size_t i = 0; i < spec.queries.size(); ++i) {
-        if (auto it = log.previous().find(spec.queries[i].text.id); it != log.previous().end())
-            out.records.push_back(it->second);
-        else if (!fresh[i].is_null())
+        if (!fresh[i].is_null())
             out.records.push_back(std::move(fresh[i]));
+        else if (auto it = log.previous().find(spec.queries[i].text.id); it != log.previous().end())
+            out.records.push_back(it->second); // kept, or failed before and not reached this time
     }
     out.wall_s = seconds_since(t0);
     return out;

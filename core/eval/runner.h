@@ -2,7 +2,10 @@
 // The evaluation runner: N workers, each with its own agent and renderer, pull queries, run the
 // engine's ground() on the query's scene and append one record per query to the results log as it
 // finishes. A stop request lets every worker finish its query and exit; resumed runs skip the ids the
-// log already holds. The agent only ever sees the QueryText: truth stays here, for scoring.
+// log already holds an answer for, and run the failed ones again (a failed query is one whose
+// requests to the model failed for good: after their retries, cut off by the token budget, or
+// cancelled; "failed": true in its record). Input problems (a missing scene) are scored misses. The agent
+// only ever sees the QueryText: truth stays here, for scoring.
 #include "agent/agent.h"
 #include "eval/metrics.h"
 #include "eval/query.h"
@@ -40,6 +43,8 @@ struct EvalProgress {
 
 struct EvalOutcome {
     size_t ran = 0, resumed = 0, errors = 0;
+    size_t failed = 0; // of the records written this time, those that failed (errors counts no-answers too)
+    size_t rerun = 0;  // failed records of an earlier run that were pending again
     bool stopped = false;
     double wall_s = 0.0;
     std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
@@ -57,6 +62,17 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
                              Nr3dMatch match);
 // A record for a query that did not get as far as the engine (its scene is missing, say).
 nlohmann::json error_record(const LabeledQuery& q, const std::string& error);
+
+// Whether a record is a failure ("failed": true) rather than an answer, right or wrong.
+bool record_failed(const nlohmann::json& record);
+
+// The K-th (1-based) of N disjoint, deterministic parts of a query list, for job arrays.
+struct Shard {
+    int index = 1, count = 1;
+};
+Shard parse_shard(const std::string& text); // "K/N"; throws naming --shard
+std::string to_string(const Shard& shard);
+std::vector<LabeledQuery> shard_of(const std::vector<LabeledQuery>& queries, const Shard& shard);
 
 // The prediction a record holds (for scoring resumed records exactly as fresh ones).
 Prediction prediction_from_record(const nlohmann::json& record);
