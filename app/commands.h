@@ -18,5 +18,6 @@ int cmd_vlm_check(const Argv& args);
 int cmd_gui(const Argv& args);
 int cmd_demo(const Argv& args);
 int cmd_sheet(const Argv& args);
+int cmd_merge(const Argv& args);
 
 } // namespace sg::app

@@ -24,6 +24,8 @@ const Command kCommands[] = {
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
     {"eval", sg::app::cmd_eval,
      "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
+    {"merge", sg::app::cmd_merge,
+     "OUT_DIR PART_DIR...         join the folders of `eval --shard K/N` runs into one"},
     {"synth", sg::app::cmd_synth,
      "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
     {"sheet", sg::app::cmd_sheet, "SCENE... -o sheet.png       one captioned view per scene"},

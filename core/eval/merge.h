@@ -1,0 +1,28 @@
+#pragma once
+// Joining the folders of a split evaluation (`eval --shard K/N`, one job of an array each) into one
+// results folder: config.json without the shard, the parts' results.jsonl in shard order, transcripts and
+// images, and a summary computed from the joined records, which therefore equals that of an unsplit
+// run apart from timings.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <vector>
+
+namespace sg {
+
+struct MergeOutcome {
+    size_t parts = 0;
+    size_t records = 0;
+    nlohmann::json summary;
+};
+
+// Refuses (sg::Error naming the part) parts whose configurations differ beyond "shard", a shard set
+// with gaps or repeats, an id in two parts, a part without summary.json (it has not finished), and an
+// out folder that already holds results.
+MergeOutcome merge_runs(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out);
+
+// A results.jsonl's records, the last one of each id (a resumed failure is superseded by its rerun),
+// in the order each id first appeared.
+std::vector<nlohmann::json> read_result_records(const std::filesystem::path& path);
+
+} // namespace sg
