@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <memory>
 #include <vector>
 
 namespace sg::bench {
@@ -67,11 +68,55 @@ void BM_EvalVlm(benchmark::State& state, int c) {
     state.counters["max_in_flight"] = double(server.max_in_flight());
 }
 
+// Replicas (issue [vlm-ops]): E endpoints, each answering after L and limited to C requests in flight,
+// E x C in flight over all; target >= 0.9 E C / (2 L) queries/s (3 x 4: 27 queries/s).
+void BM_EvalVlmReplicas(benchmark::State& state, int endpoints, int c) {
+    ScratchDir dir("vlm-e" + std::to_string(endpoints) + "x" + std::to_string(c));
+    const int in_flight = endpoints * c;
+    const size_t n =
+        shipped_queries(size_t(16 * in_flight), dir.path() / "queries.jsonl", dir.path() / "olt");
+    std::vector<std::unique_ptr<SlowVlmServer>> servers;
+    std::vector<std::string> options = {
+        "--agent",         "vlm",     "--jobs",  std::to_string(in_flight), "--endpoint-limit",
+        std::to_string(c), "--model", "bench-vl"};
+    for (int e = 0; e < endpoints; ++e) {
+        servers.push_back(std::make_unique<SlowVlmServer>(kLatency));
+        options.insert(options.end(), {"--vlm-url", servers.back()->base_url()});
+    }
+    EvalRun run;
+    int k = 0;
+    for (auto _ : state) {
+        const auto cache = dir.path() / ("cache" + std::to_string(k));
+        const auto out = dir.path() / ("out" + std::to_string(k++));
+        auto o = options;
+        o.insert(o.end(), {"--cache", cache.string(), "--out", out.string()});
+        run = run_eval(dir.path() / "queries.jsonl", dir.path() / "olt", o, {"--render"}, false);
+        if (run.result.exit_code != 0) {
+            state.SkipWithError(
+                ("skipped: seeground eval with replicas failed: " + last_line(run.result.output)).c_str());
+            return;
+        }
+    }
+    const double l = std::chrono::duration<double>(kLatency).count();
+    int requests = 0, most_in_flight = 0;
+    for (const auto& s : servers) {
+        requests += s->requests();
+        most_in_flight = std::max(most_in_flight, s->max_in_flight());
+    }
+    state.counters["qps"] = double(n) / run.result.wall_s;
+    state.counters["target_qps"] = 0.9 * in_flight / (2.0 * l);
+    state.counters["queries"] = double(n);
+    state.counters["requests"] = double(requests) / double(k);
+    state.counters["max_in_flight_per_endpoint"] = double(most_in_flight);
+}
+
 [[maybe_unused]] const bool registered = [] {
     for (int c : {1, 4, 16})
         once_per_repetition(benchmark::RegisterBenchmark(
                                 ("eval_vlm_throughput/C" + std::to_string(c)).c_str(), BM_EvalVlm, c),
                             3);
+    once_per_repetition(benchmark::RegisterBenchmark("eval_vlm_throughput/E3xC4", BM_EvalVlmReplicas, 3, 4),
+                        3);
     return true;
 }();
 

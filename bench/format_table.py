@@ -22,6 +22,7 @@ TARGETS = {
     "eval_vlm_throughput/C1": ("qps", ">=", "target_qps"),
     "eval_vlm_throughput/C4": ("qps", ">=", "target_qps"),
     "eval_vlm_throughput/C16": ("qps", ">=", "target_qps"),
+    "eval_vlm_throughput/E3xC4": ("qps", ">=", "target_qps"),
     "peak_memory/render_ply/200000": ("peak_mb", "<=", "limit_mb"),
     "peak_memory/render_ply/1000000": ("peak_mb", "<=", "limit_mb"),
     "gui_fps/200000": ("fps", ">=", 60.0),
