@@ -41,7 +41,7 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
   --out DIR          results.jsonl, summary.json, summary.md, charts/, config.json (default out/eval)
   --resume           continue a stopped run in --out (refused when its configuration differs);
                      queries that failed (requests failed after their retries, answers cut off,
-                     missing scenes) run again, answered ones are kept
+                     Ctrl-C) run again, answered ones are kept
   --jobs N           queries in flight (default 1); VLM runs: requests in flight, with a few
                      more queries rendering meanwhile so that N requests stay busy
   --workers N        query workers (default: --jobs; 2 x --jobs for VLM runs)

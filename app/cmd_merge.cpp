@@ -12,8 +12,8 @@ namespace sg::app {
 namespace {
 const char* kUsage = R"(usage: seeground merge OUT_DIR PART_DIR...
 Joins the --out folders of `seeground eval --shard K/N` runs (every K of one N, same settings) into
-OUT_DIR: config.json, results.jsonl (the parts' records in shard order), transcripts, images and a summary computed from
-all records (the same as one unsplit run's, apart from timings). Refused when the parts' settings
+OUT_DIR: config.json, results.jsonl (the parts' records in shard order), transcripts, images and a
+summary computed from all records (the same as one unsplit run's, apart from timings). Refused when the parts' settings
 differ, a shard is missing or repeated, a query is in two parts, or a part has not finished.
 )";
 } // namespace

@@ -55,7 +55,7 @@ TEST_CASE("chat client: an HTTP 200 error body shows the server's message", "[vl
     CHECK(server.count() == 1);
 }
 
-TEST_CASE("chat client: a 404 names the URL and suggests the /v1 base; the full path is accepted",
+TEST_CASE("chat client: a 404 names the URL and suggests the /v1 base - the full path is accepted",
           "[vlm][client][failures]") {
     TestServer server([](const auto&, auto& res, int) {
         res.set_content(completion("Predicted ID: 1"), "application/json");
