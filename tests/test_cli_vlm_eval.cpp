@@ -162,12 +162,17 @@ TEST_CASE("eval: --endpoint-limit bounds the requests in flight to the endpoint"
 TEST_CASE("eval: three replicas, one dies mid-run - every query answered, none twice",
           "[cli][eval][vlm][endpoints]") {
     std::vector<std::unique_ptr<sgtest::TestServer>> servers(3);
-    for (size_t i = 0; i < servers.size(); ++i)
+    // Handlers reach their server through a pointer that stays set while it shuts down (reset() clears
+    // the unique_ptr before the destructor waits for the handlers in flight).
+    std::vector<sgtest::TestServer*> self(3, nullptr);
+    for (size_t i = 0; i < servers.size(); ++i) {
         servers[i] = std::make_unique<sgtest::TestServer>(
-            [&servers, i](const httplib::Request& req, httplib::Response& res, int) {
-                servers[i]->wait(std::chrono::milliseconds(40));
+            [&self, i](const httplib::Request& req, httplib::Response& res, int) {
+                self[i]->wait(std::chrono::milliseconds(40));
                 answer(req, res);
             });
+        self[i] = servers[i].get();
+    }
     std::string urls;
     for (const auto& s : servers)
         urls += " --vlm-url " + s->base_url();
