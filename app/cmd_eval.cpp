@@ -176,9 +176,12 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     EvalSceneSource scenes(olt, ctx.scenes, ranked);
     const std::string label = variant ? "eval " + variant->name : "eval";
     ProgressPrinter printer(label);
-    if (log.previous().size())
-        std::fprintf(stderr, "%s: %zu queries already in %s\n", label.c_str(), log.previous().size(),
-                     log.path().c_str());
+    if (log.previous().size()) {
+        const auto failed_before = std::count_if(log.previous().begin(), log.previous().end(),
+                                                 [](const auto& kv) { return record_failed(kv.second); });
+        std::fprintf(stderr, "%s: %zu queries already in %s (%zu failed: they run again)\n", label.c_str(),
+                     log.previous().size(), log.path().c_str(), size_t(failed_before));
+    }
     const EvalOutcome outcome = run_evaluation(
         spec, scenes, log, g_stop, [&](const EvalProgress& p) { printer.update(p); }, printer.interval_s());
     printer.finish();

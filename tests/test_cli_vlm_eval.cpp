@@ -54,7 +54,8 @@ TEST_CASE("eval: requests that fail are failures - exit 3 - and --resume runs th
     const auto up = test::run_cli(base + " --resume");
     INFO(up.output);
     CHECK(up.exit_code == 0);
-    CHECK_THAT(up.output, Contains("6 queries run, 0 resumed") && Contains("0 failed"));
+    CHECK_THAT(up.output, Contains("6 queries run, 0 resumed") && Contains("0 failed") &&
+                              Contains("(6 failed: they run again)"));
     const auto s2 = read_json_file(out / "summary.json");
     CHECK(s2["queries"]["finished"] == 6);
     CHECK(s2["answered"]["failed"] == 0);

@@ -223,7 +223,6 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     for (size_t i = 0; i < spec.queries.size(); ++i) {
         const auto it = log.previous().find(spec.queries[i].text.id);
         if (it == log.previous().end() || record_failed(it->second)) pending.push_back(i);
-        if (it != log.previous().end() && record_failed(it->second)) ++out.rerun;
     }
     out.resumed = spec.queries.size() - pending.size();
 

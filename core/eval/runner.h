@@ -44,7 +44,6 @@ struct EvalProgress {
 struct EvalOutcome {
     size_t ran = 0, resumed = 0, errors = 0;
     size_t failed = 0; // of the records written this time, those that failed (errors counts no-answers too)
-    size_t rerun = 0;  // failed records of an earlier run that were pending again
     bool stopped = false;
     double wall_s = 0.0;
     std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
