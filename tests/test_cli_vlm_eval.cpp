@@ -216,7 +216,8 @@ TEST_CASE("eval: three replicas, one dies mid-run - every query answered, none t
     CHECK_THAT(sgtest::slurp(out / "summary.md"), Contains("## Endpoints") && Contains(dying));
 }
 
-TEST_CASE("eval: Ctrl-C aborts hanging requests at once and the run resumes", "[cli][eval][vlm]") {
+TEST_CASE("eval: Ctrl-C aborts hanging requests at once - their queries are failed records",
+          "[cli][eval][vlm]") {
     sgtest::TestServer* self = nullptr;
     sgtest::TestServer server([&](const httplib::Request& req, httplib::Response& res, int) {
         self->wait(std::chrono::seconds(30));
