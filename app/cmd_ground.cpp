@@ -5,7 +5,9 @@
 #include "render/renderer.h"
 #include "run_output.h"
 #include "scene/io.h"
+#include "util/terminal_text.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace sg::app {
@@ -46,8 +48,12 @@ int cmd_ground(const Argv& argv) {
     const QueryText query{"cli", scene.name, query_text};
     const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
     write_trace_artifacts(t, out);
-    std::printf("query:  %s\nscene:  %s (%zu objects)\nanswer: %s\n", query_text.c_str(), scene.name.c_str(),
-                scene.objects.size(), describe_answer(t, scene).c_str());
+    std::printf("query:  %s\nscene:  %s (%zu objects)\nanswer: %s\n", printable(query_text).c_str(),
+                printable(scene.name).c_str(), scene.objects.size(), describe_answer(t, scene).c_str());
+    for (const auto& note : t.notes) // the loader's warnings are on stderr already
+        if (std::find(scene.load_warnings.begin(), scene.load_warnings.end(), note) ==
+            scene.load_warnings.end())
+            std::printf("note:   %s\n", printable(note).c_str());
     if (t.predicted_box) {
         const Box& b = *t.predicted_box;
         std::printf("box:    centre (%.2f, %.2f, %.2f) size (%.2f, %.2f, %.2f)\n", b.center.x, b.center.y,
@@ -58,7 +64,7 @@ int cmd_ground(const Argv& argv) {
     int rc = t.prompted_image.empty() ? 0 : snapshot_check(a, t.prompted_image, out / "prompted.png");
     if (!t.predicted_id) {
         // Scripts must not take an answer-less run for a result.
-        std::fprintf(stderr, "seeground ground: error: no answer: %s\n", t.error.c_str());
+        std::fprintf(stderr, "seeground ground: error: no answer: %s\n", printable(t.error).c_str());
         return 1;
     }
     return rc;

@@ -189,12 +189,25 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
                                                  {"problem", ""}};
     ChatRequest request = prompt(*choose_prompt_, values);
     if (context.image) {
-        auto image = std::make_shared<const EncodedImage>([&] {
-            const CpuSlot slot;
-            return encode_prompt_image(*context.image, config_.image);
-        }());
+        // Pictures first, then the question about them. Several views: each picture is announced, and the
+        // note says a number names the same object in all of them.
+        std::vector<const ImageRgb*> views{context.image};
+        views.insert(views.end(), context.more_images.begin(), context.more_images.end());
+        std::vector<ContentPart> pictures;
+        if (views.size() > 1)
+            pictures.push_back({"The scene is shown in " + std::to_string(views.size()) +
+                                    " pictures from different viewpoints. A marker number names the same "
+                                    "object in every picture.",
+                                nullptr});
+        for (size_t i = 0; i < views.size(); ++i) {
+            if (views.size() > 1) pictures.push_back({"Picture " + std::to_string(i + 1) + ":", nullptr});
+            pictures.push_back({"", std::make_shared<const EncodedImage>([&] {
+                                    const CpuSlot slot;
+                                    return encode_prompt_image(*views[i], config_.image);
+                                }())});
+        }
         auto& parts = request.messages.back().content;
-        parts.insert(parts.begin(), ContentPart{"", image}); // picture first, then the question about it
+        parts.insert(parts.begin(), pictures.begin(), pictures.end());
     }
     for (int turn = 0;; ++turn) {
         const ChatResponse r = ask_whole("choose", context.query.id, turn, request, log);
