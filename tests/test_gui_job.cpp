@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <thread>
 
 using namespace sg;
@@ -86,4 +87,57 @@ TEST_CASE("a cancelled job stops before its next strategy") {
     wait(job);
     CHECK(job.cancelled());
     CHECK(job.traces().empty());
+}
+
+namespace {
+// An agent whose parse takes a while, as a VLM request in flight does, and that counts its questions.
+class SlowAgent final : public Agent {
+  public:
+    SlowAgent(std::atomic<int>& parses, std::atomic<int>& chooses) : parses_(parses), chooses_(chooses) {}
+    [[nodiscard]] std::string name() const override { return "slow"; }
+    ParsedQuery parse(const QueryText&, const std::vector<std::string>&, std::vector<Exchange>&) override {
+        ++parses_;
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        return {"chair", {"table"}, {}};
+    }
+    Choice choose(const ChoiceContext&, std::vector<Exchange>&) override {
+        ++chooses_;
+        return {3, "slow"};
+    }
+
+  private:
+    std::atomic<int>& parses_;
+    std::atomic<int>& chooses_;
+};
+} // namespace
+
+TEST_CASE("a job cancelled while its agent is asking sends no further request and returns nothing") {
+    std::atomic<int> parses{0}, chooses{0}, finished_calls{0};
+    JobRequest r = request(all_view_strategies(), false);
+    r.make_agent = [&] { return std::make_unique<SlowAgent>(parses, chooses); };
+    r.on_finished = [&] { ++finished_calls; };
+    GroundingJob job(std::move(r));
+    for (int i = 0; i < 300 && parses == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    REQUIRE(parses == 1); // the first request is in flight
+    job.cancel();
+    wait(job);
+    CHECK(chooses == 0); // not the choose request of that strategy, nor any request of the next four
+    CHECK(parses == 1);
+    CHECK(job.traces().empty());
+    CHECK(job.error().empty()); // a cancel is not a failure
+    CHECK(finished_calls == 1); // the UI is woken once the job is done
+}
+
+TEST_CASE("a job that is not cancelled asks parse and choose once per strategy and wakes the UI") {
+    std::atomic<int> parses{0}, chooses{0}, finished_calls{0};
+    JobRequest r = request({ViewStrategy::QueryAligned, ViewStrategy::BirdsEye}, false);
+    r.make_agent = [&] { return std::make_unique<SlowAgent>(parses, chooses); };
+    r.on_finished = [&] { ++finished_calls; };
+    GroundingJob job(std::move(r));
+    wait(job);
+    CHECK(parses == 2);
+    CHECK(chooses == 2);
+    CHECK(job.traces().size() == 2);
+    CHECK(finished_calls == 1);
 }

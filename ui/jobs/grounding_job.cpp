@@ -1,5 +1,7 @@
 #include "jobs/grounding_job.h"
 
+#include "jobs/cancellable_agent.h"
+
 #include "util/error.h"
 
 namespace sg::ui {
@@ -14,19 +16,22 @@ GroundingJob::~GroundingJob() {
 
 void GroundingJob::work() {
     try {
-        auto agent = request_.make_agent();
+        auto made = request_.make_agent();
+        CancellableAgent agent(*made, cancelled_);
         std::unique_ptr<Renderer> renderer;
-        if (request_.options.render)
+        if (request_.options.render && !cancelled_)
             renderer = request_.make_renderer ? request_.make_renderer() : make_renderer();
         for (const ViewStrategy s : request_.strategies) {
             if (cancelled_) break;
             GroundingOptions o = request_.options;
             o.view = s;
             auto t = std::make_shared<GroundingTrace>(
-                ground(*request_.scene, request_.query, *agent, o, renderer.get()));
+                ground(*request_.scene, request_.query, agent, o, renderer.get()));
             const std::lock_guard lock(mutex_);
             traces_.push_back(std::move(t));
         }
+    } catch (const JobCancelled&) {
+        // nothing to record: the inspector has already let go of this job
     } catch (const std::exception& e) {
         const std::lock_guard lock(mutex_);
         error_ = e.what();
@@ -36,6 +41,7 @@ void GroundingJob::work() {
         end_ = std::chrono::steady_clock::now();
     }
     finished_ = true;
+    if (request_.on_finished) request_.on_finished();
 }
 
 std::vector<std::shared_ptr<const GroundingTrace>> GroundingJob::traces() const {

@@ -1,8 +1,13 @@
 #pragma once
 // ground() on a worker thread with its own headless (OSMesa) renderer, so the window never waits for
 // a render or a VLM. One job runs one query under one or more view strategies (Compare runs all five).
-// ground() cannot be interrupted, so cancel() stops before the next strategy and marks the job so the
-// inspector drops whatever it still returns; a request already in flight finishes in the background.
+// ground() cannot be interrupted: cancel() marks the job, its agent refuses every further question
+// (CancellableAgent) and no further strategy starts, so a cancelled job sends no request after the
+// cancel; one already in flight finishes in the background and the inspector drops what it returns.
+//
+// Handoff: the UI thread owns the GroundingJob and only reads it through the locked accessors below;
+// the worker owns the agent and the renderer and touches nothing of the UI. A job whose thread outlives
+// the UI (a request in flight at exit) is deliberately leaked, never destroyed under it.
 #include "pipeline/pipeline.h"
 
 #include <atomic>
@@ -24,6 +29,7 @@ struct JobRequest {
     std::vector<ViewStrategy> strategies;                     // one trace per entry, in this order
     std::function<std::unique_ptr<Agent>()> make_agent;       // called on the worker thread
     std::function<std::unique_ptr<Renderer>()> make_renderer; // default: make_renderer() (OSMesa)
+    std::function<void()> on_finished; // on the worker, after finished() turns true: wakes the UI loop
 };
 
 class GroundingJob {
