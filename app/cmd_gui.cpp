@@ -25,6 +25,10 @@ default: the first shipped scene, else the procedural room). `seeground` alone d
   --window-log FILE     write which windows were drawn each frame (JSON), for smoke tests
   --timeout S           fail a script that runs longer than S seconds (default 60)
   --ranked-olt          the scenes' objects are a detector's boxes listed best first (as for eval)
+  --state-file FILE     keep FILE up to date with the app's state (JSON), for tests driving the window
+The Query panel starts with these agent settings (all can be changed there):
+  --agent NAME          offline (default) | vlm | replay
+  --vlm-url URL  --model NAME  --api-key-env VAR  --no-cache   as for seeground ground
 )";
 
 std::filesystem::path config_dir() {
@@ -65,8 +69,8 @@ int cmd_gui(const Argv& argv) {
         std::printf("%s", kUsage);
         return 0;
     }
-    a.allow_only(
-        {"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout", "ranked-olt"});
+    a.allow_only({"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout",
+                  "ranked-olt", "state-file", "agent", "vlm-url", "model", "api-key-env", "no-cache"});
     if (a.positional().size() > 1) throw Error("gui", "expected at most one SCENE (see --help)");
     ui::InspectorOptions o;
     if (!a.positional().empty()) o.scene = a.positional()[0];
@@ -82,6 +86,14 @@ int cmd_gui(const Argv& argv) {
     o.screenshots_dir = a.get_or("screenshots", "screenshots");
     o.window_log = a.get_or("window-log", "");
     o.script_timeout_s = a.number_or("timeout", o.script_timeout_s);
+    o.state_file = a.get_or("state-file", "");
+    o.agent.name = a.get_or("agent", o.agent.name);
+    if (o.agent.name != "offline" && o.agent.name != "vlm" && o.agent.name != "replay")
+        throw Error("--agent", "expected offline, vlm or replay, got '" + o.agent.name + "'");
+    o.agent.endpoint = a.get_or("vlm-url", o.agent.endpoint);
+    o.agent.model = a.get_or("model", o.agent.model);
+    o.agent.api_key_env = a.get_or("api-key-env", o.agent.api_key_env);
+    if (a.flag("no-cache")) o.agent.cache = "off";
     // Scripted runs must not read or change the user's recent list and window layout.
     if (o.script.empty()) o.config_dir = config_dir();
     const char* data = std::getenv("SG_DATA_DIR");

@@ -90,7 +90,7 @@ TEST_CASE("accuracy by split starts with all and orders datasets before difficul
     CHECK(acc[2].split == "scanrefer");
 }
 
-TEST_CASE("tags are saved next to the results at once and read back") {
+TEST_CASE("several tags and a note per case are saved next to the results at once and read back") {
     const fs::path results = temp_file("t.jsonl", kRows);
     const fs::path path = tags_path_for(results);
     fs::remove(path);
@@ -98,22 +98,95 @@ TEST_CASE("tags are saved next to the results at once and read back") {
     {
         TagStore store(path);
         CHECK(store.all().empty());
-        store.set("b", ErrorTag::Rel);
-        store.set("c", ErrorTag::Loc);
-        store.set("c", std::nullopt);
+        store.toggle("b", ErrorTag::Attr);
+        store.toggle("b", ErrorTag::Rel);
+        store.set_note("b", "the red and white stripes");
+        store.toggle("c", ErrorTag::Loc);
+        store.toggle("c", ErrorTag::Loc); // toggled off again: c has nothing left
+        store.set_note("a", "right, but by luck");
+        store.clear("a");
     }
     TagStore again(path);
-    CHECK(again.get("b") == ErrorTag::Rel);
-    CHECK_FALSE(again.get("c").has_value());
+    CHECK(again.tags("b") == std::vector<ErrorTag>{ErrorTag::Rel, ErrorTag::Attr}); // in kAllTags order
+    CHECK(again.note("b") == "the red and white stripes");
+    CHECK(again.tags("c").empty());
+    CHECK(again.all().count("c") == 0);
+    CHECK(again.all().count("a") == 0);
     const auto rows = read_results_jsonl(results);
     const TagCounts counts = count_tags(rows, again);
     CHECK(counts.by_tag[size_t(ErrorTag::Rel)] == 1);
+    CHECK(counts.by_tag[size_t(ErrorTag::Attr)] == 1);
     CHECK(counts.untagged_wrong == 1); // c is wrong and untagged; a is right
+    ResultFilter f;
+    f.tag = "Attr";
+    CHECK(filter_rows(rows, again, f) == std::vector<size_t>{1});
+    f.tag = "untagged";
+    CHECK(filter_rows(rows, again, f) == std::vector<size_t>{0, 2});
+}
+
+TEST_CASE("a version 1 tags file (one tag per case) still reads") {
+    const fs::path p =
+        temp_file("v1.jsonl.tags.json", R"({"version": 1, "tags": {"b": "Cls", "c": "View"}})");
+    const TagStore store(p);
+    CHECK(store.tags("b") == std::vector<ErrorTag>{ErrorTag::Cls});
+    CHECK(store.tags("c") == std::vector<ErrorTag>{ErrorTag::View});
+    CHECK(store.note("b").empty());
+}
+
+TEST_CASE("tags export as CSV: the annotated cases in results order, fields quoted where needed") {
+    const fs::path results = temp_file("csv.jsonl", kRows);
+    fs::remove(tags_path_for(results));
+    TagStore store(tags_path_for(results));
+    store.toggle("c", ErrorTag::View);
+    store.toggle("b", ErrorTag::Rel);
+    store.toggle("b", ErrorTag::Attr);
+    store.set_note("b", "stripes, \"red\" and white");
+    const fs::path csv = tags_csv_path_for(results);
+    CHECK(csv.filename() == "csv.jsonl.tags.csv");
+    CHECK(write_tags_csv(csv, read_results_jsonl(results), store) == 2);
+    std::ifstream in(csv);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);)
+        lines.push_back(l);
+    REQUIRE(lines.size() == 3);
+    CHECK(lines[0] == "id,scene_id,utterance,target_id,predicted_id,correct,tags,note");
+    CHECK(lines[1] == R"(b,s1,the left table,1,2,false,Rel;Attr,"stripes, ""red"" and white")");
+    CHECK(lines[2] == "c,s2,a bed,5,,false,View,");
+}
+
+TEST_CASE("a run's config.json names its scene folders: beside the results first, then as recorded") {
+    const fs::path dir = fs::temp_directory_path() / "sg_gui_config_roots";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "run" / "olt");
+    fs::create_directories(dir / "elsewhere" / "scenes");
+    fs::create_directories(dir / "elsewhere" / "olt");
+    const fs::path results = dir / "run" / "results.jsonl";
+    std::ofstream(results) << kRows;
+    CHECK(recorded_scene_roots(results).roots.empty()); // no config.json: nothing recorded
+    // Recorded absolute, as seeground eval writes them; the run's own olt/ (moved with it) comes first.
+    std::ofstream(dir / "run" / "config.json") << nlohmann::json{
+        {"scenes", (dir / "elsewhere" / "scenes").string()},
+        {"olt", (dir / "elsewhere" / "olt").string()}}.dump();
+    auto r = recorded_scene_roots(results);
+    CHECK(r.error.empty());
+    CHECK(r.roots == std::vector<fs::path>{dir / "elsewhere" / "scenes", dir / "run" / "olt",
+                                           dir / "elsewhere" / "olt"});
+    // A relative record is relative to the results' folder.
+    std::ofstream(dir / "run" / "config.json") << R"({"scenes": "", "olt": "olt"})";
+    r = recorded_scene_roots(results);
+    CHECK(r.roots == std::vector<fs::path>{dir / "run" / "olt"});
+    std::ofstream(dir / "run" / "config.json") << "{not json";
+    r = recorded_scene_roots(results);
+    CHECK(r.roots.empty());
+    CHECK_THAT(r.error, Catch::Contains("config.json"));
 }
 
 TEST_CASE("a corrupt tags file is an error naming it, not silently emptied") {
     const fs::path p = temp_file("x.jsonl.tags.json", R"({"version": 1, "tags": {"a": "Nope"}})");
     CHECK_THROWS_WITH(TagStore(p), Catch::Contains("x.jsonl.tags.json") && Catch::Contains("Nope"));
+    const fs::path p2 =
+        temp_file("y.jsonl.tags.json", R"({"version": 2, "cases": {"a": {"tags": ["Rel", "Huh"]}}})");
+    CHECK_THROWS_WITH(TagStore(p2), Catch::Contains("y.jsonl.tags.json") && Catch::Contains("Huh"));
 }
 
 TEST_CASE("rows without split flags take them from the queries they were run from") {

@@ -1,5 +1,6 @@
 // The inspector's view geometry: overlay lines clipped at the near plane and the image edge, the orbit
 // camera, and picking an object from a depth image.
+#include "view3d/cutaway.h"
 #include "view3d/orbit_camera.h"
 #include "view3d/overlay_geometry.h"
 #include "view3d/picking.h"
@@ -95,4 +96,83 @@ TEST_CASE("flying to an object in a room keeps the eye inside the room, facing f
     const Camera c = o.camera(800, 600);
     CHECK(room.contains(c.eye));
     CHECK(c.eye.y > chair.center.y); // on the room's side of the chair, not behind the wall
+}
+
+namespace {
+// Whether every corner of the box projects inside the camera's image.
+bool all_corners_inside(const Camera& c, const Box& b) {
+    const glm::vec3 lo = b.min(), hi = b.max();
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 p{i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z};
+        const glm::vec3 s = c.project(p);
+        if (s.z <= 0.0f || s.x < 0.0f || s.y < 0.0f || s.x > float(c.width) || s.y > float(c.height))
+            return false;
+    }
+    return true;
+}
+} // namespace
+
+TEST_CASE("Home is one fixed angle with the whole room in view, wherever the view was turned") {
+    const Box room{{1, 2, 1.3f}, {5, 4, 2.6f}};
+    OrbitCamera a, b;
+    a.home(room, 800.0f / 600.0f, false);
+    b.orbit(300.0f, -80.0f); // turned and tilted by the user
+    b.zoom(6.0f);
+    b.home(room, 800.0f / 600.0f);
+    while (b.update(0.05f)) {
+    }
+    const Camera ca = a.camera(800, 600), cb = b.camera(800, 600);
+    CHECK(glm::length(ca.eye - cb.eye) < 1e-3f);
+    CHECK(all_corners_inside(ca, room));
+    OrbitCamera tall;
+    tall.home(room, 600.0f / 800.0f, false);
+    CHECK(all_corners_inside(tall.camera(600, 800), room)); // a tall view too: nothing of the room cropped
+    // The old reset (frame) kept the angle and cropped the room at a wide view.
+    OrbitCamera f;
+    f.frame(room);
+    CHECK_FALSE(all_corners_inside(f.camera(800, 600), room));
+}
+
+TEST_CASE("show_all frames two objects in opposite corners together") {
+    const Box left{{-2, -1.5f, 0.5f}, {0.6f, 0.6f, 1}}, right{{2, 1.5f, 0.4f}, {0.5f, 0.5f, 0.8f}};
+    OrbitCamera o;
+    o.fly_to_object(left, Box{{0, 0, 1.3f}, {5, 4, 2.6f}});
+    while (o.update(0.05f)) {
+    }
+    o.show_all(left.united(right), 800.0f / 600.0f);
+    while (o.update(0.05f)) {
+    }
+    const Camera c = o.camera(800, 600);
+    CHECK(all_corners_inside(c, left));
+    CHECK(all_corners_inside(c, right));
+}
+
+TEST_CASE("the cutaway leaves out the walls on the camera's side, not the objects or the floor there") {
+    Scene s;
+    const Box room{{0, 0, 1.25f}, {4, 4, 2.5f}};
+    auto add = [&](glm::vec3 p) {
+        s.points.positions.push_back(p);
+        s.points.colors.push_back({200, 200, 200});
+    };
+    add({-1.98f, 0.0f, 1.2f}); // the -x wall
+    add({1.98f, 0.0f, 1.2f});  // the +x wall
+    add({0.0f, -1.98f, 1.2f}); // the -y wall
+    add({-1.9f, 0.5f, 0.01f}); // the floor by the -x wall
+    add({-1.8f, 1.0f, 0.8f});  // a wardrobe against the -x wall
+    add({0.0f, 0.0f, 0.5f});   // the middle of the room
+    Object wardrobe;
+    wardrobe.id = 1;
+    wardrobe.label = "wardrobe";
+    wardrobe.box = {{-1.7f, 1.0f, 1.0f}, {0.6f, 1.0f, 2.0f}};
+    s.objects.push_back(wardrobe);
+    CHECK(sides_facing(room, {-6, 0.5f, 3}) == 1);
+    CHECK(sides_facing(room, {-6, -6, 3}) == (1 | 4));
+    CHECK(sides_facing(room, {0, 0, 9}) == 0); // from straight above: nothing in the way
+    CHECK(sides_facing(room, {0.5f, 0.5f, 1}) == 0);
+    const Scene cut = cut_walls(s, room, 1);
+    CHECK(cut.points.size() == 5); // only the -x wall point went
+    for (const auto& p : cut.points.positions)
+        CHECK(p != glm::vec3(-1.98f, 0.0f, 1.2f));
+    CHECK(cut.objects.size() == 1);
+    CHECK(cut_walls(s, room, 1 | 4).points.size() == 4);
 }

@@ -35,6 +35,9 @@ struct InspectorOptions {
     std::filesystem::path data_dir;   // shipped data (data/scenes/*)
     double script_timeout_s = 60.0;   // a script that runs longer fails instead of hanging CI
     bool ranked_olt = false;          // scenes' objects are a detector's, listed best first
+    AgentSettings agent;              // what the Query panel starts with (from seeground gui --agent ...)
+    std::filesystem::path
+        state_file; // JSON of the app's state, rewritten on each change (shell/state_file.h)
 };
 
 // Returns the process exit code: 0, or 1 when a scripted run failed (the reason is on stderr and in

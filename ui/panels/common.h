@@ -21,8 +21,16 @@ ImU32 answer_color(const GroundingTrace& trace, std::optional<int> truth);
 // "id 3 (chair) - correct" / "no answer: the agent named no object"
 std::string answer_text(const GroundingTrace& trace, const Scene* scene, std::optional<int> truth);
 
+// The one name each view strategy has in the inspector (menus, Compare tiles, the Grounding view, the
+// exported grid): "query-aligned (PAM)", "bird's-eye (bev)", and core's to_string for the others.
+std::string strategy_name(ViewStrategy s);
+
 std::string object_label(const Scene& scene, int id); // "id 3 chair" or "id 3" when unknown
 std::string box_text(const Box& box);                 // "centre (x, y, z)  size (w, l, h)"
+
+// Path fields select their whole text on the first click, so typing replaces it: a click used to put
+// the cursor wherever it landed, mid-path.
+inline constexpr ImGuiInputTextFlags kPathFieldFlags = ImGuiInputTextFlags_AutoSelectAll;
 
 void help_marker(const char* text); // a (?) that explains itself on hover, as in imgui_demo.cpp
 void legend_item(ImDrawList* list, ImVec2& cursor, ImU32 color, const char* label);

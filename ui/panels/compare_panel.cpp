@@ -1,11 +1,12 @@
 // Compare: the current query under all five view strategies side by side (the paper's Table 4 for one
-// query), each with its answer, framed green or red when the truth is known. Click a tile to inspect
-// that trace in the Grounding view and the Transcript.
+// query), each with its answer, framed green or red when the truth is known. Click a tile to see it
+// large (markers readable) and to inspect that trace in the Grounding view and the Transcript.
 #include "gl/texture.h"
 #include "panels/common.h"
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
 
 #include <array>
@@ -16,6 +17,7 @@ namespace {
 struct ComparePanelState {
     std::array<Texture, 5> textures;
     std::array<const GroundingTrace*, 5> uploaded{};
+    int enlarged = -1; // the tile shown large, -1 none
 };
 
 void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<const GroundingTrace>& t,
@@ -34,8 +36,11 @@ void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<
                                0)) {
             app.trace = t;
             app.trace_truth = app.compare_truth;
+            app.trace_settings = app.compare_settings;
             ++app.trace_serial;
+            st.enlarged = int(i);
         }
+        probe_item(app, "compare.tile." + std::to_string(i));
         const auto ok = is_correct(*t, app.compare_truth);
         ImDrawList* dl = ImGui::GetWindowDrawList();
         if (ok)
@@ -49,7 +54,7 @@ void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<
         ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + width, p.y + h), IM_COL32(120, 120, 120, 255));
     }
     const ViewStrategy s = all_view_strategies()[i];
-    ImGui::Text("%s", to_string(s).c_str());
+    ImGui::Text("%s", strategy_name(s).c_str());
     if (t) {
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
         ImGui::TextColored(to_vec4(answer_color(*t, app.compare_truth)), "%s",
@@ -67,7 +72,44 @@ ComparePanelState& state() {
     static ComparePanelState st;
     return st;
 }
+
+// The clicked tile at the size of the display, for reading its markers; a click or its X closes it.
+void enlarged_tile(AppState& app, ComparePanelState& st,
+                   const std::vector<std::shared_ptr<const GroundingTrace>>& traces) {
+    if (st.enlarged < 0 || st.enlarged >= int(traces.size()) || st.textures[size_t(st.enlarged)].empty()) {
+        st.enlarged = -1;
+        return;
+    }
+    const GroundingTrace& t = *traces[size_t(st.enlarged)];
+    const Texture& tex = st.textures[size_t(st.enlarged)];
+    const ImGuiIO& io = ImGui::GetIO();
+    const float text_h = ImGui::GetTextLineHeightWithSpacing() * 3.0f;
+    const float side = std::min(io.DisplaySize.x * 0.8f, io.DisplaySize.y * 0.86f - text_h);
+    const float aspect = float(tex.height()) / float(tex.width());
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always,
+                            ImVec2(0.5f, 0.5f));
+    bool open = true;
+    const std::string title = strategy_name(t.view) + "###compare_large";
+    if (ImGui::Begin(title.c_str(), &open,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove)) {
+        app.log.submitted(kCompareTileWindow);
+        ImGui::Image(tex.id(), ImVec2(side, side * aspect));
+        if (ImGui::IsItemClicked()) open = false;
+        ImGui::TextColored(to_vec4(answer_color(t, app.compare_truth)), "%s",
+                           answer_text(t, app.scene.scene.get(), app.compare_truth).c_str());
+        ImGui::TextDisabled("%zu markers, %zu hidden, %.0f ms. Click the image to close; the Grounding view "
+                            "shows this trace with marker tooltips.",
+                            t.markers.size(), t.hidden_ids.size(), t.times.total_ms);
+    }
+    ImGui::End();
+    if (!open) st.enlarged = -1;
+}
 } // namespace
+
+void enlarge_compare_tile(int index) {
+    state().enlarged = index;
+}
 
 void release_compare_gpu() {
     for (auto& t : state().textures)
@@ -109,6 +151,7 @@ void compare_panel(AppState& app) {
         tile(app, st, i, i < traces.size() ? traces[i] : nullptr, width);
     }
     ImGui::End();
+    enlarged_tile(app, st, traces);
 }
 
 } // namespace sg::ui

@@ -30,7 +30,7 @@ ImageRgb compare_grid(const AppState& app, int width) {
     for (const auto& t : app.compare) {
         Tile tile;
         tile.image = t->prompted_image;
-        tile.caption = to_string(t->view) + ": " + answer_text(*t, app.scene.scene.get(), std::nullopt);
+        tile.caption = strategy_name(t->view) + ": " + answer_text(*t, app.scene.scene.get(), std::nullopt);
         tile.subcaption = std::to_string(t->markers.size()) + " markers, " +
                           std::to_string(t->hidden_ids.size()) + " hidden";
         if (const auto ok = is_correct(*t, app.compare_truth)) tile.frame = *ok ? 1 : 2;

@@ -87,7 +87,7 @@ void answer_line(const AppState& app, const GroundingTrace& t) {
     const Scene* s = app.scene.scene.get();
     ImGui::TextColored(to_vec4(answer_color(t, app.trace_truth)), "%s",
                        answer_text(t, s, app.trace_truth).c_str());
-    ImGui::TextDisabled("%s view, %s, %zu markers, %zu hidden, agent %s", to_string(t.view).c_str(),
+    ImGui::TextDisabled("%s view, %s, %zu markers, %zu hidden, agent %s", strategy_name(t.view).c_str(),
                         to_string(t.render_mode).c_str(), t.markers.size(), t.hidden_ids.size(),
                         t.agent.c_str());
 }
@@ -135,6 +135,12 @@ void image_view(AppState& app, GroundingPanelState& st, const GroundingTrace& t)
     for (const auto& m : t.markers) {
         const ImVec2 lo(o.x + (m.x - m.width * 0.5f) * s, o.y + (m.y - m.height * 0.5f) * s);
         const ImVec2 hi(o.x + (m.x + m.width * 0.5f) * s, o.y + (m.y + m.height * 0.5f) * s);
+        // The marker's own pixels again, over the box outlines: the numbers are what the agent read,
+        // and a box edge through the answer's or the truth's number hid it.
+        if (st.boxes && app.image_mode == ImageMode::Prompted)
+            dl->AddImage(st.texture.id(), lo, hi,
+                         ImVec2((m.x - m.width * 0.5f) / img.x, (m.y - m.height * 0.5f) / img.y),
+                         ImVec2((m.x + m.width * 0.5f) / img.x, (m.y + m.height * 0.5f) / img.y));
         const bool over = ImGui::IsItemHovered() && io.MousePos.x >= lo.x && io.MousePos.x <= hi.x &&
                           io.MousePos.y >= lo.y && io.MousePos.y <= hi.y;
         if (over || (app.forced_hover && *app.forced_hover == m.id)) hovered = &m;
@@ -181,6 +187,7 @@ void grounding_panel(AppState& app) {
         return ImGui::End();
     }
     answer_line(app, *t);
+    stale_banner(app, "grounding.stale");
     if (st.serial != app.trace_serial || st.mode != app.image_mode) {
         ImageRgb depth;
         const ImageRgb* img = image_for(*t, app.image_mode, depth);

@@ -13,14 +13,25 @@ void transcript_panel(AppState& app);
 void compare_panel(AppState& app);
 void results_panel(AppState& app);
 void export_panel(AppState& app);
+void file_browser(AppState& app); // File > Open, while app.show_browser
+// Drawn by the Query panel and the Grounding view when the shown result no longer matches the form.
+void stale_banner(AppState& app, const char* id);
+
+enum class BrowseFor { Scene, Results };
+void open_file_browser(AppState& app, BrowseFor what);
 
 // The 3D view's current camera rendered at another size, with its highlights, for Export.
 ImageRgb render_view3d_image(AppState& app, int width, int height);
-// Frames the 3D view on the whole scene (Home key).
+// The 3D view's home view of the whole room (Home key).
 void reset_view3d(AppState& app);
+// Frames the answer and the truth together (F key, with a result shown).
+void frame_answer_view3d(AppState& app);
+void toggle_view3d_cutaway();
 // Turns the 3D view as a left drag of (dx, dy) pixels would; it redraws in the next frame.
 void orbit_view3d(float dx_px, float dy_px);
 void toggle_view3d_ceiling_cut();
+// Shows Compare's tile i large, as a click on it does; -1 closes it.
+void enlarge_compare_tile(int index);
 // Export: 0 prompted grounding image, 1 raw, 2 compare grid, 3 the 3D view. Returns what was written;
 // throws sg::Error when there is nothing to export yet.
 ImageRgb export_image(AppState& app, int what, int width, int height);

@@ -4,6 +4,7 @@
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -14,11 +15,6 @@ namespace sg::ui {
 
 namespace {
 const char* const kAgents[] = {"offline", "vlm", "replay"};
-const char* const kStrategyLabels[] = {"query-aligned (PAM)", "bird's-eye", "center2corner", "edge2center",
-                                       "corner2center"};
-const ViewStrategy kStrategies[] = {ViewStrategy::QueryAligned, ViewStrategy::BirdsEye,
-                                    ViewStrategy::Center2Corner, ViewStrategy::Edge2Center,
-                                    ViewStrategy::Corner2Center};
 
 void query_line(AppState& app) {
     if (app.focus_query) {
@@ -30,28 +26,36 @@ void query_line(AppState& app) {
     const bool enter =
         ImGui::InputTextWithHint("##query", "describe an object, e.g. the chair closest to the door", &text,
                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    probe_item(app, "query.text");
     if (text != app.form.text) set_query_text(app, text);
     const bool running = app.job != nullptr;
     if (enter) run_query(app);
     ImGui::BeginDisabled(running || !app.scene.scene);
     if (ImGui::Button("Run")) run_query(app);
+    probe_item(app, "query.run");
     ImGui::SameLine();
     if (ImGui::Button("Compare strategies")) compare_strategies(app);
+    probe_item(app, "query.compare");
     ImGui::EndDisabled();
     if (running) {
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) cancel_job(app);
+        // The progress is read before the button: a click retires the job, and app.job is null after it.
+        const GroundingJob& job = *app.job;
+        const size_t done = job.traces().size(), total = job.total();
+        const double elapsed = job.elapsed_s();
+        if (ImGui::Button("Cancel (Esc)")) cancel_job(app);
+        probe_item(app, "query.cancel");
         ImGui::SameLine();
-        const auto& job = *app.job;
         static const char spinner[] = "|/-\\";
         ImGui::TextColored(to_vec4(colors::anchor), "%c running %zu/%zu  %.1f s",
-                           spinner[int(app.now * 8) % 4], job.traces().size(), job.total(), job.elapsed_s());
+                           spinner[int(app.now * 8) % 4], done, total, elapsed);
     }
     if (app.form.truth_id && app.scene.scene)
         ImGui::TextDisabled("truth: %s (from %s)", object_label(*app.scene.scene, *app.form.truth_id).c_str(),
                             app.form.truth_source.c_str());
     else
         ImGui::TextDisabled("truth unknown (typed query)");
+    stale_banner(app, "query.stale");
     if (!app.job_error.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextColored(to_vec4(colors::wrong), "%s", app.job_error.c_str());
@@ -76,8 +80,15 @@ void scene_queries(AppState& app) {
 
 void agent_settings(AppState& app) {
     AgentSettings& a = app.form.agent;
-    int agent = a.name == "vlm" ? 1 : a.name == "replay" ? 2 : 0;
-    if (ImGui::Combo("agent", &agent, kAgents, 3)) a.name = kAgents[agent];
+    const bool agents = ImGui::BeginCombo("agent", a.name.c_str());
+    probe_item(app, "query.agent");
+    if (agents) {
+        for (const char* name : kAgents) {
+            if (ImGui::Selectable(name, a.name == name)) a.name = name;
+            probe_item(app, std::string("query.agent.") + name);
+        }
+        ImGui::EndCombo();
+    }
     help_marker(
         "offline: rules over the object table, no network.\nvlm: an OpenAI-compatible server.\n"
         "replay: the answer recorded in a results file (or typed below); every other step runs for real.");
@@ -106,11 +117,12 @@ void agent_settings(AppState& app) {
     }
 }
 
-void view_settings(GroundingOptions& o, std::string& backend) {
-    int s = 0;
-    for (int i = 0; i < 5; ++i)
-        if (kStrategies[i] == o.view) s = i;
-    if (ImGui::Combo("view", &s, kStrategyLabels, 5)) o.view = kStrategies[s];
+void view_settings(AppState& app, GroundingOptions& o, std::string& backend) {
+    if (ImGui::BeginCombo("view", strategy_name(o.view).c_str())) {
+        for (ViewStrategy s : all_view_strategies())
+            if (ImGui::Selectable(strategy_name(s).c_str(), s == o.view)) o.view = s;
+        ImGui::EndCombo();
+    }
     int placement = o.view_options.placement == Placement::Paper ? 0 : 1;
     if (ImGui::Combo("placement", &placement, "paper\0release\0"))
         o.view_options.placement = Placement(placement);
@@ -120,6 +132,7 @@ void view_settings(GroundingOptions& o, std::string& backend) {
     if (ImGui::SliderInt("image px", &size, 256, 1600)) o.view_options.width = o.view_options.height = size;
     ImGui::SliderFloat("fov", &o.view_options.fov_y_deg, 40.0f, 120.0f, "%.0f deg");
     ImGui::Checkbox("ceiling cut", &o.render_options.ceiling_cut);
+    probe_item(app, "query.ceiling_cut");
     int b = backend == "cpu" ? 1 : backend == "osmesa" ? 2 : 0;
     if (ImGui::Combo("renderer", &b, "auto\0cpu\0osmesa\0"))
         backend = b == 1 ? "cpu" : b == 2 ? "osmesa" : "auto";
@@ -162,7 +175,7 @@ void query_panel(AppState& app) {
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.0f);
     agent_settings(app);
     ImGui::Separator();
-    view_settings(app.form.options, app.form.backend);
+    view_settings(app, app.form.options, app.form.backend);
     ImGui::Separator();
     ablations(app.form.options);
     ImGui::PopItemWidth();

@@ -6,6 +6,7 @@
 #include "results/results_view.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -19,6 +20,7 @@ struct ResultsPanelState {
     std::vector<size_t> visible;
     bool scroll_to_current = false;
     int seen_current = -1;
+    std::string note, note_case; // the note being edited and the case it belongs to
 };
 
 ResultsPanelState& state() {
@@ -91,7 +93,10 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     combo("split", st.filter.split, distinct_splits(rs.rows), "all splits");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    combo("tag", st.filter.tag, {"untagged", "Rel", "Cls", "View", "Loc"}, "any tag");
+    std::vector<std::string> tag_names = {"untagged"};
+    for (ErrorTag t : kAllTags)
+        tag_names.emplace_back(to_string(t));
+    combo("tag", st.filter.tag, tag_names, "any tag");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
     combo("scene", st.filter.scene, distinct_scenes(rs.rows), "all scenes");
     ImGui::SameLine();
@@ -115,7 +120,7 @@ void table(AppState& app, ResultsPanelState& st, float height) {
     ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("truth", ImGuiTableColumnFlags_WidthFixed, em * 6.0f);
     ImGui::TableSetupColumn("pred", ImGuiTableColumnFlags_WidthFixed, em * 2.4f);
-    ImGui::TableSetupColumn("tag", ImGuiTableColumnFlags_WidthFixed, em * 2.6f);
+    ImGui::TableSetupColumn("tags", ImGuiTableColumnFlags_WidthFixed, em * 4.5f);
     ImGui::TableHeadersRow();
     ImGuiListClipper clipper;
     clipper.Begin(int(st.visible.size()));
@@ -153,8 +158,12 @@ void table(AppState& app, ResultsPanelState& st, float height) {
             else
                 ImGui::TextDisabled("none");
             ImGui::TableNextColumn();
-            const auto tag = rs.tags.get(r.id);
-            ImGui::TextUnformatted(tag ? to_string(*tag) : "");
+            std::string tags;
+            for (ErrorTag t : rs.tags.tags(r.id))
+                tags.append(tags.empty() ? "" : " ").append(to_string(t));
+            if (!rs.tags.note(r.id).empty())
+                tags += "*"; // a note: hover the row for the utterance, step to read it
+            ImGui::TextUnformatted(tags.c_str());
             ImGui::PopID();
         }
     ImGui::EndTable();
@@ -177,21 +186,37 @@ void current_case(AppState& app, ResultsPanelState& st) {
     ImGui::Text("recorded: predicted %s, truth %d (%s)",
                 r.predicted_id ? std::to_string(*r.predicted_id).c_str() : "none", r.target_id,
                 r.target_label.c_str());
-    const auto tag = rs.tags.get(r.id);
-    ImGui::Text("tag:");
+    ImGui::Text("tags:");
     int key = 1;
     for (ErrorTag t : kAllTags) {
         ImGui::SameLine();
-        const bool on = tag && *tag == t;
+        const bool on = rs.tags.has(r.id, t);
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, to_vec4(colors::candidate));
         const std::string label = std::string(to_string(t)) + " (" + std::to_string(key++) + ")";
-        if (ImGui::Button(label.c_str())) tag_case(app, on ? std::nullopt : std::optional<ErrorTag>(t));
+        if (ImGui::Button(label.c_str())) toggle_tag(app, t);
+        probe_item(app, std::string("results.tag.") + to_string(t));
         if (on) ImGui::PopStyleColor();
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", describe(t));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(toggles; a case may have several)", describe(t));
     }
     ImGui::SameLine();
-    if (ImGui::Button("clear (0)")) tag_case(app, std::nullopt);
-    ImGui::TextDisabled("saved to %s", rs.tags.path().filename().string().c_str());
+    if (ImGui::Button("clear (0)")) clear_tags(app);
+    // The note follows the case: the field is reloaded whenever another case becomes current.
+    if (st.note_case != r.id) {
+        st.note_case = r.id;
+        st.note = rs.tags.note(r.id);
+    }
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Export tags CSV").x - 3 * ImGui::GetStyle().ItemSpacing.x);
+    if (ImGui::InputTextWithHint("##note", "note on this case (Enter saves)", &st.note,
+                                 ImGuiInputTextFlags_EnterReturnsTrue))
+        set_note(app, st.note);
+    if (ImGui::IsItemDeactivatedAfterEdit()) set_note(app, st.note);
+    probe_item(app, "results.note");
+    ImGui::SameLine();
+    if (ImGui::Button("Export tags CSV")) export_tags_csv(app);
+    probe_item(app, "results.export_tags");
+    ImGui::TextDisabled("saved to %s%s%s", rs.tags.path().filename().string().c_str(),
+                        rs.exported_csv.empty() ? "" : ", exported to ",
+                        rs.exported_csv.filename().string().c_str());
 }
 } // namespace
 
@@ -210,13 +235,25 @@ void results_panel(AppState& app) {
     ResultsSession& rs = app.results;
     if (st.path.empty() && !rs.path.empty()) st.path = rs.path.string();
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Open").x - 24);
-    const bool enter = ImGui::InputTextWithHint("##results", "results.jsonl or a seeground eval --out folder",
-                                                &st.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter =
+        ImGui::InputTextWithHint("##results", "results.jsonl or a seeground eval --out folder", &st.path,
+                                 kPathFieldFlags | ImGuiInputTextFlags_EnterReturnsTrue);
+    probe_item(app, "results.path");
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) open_results(app, st.path);
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("scene folder").x - 16);
-    ImGui::InputTextWithHint("scene folder", "where scenes named by scene_id live (optional)",
-                             &rs.scene_root);
+    // Enter reloads the current case with the folder typed.
+    const bool reload =
+        ImGui::InputTextWithHint("scene folder", "where scenes named by scene_id live (optional)",
+                                 &rs.scene_root, kPathFieldFlags | ImGuiInputTextFlags_EnterReturnsTrue);
+    if (reload && rs.current >= 0) select_case(app, rs.current);
+    probe_item(app, "results.scene_folder");
+    if (!rs.recorded_roots.empty()) {
+        std::string roots;
+        for (const auto& r : rs.recorded_roots)
+            roots.append(roots.empty() ? "" : ", ").append(r.string());
+        ImGui::TextDisabled("scenes from config.json: %s", roots.c_str());
+    }
     if (!rs.error.empty()) ImGui::TextColored(to_vec4(colors::wrong), "%s", rs.error.c_str());
     if (rs.rows.empty()) {
         ImGui::TextDisabled("Open a results file, or drop one on the window.");
@@ -229,7 +266,7 @@ void results_panel(AppState& app) {
         st.seen_current = rs.current;
         st.scroll_to_current = true;
     }
-    const float case_h = ImGui::GetTextLineHeightWithSpacing() * 7.5f;
+    const float case_h = ImGui::GetTextLineHeightWithSpacing() * 9.5f;
     table(app, st, std::max(120.0f, ImGui::GetContentRegionAvail().y - case_h));
     ImGui::Separator();
     current_case(app, st);

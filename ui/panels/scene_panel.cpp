@@ -4,7 +4,9 @@
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
+#include "sources/file_listing.h"
 
 #include <imgui_stdlib.h>
 
@@ -44,11 +46,17 @@ bool matches(const Object& o, const std::string& filter) {
 }
 
 void open_controls(AppState& app, ScenePanelState& st) {
-    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Open").x - ImGui::GetStyle().FramePadding.x * 2 - 8);
-    const bool enter = ImGui::InputTextWithHint("##path", "scene folder, .ply, ScanNet scan or OLT .json",
-                                                &st.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Open Browse...").x - ImGui::GetStyle().FramePadding.x * 4 -
+                            16);
+    const bool enter =
+        ImGui::InputTextWithHint("##path", "scene folder, .ply, ScanNet scan or OLT .json", &st.path,
+                                 kPathFieldFlags | ImGuiInputTextFlags_EnterReturnsTrue);
+    probe_item(app, "scene.path");
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) open_scene(app, st.path);
+    ImGui::SameLine();
+    if (ImGui::Button("Browse...")) open_file_browser(app, BrowseFor::Scene);
+    probe_item(app, "scene.browse");
     if (ImGui::Button("Default scene")) open_scene(app, default_scene_path(app.options.data_dir));
     ImGui::SameLine();
     if (ImGui::Button("Procedural room")) open_scene(app, kProceduralPath);
@@ -62,11 +70,16 @@ void open_controls(AppState& app, ScenePanelState& st) {
         ImGui::PopTextWrapPos();
     }
     if (!app.recent.empty() && ImGui::CollapsingHeader("Recent")) {
-        for (const auto& r : app.recent)
-            if (ImGui::Selectable(r.c_str(), r == app.scene.path)) {
+        // By the part of each path that tells it apart from the others; the whole path on hover.
+        const auto names = distinguishing_tails(app.recent);
+        for (size_t i = 0; i < app.recent.size(); ++i) {
+            const std::string& r = app.recent[i];
+            if (ImGui::Selectable((names[i] + "##" + r).c_str(), r == app.scene.path)) {
                 st.path = r;
                 open_scene(app, r);
             }
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.c_str());
+        }
     }
 }
 

@@ -6,7 +6,9 @@
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
+#include "view3d/cutaway.h"
 #include "view3d/highlights.h"
 #include "view3d/orbit_camera.h"
 #include "view3d/picking.h"
@@ -31,6 +33,12 @@ struct View3dState {
     HighlightOptions show;
     ImVec2 press_pos{};
     bool light = false;
+    int answer_seen = 0;
+    // The cutaway: the scene without the walls on the camera's side, made again when those sides change.
+    bool cutaway = true;
+    std::shared_ptr<const Scene> cut;
+    const Scene* cut_of = nullptr;
+    uint8_t cut_sides = 0;
 };
 
 View3dState& state() {
@@ -50,8 +58,21 @@ RenderOptions render_options(const View3dState& st) {
 // The CPU backend, the one headless runs use by default: GL on the window's context went through
 // llvmpipe under Xvfb and read colour and depth back every frame, ~3 frames/s at 200k points against
 // the 60 of issue [perf]. It never touches GL, so the window's context and table stay as they are.
-RenderResult render_view(AppState&, View3dState& st, const Scene& scene, const Camera& cam) {
+// What the view draws from this camera: the scene, or its cutaway copy when walls face the camera.
+const Scene& drawn_scene(View3dState& st, const Scene& scene, const Box& room, const Camera& cam) {
+    const uint8_t sides = st.cutaway && !scene.boxes_only() ? sides_facing(room, cam.eye) : 0;
+    if (sides == 0) return scene;
+    if (st.cut_of != &scene || st.cut_sides != sides || !st.cut) {
+        st.cut = std::make_shared<const Scene>(cut_walls(scene, room, sides));
+        st.cut_of = &scene;
+        st.cut_sides = sides;
+    }
+    return *st.cut;
+}
+
+RenderResult render_view(AppState& app, View3dState& st, const Scene& full, const Camera& cam) {
     if (!st.renderer) st.renderer = make_renderer("cpu");
+    const Scene& scene = drawn_scene(st, full, app.scene.bounds, cam);
     RenderOptions o = render_options(st);
     const bool has_mesh = scene.mesh && !scene.mesh->empty();
     if ((o.mode == RenderMode::Mesh && !has_mesh) || (o.mode == RenderMode::Points && scene.points.empty()))
@@ -77,15 +98,27 @@ void toolbar(AppState& app, View3dState& st) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("point size (point clouds)");
     same_line_if_fits("ceiling cut");
     if (ImGui::Checkbox("ceiling cut", &st.ceiling_cut)) st.dirty = true;
+    same_line_if_fits("cutaway");
+    if (ImGui::Checkbox("cutaway", &st.cutaway)) st.dirty = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("leave out the walls on the camera's side (X)");
+    same_line_if_fits("labels");
+    ImGui::Checkbox("labels", &st.show.all_labels);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("label every box (on for boxes-only OLT scenes)");
     same_line_if_fits("candidates");
     ImGui::Checkbox("candidates", &st.show.candidates);
     same_line_if_fits("camera");
     ImGui::Checkbox("camera", &st.show.frustum);
-    same_line_if_fits("Reset (?)");
-    if (ImGui::Button("Reset")) reset_view3d(app);
+    same_line_if_fits("Home");
+    if (ImGui::Button("Home")) reset_view3d(app);
+    probe_item(app, "view3d.home");
+    same_line_if_fits("Frame answer (?)");
+    ImGui::BeginDisabled(!app.trace);
+    if (ImGui::Button("Frame answer")) frame_answer_view3d(app);
+    ImGui::EndDisabled();
     help_marker("Left drag: orbit.  Right or middle drag, or Shift + left drag: pan.  Wheel: zoom.\n"
                 "Click: select the object under the cursor.  Double-click: fly to it.\n"
-                "F: fly to the selected object.  Home: frame the whole scene.  C: ceiling cut.");
+                "F: frame the answer and the truth (no result: fly to the selected object).\n"
+                "Home: the home view of the whole room.  C: ceiling cut.  X: cutaway.");
 }
 
 void legend(ImDrawList* dl, ImVec2 at, const GroundingTrace* t, std::optional<int> truth, bool has_sel) {
@@ -153,6 +186,15 @@ void reset_view3d(AppState& app) {
     ++app.frame_scene_serial;
 }
 
+void frame_answer_view3d(AppState& app) {
+    if (app.trace) ++app.frame_answer_serial;
+}
+
+void toggle_view3d_cutaway() {
+    state().cutaway = !state().cutaway;
+    state().dirty = true;
+}
+
 void orbit_view3d(float dx_px, float dy_px) {
     state().orbit.orbit(dx_px, dy_px);
     state().dirty = true;
@@ -195,14 +237,26 @@ std::pair<ImVec2, ImVec2> view3d_contents(AppState& app, View3dState& st) {
         ImGui::TextDisabled("open a scene to see it here");
         return {};
     }
+    const ImVec2 region = ImGui::GetContentRegionAvail();
+    const float aspect = std::max(region.x, 64.0f) / std::max(region.y, 64.0f);
     if (st.framed != scene) {
         st.framed = scene;
-        st.orbit.frame(app.scene.bounds);
+        st.orbit.home(app.scene.bounds, aspect, false);
+        st.show.all_labels = scene->boxes_only(); // an OLT scene shows nothing but its boxes
         st.dirty = true;
     }
     if (st.frame_seen != app.frame_scene_serial) {
         st.frame_seen = app.frame_scene_serial;
-        st.orbit.frame(app.scene.bounds, true);
+        st.orbit.home(app.scene.bounds, aspect);
+    }
+    if (st.answer_seen != app.frame_answer_serial) {
+        st.answer_seen = app.frame_answer_serial;
+        std::optional<Box> both;
+        for (const std::optional<int>& id :
+             {app.trace ? app.trace->predicted_id : std::nullopt, app.trace_truth})
+            if (const Object* o = id ? scene->find(*id) : nullptr)
+                both = both ? both->united(o->box) : o->box;
+        if (both) st.orbit.show_all(*both, aspect);
     }
     if (st.fly_seen != app.fly_serial) {
         st.fly_seen = app.fly_serial;

@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 
@@ -60,6 +61,37 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     r.unique = flag(j, "unique");
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     return r;
+}
+
+RecordedRoots recorded_scene_roots(const std::filesystem::path& results_file) {
+    namespace fs = std::filesystem;
+    RecordedRoots out;
+    const fs::path dir = results_file.parent_path();
+    const fs::path config = (dir.empty() ? fs::path(".") : dir) / "config.json";
+    std::ifstream in(config);
+    if (!in) return out;
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        out.error = config.string() + ": not valid JSON (" + e.what() + ")";
+        return out;
+    }
+    std::error_code ec;
+    auto add = [&](const fs::path& p) {
+        if (p.empty() || !fs::is_directory(p, ec)) return;
+        if (std::find(out.roots.begin(), out.roots.end(), p) == out.roots.end()) out.roots.push_back(p);
+    };
+    for (const char* key : {"scenes", "olt"}) {
+        const std::string recorded = text(j, key);
+        if (recorded.empty()) continue;
+        const fs::path p(recorded);
+        // A relative path is relative to the folder; an absolute one may have moved with it, so its
+        // last component beside the results is tried before the path itself.
+        add(p.is_relative() ? dir / p : dir / p.filename());
+        add(p);
+    }
+    return out;
 }
 
 size_t fill_from_queries(std::vector<ResultRow>& rows, const std::vector<LabeledQuery>& queries) {

@@ -31,6 +31,17 @@ struct ResultRow {
 std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path);
 ResultRow parse_result_row(const nlohmann::json& record, int line);
 
+// Where the scenes of a `seeground eval --out` folder live, from the config.json beside the results:
+// its "scenes" folder, then its "olt" folder (an OLT is boxes only, a scene folder has the geometry),
+// each relative to the results' folder first (a run moved or copied with its inputs), then as recorded.
+// Only folders that exist are returned; no config.json gives none. `error` says why config.json could
+// not be read when it could not.
+struct RecordedRoots {
+    std::vector<std::filesystem::path> roots;
+    std::string error;
+};
+RecordedRoots recorded_scene_roots(const std::filesystem::path& results_file);
+
 // seeground eval writes no split flags; the queries they were run from have them. Fills the flags,
 // dataset and target label a row lacks from the query with the same id. Returns how many rows gained any.
 size_t fill_from_queries(std::vector<ResultRow>& rows, const std::vector<LabeledQuery>& queries);

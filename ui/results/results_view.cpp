@@ -1,7 +1,10 @@
 #include "results/results_view.h"
 
+#include "util/error.h"
+
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -39,8 +42,8 @@ std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagSto
             lower(r.utterance).find(needle) == std::string::npos)
             continue;
         if (!f.tag.empty()) {
-            const auto t = tags.get(r.id);
-            if (f.tag == "untagged" ? t.has_value() : (!t || f.tag != to_string(*t))) continue;
+            const auto t = parse_error_tag(f.tag);
+            if (f.tag == "untagged" ? !tags.tags(r.id).empty() : (!t || !tags.has(r.id, *t))) continue;
         }
         out.push_back(i);
     }
@@ -72,10 +75,10 @@ std::vector<SplitAccuracy> accuracy_by_split(const std::vector<ResultRow>& rows)
 TagCounts count_tags(const std::vector<ResultRow>& rows, const TagStore& tags) {
     TagCounts c;
     for (const auto& r : rows) {
-        if (const auto t = tags.get(r.id))
-            ++c.by_tag[size_t(*t)];
-        else if (!r.correct)
-            ++c.untagged_wrong;
+        const auto t = tags.tags(r.id);
+        for (ErrorTag tag : t)
+            ++c.by_tag[size_t(tag)];
+        if (t.empty() && !r.correct) ++c.untagged_wrong;
     }
     return c;
 }
@@ -92,6 +95,42 @@ std::vector<std::string> distinct_splits(const std::vector<ResultRow>& rows) {
     for (const auto& a : accuracy_by_split(rows))
         if (a.split != "all") out.push_back(a.split);
     return out;
+}
+
+namespace {
+// RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled.
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s)
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+} // namespace
+
+std::filesystem::path tags_csv_path_for(const std::filesystem::path& results) {
+    return results.string() + ".tags.csv";
+}
+
+size_t write_tags_csv(const std::filesystem::path& csv, const std::vector<ResultRow>& rows,
+                      const TagStore& tags) {
+    std::string text = "id,scene_id,utterance,target_id,predicted_id,correct,tags,note\n";
+    size_t n = 0;
+    for (const auto& r : rows) {
+        const auto t = tags.tags(r.id);
+        const std::string note = tags.note(r.id);
+        if (t.empty() && note.empty()) continue;
+        std::string names;
+        for (ErrorTag tag : t)
+            names.append(names.empty() ? "" : ";").append(to_string(tag));
+        text += csv_field(r.id) + "," + csv_field(r.scene_id) + "," + csv_field(r.utterance) + "," +
+                std::to_string(r.target_id) + "," + (r.predicted_id ? std::to_string(*r.predicted_id) : "") +
+                "," + (r.correct ? "true" : "false") + "," + names + "," + csv_field(note) + "\n";
+        ++n;
+    }
+    std::ofstream out(csv, std::ios::trunc);
+    if (!out || !(out << text) || !out.flush()) throw Error(csv.string(), "cannot write the tags CSV");
+    return n;
 }
 
 } // namespace sg::ui

@@ -35,6 +35,12 @@ struct TagCounts {
 };
 TagCounts count_tags(const std::vector<ResultRow>& rows, const TagStore& tags);
 
+// The tagged or annotated cases as CSV (id, scene_id, utterance, target_id, predicted_id, correct, tags
+// joined by ';', note), in the results' order; returns how many rows were written. Throws sg::Error.
+std::filesystem::path tags_csv_path_for(const std::filesystem::path& results); // <results>.tags.csv
+size_t write_tags_csv(const std::filesystem::path& csv, const std::vector<ResultRow>& rows,
+                      const TagStore& tags);
+
 std::vector<std::string> distinct_scenes(const std::vector<ResultRow>& rows);
 std::vector<std::string> distinct_splits(const std::vector<ResultRow>& rows);
 

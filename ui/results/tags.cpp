@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <unistd.h>
 
@@ -19,6 +20,8 @@ const char* to_string(ErrorTag tag) {
         return "View";
     case ErrorTag::Loc:
         return "Loc";
+    case ErrorTag::Attr:
+        return "Attr";
     }
     return "?";
 }
@@ -28,12 +31,13 @@ const char* describe(ErrorTag tag) {
     case ErrorTag::Rel:
         return "relation misread: right class, wrong instance for the spatial relation";
     case ErrorTag::Cls:
-        return "wrong class or attribute: the answer is not the kind of object the query describes "
-               "(label, colour, shape)";
+        return "wrong class: the answer is not the kind of object the query describes";
     case ErrorTag::View:
         return "viewpoint: the target is hidden, cut off or the view flips left/right";
     case ErrorTag::Loc:
         return "localisation: the detected box is off (IoU too low) though the object is right";
+    case ErrorTag::Attr:
+        return "appearance: colour, pattern, material or shape decided it (\"the red and white stripes\")";
     }
     return "";
 }
@@ -48,15 +52,35 @@ std::filesystem::path tags_path_for(const std::filesystem::path& results) {
     return results.string() + ".tags.json";
 }
 
+namespace {
+ErrorTag tag_named(const nlohmann::json& name, const std::string& where) {
+    const auto tag = parse_error_tag(name.get<std::string>());
+    if (!tag) throw Error(where, "unknown tag '" + name.get<std::string>() + "'");
+    return *tag;
+}
+
+void insert_sorted(std::vector<ErrorTag>& tags, ErrorTag t) {
+    if (std::find(tags.begin(), tags.end(), t) != tags.end()) return;
+    tags.push_back(t);
+    std::sort(tags.begin(), tags.end());
+}
+} // namespace
+
 TagStore::TagStore(std::filesystem::path path) : path_(std::move(path)) {
     std::ifstream in(path_);
     if (!in) return;
     try {
         const auto j = nlohmann::json::parse(in);
-        for (const auto& [id, name] : j.at("tags").items()) {
-            const auto tag = parse_error_tag(name.get<std::string>());
-            if (!tag) throw Error("tags." + id, "unknown tag '" + name.get<std::string>() + "'");
-            tags_[id] = *tag;
+        if (j.value("version", 1) == 1) {
+            for (const auto& [id, name] : j.at("tags").items())
+                cases_[id].tags = {tag_named(name, "tags." + id)};
+        } else {
+            for (const auto& [id, c] : j.at("cases").items()) {
+                CaseNotes& n = cases_[id];
+                for (const auto& name : c.value("tags", nlohmann::json::array()))
+                    insert_sorted(n.tags, tag_named(name, "cases." + id + ".tags"));
+                n.note = c.value("note", "");
+            }
         }
     } catch (const nlohmann::json::exception& e) {
         throw Error(path_.string(), std::string("not a tags file: ") + e.what());
@@ -65,24 +89,57 @@ TagStore::TagStore(std::filesystem::path path) : path_(std::move(path)) {
     }
 }
 
-std::optional<ErrorTag> TagStore::get(const std::string& query_id) const {
-    const auto it = tags_.find(query_id);
-    return it == tags_.end() ? std::nullopt : std::optional<ErrorTag>(it->second);
+std::vector<ErrorTag> TagStore::tags(const std::string& id) const {
+    const auto it = cases_.find(id);
+    return it == cases_.end() ? std::vector<ErrorTag>{} : it->second.tags;
 }
 
-void TagStore::set(const std::string& query_id, std::optional<ErrorTag> tag) {
-    if (tag)
-        tags_[query_id] = *tag;
+bool TagStore::has(const std::string& id, ErrorTag tag) const {
+    const auto t = tags(id);
+    return std::find(t.begin(), t.end(), tag) != t.end();
+}
+
+std::string TagStore::note(const std::string& id) const {
+    const auto it = cases_.find(id);
+    return it == cases_.end() ? std::string() : it->second.note;
+}
+
+void TagStore::forget_if_empty(const std::string& id) {
+    const auto it = cases_.find(id);
+    if (it != cases_.end() && it->second.empty()) cases_.erase(it);
+}
+
+void TagStore::toggle(const std::string& id, ErrorTag tag) {
+    auto& tags = cases_[id].tags;
+    const auto it = std::find(tags.begin(), tags.end(), tag);
+    if (it == tags.end())
+        insert_sorted(tags, tag);
     else
-        tags_.erase(query_id);
+        tags.erase(it);
+    forget_if_empty(id);
     save();
+}
+
+void TagStore::set_note(const std::string& id, const std::string& note) {
+    if (this->note(id) == note) return;
+    cases_[id].note = note;
+    forget_if_empty(id);
+    save();
+}
+
+void TagStore::clear(const std::string& id) {
+    if (cases_.erase(id)) save();
 }
 
 void TagStore::save() const {
     if (path_.empty()) return;
-    nlohmann::json j = {{"version", 1}, {"tags", nlohmann::json::object()}};
-    for (const auto& [id, tag] : tags_)
-        j["tags"][id] = to_string(tag);
+    nlohmann::json j = {{"version", 2}, {"cases", nlohmann::json::object()}};
+    for (const auto& [id, c] : cases_) {
+        nlohmann::json tags = nlohmann::json::array();
+        for (ErrorTag t : c.tags)
+            tags.push_back(to_string(t));
+        j["cases"][id] = {{"tags", tags}, {"note", c.note}};
+    }
     // Written beside the target and renamed over it: a reader never sees half a file.
     const auto tmp = path_.string() + ".tmp" + std::to_string(::getpid());
     {

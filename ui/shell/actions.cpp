@@ -1,6 +1,8 @@
 #include "shell/actions.h"
 
 #include "results/results_view.h"
+#include "shell/layout.h"
+#include "shell/run_settings.h"
 
 #include "util/error.h"
 
@@ -14,13 +16,24 @@ namespace {
 // Where a scene named by a results row may be: the folder the user gave, beside the results, the
 // shipped scenes, and beside the scene open now.
 std::vector<fs::path> scene_roots(const AppState& app, const ResultsSession& rs) {
-    std::vector<fs::path> roots = {rs.scene_root, rs.path.parent_path(), rs.path.parent_path() / "scenes",
-                                   app.options.data_dir / "scenes"};
+    std::vector<fs::path> roots = {rs.scene_root};
+    roots.insert(roots.end(), rs.recorded_roots.begin(), rs.recorded_roots.end());
+    for (const fs::path& p :
+         {rs.path.parent_path(), rs.path.parent_path() / "scenes", app.options.data_dir / "scenes"})
+        roots.push_back(p);
     if (!app.scene.path.empty()) roots.push_back(fs::path(app.scene.path).parent_path());
     return roots;
 }
 
 using TraceList = std::vector<std::shared_ptr<const GroundingTrace>>;
+
+// Lets go of the running job: it stops before its next request and what it still returns is dropped.
+// Its thread finishes in the background (poll() reaps it), so the UI never waits for a request.
+void retire_job(AppState& app) {
+    if (!app.job) return;
+    app.job->cancel();
+    app.retired.push_back(std::move(app.job));
+}
 
 std::function<std::unique_ptr<Agent>()> agent_maker(const AppState& app) {
     const QueryForm& f = app.form;
@@ -48,7 +61,7 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
     if (!app.scene.scene) return set_status(app, "open a scene first");
     if (app.form.text.find_first_not_of(" \t\r\n") == std::string::npos)
         return set_status(app, "type a query first");
-    cancel_job(app);
+    retire_job(app);
     JobRequest r;
     r.kind = kind;
     r.scene = app.scene.scene;
@@ -57,8 +70,12 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
     r.strategies = std::move(strategies);
     r.make_agent = agent_maker(app);
     r.make_renderer = [backend = app.form.backend] { return make_renderer(backend); };
+    r.on_finished = [wakeup = app.wakeup] {
+        if (wakeup) wakeup->wake();
+    };
     app.job_error.clear();
     app.job_truth = app.form.truth_id;
+    app.job_settings = run_settings(app.form, kind == "compare");
     app.job = std::make_unique<GroundingJob>(std::move(r));
     if (kind == "compare") {
         app.compare.clear();
@@ -69,17 +86,23 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
 
 void finish_job(AppState& app) {
     GroundingJob& job = *app.job;
+    if (job.request().scene != app.scene.scene) { // the scene changed under it: its ids mean nothing now
+        app.job.reset();
+        return;
+    }
     const TraceList traces = job.traces();
     app.job_error = job.error();
     if (job.request().kind == "compare") {
         app.compare = traces;
         // The query-aligned view is the method's own answer: show it in the detail panels.
+        app.compare_settings = app.job_settings;
         for (const auto& t : traces)
             if (t->view == ViewStrategy::QueryAligned) app.trace = t;
     } else if (!traces.empty()) {
         app.trace = traces.front();
     }
     app.trace_truth = app.job_truth;
+    app.trace_settings = app.job_settings;
     ++app.trace_serial;
     if (!app.job_error.empty())
         set_status(app, "grounding failed: " + app.job_error);
@@ -88,12 +111,33 @@ void finish_job(AppState& app) {
     app.job.reset();
 }
 
+// The stale banner: what differs between the form and the result on screen; with auto re-run on, a
+// run once the settings have rested for a moment (a slider drag is one change, not thirty runs).
+void update_stale(AppState& app) {
+    if (!app.trace || app.trace_settings.is_null()) {
+        app.stale.clear();
+        return;
+    }
+    const bool compared = app.trace_settings == app.compare_settings && !app.compare.empty();
+    const nlohmann::json now = run_settings(app.form, compared);
+    if (now != app.last_settings) {
+        app.last_settings = now;
+        app.settings_changed_at = app.now;
+    }
+    app.stale = changed_settings(app.trace_settings, now);
+    const bool new_query = std::find(app.stale.begin(), app.stale.end(), "query") != app.stale.end();
+    if (app.auto_rerun && !app.stale.empty() && !new_query && !app.job &&
+        app.now - app.settings_changed_at > 0.4)
+        compared ? compare_strategies(app) : run_query(app);
+}
+
 void install_scene(AppState& app, LoadedScene loaded) {
     const bool same = app.scene.scene && loaded.path == app.scene.path;
     app.scene = std::move(loaded);
     app.scene_error.clear();
     app.selected_id = -1;
     if (!same) {
+        retire_job(app); // its answer would be about the scene that was open when it started
         app.trace.reset();
         app.compare.clear();
         ++app.trace_serial;
@@ -149,20 +193,23 @@ void run_query(AppState& app) {
 
 void compare_strategies(AppState& app) {
     start_job(app, "compare", all_view_strategies());
+    if (app.job && app.job->request().kind == "compare") set_workspace(app, Workspace::Compare);
 }
 
 void cancel_job(AppState& app) {
     if (!app.job) return;
-    app.job->cancel();
-    if (!app.job->finished()) set_status(app, "cancelled; a request in flight finishes in the background");
-    app.retired.push_back(std::move(app.job));
+    ++app.cancelled_jobs;
+    set_status(app, app.job->finished() ? "cancelled"
+                                        : "cancelled: no further request is sent; one in flight finishes "
+                                          "in the background");
+    retire_job(app);
 }
 
 bool busy(const AppState& app) {
     return app.job || app.scene_loading.valid();
 }
 
-void open_results(AppState& app, const std::filesystem::path& given) {
+bool open_results(AppState& app, const std::filesystem::path& given) {
     // `seeground eval --out DIR` writes DIR/results.jsonl: the folder opens as its results.
     const fs::path path =
         fs::is_directory(given) && fs::exists(given / "results.jsonl") ? given / "results.jsonl" : given;
@@ -174,8 +221,12 @@ void open_results(AppState& app, const std::filesystem::path& given) {
         s.tags = TagStore(tags_path_for(path));
     } catch (const Error& e) {
         app.results.error = e.what();
-        return set_status(app, e.what());
+        set_status(app, e.what());
+        return false;
     }
+    RecordedRoots recorded = recorded_scene_roots(path);
+    s.recorded_roots = std::move(recorded.roots);
+    s.error = recorded.error; // the results still open; stepping then needs a typed scene folder
     // Split flags the results lack come from the queries.jsonl of the scenes they name.
     for (const auto& id : distinct_scenes(s.rows)) {
         const auto scene = find_scene(id, scene_roots(app, s));
@@ -189,6 +240,7 @@ void open_results(AppState& app, const std::filesystem::path& given) {
     app.results = std::move(s);
     set_status(app, "opened " + path.filename().string() + " (" + std::to_string(app.results.rows.size()) +
                         " results)");
+    return true;
 }
 
 void select_case(AppState& app, int row) {
@@ -214,24 +266,60 @@ void select_case(AppState& app, int row) {
     }
     if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
     const auto found = find_scene(r.scene_id, scene_roots(app, rs));
-    if (!found) return set_status(app, "scene " + r.scene_id + " not found: set the scene folder in Results");
+    if (!found)
+        return set_status(app, "scene " + r.scene_id +
+                                   " not found under the run's config.json or beside the " +
+                                   "results: type its folder in Results (Enter reloads)");
     app.run_after_load = true;
     open_scene(app, *found);
 }
 
 void step_case(AppState& app, int delta, const std::vector<size_t>& visible) {
     if (visible.empty()) return;
-    const auto it = std::find(visible.begin(), visible.end(), size_t(std::max(app.results.current, 0)));
+    // No case yet: J starts at the first row, K at the last (a -1 taken as row 0 skipped the first).
+    const auto it = app.results.current < 0
+                        ? visible.end()
+                        : std::find(visible.begin(), visible.end(), size_t(app.results.current));
     long pos = it == visible.end() ? (delta > 0 ? -1 : long(visible.size())) : long(it - visible.begin());
     pos = std::clamp(pos + delta, 0L, long(visible.size()) - 1);
     select_case(app, int(visible[size_t(pos)]));
 }
 
-void tag_case(AppState& app, std::optional<ErrorTag> tag) {
+namespace {
+// Runs `change` on the current case's notes; a tags file that cannot be written is reported, and the
+// change stays in memory so the next successful save keeps it.
+template <class Change> void change_current_case(AppState& app, Change change) {
     ResultsSession& rs = app.results;
     if (rs.current < 0 || rs.current >= int(rs.rows.size())) return;
     try {
-        rs.tags.set(rs.rows[size_t(rs.current)].id, tag);
+        change(rs.tags, rs.rows[size_t(rs.current)].id);
+    } catch (const Error& e) {
+        set_status(app, e.what());
+    }
+}
+} // namespace
+
+void toggle_tag(AppState& app, ErrorTag tag) {
+    change_current_case(app, [tag](TagStore& s, const std::string& id) { s.toggle(id, tag); });
+}
+
+void clear_tags(AppState& app) {
+    change_current_case(app, [](TagStore& s, const std::string& id) { s.clear(id); });
+}
+
+void set_note(AppState& app, const std::string& note) {
+    change_current_case(app, [&note](TagStore& s, const std::string& id) { s.set_note(id, note); });
+}
+
+void export_tags_csv(AppState& app) {
+    ResultsSession& rs = app.results;
+    if (rs.path.empty()) return set_status(app, "open a results file first");
+    const fs::path csv = tags_csv_path_for(rs.path);
+    try {
+        const size_t n = write_tags_csv(csv, rs.rows, rs.tags);
+        rs.exported_csv = csv;
+        set_status(app, "wrote " + std::to_string(n) + " tagged case" + (n == 1 ? "" : "s") + " to " +
+                            csv.string());
     } catch (const Error& e) {
         set_status(app, e.what());
     }
@@ -239,7 +327,8 @@ void tag_case(AppState& app, std::optional<ErrorTag> tag) {
 
 void set_workspace(AppState& app, Workspace w) {
     app.workspace = w;
-    app.layout_pending = true;
+    apply_workspace_visibility(app);
+    ++app.layout_serial;
 }
 
 void poll(AppState& app) {
@@ -256,6 +345,7 @@ void poll(AppState& app) {
         app.run_after_load = false;
     }
     if (app.job && app.job->finished()) finish_job(app);
+    update_stale(app);
     std::erase_if(app.retired, [](const auto& j) { return j->finished(); });
     std::erase_if(app.abandoned_loads, [](const auto& f) {
         return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;

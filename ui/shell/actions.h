@@ -17,10 +17,13 @@ void compare_strategies(AppState& app); // all five strategies
 void cancel_job(AppState& app);
 [[nodiscard]] bool busy(const AppState& app); // a scene is loading or a job is running
 
-void open_results(AppState& app, const std::filesystem::path& path);
+bool open_results(AppState& app, const std::filesystem::path& path); // false: see app.results.error
 void select_case(AppState& app, int row); // loads the case's scene when needed, then runs it
 void step_case(AppState& app, int delta, const std::vector<size_t>& visible_rows);
-void tag_case(AppState& app, std::optional<ErrorTag> tag);
+void toggle_tag(AppState& app, ErrorTag tag); // on the current case
+void clear_tags(AppState& app);               // the current case's tags and note
+void set_note(AppState& app, const std::string& note);
+void export_tags_csv(AppState& app); // <results>.tags.csv
 
 void set_workspace(AppState& app, Workspace workspace);
 

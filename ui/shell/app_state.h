@@ -4,14 +4,18 @@
 #include "inspector.h"
 #include "jobs/grounding_job.h"
 #include "jobs/replay_agent.h"
+#include "jobs/wakeup.h"
 #include "render/gl_table.h"
 #include "results/results_file.h"
 #include "results/tags.h"
+#include "shell/key_taps.h"
 #include "shell/window_log.h"
 #include "sources/scene_source.h"
 
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
+#include <array>
 #include <future>
 #include <map>
 #include <memory>
@@ -41,8 +45,10 @@ struct ResultsSession {
     std::filesystem::path path;
     std::vector<ResultRow> rows;
     TagStore tags;
-    int current = -1; // index into rows
-    std::string scene_root;
+    int current = -1;                                  // index into rows
+    std::string scene_root;                            // typed by the user; tried before the recorded ones
+    std::vector<std::filesystem::path> recorded_roots; // from the run's config.json (results_file.h)
+    std::filesystem::path exported_csv;                // the last tags CSV written
     std::string error;
 };
 
@@ -61,7 +67,8 @@ struct AppState {
     std::vector<std::string> recent;
     int selected_id = -1;
     int fly_serial = 0;          // bumped to ask the 3D view to fly to selected_id
-    int frame_scene_serial = 0;  // bumped to ask the 3D view to frame the whole scene
+    int frame_scene_serial = 0;  // bumped to ask the 3D view for its home view of the room
+    int frame_answer_serial = 0; // bumped to ask the 3D view to frame the answer and the truth
     bool run_after_load = false; // a results case waits for its scene before it runs
 
     QueryForm form;
@@ -72,18 +79,28 @@ struct AppState {
     std::optional<int> compare_truth;
     std::unique_ptr<GroundingJob> job;
     std::vector<std::unique_ptr<GroundingJob>> retired; // cancelled; their threads still finishing
+    int cancelled_jobs = 0;                             // since start, for the status and the state file
+    std::shared_ptr<Wakeup> wakeup;                     // jobs wake the idle loop when they finish
     std::string job_error;
     int trace_serial = 0; // bumped whenever `trace` changes, so views re-upload textures
+    // The settings each result was made with (shell/run_settings.h), and the stale banner's state.
+    nlohmann::json job_settings, trace_settings, compare_settings, last_settings;
+    std::vector<std::string> stale; // what differs between the form and the shown result; empty: current
+    double settings_changed_at = 0.0;
+    bool auto_rerun = false; // re-run once the settings rest (not for a new query text: Enter runs that)
 
     ResultsSession results;
 
     Workspace workspace = Workspace::Inspect;
-    bool layout_pending = true; // apply the workspace's window rectangles on the next frame
+    // set_workspace() bumps layout_serial; panels take the workspace's rectangles until a whole frame
+    // has been drawn since (layout_applied catches up at the end of that frame).
+    int layout_serial = 1, layout_applied = 0;
     std::map<std::string, bool> open;
     ImageMode image_mode = ImageMode::Prompted;
     std::optional<int> forced_hover; // scripts show a marker's tooltip as if the mouse were on it
     bool light_theme = false, show_help = false, show_export = false;
     bool focus_query = false;
+    bool show_browser = false, focus_browser = false; // File > Open
     Fonts fonts;
     GetProcAddress get_proc;           // the window's GL loader, for the 3D view's renderer
     const GlTable* gl_table = nullptr; // the window's table, made current again after each render
@@ -93,7 +110,13 @@ struct AppState {
     double now = 0.0; // seconds since start, for status fading and progress
     int frame = 0;
     bool animating = false;           // a view is mid-flight: keep drawing frames without input
+    int redraw_frames = 0;            // frames still to draw after the last input event
+    KeyTaps key_taps;                 // keys tapped between two frames, held down for one (main loop)
+    double frame_ms = 0.0;            // smoothed time to build and draw a frame
     std::vector<std::string> dropped; // paths dropped on the window, handled next frame
+    // Named widgets' screen rectangles (x0, y0, x1, y1) drawn this frame, for the state file: a test that
+    // drives the window with real input finds its buttons there whatever the layout (shell/probe.h).
+    std::map<std::string, std::array<float, 4>> probes;
     bool quit = false;
 };
 

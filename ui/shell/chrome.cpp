@@ -6,7 +6,12 @@
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
+#include "shell/probe.h"
 #include "shell/theme.h"
+#include "sources/file_listing.h"
+
+#include <cstdio>
+#include <iterator>
 
 namespace sg::ui {
 
@@ -22,10 +27,26 @@ void toggle_theme(AppState& app) {
 
 void menu_bar(AppState& app) {
     if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
+    const bool file_menu = ImGui::BeginMenu("File");
+    probe_item(app, "menu.file");
+    if (file_menu) {
+        if (ImGui::MenuItem("Open scene...", "Ctrl+O")) open_file_browser(app, BrowseFor::Scene);
+        probe_item(app, "menu.file.open_scene");
+        if (ImGui::MenuItem("Open results...", "Ctrl+Shift+O")) open_file_browser(app, BrowseFor::Results);
+        probe_item(app, "menu.file.open_results");
+        if (ImGui::BeginMenu("Recent scenes", !app.recent.empty())) {
+            // Shown by the part of the path that tells them apart; the whole path on hover.
+            const auto names = distinguishing_tails(app.recent);
+            for (size_t i = 0; i < app.recent.size(); ++i) {
+                if (ImGui::MenuItem(names[i].c_str(), nullptr, app.recent[i] == app.scene.path))
+                    open_scene(app, app.recent[i]);
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", app.recent[i].c_str());
+            }
+            ImGui::EndMenu();
+        }
+        ImGui::Separator();
         if (ImGui::MenuItem("Open default scene")) open_scene(app, default_scene_path(app.options.data_dir));
         if (ImGui::MenuItem("Open procedural room")) open_scene(app, kProceduralPath);
-        if (ImGui::MenuItem("Results browser", "Ctrl+3")) set_workspace(app, Workspace::Results);
         ImGui::Separator();
         if (ImGui::MenuItem("Export...", "Ctrl+E")) app.show_export = true;
         ImGui::Separator();
@@ -87,6 +108,11 @@ void status_bar(AppState& app) {
             ImGui::TextDisabled("(%zu cancelled job%s finishing)", app.retired.size(),
                                 app.retired.size() > 1 ? "s" : "");
         }
+        // What a frame costs to build and draw (the 3D view's render included), not the idle wait.
+        char frame[48];
+        std::snprintf(frame, sizeof frame, "frame %.1f ms", app.frame_ms);
+        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(frame).x - 12);
+        ImGui::TextDisabled("%s", frame);
     }
     ImGui::End();
     ImGui::PopStyleVar();
@@ -105,14 +131,15 @@ void help_overlay(AppState& app) {
     static const std::pair<const char*, const char*> keys[] = {
         {"Enter (in Query)", "ground the query with the chosen agent and view"},
         {"Ctrl+Shift+Enter", "compare all five view strategies"},
-        {"Esc", "cancel the running job / close this help"},
+        {"Esc", "cancel the running job (from anywhere) / close this help"},
         {"Ctrl+L", "type a new query"},
+        {"Ctrl+O / Ctrl+Shift+O", "open a scene / a results file or folder (file browser)"},
         {"Ctrl+1 / 2 / 3", "workspace: Inspect / Compare / Results"},
         {"J / K", "next / previous result case (Results)"},
-        {"1 2 3 4 / 0", "tag the case Rel / Cls / View / Loc / clear"},
+        {"1 2 3 4 5 / 0", "toggle the tag Rel / Cls / View / Loc / Attr / clear tags and note"},
         {"W", "wrong answers only (Results)"},
-        {"F / Home", "fly to the selected object / frame the scene (3D view)"},
-        {"C", "ceiling cut on or off (3D view)"},
+        {"F / Home", "frame the answer and the truth / home view of the room (3D view)"},
+        {"C / X", "ceiling cut / cutaway of the walls facing the camera (3D view)"},
         {"P / R / D", "grounding image: prompted / raw / depth"},
         {"Ctrl+E", "export a figure"},
         {"Ctrl+T", "dark / light theme"},
@@ -154,11 +181,15 @@ void handle_shortcuts(AppState& app) {
     const ImGuiIO& io = ImGui::GetIO();
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
     if (pressed(GLFW_KEY_F1)) app.show_help = !app.show_help;
+    // Esc cancels from any focus (a text field being edited included: ImGui reverts the edit too); with
+    // nothing running it closes the help, then the file browser.
     if (pressed(GLFW_KEY_ESCAPE)) {
-        if (app.show_help)
+        if (app.job)
+            cancel_job(app);
+        else if (app.show_help)
             app.show_help = false;
         else
-            cancel_job(app);
+            app.show_browser = false;
     }
     if (io.KeyCtrl) {
         if (pressed(GLFW_KEY_1)) set_workspace(app, Workspace::Inspect);
@@ -167,6 +198,7 @@ void handle_shortcuts(AppState& app) {
         if (pressed(GLFW_KEY_E)) app.show_export = !app.show_export;
         if (pressed(GLFW_KEY_T)) toggle_theme(app);
         if (pressed(GLFW_KEY_Q)) app.quit = true;
+        if (pressed(GLFW_KEY_O)) open_file_browser(app, io.KeyShift ? BrowseFor::Results : BrowseFor::Scene);
         if (pressed(GLFW_KEY_L)) app.focus_query = true;
         if (io.KeyShift && (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) && !app.job)
             compare_strategies(app);
@@ -177,12 +209,14 @@ void handle_shortcuts(AppState& app) {
         if (pressed(GLFW_KEY_W)) toggle_wrong_only();
         if (pressed(GLFW_KEY_J)) step_case(app, +1, visible_result_rows());
         if (pressed(GLFW_KEY_K)) step_case(app, -1, visible_result_rows());
-        const int tag_keys[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4};
+        const int tag_keys[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4, GLFW_KEY_5};
+        static_assert(std::size(tag_keys) == kAllTags.size());
         for (size_t i = 0; i < kAllTags.size(); ++i)
-            if (pressed(tag_keys[i])) tag_case(app, kAllTags[i]);
-        if (pressed(GLFW_KEY_0)) tag_case(app, std::nullopt);
+            if (pressed(tag_keys[i])) toggle_tag(app, kAllTags[i]);
+        if (pressed(GLFW_KEY_0)) clear_tags(app);
     }
-    if (pressed(GLFW_KEY_F)) ++app.fly_serial;
+    if (pressed(GLFW_KEY_F)) app.trace ? frame_answer_view3d(app) : void(++app.fly_serial);
+    if (pressed(GLFW_KEY_X)) toggle_view3d_cutaway();
     if (pressed(GLFW_KEY_HOME)) reset_view3d(app);
     if (pressed(GLFW_KEY_C)) toggle_view3d_ceiling_cut();
     if (pressed(GLFW_KEY_P)) app.image_mode = ImageMode::Prompted;

@@ -9,6 +9,7 @@
 #include "shell/chrome.h"
 #include "shell/layout.h"
 #include "shell/script.h"
+#include "shell/state_file.h"
 #include "shell/theme.h"
 #include "third_party/imgui_impl_opengl3.h"
 #include "util/error.h"
@@ -70,10 +71,35 @@ void handle_drops(AppState& app) {
     app.dropped.clear();
 }
 
+// Every input event asks for a few frames: ImGui shows the effect of a click in the frame after the one
+// that saw it, and an idle loop waiting 0.5 s for the next event used to leave the old state on screen.
+constexpr int kFramesAfterInput = 3;
+
+void count_input(GLFWwindow* w) {
+    static_cast<AppState*>(glfwGetWindowUserPointer(w))->redraw_frames = kFramesAfterInput;
+}
+
+// Installed before ImGui's backend, which chains to them; the cursor position is not one of its callbacks.
+void install_input_callbacks(GLFWwindow* window) {
+    glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { count_input(w); });
+    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { count_input(w); });
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { count_input(w); });
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+        static_cast<AppState*>(glfwGetWindowUserPointer(w))->key_taps.on_key(key, action);
+        count_input(w);
+    });
+    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { count_input(w); });
+    glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { count_input(w); });
+    glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int) { count_input(w); });
+    glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { count_input(w); });
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { count_input(w); });
+}
+
 void draw_frame(AppState& app) {
     app.log.begin_frame(app.frame);
+    app.probes.clear();
     app.animating = false; // the 3D view sets it again while it flies
-    apply_workspace_visibility(app);
+    const int layout_serial = app.layout_serial;
     handle_shortcuts(app);
     menu_bar(app);
     scene_panel(app);
@@ -84,9 +110,10 @@ void draw_frame(AppState& app) {
     compare_panel(app);
     results_panel(app);
     export_panel(app);
+    file_browser(app);
     status_bar(app);
     help_overlay(app);
-    app.layout_pending = false;
+    app.layout_applied = layout_serial;
 }
 
 void save_screenshot(AppState& app, GLFWwindow* window, const fs::path& file) {
@@ -104,6 +131,7 @@ void save_screenshot(AppState& app, GLFWwindow* window, const fs::path& file) {
 // return. Jobs get a moment to finish; the ones still running are left to the process exit instead of
 // holding the window open: run_inspector then ends the process without unwinding under them.
 void abandon_running_jobs(AppState& app, bool& left_running) {
+    app.wakeup->close(); // GLFW ends before the jobs left running do
     if (app.job) app.retired.push_back(std::move(app.job));
     for (auto& j : app.retired)
         j->cancel();
@@ -135,12 +163,16 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
     app.light_theme = options.light_theme;
     app.get_proc = [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); };
     app.gl_table = &table;
+    app.form.agent = options.agent;
+    app.wakeup = std::make_shared<Wakeup>([] { glfwPostEmptyEvent(); });
     if (!options.config_dir.empty()) app.recent = read_recent(options.config_dir / "recent.txt");
+    set_workspace(app, Workspace::Inspect); // the documented layout, whatever imgui.ini remembers
     load_fonts(app);
     apply_theme(app.light_theme);
+    glfwSetWindowUserPointer(window, &app);
+    install_input_callbacks(window);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
-    glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, [](GLFWwindow* w, int n, const char** paths) {
         auto* a = static_cast<AppState*>(glfwGetWindowUserPointer(w));
         for (int i = 0; i < n; ++i)
@@ -154,20 +186,27 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
     else
         open_scene(app, options.scene.empty() ? default_scene_path(options.data_dir) : options.scene);
 
+    std::optional<StateFile> state_file;
+    if (!options.state_file.empty()) state_file.emplace(options.state_file);
+
     const auto t0 = std::chrono::steady_clock::now();
     std::string failure;
     while (!glfwWindowShouldClose(window) && !app.quit) {
-        // Idle: no frames, no CPU. Busy: a few frames a second for progress, the cores go to the worker.
-        if (app.animating || (script && !busy(app)))
+        // Idle: no frames, no CPU, until an event (input, or a worker's wakeup). Busy: a few frames a
+        // second for progress, the cores go to the worker.
+        if (app.animating || app.redraw_frames > 0 || (script && !busy(app)))
             glfwPollEvents();
         else
             glfwWaitEventsTimeout(busy(app) ? 0.05 : 0.5);
-        app.now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (app.redraw_frames > 0) --app.redraw_frames;
+        const auto frame_start = std::chrono::steady_clock::now();
+        app.now = std::chrono::duration<double>(frame_start - t0).count();
         poll(app);
         handle_drops(app);
         if (script) script->tick(app);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        app.key_taps.before_frame(io);
         if (script) { // the X server's idle pointer must not hover anything into a screenshot
             io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
             for (bool& down : io.MouseDown)
@@ -176,6 +215,7 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
         ImGui::NewFrame();
         draw_frame(app);
         ImGui::Render();
+        app.key_taps.after_frame(io);
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
         auto& g = gl();
@@ -187,6 +227,11 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
             if (auto shot = script->take_screenshot_request()) save_screenshot(app, window, *shot);
         }
         glfwSwapBuffers(window);
+        // The frame's own cost (not the wait before it), smoothed, for the status bar.
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+        app.frame_ms = app.frame_ms > 0.0 ? 0.9 * app.frame_ms + 0.1 * ms : ms;
+        if (state_file && state_file->update(app)) app.redraw_frames = std::max(app.redraw_frames, 1);
         const std::string title =
             "SeeGround Inspector - " + (app.scene.scene ? app.scene.scene->name : std::string("no scene"));
         if (app.frame % 30 == 0) glfwSetWindowTitle(window, title.c_str());

@@ -1,5 +1,7 @@
 #include "shell/layout.h"
 
+#include "shell/probe.h"
+
 #include <cmath>
 
 namespace sg::ui {
@@ -37,8 +39,14 @@ const char* to_string(Workspace w) {
     return w == Workspace::Inspect ? "Inspect" : w == Workspace::Compare ? "Compare" : "Results";
 }
 
+std::vector<std::string> workspace_windows(Workspace w) {
+    std::vector<std::string> out;
+    for (const auto& s : slots(w))
+        out.emplace_back(s.name);
+    return out;
+}
+
 void apply_workspace_visibility(AppState& app) {
-    if (!app.layout_pending) return;
     for (const char* n : kDocked)
         app.open[n] = false;
     for (const auto& s : slots(app.workspace))
@@ -50,7 +58,7 @@ void place_window(const AppState& app, const char* name) {
     const float bar = ImGui::GetFrameHeight();
     const ImVec2 origin(0.0f, bar);
     const ImVec2 area(io.DisplaySize.x, io.DisplaySize.y - 2.0f * bar);
-    const ImGuiCond cond = app.layout_pending ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+    const ImGuiCond cond = layout_pending(app) ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
     for (const auto& s : slots(app.workspace)) {
         if (std::string(s.name) != name) continue;
         const float x0 = std::round(origin.x + s.x * area.x), y0 = std::round(origin.y + s.y * area.y);
@@ -73,7 +81,10 @@ bool panel_shown(AppState& app, const char* name) {
 bool begin_panel(AppState& app, const char* name, ImGuiWindowFlags flags) {
     place_window(app, name);
     const bool visible = ImGui::Begin(name, &app.open[name], flags | ImGuiWindowFlags_NoCollapse);
-    if (visible) app.log.submitted(name);
+    if (visible) {
+        app.log.submitted(name);
+        probe_window(app, name);
+    }
     return visible;
 }
 

@@ -15,10 +15,18 @@ inline constexpr const char* kCompareWindow = "Compare";
 inline constexpr const char* kResultsWindow = "Results";
 inline constexpr const char* kExportWindow = "Export";
 inline constexpr const char* kHelpWindow = "Help";
+inline constexpr const char* kBrowserWindow = "Open";
+inline constexpr const char* kCompareTileWindow = "Compare tile";
 
 const char* to_string(Workspace w);
-// Opens the workspace's windows and closes the other docked ones (Export and Help float).
+// Opens the workspace's windows and closes the other docked ones (Export and Help float). Called by
+// set_workspace() at once, so a switch made mid-frame (a shortcut, a button) is complete next frame.
 void apply_workspace_visibility(AppState& app);
+[[nodiscard]] inline bool layout_pending(const AppState& app) {
+    return app.layout_applied != app.layout_serial;
+}
+// The windows a workspace shows, in the order of its slots.
+std::vector<std::string> workspace_windows(Workspace w);
 // Sets the next window's rectangle: always while a workspace change is pending, else on first use.
 void place_window(const AppState& app, const char* name);
 

@@ -17,9 +17,10 @@ namespace {
 constexpr int kSettleFrames = 3; // a new window sizes itself in its first frame and shows in the next
 
 const std::vector<std::string> kOps = {
-    "open_scene",   "select",     "workspace",    "query",        "agent",       "run",        "compare",
-    "pick_compare", "image_mode", "hover_marker", "open_results", "select_case", "tag",        "reset_view",
-    "theme",        "help",       "export",       "screenshot",   "wait",        "measure_fps"};
+    "open_scene", "select",       "workspace",   "query",        "agent",        "run",
+    "compare",    "pick_compare", "image_mode",  "hover_marker", "open_results", "select_case",
+    "tag",        "reset_view",   "theme",       "help",         "export",       "screenshot",
+    "wait",       "measure_fps",  "enlarge_tile"};
 
 std::optional<RecordedAnswer> fallback_from(const nlohmann::json& args) {
     if (!args.contains("replay_if_unavailable")) return std::nullopt;
@@ -131,7 +132,18 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         if (i >= app.compare.size()) return fail(app, "no compare tile " + std::to_string(i));
         app.trace = app.compare[i];
         app.trace_truth = app.compare_truth;
+        app.trace_settings = app.compare_settings;
         ++app.trace_serial;
+    } else if (op == "enlarge_tile") {
+        const int i = a.value("index", -1);
+        if (i >= int(app.compare.size())) return fail(app, "no compare tile " + std::to_string(i));
+        if (i >= 0) {
+            app.trace = app.compare[size_t(i)];
+            app.trace_truth = app.compare_truth;
+            app.trace_settings = app.compare_settings;
+            ++app.trace_serial;
+        }
+        enlarge_compare_tile(i);
     } else if (op == "image_mode") {
         const std::string m = a.value("mode", "prompted");
         app.image_mode = m == "raw" ? ImageMode::Raw : m == "depth" ? ImageMode::Depth : ImageMode::Prompted;
@@ -173,7 +185,10 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         reset_view3d(app);
         wait_frames_ = 2;
     } else if (op == "tag") {
-        tag_case(app, parse_error_tag(a.value("tag", "")));
+        const auto tag = parse_error_tag(a.value("tag", ""));
+        if (!tag) return fail(app, "unknown tag '" + a.value("tag", "") + "'");
+        toggle_tag(app, *tag);
+        if (a.contains("note")) set_note(app, a["note"].get<std::string>());
     } else if (op == "theme") {
         app.light_theme = a.value("name", "dark") == "light";
         apply_theme(app.light_theme);

@@ -12,6 +12,10 @@ namespace sg::ui {
 HighlightSet collect_highlights(const Scene& scene, const GroundingTrace* t, std::optional<int> truth,
                                 int selected_id, const HighlightOptions& o) {
     HighlightSet set;
+    // First, so the roles drawn after them keep their own labels on top.
+    if (o.all_labels)
+        for (const Object& obj : scene.objects)
+            set.boxes.push_back({obj.box, IM_COL32(200, 200, 200, 255), 0.0f, object_label(scene, obj.id)});
     auto add = [&](int id, ImU32 color, float thickness, bool labelled) {
         if (const Object* obj = scene.find(id))
             set.boxes.push_back(
@@ -55,10 +59,16 @@ void draw_highlights(ImDrawList* dl, ImVec2 o, const Camera& viewer, const Highl
         if (e.z > viewer.near_plane) dl->AddCircleFilled(ImVec2(o.x + e.x, o.y + e.y), 4.0f, frustum_color);
     }
     for (const auto& b : set.boxes)
-        for (const auto& s : box_outline(viewer, b.box))
-            line(s, b.color, b.thickness);
+        if (b.thickness > 0.0f)
+            for (const auto& s : box_outline(viewer, b.box))
+                line(s, b.color, b.thickness);
     for (const auto& b : set.boxes) {
         if (b.label.empty()) continue;
+        // A role's label replaces the plain one of the same object.
+        if (b.thickness <= 0.0f &&
+            std::any_of(set.boxes.begin(), set.boxes.end(),
+                        [&](const HighlightBox& o) { return o.thickness > 0.0f && o.label == b.label; }))
+            continue;
         const auto p = label_anchor(viewer, b.box);
         if (!p) continue;
         const ImVec2 size = ImGui::CalcTextSize(b.label.c_str());
@@ -98,8 +108,9 @@ void rasterize_highlights(ImageRgb& img, const Camera& viewer, const HighlightSe
         for (const auto& s : frustum_outline(viewer, *set.frustum, depth))
             put_line(img, s.a, s.b, frustum_color, 1.5f * scale);
     for (const auto& b : set.boxes)
-        for (const auto& s : box_outline(viewer, b.box))
-            put_line(img, s.a, s.b, b.color, b.thickness * scale);
+        if (b.thickness > 0.0f)
+            for (const auto& s : box_outline(viewer, b.box))
+                put_line(img, s.a, s.b, b.color, b.thickness * scale);
 }
 
 } // namespace sg::ui

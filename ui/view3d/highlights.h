@@ -14,8 +14,8 @@ namespace sg::ui {
 struct HighlightBox {
     Box box;
     ImU32 color = 0;
-    float thickness = 1.0f;
-    std::string label; // drawn at the top of the box when not empty
+    float thickness = 1.0f; // 0: a label only (the render already shows the box)
+    std::string label;      // drawn at the top of the box when not empty
 };
 
 struct HighlightSet {
@@ -25,6 +25,7 @@ struct HighlightSet {
 
 struct HighlightOptions {
     bool candidates = true, anchors = true, answer = true, frustum = true;
+    bool all_labels = false; // every object's "id label" (OLT scenes: boxes are all there is to read)
     bool light_background = false;
 };
 

@@ -15,6 +15,22 @@ float fit_distance(const Box& box, float fov_y_deg) {
 }
 } // namespace
 
+void OrbitCamera::fly(glm::vec3 target, float distance, float yaw, float pitch) {
+    from_target_ = target_;
+    from_distance_ = distance_;
+    from_yaw_ = yaw_deg_;
+    from_pitch_ = pitch_deg_;
+    to_target_ = target;
+    to_distance_ = distance;
+    while (yaw - yaw_deg_ > 180.0f) // turn the short way round
+        yaw -= 360.0f;
+    while (yaw - yaw_deg_ < -180.0f)
+        yaw += 360.0f;
+    to_yaw_ = yaw;
+    to_pitch_ = pitch;
+    flight_t_ = 0.0f;
+}
+
 void OrbitCamera::frame(const Box& box, bool animate) {
     const float d = fit_distance(box, fov_y_deg);
     if (!animate) {
@@ -23,25 +39,40 @@ void OrbitCamera::frame(const Box& box, bool animate) {
         flight_t_ = 1.0f;
         return;
     }
-    from_target_ = target_;
-    from_distance_ = distance_;
-    from_yaw_ = to_yaw_ = yaw_deg_;
-    to_target_ = box.center;
-    to_distance_ = d;
-    flight_t_ = 0.0f;
+    fly(box.center, d, yaw_deg_, pitch_deg_);
+}
+
+namespace {
+// The distance at which a sphere around the box fits the narrower field of view, with a margin.
+float sphere_distance(const Box& box, float fov_y_deg, float aspect) {
+    const float radius = std::max(0.5f * glm::length(box.size), 0.3f);
+    const float half_y = glm::radians(fov_y_deg) * 0.5f;
+    const float half_x = std::atan(std::tan(half_y) * std::max(aspect, 0.05f));
+    return 1.08f * radius / std::sin(std::min(half_x, half_y));
+}
+} // namespace
+
+void OrbitCamera::home(const Box& room, float aspect, bool animate) {
+    const float d = sphere_distance(room, fov_y_deg, aspect);
+    if (!animate) {
+        target_ = to_target_ = room.center;
+        distance_ = to_distance_ = d;
+        yaw_deg_ = to_yaw_ = kHomeYawDeg;
+        pitch_deg_ = to_pitch_ = kHomePitchDeg;
+        flight_t_ = 1.0f;
+        return;
+    }
+    fly(room.center, d, kHomeYawDeg, kHomePitchDeg);
+}
+
+void OrbitCamera::show_all(const Box& box, float aspect) {
+    fly(box.center, sphere_distance(box, fov_y_deg, aspect), yaw_deg_, pitch_deg_);
 }
 
 void OrbitCamera::fly_to_object(const Box& object, const Box& room) {
-    frame(object, true);
     const glm::vec2 away = glm::vec2(room.center) - glm::vec2(object.center);
-    if (glm::length(away) > 0.2f) {
-        float yaw = glm::degrees(std::atan2(away.y, away.x));
-        while (yaw - yaw_deg_ > 180.0f) // turn the short way round
-            yaw -= 360.0f;
-        while (yaw - yaw_deg_ < -180.0f)
-            yaw += 360.0f;
-        to_yaw_ = yaw;
-    }
+    fly(object.center, fit_distance(object, fov_y_deg),
+        glm::length(away) > 0.2f ? glm::degrees(std::atan2(away.y, away.x)) : yaw_deg_, pitch_deg_);
     // Longest distance along the viewing direction that keeps the eye 5 cm inside the room.
     const float yaw = glm::radians(to_yaw_), pitch = glm::radians(pitch_deg_);
     const glm::vec3 dir{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
@@ -80,6 +111,7 @@ bool OrbitCamera::update(float dt) {
     target_ = glm::mix(from_target_, to_target_, s);
     distance_ = glm::mix(from_distance_, to_distance_, s);
     yaw_deg_ = glm::mix(from_yaw_, to_yaw_, s);
+    pitch_deg_ = glm::mix(from_pitch_, to_pitch_, s);
     return true;
 }
 

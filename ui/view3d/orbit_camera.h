@@ -9,6 +9,12 @@ namespace sg::ui {
 class OrbitCamera {
   public:
     void frame(const Box& box, bool animate = false); // fit the box in view
+    // The home view: a fixed three-quarter angle from above with the whole room in view (the room's
+    // bounding sphere fits the narrower field of view of a view `aspect` = width / height wide, so
+    // nothing of it is cropped).
+    void home(const Box& room, float aspect, bool animate = true);
+    // Flies to show the whole box (the answer and the truth together) from the current angle.
+    void show_all(const Box& box, float aspect);
     // Flies to an object inside a room: looks at it from the room's middle and stops short of the walls,
     // so the view shows the object and what is around it rather than the outside of a wall.
     void fly_to_object(const Box& object, const Box& room);
@@ -23,6 +29,7 @@ class OrbitCamera {
     [[nodiscard]] float distance() const { return distance_; }
 
     float fov_y_deg = 50.0f;
+    static constexpr float kHomeYawDeg = -60.0f, kHomePitchDeg = 50.0f;
 
   private:
     glm::vec3 target_{0.0f};
@@ -30,7 +37,8 @@ class OrbitCamera {
     // flight from (from_target_, from_distance_) to (to_target_, to_distance_)
     glm::vec3 from_target_{0.0f}, to_target_{0.0f};
     float from_distance_ = 6.0f, to_distance_ = 6.0f, flight_t_ = 1.0f;
-    float from_yaw_ = -60.0f, to_yaw_ = -60.0f;
+    float from_yaw_ = -60.0f, to_yaw_ = -60.0f, from_pitch_ = 40.0f, to_pitch_ = 40.0f;
+    void fly(glm::vec3 target, float distance, float yaw, float pitch);
 };
 
 } // namespace sg::ui

@@ -1,0 +1,106 @@
+#include "shell/state_file.h"
+
+#include "shell/layout.h"
+#include "util/error.h"
+
+#include <fstream>
+#include <unistd.h>
+
+namespace sg::ui {
+
+namespace {
+nlohmann::json optional_int(const std::optional<int>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+nlohmann::json results_state(const AppState& app) {
+    const ResultsSession& rs = app.results;
+    nlohmann::json j = {{"path", rs.path.string()},
+                        {"rows", rs.rows.size()},
+                        {"current", rs.current},
+                        {"error", rs.error},
+                        {"scene_folder", rs.scene_root}};
+    if (rs.current >= 0 && rs.current < int(rs.rows.size())) {
+        const ResultRow& r = rs.rows[size_t(rs.current)];
+        j["case_id"] = r.id;
+        j["case_scene"] = r.scene_id;
+        nlohmann::json tags = nlohmann::json::array();
+        for (ErrorTag t : rs.tags.tags(r.id))
+            tags.push_back(to_string(t));
+        j["tags"] = tags;
+        j["note"] = rs.tags.note(r.id);
+    }
+    j["tagged_cases"] = rs.tags.all().size();
+    j["tags_csv"] = rs.exported_csv.string();
+    return j;
+}
+} // namespace
+
+nlohmann::json describe_state(const AppState& app) {
+    nlohmann::json j;
+    j["pid"] = ::getpid();
+    j["workspace"] = to_string(app.workspace);
+    j["windows"] = app.log.current();
+    nlohmann::json open = nlohmann::json::array();
+    for (const auto& [name, on] : app.open)
+        if (on) open.push_back(name);
+    j["open"] = open;
+    j["scene"] = {{"name", app.scene.scene ? app.scene.scene->name : ""},
+                  {"path", app.scene.path},
+                  {"objects", app.scene.scene ? app.scene.scene->objects.size() : 0},
+                  {"loading", app.scene_loading.valid()},
+                  {"error", app.scene_error}};
+    j["query"] = {{"text", app.form.text},
+                  {"truth_id", optional_int(app.form.truth_id)},
+                  {"agent", app.form.agent.name},
+                  {"view", to_string(app.form.options.view)}};
+    j["job"] = app.job ? nlohmann::json{{"kind", app.job->request().kind},
+                                        {"done", app.job->traces().size()},
+                                        {"total", app.job->total()}}
+                       : nlohmann::json();
+    j["cancelled_jobs"] = app.cancelled_jobs;
+    j["retired_jobs"] = app.retired.size();
+    j["job_error"] = app.job_error;
+    if (const GroundingTrace* t = app.trace.get())
+        j["trace"] = {{"predicted_id", optional_int(t->predicted_id)},
+                      {"view", to_string(t->view)},
+                      {"agent", t->agent},
+                      {"exchanges", t->exchanges.size()},
+                      {"error", t->error}};
+    else
+        j["trace"] = nullptr;
+    j["compare"] = app.compare.size();
+    j["stale"] = app.stale;
+    j["auto_rerun"] = app.auto_rerun;
+    j["results"] = results_state(app);
+    j["status"] = app.status;
+    j["help"] = app.show_help;
+    j["typing"] = ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput; // a text field has the keys
+    nlohmann::json items = nlohmann::json::object();
+    for (const auto& [name, r] : app.probes)
+        items[name] = {r[0], r[1], r[2], r[3]};
+    j["items"] = items;
+    return j;
+}
+
+bool StateFile::update(const AppState& app) {
+    if (path_.empty()) return false;
+    nlohmann::json j = describe_state(app);
+    std::string text = j.dump();
+    if (text == last_) return false;
+    last_ = std::move(text);
+    j["serial"] = ++serial_; // lets a reader wait for "a change after the one I saw"
+    // Written beside and renamed over: a reader polling the file never sees half of it.
+    const std::string tmp = path_.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::trunc);
+        if (!out) throw Error(path_.string(), "cannot write the state file");
+        out << j.dump(1) << '\n';
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path_, ec);
+    if (ec) throw Error(path_.string(), "cannot replace the state file: " + ec.message());
+    return true;
+}
+
+} // namespace sg::ui
