@@ -86,6 +86,15 @@ if(SG_BUILD_TESTS)
   add_dependencies(seeground_tests seeground)
   catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # The inspector driven with real X input events against a slow loopback VLM (tests/gui_input);
+  # exit 77 (skipped) where Xvfb, xdotool, jq or ImageMagick is missing.
+  add_executable(sg_slow_vlm_server tests/gui_input/slow_vlm_server.cpp)
+  target_link_libraries(sg_slow_vlm_server PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+                        Threads::Threads)
+  add_test(NAME gui_real_input
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/gui_input/real_input_test.sh $<TARGET_FILE:seeground>
+                   $<TARGET_FILE:sg_slow_vlm_server> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gui_real_input)
+  set_tests_properties(gui_real_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 if(SG_BUILD_BENCH)

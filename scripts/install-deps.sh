@@ -11,6 +11,7 @@ packages=(
   catch2 libbenchmark-dev
   fonts-dejavu-core
   xvfb xauth
+  xdotool jq imagemagick
 )
 # Extra groups on request: `install-deps.sh --fuzz` (clang + libFuzzer), `--scenes` (furniture models).
 for arg in "$@"; do
