@@ -175,4 +175,16 @@ TEST_CASE("the cutaway leaves out the walls on the camera's side, not the object
         CHECK(p != glm::vec3(-1.98f, 0.0f, 1.2f));
     CHECK(cut.objects.size() == 1);
     CHECK(cut_walls(s, room, 1 | 4).points.size() == 4);
+    // Faces: the -x wall as one large triangle whose centre falls inside the wardrobe standing against
+    // it, the wardrobe's own back face, and a floor triangle along that wall.
+    Mesh m;
+    m.positions = {{-2, -2, 0},          {-2, 2, 0},           {-2, 2, 2.5f},        // wall
+                   {-1.99f, 0.6f, 0.1f}, {-1.99f, 1.4f, 0.1f}, {-1.99f, 1.4f, 1.9f}, // wardrobe back
+                   {-2, -2, 0},          {-1.9f, 2, 0},        {-1.9f, -2, 0}};      // floor
+    m.colors.assign(m.positions.size(), Rgb8(200, 200, 200));
+    m.faces = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+    s.mesh = m;
+    const Scene cut_mesh = cut_walls(s, room, 1);
+    REQUIRE(cut_mesh.mesh);
+    CHECK(cut_mesh.mesh->faces == std::vector<glm::uvec3>{{3, 4, 5}, {6, 7, 8}});
 }

@@ -21,6 +21,8 @@ struct ResultsPanelState {
     bool scroll_to_current = false;
     int seen_current = -1;
     std::string note, note_case; // the note being edited and the case it belongs to
+    std::string note_loaded;     // the stored note the field last showed
+    bool note_editing = false;
 };
 
 ResultsPanelState& state() {
@@ -200,16 +202,20 @@ void current_case(AppState& app, ResultsPanelState& st) {
     }
     ImGui::SameLine();
     if (ImGui::Button("clear (0)")) clear_tags(app);
-    // The note follows the case: the field is reloaded whenever another case becomes current.
-    if (st.note_case != r.id) {
+    // The note follows the case: the field is reloaded when another case becomes current, or when the
+    // stored note changed elsewhere (a script) while the field is not being edited.
+    const std::string stored = rs.tags.note(r.id);
+    if (st.note_case != r.id || (stored != st.note_loaded && !st.note_editing)) {
         st.note_case = r.id;
-        st.note = rs.tags.note(r.id);
+        st.note = st.note_loaded = stored;
     }
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Export tags CSV").x - 3 * ImGui::GetStyle().ItemSpacing.x);
     if (ImGui::InputTextWithHint("##note", "note on this case (Enter saves)", &st.note,
                                  ImGuiInputTextFlags_EnterReturnsTrue))
         set_note(app, st.note);
     if (ImGui::IsItemDeactivatedAfterEdit()) set_note(app, st.note);
+    st.note_editing = ImGui::IsItemActive();
+    if (!st.note_editing) st.note_loaded = rs.tags.note(r.id);
     probe_item(app, "results.note");
     ImGui::SameLine();
     if (ImGui::Button("Export tags CSV")) export_tags_csv(app);

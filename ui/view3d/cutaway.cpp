@@ -7,14 +7,14 @@ struct Cutter {
     const Box& room;
     uint8_t sides;
     float band;
-    std::vector<Box> keep; // objects' boxes, a little grown: their own points stay
+    std::vector<Box> keep; // objects' boxes, a little grown: their own geometry stays
 
-    [[nodiscard]] bool in_band(glm::vec3 p) const {
+    [[nodiscard]] bool near_side(glm::vec3 p) const {
         const glm::vec3 lo = room.min(), hi = room.max();
-        if (p.z < lo.z + 0.03f) return false; // the floor
         return ((sides & 1) && p.x < lo.x + band) || ((sides & 2) && p.x > hi.x - band) ||
                ((sides & 4) && p.y < lo.y + band) || ((sides & 8) && p.y > hi.y - band);
     }
+    [[nodiscard]] bool above_floor(glm::vec3 p) const { return p.z > room.min().z + 0.03f; }
     [[nodiscard]] bool in_object(glm::vec3 p) const {
         for (const Box& b : keep) {
             const glm::vec3 d = glm::abs(p - b.center) - b.size * 0.5f;
@@ -22,7 +22,15 @@ struct Cutter {
         }
         return false;
     }
-    [[nodiscard]] bool cut(glm::vec3 p) const { return in_band(p) && !in_object(p); }
+    [[nodiscard]] bool cut_point(glm::vec3 p) const {
+        return above_floor(p) && near_side(p) && !in_object(p);
+    }
+    // A face goes when it lies in the band and is not an object's own: a wall is a few large triangles
+    // whose centre may well fall inside a bed standing against it, so every corner is tested.
+    [[nodiscard]] bool cut_face(glm::vec3 a, glm::vec3 b, glm::vec3 c) const {
+        return above_floor((a + b + c) / 3.0f) && near_side(a) && near_side(b) && near_side(c) &&
+               !(in_object(a) && in_object(b) && in_object(c));
+    }
 };
 } // namespace
 
@@ -53,7 +61,7 @@ Scene cut_walls(const Scene& scene, const Box& room, uint8_t sides, float band_m
     out.points.positions.reserve(pts.size());
     out.points.colors.reserve(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) {
-        if (c.cut(pts.positions[i])) continue;
+        if (c.cut_point(pts.positions[i])) continue;
         out.points.positions.push_back(pts.positions[i]);
         out.points.colors.push_back(pts.colors[i]);
     }
@@ -62,10 +70,8 @@ Scene cut_walls(const Scene& scene, const Box& room, uint8_t sides, float band_m
         m.positions = scene.mesh->positions;
         m.colors = scene.mesh->colors;
         m.faces.reserve(scene.mesh->faces.size());
-        for (const glm::uvec3& f : scene.mesh->faces) {
-            const glm::vec3 centroid = (m.positions[f.x] + m.positions[f.y] + m.positions[f.z]) / 3.0f;
-            if (!c.cut(centroid)) m.faces.push_back(f);
-        }
+        for (const glm::uvec3& f : scene.mesh->faces)
+            if (!c.cut_face(m.positions[f.x], m.positions[f.y], m.positions[f.z])) m.faces.push_back(f);
         out.mesh = std::move(m);
     }
     // Objects index the original points; the cut copy is only drawn, never picked through them.
