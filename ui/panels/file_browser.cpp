@@ -16,13 +16,24 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 namespace sg::ui {
 
 namespace fs = std::filesystem;
 
 namespace {
+// The desktop dialog's answer, filled by a detached thread: a std::async future would make the
+// process wait at exit for a dialog the user left open.
+struct DialogAnswer {
+    std::mutex mutex;
+    bool done = false;
+    std::string path; // empty when cancelled
+};
+
 struct BrowserState {
     BrowseFor what = BrowseFor::Scene;
     fs::path dir;
@@ -31,7 +42,7 @@ struct BrowserState {
     int selected = -1;
     std::string error;
     bool listed = false;
-    std::future<std::string> desktop; // the desktop dialog's answer ("" when cancelled)
+    std::shared_ptr<DialogAnswer> desktop; // while a desktop dialog is open
 };
 
 BrowserState& state() {
@@ -143,13 +154,20 @@ void places(AppState& app, BrowserState& st) {
     const std::string program = desktop_dialog();
     if (!program.empty()) {
         ImGui::SameLine();
-        ImGui::BeginDisabled(st.desktop.valid());
+        ImGui::BeginDisabled(st.desktop != nullptr);
         const bool file = ImGui::Button(("File (" + program + ")...").c_str());
         ImGui::SameLine();
         const bool folder = ImGui::Button("Folder...");
         ImGui::EndDisabled();
-        if (file || folder)
-            st.desktop = std::async(std::launch::async, run_desktop_dialog, program, folder, st.dir.string());
+        if (file || folder) {
+            st.desktop = std::make_shared<DialogAnswer>();
+            std::thread([answer = st.desktop, program, folder, start = st.dir.string()] {
+                std::string path = run_desktop_dialog(program, folder, start);
+                const std::lock_guard lock(answer->mutex);
+                answer->path = std::move(path);
+                answer->done = true;
+            }).detach();
+        }
     }
 }
 
@@ -217,8 +235,14 @@ void open_file_browser(AppState& app, BrowseFor what) {
 
 void file_browser(AppState& app) {
     BrowserState& st = state();
-    if (st.desktop.valid() && st.desktop.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-        const std::string chosen = st.desktop.get();
+    std::optional<std::string> answered;
+    if (st.desktop) {
+        const std::lock_guard lock(st.desktop->mutex);
+        if (st.desktop->done) answered = st.desktop->path;
+    }
+    if (answered) {
+        st.desktop.reset();
+        const std::string chosen = *answered;
         if (!chosen.empty()) {
             app.show_browser = true; // a dialog answered after the browser closed still opens its choice
             open_path(app, st, chosen);
