@@ -69,7 +69,7 @@ std::string sanitizer_env() {
 
 TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screenshots", "[gui][smoke]") {
     if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
-        SUCCEED("skipped: xvfb-run is not installed (apt-get install xvfb xauth)");
+        WARN("SKIPPED: xvfb-run is not installed (apt-get install xvfb xauth)");
         return;
     }
     const fs::path out = fs::path(SG_BINARY_DIR) / "gui_smoke";
@@ -102,6 +102,7 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
          {"Results", "Grounding view", "3D view", "Query", "Transcript"},
          {0.0f, 0.1f, 0.4f, 0.5f}},
         {"05-help-light.png", {"Help", "Scene", "3D view"}, {0.3f, 0.25f, 0.7f, 0.75f}},
+        {"08-compare-tile.png", {"Compare", "Compare tile"}, {0.25f, 0.1f, 0.75f, 0.85f}},
     };
     for (const auto& [file, windows, region] : expected) {
         INFO(file);
