@@ -73,8 +73,9 @@ TEST_CASE("the shown result is stale once a result-changing setting differs, and
     form.options.view = ViewStrategy::BirdsEye;
     CHECK(changed_settings(shown, run_settings(form, false)) == std::vector<std::string>{"view"});
     // A comparison ran every strategy: choosing another one does not make it stale.
-    CHECK(
-        changed_settings(run_settings(QueryForm{.text = form.text}, true), run_settings(form, true)).empty());
+    QueryForm before = form;
+    before.options.view = ViewStrategy::QueryAligned;
+    CHECK(changed_settings(run_settings(before, true), run_settings(form, true)).empty());
     form.agent.name = "vlm";
     form.text = "another query";
     CHECK(changed_settings(shown, run_settings(form, false)) ==
