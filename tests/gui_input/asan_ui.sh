@@ -35,8 +35,11 @@ export common root
 objs=()
 while IFS= read -r src; do
   rel_path=${src#"$root"/}
+  objs+=("$out/obj/${rel_path%.cpp}.o")
+done < <(find "$root/ui" -name '*.cpp' | sort)
+while IFS= read -r src; do
+  rel_path=${src#"$root"/}
   obj=$out/obj/${rel_path%.cpp}.o
-  objs+=("$obj")
   if [[ $src == */third_party/imgui_impl_opengl3.cpp ]]; then
     printf '%s\0%s\0%s\0' "$src" "$obj" "-DIMGUI_IMPL_OPENGL_LOADER_CUSTOM -include $root/ui/third_party/sg_imgui_gl_loader.h -w"
   else

@@ -56,7 +56,7 @@ alive() {
 }
 # wait_for JQ_CONDITION SECONDS: polls the state file until the condition holds.
 wait_for() {
-  local cond=$1 limit=${2:-10} t=0
+  local cond=$1 limit=${2:-20} t=0
   while :; do
     alive
     if [ -s "$state" ] && jq -e "$cond" "$state" > /dev/null 2>&1; then return 0; fi
@@ -82,12 +82,6 @@ click() {
   xy=$(center "$1")
   # shellcheck disable=SC2086
   xdotool mousemove --window "$wid" $xy sleep 0.05 click 1
-}
-double_click() {
-  local xy
-  xy=$(center "$1")
-  # shellcheck disable=SC2086
-  xdotool mousemove --window "$wid" $xy sleep 0.05 click --repeat 2 --delay 90 1
 }
 click_inside() { # a point well inside a window, away from its widgets (its lower middle)
   wait_for ".items[\"window.$1\"] != null" 5
@@ -161,7 +155,8 @@ wait_for '.windows | index("Open") != null'
 click browser.path # a click selects the whole path: what is typed replaces it
 type_text "$src/data/scenes"
 key Return
-double_click browser.entry.synth_kitchen_01
+click browser.entry.synth_kitchen_01 # a click picks it (a double-click opens it too, unless the two
+click browser.open                   # presses land in one slow frame, as under ASan)
 wait_for '.scene.name == "synth_kitchen_01" and .scene.loading == false and (.windows | index("Open")) == null' 20
 screenshot 02-opened-kitchen
 
