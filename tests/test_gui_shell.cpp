@@ -29,7 +29,7 @@ TEST_CASE("a key pressed and released between two frames is down for exactly one
         taps.on_key(key, action);
         io.KeysDown[key] = action == GLFW_PRESS; // as ImGui's backend records it after us
     }
-    taps.before_frame(io);
+    taps.before_frame(io, 1.0);
     CHECK(io.KeysDown[GLFW_KEY_ESCAPE]);
     CHECK(io.KeysDown[GLFW_KEY_2]);
     CHECK(io.KeyCtrl);
@@ -39,7 +39,7 @@ TEST_CASE("a key pressed and released between two frames is down for exactly one
     // A chord split across two frames: Ctrl went down in the first, 2 and both releases in the second.
     taps.on_key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
     io.KeysDown[GLFW_KEY_LEFT_CONTROL] = io.KeyCtrl = true;
-    taps.before_frame(io);
+    taps.before_frame(io, 1.0);
     taps.after_frame(io);
     CHECK(io.KeyCtrl);
     for (auto [key, action] : {std::pair{GLFW_KEY_2, GLFW_PRESS},
@@ -49,7 +49,7 @@ TEST_CASE("a key pressed and released between two frames is down for exactly one
         io.KeysDown[key] = action == GLFW_PRESS;
     }
     io.KeyCtrl = false;
-    taps.before_frame(io);
+    taps.before_frame(io, 1.0);
     CHECK(io.KeysDown[GLFW_KEY_2]);
     CHECK(io.KeyCtrl);
     taps.after_frame(io);
@@ -57,9 +57,28 @@ TEST_CASE("a key pressed and released between two frames is down for exactly one
     // A key held across frames is left to the backend: down until its release arrives.
     taps.on_key(GLFW_KEY_J, GLFW_PRESS);
     io.KeysDown[GLFW_KEY_J] = true;
-    taps.before_frame(io);
+    taps.before_frame(io, 1.0);
     taps.after_frame(io);
     CHECK(io.KeysDown[GLFW_KEY_J]);
+}
+
+TEST_CASE("two presses between two frames make a double-click, one press does not") {
+    ImGuiIO io;
+    io.MousePos = ImVec2(40, 50);
+    io.MouseClickedTime[0] = -10.0;
+    KeyTaps taps;
+    taps.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS);
+    taps.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE);
+    taps.before_frame(io, 5.0);
+    CHECK(io.MouseClickedTime[0] == -10.0); // a single click: ImGui's own bookkeeping is left alone
+    for (int i = 0; i < 2; ++i) {
+        taps.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS);
+        taps.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE);
+    }
+    taps.before_frame(io, 6.0);
+    CHECK(io.MouseClickedTime[0] == Approx(5.99)); // the first press, just before this frame
+    CHECK(io.MouseClickedPos[0].x == 40.0f);
+    CHECK(io.MouseClickedPos[0].y == 50.0f);
 }
 
 TEST_CASE("the shown result is stale once a result-changing setting differs, and says which") {

@@ -82,7 +82,10 @@ void count_input(GLFWwindow* w) {
 // Installed before ImGui's backend, which chains to them; the cursor position is not one of its callbacks.
 void install_input_callbacks(GLFWwindow* window) {
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { count_input(w); });
-    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { count_input(w); });
+    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
+        static_cast<AppState*>(glfwGetWindowUserPointer(w))->key_taps.on_mouse_button(button, action);
+        count_input(w);
+    });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { count_input(w); });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         static_cast<AppState*>(glfwGetWindowUserPointer(w))->key_taps.on_key(key, action);
@@ -206,7 +209,7 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
         if (script) script->tick(app);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        app.key_taps.before_frame(io);
+        app.key_taps.before_frame(io, ImGui::GetTime() + double(io.DeltaTime));
         if (script) { // the X server's idle pointer must not hover anything into a screenshot
             io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
             for (bool& down : io.MouseDown)

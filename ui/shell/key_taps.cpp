@@ -27,7 +27,18 @@ void KeyTaps::on_key(int key, int action) {
     }
 }
 
-void KeyTaps::before_frame(ImGuiIO& io) {
+void KeyTaps::on_mouse_button(int button, int action) {
+    if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) ++left_presses_;
+}
+
+void KeyTaps::before_frame(ImGuiIO& io, double next_time) {
+    // ImGui makes a click a double-click when the previous one was recent and close by: let the first
+    // of the two presses it never saw be that previous click, just before this frame, right here.
+    if (left_presses_ >= 2) {
+        io.MouseClickedTime[0] = next_time - 0.01;
+        io.MouseClickedPos[0] = io.MousePos;
+    }
+    left_presses_ = 0;
     // Keys released since the last frame stay down for this one when a key went down meanwhile: the
     // tap itself, and the modifier of a chord (Ctrl+2) let go together with its key.
     if (pressed_) held_ = released_;
