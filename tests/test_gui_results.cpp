@@ -204,3 +204,24 @@ TEST_CASE("rows without split flags take them from the queries they were run fro
     CHECK(rows[0].splits() == std::vector<std::string>{"synth", "easy", "view-indep"});
     CHECK(rows[0].target_label == "lamp");
 }
+
+TEST_CASE("results: the prompt ceiling of each case is read, shown as a share and filterable",
+          "[gui][results][ceiling]") {
+    using namespace sg::ui;
+    auto row = [](int line, std::optional<bool> marked) {
+        nlohmann::json j = {{"id", "q" + std::to_string(line)}, {"scene_id", "s"},      {"utterance", "u"},
+                            {"target_id", 1},                   {"predicted_id", 1}, {"correct", true}};
+        if (marked) j["ceiling"] = {{"target_marked", *marked}, {"markers", 12}};
+        return parse_result_row(j, line);
+    };
+    const std::vector<ResultRow> rows{row(1, true), row(2, false), row(3, std::nullopt), row(4, true)};
+    CHECK(rows[1].target_marked == false);
+    CHECK(rows[0].markers == 12);
+    CHECK_FALSE(rows[2].target_marked);
+    const CeilingShare c = ceiling_share(rows);
+    CHECK(c.rendered == 3);
+    CHECK(c.target_marked == 2);
+    ResultFilter f;
+    f.target_not_marked = true;
+    CHECK(filter_rows(rows, TagStore{}, f) == std::vector<size_t>{1});
+}

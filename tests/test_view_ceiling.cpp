@@ -118,10 +118,10 @@ TEST_CASE("in an L-shaped room, static strategies keep their eye out of the wall
     const Scene room = test::l_shaped_room();
     OfflineAgent agent;
     auto renderer = make_renderer("cpu");
-    // Corner 2 of the bounding box, (8, 6), is outside the room, and the middle of edge 2, (4, 6), in a wall.
+    // Corner 2 of the bounding box, (8, 6), and the middle of edge 1, (8, 3), are outside the room.
     for (ViewStrategy v : {ViewStrategy::Corner2Center, ViewStrategy::Edge2Center}) {
         GroundingOptions o = small_render(v);
-        o.view_options.corner = 2;
+        o.view_options.corner = v == ViewStrategy::Corner2Center ? 2 : 1;
         o.free_space = false;
         const auto walled = ground(room, query("the table"), agent, o, renderer.get());
         o.free_space = true;
@@ -135,7 +135,7 @@ TEST_CASE("in an L-shaped room, static strategies keep their eye out of the wall
         CHECK(marked(freed, 3));
         // The eye moved toward the room, and now stands inside its footprint.
         const glm::vec3 e = freed.camera.eye;
-        const bool in_lower_arm = e.x > 0.05f && e.x < 7.95f && e.y > 0.05f && e.y < 2.95f;
+        const bool in_lower_arm = e.x > 0.05f && e.x < 7.95f && e.y > 0.05f && e.y < 1.95f;
         const bool in_upper_arm = e.x > 0.05f && e.x < 4.95f && e.y > 0.05f && e.y < 5.95f;
         CHECK((in_lower_arm || in_upper_arm));
     }

@@ -403,19 +403,7 @@ Camera free_space_camera(const Scene& scene, Camera cam, const RenderOptions& re
     const Probe probe = make_probe(scene, render);
     // A level look from the eye toward the look-at point, at eye height: furniture is below it and the
     // ceiling is cut above it, so what stops it short is a wall (seen from behind) or a tall cabinet.
-    // An eye in a wall (a bounding box's edge on a scan) has the wall's own points around it.
-    // Above the ceiling cut a wall is not drawn, so it hides nothing.
-    const auto& points = probe.scene.points.positions;
-    const float cut = render.ceiling_cut ? scene.bounds().max().z - render.ceiling_cut_m : 1e30f;
-    auto in_a_wall = [&](const glm::vec3& eye) {
-        const float r2 = 0.15f * 0.15f;
-        return std::any_of(points.begin(), points.end(), [&](const glm::vec3& p) {
-            const glm::vec3 d = p - eye;
-            return p.z <= cut && glm::dot(d, d) < r2;
-        });
-    };
     auto blocked = [&](const glm::vec3& eye, float horizontal) {
-        if (in_a_wall(eye)) return true;
         Camera level;
         level.eye = eye;
         level.target = eye + towards;

@@ -74,6 +74,12 @@ void charts(const ResultsSession& rs) {
         std::snprintf(v, sizeof v, "%.1f%% of %d", a.percent(), a.total);
         bar(a.split.c_str(), float(a.percent() / 100.0), v, colors::predicted);
     }
+    // What the images allowed at best: an agent cannot name a target that has no marker.
+    if (const CeilingShare c = ceiling_share(rs.rows); c.rendered > 0) {
+        char v[48];
+        std::snprintf(v, sizeof v, "%.1f%% of %d", c.percent(), c.rendered);
+        bar("target marked", float(c.percent() / 100.0), v, colors::candidate);
+    }
     ImGui::TableNextColumn();
     int most = std::max(1, tags.untagged_wrong);
     for (int n : tags.by_tag)
@@ -91,6 +97,10 @@ void charts(const ResultsSession& rs) {
 void filters(ResultsSession& rs, ResultsPanelState& st) {
     ImGui::Checkbox("wrong only (W)", &st.filter.wrong_only);
     ImGui::SameLine();
+    if (ceiling_share(rs.rows).rendered > 0) {
+        ImGui::Checkbox("target not marked", &st.filter.target_not_marked);
+        ImGui::SameLine();
+    }
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
     combo("split", st.filter.split, distinct_splits(rs.rows), "all splits");
     ImGui::SameLine();

@@ -60,6 +60,10 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     r.view_dep = flag(j, "view_dep");
     r.unique = flag(j, "unique");
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
+    if (const auto c = j.find("ceiling"); c != j.end() && c->is_object()) {
+        r.target_marked = flag(*c, "target_marked");
+        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer()) r.markers = m->get<int>();
+    }
     return r;
 }
 

@@ -23,6 +23,10 @@ struct ResultRow {
     std::optional<bool> easy, view_dep, unique;
     std::string split;                                     // free-form "split" field, when the file has one
     nlohmann::json parse = nullptr;                        // {"target": ..., "anchors": [...]} when recorded
+    // The prompt's ceiling, when the run rendered: did the target get a legible marker, and how many
+    // markers the image had (results.jsonl's "ceiling").
+    std::optional<bool> target_marked;
+    int markers = 0;
     [[nodiscard]] std::vector<std::string> splits() const; // e.g. {"nr3d", "hard", "view-dep"}
 };
 

@@ -26,6 +26,16 @@ int split_rank(const std::string& s) {
 }
 } // namespace
 
+CeilingShare ceiling_share(const std::vector<ResultRow>& rows) {
+    CeilingShare c;
+    for (const auto& r : rows)
+        if (r.target_marked) {
+            ++c.rendered;
+            c.target_marked += *r.target_marked;
+        }
+    return c;
+}
+
 std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagStore& tags,
                                 const ResultFilter& f) {
     const std::string needle = lower(f.label);
@@ -33,6 +43,7 @@ std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagSto
     for (size_t i = 0; i < rows.size(); ++i) {
         const ResultRow& r = rows[i];
         if (f.wrong_only && r.correct) continue;
+        if (f.target_not_marked && r.target_marked.value_or(true)) continue;
         if (!f.scene.empty() && r.scene_id != f.scene) continue;
         if (!f.split.empty()) {
             const auto s = r.splits();

@@ -12,6 +12,7 @@ namespace sg::ui {
 
 struct ResultFilter {
     bool wrong_only = false;
+    bool target_not_marked = false; // only cases whose image gave the target no legible marker
     std::string split; // "" = all, else one of ResultRow::splits()
     std::string label; // substring of the target label or the utterance, case-insensitive
     std::string scene; // "" = all scenes
@@ -26,6 +27,13 @@ struct SplitAccuracy {
     int total = 0, correct = 0;
     [[nodiscard]] double percent() const { return total ? 100.0 * correct / total : 0.0; }
 };
+// The share of rendered cases whose target got a legible marker: what any agent could at best get right.
+struct CeilingShare {
+    int rendered = 0, target_marked = 0;
+    [[nodiscard]] double percent() const { return rendered ? 100.0 * target_marked / rendered : 0.0; }
+};
+CeilingShare ceiling_share(const std::vector<ResultRow>& rows);
+
 // "all" first, then every split that occurs, in a stable, readable order.
 std::vector<SplitAccuracy> accuracy_by_split(const std::vector<ResultRow>& rows);
 
