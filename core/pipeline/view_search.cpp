@@ -336,7 +336,6 @@ ViewSearchResult search_query_views(const ViewSearchInput& in, int views, Render
         }
 
     const int n_candidates = int(in.candidate_ids.size());
-    std::vector<std::vector<int>> seen_by_pose;
     for (const auto& pose : poses) {
         const std::vector<int> px = probe_visible(probe, targets, pose.camera, renderer);
         ScoredPose s;
@@ -358,6 +357,11 @@ ViewSearchResult search_query_views(const ViewSearchInput& in, int views, Render
                   (has_anchor ? 2.0 * s.anchor_seen : 0.0) + (n_candidates ? size_term / n_candidates : 0.0) -
                   pose.penalty;
         result.tried.push_back(s);
+        // The paper's pose already shows every candidate well, and an anchor: nothing to search for (the
+        // common case, so most queries pay one probe). Several views still look for a second one.
+        const bool shows_all = s.candidates_seen == n_candidates && (!has_anchor || s.anchor_seen) &&
+                               (n_candidates == 0 || size_term / n_candidates >= 0.75);
+        if (pose.name == "paper" && shows_all && views <= 1) break;
     }
 
     // Best pose first, then greedily the poses that show the most of what is still unseen.
@@ -434,8 +438,7 @@ Camera free_space_camera(const Scene& scene, Camera cam, const RenderOptions& re
         if (moved == 0.0f) return original; // free where it stands
         // Just past a wall: a step more, so the wall's edge does not frame the view.
         const glm::vec3 clear = cam.eye + towards * (2.0f * step);
-        if (moved + 2.0f * step < 0.9f * run && !blocked(clear, run - moved - 2.0f * step))
-            cam.eye = clear;
+        if (moved + 2.0f * step < 0.9f * run && !blocked(clear, run - moved - 2.0f * step)) cam.eye = clear;
         return cam;
     }
     return original; // nowhere free within reach: the original pose is as good as any
