@@ -12,6 +12,7 @@ option(SG_BUILD_TESTS "Build the test suite" ON)
 option(SG_BUILD_BENCH "Build the benchmarks" ON)
 option(SG_SANITIZE "Build with ASan + UBSan" OFF)
 option(SG_FUZZ "Build only the libFuzzer targets in fuzz/ (clang; use its own build folder)" OFF)
+option(SG_BUILD_PYTHON "Build the seeground Python module (pybind11) when pybind11 and Python 3 are found" ON)
 
 add_compile_options(-Wall -Wextra)
 if(SG_SANITIZE)
@@ -57,6 +58,8 @@ target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::gl
 # OSMesa is opened at run time (render/osmesa_context.cpp) when its backend is asked for: linked, it
 # pulled in LLVM, whose relocations cost every command ~70 ms at start. Only its header is needed here.
 target_include_directories(seeground_core PRIVATE ${OSMESA_INCLUDE_DIRS})
+# The Python module (python/) links this library into a shared object.
+set_target_properties(seeground_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
 file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
@@ -86,6 +89,46 @@ if(SG_BUILD_TESTS)
   add_dependencies(seeground_tests seeground)
   catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
+# `import seeground` (python/): the same core from Python. Off under the sanitizers, whose runtime a
+# plain python3 does not load.
+set(SG_PYTHON_MODULE OFF)
+if(SG_BUILD_PYTHON AND SG_SANITIZE)
+  message(STATUS "Python module: off under SG_SANITIZE")
+elseif(SG_BUILD_PYTHON)
+  # Debian's interpreter is the one install-deps.sh equips with numpy and pytest; a pyenv or venv python3
+  # earlier on PATH would lack them. -DPython3_EXECUTABLE=... picks another.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 for the seeground module")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(SG_PYTHON_MODULE ON)
+  else()
+    message(STATUS "Python module: off (needs pybind11-dev and python3-dev; see scripts/install-deps.sh)")
+  endif()
+endif()
+if(SG_PYTHON_MODULE)
+  file(GLOB SG_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/*.cpp)
+  # NO_EXTRAS: no link-time optimisation of the whole core on every link (minutes on 2 cores).
+  pybind11_add_module(seeground_python MODULE NO_EXTRAS ${SG_PYTHON_SOURCES})
+  set_target_properties(seeground_python PROPERTIES OUTPUT_NAME seeground
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(seeground_python PRIVATE seeground_core)
+  message(STATUS "Python module: ${CMAKE_BINARY_DIR}/python (PYTHONPATH=${CMAKE_BINARY_DIR}/python)")
+  if(SG_BUILD_TESTS)
+    # run_pytest.py exits 77 (skipped) when pytest or numpy is missing.
+    add_test(NAME python_module
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/python/run_pytest.py
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SG_SOURCE_DIR=${CMAKE_SOURCE_DIR};SG_SEEGROUND_EXE=$<TARGET_FILE:seeground>")
+    add_dependencies(seeground_python seeground)
+  endif()
 endif()
 
 if(SG_BUILD_BENCH)

@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libglfw3-dev libimgui-dev
   libcurl4-openssl-dev libcpp-httplib-dev
   catch2 libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   fonts-dejavu-core
   xvfb xauth
 )

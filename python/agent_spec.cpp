@@ -1,0 +1,66 @@
+#include "agent_spec.h"
+
+#include "agent/offline_agent.h"
+#include "util/error.h"
+
+#include <cstdlib>
+
+namespace sg::py_bind {
+
+namespace py = pybind11;
+
+namespace {
+// Where `seeground --agent vlm` keeps its cache unless told otherwise (app/agent_args.cpp).
+std::filesystem::path default_cache_dir() {
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::filesystem::path(x) / "seeground" / "vlm";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::filesystem::path(h) / ".cache" / "seeground" / "vlm";
+    return ".cache/seeground/vlm";
+}
+} // namespace
+
+AgentMaker agent_maker(py::handle agent, int in_flight) {
+    AgentMaker m;
+    if (py::isinstance<py::str>(agent)) {
+        const auto name = agent.cast<std::string>();
+        if (name != "offline")
+            throw py::value_error(
+                "agent: unknown agent '" + name +
+                "' (expected 'offline', a seeground.VlmConfig, or an object with parse() and choose())");
+        m.name = "offline";
+        m.offline = true;
+        m.make = [] { return std::make_unique<OfflineAgent>(); };
+        return m;
+    }
+    if (py::isinstance<VlmConfig>(agent)) {
+        VlmConfig c = agent.cast<VlmConfig>();
+        if (c.agent.chat.model.empty())
+            throw py::value_error(
+                "VlmConfig: the vlm agent needs a model name (e.g. model='Qwen2-VL-72B-Instruct')");
+        if (c.agent.cache_mode != CacheMode::Off && c.agent.cache_dir.empty())
+            c.agent.cache_dir = default_cache_dir();
+        VlmAgent check(c.agent); // a broken prompt template fails now, before any query
+        auto pool = std::make_shared<RequestPool>(size_t(std::max(1, in_flight)));
+        if (c.endpoint_limit > 0) pool->set_endpoint_limit(c.agent.chat.base_url, size_t(c.endpoint_limit));
+        auto client = std::make_shared<ChatClient>(c.agent.chat);
+        m.name = check.name();
+        m.make = [config = c.agent, pool, client] {
+            return std::make_unique<VlmAgent>(config, pool, client);
+        };
+        m.workers_per_request = 2;
+        return m;
+    }
+    if (is_python_agent(agent)) {
+        m.name = python_agent_name(agent);
+        m.make = [impl = share(py::reinterpret_borrow<py::object>(agent)), name = m.name] {
+            return std::make_unique<PythonAgent>(impl, name);
+        };
+        return m;
+    }
+    throw py::type_error(
+        "agent: expected 'offline', a seeground.VlmConfig, or an object with parse() and choose(), got " +
+        std::string(py::str(agent.get_type().attr("__name__"))));
+}
+
+} // namespace sg::py_bind

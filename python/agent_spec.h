@@ -1,0 +1,29 @@
+#pragma once
+// The `agent=` argument of ground() and evaluate(): "offline", a VlmConfig, or a Python object with
+// parse() and choose() -> a maker of engine agents (one per evaluation worker).
+#include "agent/vlm_agent.h"
+#include "python_agent.h"
+
+#include <functional>
+#include <memory>
+
+namespace sg::py_bind {
+
+// VlmAgentConfig with the settings a Python caller gives by name; cache_dir empty: the CLI's default
+// (~/.cache/seeground/vlm).
+struct VlmConfig {
+    VlmAgentConfig agent;
+    int endpoint_limit = 0; // evaluate(): at most this many requests at once to the endpoint (0: no limit)
+};
+
+struct AgentMaker {
+    std::string name;
+    std::function<std::unique_ptr<Agent>()> make;
+    bool offline = false;        // renders only when asked
+    int workers_per_request = 1; // VLM: two query workers per request in flight, as the CLI does
+};
+
+// GIL held. in_flight: requests in flight shared by a VLM agent's workers.
+AgentMaker agent_maker(pybind11::handle agent, int in_flight);
+
+} // namespace sg::py_bind

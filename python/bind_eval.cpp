@@ -1,0 +1,254 @@
+// evaluate(): the runner of `seeground eval` over a query file, and read_results() over its records.
+#include "agent_spec.h"
+#include "bindings.h"
+#include "convert.h"
+#include "eval/dataset_readers.h"
+#include "eval/experiments.h"
+#include "eval/report.h"
+#include "eval/runner.h"
+#include "options.h"
+#include "util/atomic_file.h"
+
+#include <atomic>
+#include <fstream>
+#include <random>
+
+namespace sg::py_bind {
+
+namespace {
+struct EvalResult {
+    std::vector<nlohmann::json> records;
+    nlohmann::json summary;
+    size_t ran = 0, resumed = 0, errors = 0;
+    bool stopped = false;
+    double wall_s = 0.0;
+    std::string out; // empty: nothing was kept on disk
+};
+
+// A results folder that is removed afterwards, for callers that want the records only.
+struct ScratchDir {
+    std::filesystem::path path;
+    ScratchDir() {
+        std::random_device rd;
+        path = std::filesystem::temp_directory_path() /
+               ("seeground-eval-" + std::to_string(rd()) + std::to_string(rd()));
+        std::filesystem::create_directories(path);
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+};
+
+// Lines of a results.jsonl, one record each; a partial last line (a killed run) is skipped, as a resumed
+// run drops it.
+class ResultsReader {
+  public:
+    explicit ResultsReader(const std::filesystem::path& path) : path_(path), in_(path, std::ios::binary) {
+        if (!in_) throw Error(path.string(), "cannot open the results file");
+    }
+    py::object next() {
+        std::string line;
+        while (true) {
+            bool have = false;
+            {
+                py::gil_scoped_release release;
+                have = bool(std::getline(in_, line));
+            }
+            if (!have) throw py::stop_iteration();
+            ++line_number_;
+            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+            const bool last = in_.peek() == std::char_traits<char>::eof();
+            nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+            if (j.is_discarded() || !j.is_object()) {
+                if (last && in_.eof())
+                    throw py::stop_iteration(); // no newline: the partial tail of a killed run
+                throw Error(path_.string() + ":" + std::to_string(line_number_), "not a JSON record");
+            }
+            return json_to_python(j);
+        }
+    }
+
+  private:
+    std::filesystem::path path_;
+    std::ifstream in_;
+    size_t line_number_ = 0;
+};
+
+std::filesystem::path results_file(const std::filesystem::path& p) {
+    return std::filesystem::is_directory(p) ? p / "results.jsonl" : p;
+}
+
+const std::string& evaluate_doc() {
+    static const std::string doc =
+        R"(Evaluate an agent over a query file, as `seeground eval`; returns an EvalResult.
+
+queries: .jsonl (shared/datasets format, or a shipped scene's queries.jsonl), ScanRefer .json or Nr3D .csv.
+olt: folder of boxes-only scenes <olt>/<scene_id>.json (SeeGround OLT).
+scenes: folder of scene folders <scenes>/<scene_id> (points / mesh), used when present (None).
+agent: 'offline' | seeground.VlmConfig(...) | an object with parse() and choose() (see ground()).
+jobs: queries in flight; VLM runs: requests in flight, with twice as many query workers (1).
+workers: query workers (0: jobs, or 2 x jobs for VLM runs).
+out: folder for results.jsonl, summary.json, summary.md and charts/ (None: records only, nothing kept).
+resume: continue a stopped run in `out` (its finished queries are not run again) (False).
+limit: the first N queries only (0: all).
+match: 'id' | 'iou' - Nr3D hits by object id or IoU >= 0.5 (ScanRefer always uses IoU) ('id').
+gt_olt: ground-truth OLT for files without boxes (None: olt).
+ranked_olt: the olt tables list a detector's boxes best first (False).
+progress: None, or a callable progress(done, pending, errors, elapsed_s), called about twice a second.
+options (keywords, as for ground()); render defaults to False for 'offline', True otherwise:
+)" + options_doc(OptionGroup::Grounding) +
+        R"(
+The GIL is released while the workers run (a Python agent takes it for each call). Ctrl-C stops the run
+after the queries in flight; their records are kept (resume=True continues) and KeyboardInterrupt is raised.
+An agent's failure on one query is recorded in that query's record, as the CLI does.)";
+    return doc;
+}
+
+EvalResult evaluate(const std::string& queries_path, const std::string& olt,
+                    std::optional<std::string> scenes, py::object agent, int jobs, int workers,
+                    std::optional<std::string> out, bool resume, int limit, const std::string& match,
+                    std::optional<std::string> gt_olt, bool ranked_olt, py::object progress,
+                    py::kwargs kwargs) {
+    if (jobs < 1 || jobs > 256) throw py::value_error("jobs: expected 1..256");
+    if (workers < 0 || workers > 512) throw py::value_error("workers: expected 0..512");
+    if (match != "id" && match != "iou") throw py::value_error("match: expected 'id' or 'iou'");
+    for (const auto& dir : {std::optional<std::string>(olt), scenes, gt_olt})
+        if (dir && !std::filesystem::is_directory(*dir)) throw Error(*dir, "not a folder");
+    GroundingOptions options;
+    options.render = false;
+    const AgentMaker maker = agent_maker(agent, jobs);
+    if (!maker.offline) options.render = true;
+    apply_options(kwargs, OptionGroup::Grounding, options);
+    if (!options.render && !maker.offline)
+        throw py::value_error("render=False leaves a " + maker.name + " agent without its image");
+
+    EvalResult result;
+    EvalSpec spec;
+    spec.options = options;
+    spec.nr3d_match = match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou;
+    spec.jobs = workers > 0 ? workers : jobs * maker.workers_per_request;
+    spec.make_agent = maker.make;
+    spec.make_renderer = [] { return make_renderer(); };
+
+    std::atomic<bool> stop{false};
+    bool interrupted = false;
+    EvalOutcome outcome;
+    std::vector<std::string> problems;
+    size_t total = 0;
+    std::optional<py::error_already_set> progress_error;
+    {
+        py::gil_scoped_release release;
+        const QueryFile file = load_query_file(queries_path);
+        spec.queries = file.queries;
+        problems = file.problems;
+        if (limit > 0 && size_t(limit) < spec.queries.size()) spec.queries.resize(size_t(limit));
+        if (!file.has_boxes ||
+            std::any_of(spec.queries.begin(), spec.queries.end(), [](const LabeledQuery& q) {
+                return q.truth.dataset == "scanrefer" && !q.truth.unique;
+            })) {
+            EvalSceneSource gt(gt_olt.value_or(olt), std::nullopt);
+            complete_ground_truth(spec.queries, gt, problems);
+        }
+        total = spec.queries.size();
+        std::optional<ScratchDir> scratch;
+        if (!out) scratch.emplace();
+        const std::filesystem::path dir = out ? std::filesystem::path(*out) : scratch->path;
+        std::filesystem::create_directories(dir);
+        ResultsLog log(dir / "results.jsonl", resume);
+        for (const auto& p : log.problems())
+            problems.push_back(p);
+        EvalSceneSource source(olt, scenes ? std::optional<std::filesystem::path>(*scenes) : std::nullopt,
+                               ranked_olt);
+        outcome = run_evaluation(spec, source, log, stop, [&](const EvalProgress& p) {
+            py::gil_scoped_acquire gil;
+            if (PyErr_CheckSignals() != 0) { // Ctrl-C: finish the queries in flight, then raise
+                PyErr_Clear();
+                interrupted = true;
+                stop = true;
+            }
+            if (!progress.is_none() && !progress_error) try {
+                    progress(p.done, p.pending, p.errors, p.elapsed_s);
+                } catch (py::error_already_set& e) {
+                    progress_error = std::move(e);
+                    stop = true;
+                }
+        });
+        result.out = out ? dir.string() : "";
+    }
+    if (progress_error) throw std::move(*progress_error);
+    if (interrupted) {
+        PyErr_SetNone(PyExc_KeyboardInterrupt);
+        throw py::error_already_set();
+    }
+
+    ReportInput in;
+    in.records = outcome.records;
+    in.nr3d_match = spec.nr3d_match;
+    in.config = {{"agent", maker.name},
+                 {"queries", std::filesystem::absolute(queries_path).lexically_normal().string()},
+                 {"olt", std::filesystem::absolute(olt).lexically_normal().string()},
+                 {"options", grounding_options_json(options)}};
+    in.problems = problems;
+    in.total_queries = total;
+    in.wall_s = outcome.wall_s;
+    in.stopped = outcome.stopped;
+    result.summary = summarize(in);
+    if (out) {
+        py::gil_scoped_release release;
+        write_report(result.summary, *out, "SeeGround Inspector evaluation");
+    }
+    result.records = std::move(outcome.records);
+    result.ran = outcome.ran;
+    result.resumed = outcome.resumed;
+    result.errors = outcome.errors;
+    result.stopped = outcome.stopped;
+    result.wall_s = outcome.wall_s;
+    return result;
+}
+} // namespace
+
+void bind_eval(py::module_& m) {
+    py::class_<EvalResult>(m, "EvalResult", "What evaluate() did: every record, the summary, the counts.")
+        .def_readonly("records", &EvalResult::records, "one dict per query, as the lines of results.jsonl")
+        .def_readonly("summary", &EvalResult::summary,
+                      "summary.json: accuracy by split, per label and scene, times")
+        .def_readonly("ran", &EvalResult::ran)
+        .def_readonly("resumed", &EvalResult::resumed)
+        .def_readonly("errors", &EvalResult::errors)
+        .def_readonly("stopped", &EvalResult::stopped)
+        .def_readonly("wall_s", &EvalResult::wall_s)
+        .def_readonly("out", &EvalResult::out, "the results folder ('' when out=None)")
+        .def_property_readonly(
+            "correct",
+            [](const EvalResult& r) {
+                int n = 0;
+                for (const auto& rec : r.records)
+                    n += rec.value("correct", false) ? 1 : 0;
+                return n;
+            },
+            "records whose headline hit is true (the 'correct' field)")
+        .def("__repr__", [](const EvalResult& r) {
+            return "EvalResult(" + std::to_string(r.records.size()) + " records, " +
+                   std::to_string(r.errors) + " errors)";
+        });
+
+    m.def("evaluate", &evaluate, py::arg("queries"), py::arg("olt"), py::arg("scenes") = py::none(),
+          py::arg("agent") = "offline", py::kw_only(), py::arg("jobs") = 1, py::arg("workers") = 0,
+          py::arg("out") = py::none(), py::arg("resume") = false, py::arg("limit") = 0,
+          py::arg("match") = "id", py::arg("gt_olt") = py::none(), py::arg("ranked_olt") = false,
+          py::arg("progress") = py::none(), evaluate_doc().c_str());
+
+    py::class_<ResultsReader>(m, "ResultsReader", "Iterator over the records of a results.jsonl.")
+        .def("__iter__", [](py::object self) { return self; })
+        .def("__next__", &ResultsReader::next);
+    m.def(
+        "read_results", [](const std::string& path) { return ResultsReader(results_file(path)); },
+        py::arg("path"),
+        R"(Iterate over the records of an evaluation: path is its folder (results.jsonl inside) or the file.
+
+Each record is a dict (query, truth, prediction, correct flags, parse, candidates, times, error). A partial
+last line, left by a killed run, is skipped; any other line that is not a record raises seeground.Error.)");
+}
+
+} // namespace sg::py_bind

@@ -1,0 +1,129 @@
+// Camera, static_camera, render and write_png.
+#include "bindings.h"
+#include "convert.h"
+#include "options.h"
+#include "render/renderer.h"
+#include "util/error.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace sg::py_bind {
+
+namespace {
+// glm is column-major; numpy rows are rows.
+py::array_t<float> matrix(const glm::mat4& m) {
+    py::array_t<float> a({4, 4});
+    auto r = a.mutable_unchecked<2>();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            r(i, j) = m[j][i];
+    return a;
+}
+
+Camera camera_for(const Scene& scene, const std::string& view, const GroundingOptions& o) {
+    const ViewStrategy s = parse_view_strategy(view);
+    if (s == ViewStrategy::QueryAligned)
+        throw Error("render", "the query-aligned view needs a query: use ground(), or pass a Camera");
+    return static_camera(s, scene.bounds(), o.view_options);
+}
+
+const std::string& render_doc() {
+    static const std::string doc = R"(Render one view of a scene; returns (colour, depth).
+
+colour: numpy uint8 (H, W, 3), top row first; depth: numpy float32 (H, W), view depth in metres (0 where
+nothing was drawn). Both own the renderer's buffers (no copy). The GIL is released while rendering.
+scene: a Scene from load_scene().
+camera: a Camera; None: the static view strategy `view` (size, fov_y_deg and corner apply).
+view: 'bev' | 'center2corner' | 'edge2center' | 'corner2center' (default 'corner2center', as the CLI).
+backend: 'auto' | 'cpu' | 'osmesa' (default 'auto': $SG_RENDER_BACKEND, else cpu).
+options (keywords):
+)" + options_doc(OptionGroup::Render);
+    return doc;
+}
+} // namespace
+
+void bind_render(py::module_& m) {
+    py::class_<Camera>(m, "Camera",
+                       "Pinhole look-at camera (OpenGL conventions, +z up, pixel (0, 0) top-left).")
+        .def(py::init([](glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fov_y_deg, int width,
+                         int height, float near_plane, float far_plane) {
+                 if (width < 1 || height < 1 || width > 8192 || height > 8192)
+                     throw py::value_error("Camera: width and height must be 1..8192");
+                 return Camera{eye, target, up, fov_y_deg, width, height, near_plane, far_plane};
+             }),
+             py::arg("eye"), py::arg("target"), py::arg("up") = glm::vec3(0, 0, 1),
+             py::arg("fov_y_deg") = 90.0f, py::arg("width") = 1000, py::arg("height") = 1000,
+             py::arg("near_plane") = 0.05f, py::arg("far_plane") = 100.0f)
+        .def_readwrite("eye", &Camera::eye)
+        .def_readwrite("target", &Camera::target)
+        .def_readwrite("up", &Camera::up)
+        .def_readwrite("fov_y_deg", &Camera::fov_y_deg)
+        .def_readwrite("width", &Camera::width)
+        .def_readwrite("height", &Camera::height)
+        .def_readwrite("near_plane", &Camera::near_plane)
+        .def_readwrite("far_plane", &Camera::far_plane)
+        .def_property_readonly("right", &Camera::right)
+        .def_property_readonly("true_up", &Camera::true_up)
+        .def_property_readonly("forward", &Camera::forward)
+        .def_property_readonly("focal_px", &Camera::focal_px, "vertical focal length in pixels")
+        .def(
+            "view_matrix", [](const Camera& c) { return matrix(c.view()); }, "4x4 world -> camera")
+        .def(
+            "projection_matrix", [](const Camera& c) { return matrix(c.projection()); }, "4x4 camera -> clip")
+        .def("project", &Camera::project, py::arg("point"),
+             "World point -> (pixel x, pixel y, view depth); depth <= 0 is behind the camera.")
+        .def("unproject", &Camera::unproject, py::arg("pixel_depth"), "(x, y, view depth) -> world point.")
+        .def("__repr__", [](const Camera& c) {
+            char s[200];
+            std::snprintf(s, sizeof s,
+                          "Camera(eye=(%.3f, %.3f, %.3f), target=(%.3f, %.3f, %.3f), fov_y_deg=%.1f, %dx%d)",
+                          c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.fov_y_deg, c.width,
+                          c.height);
+            return std::string(s);
+        });
+
+    m.def(
+        "static_camera",
+        [](const Scene& scene, const std::string& view, py::kwargs kwargs) {
+            GroundingOptions o;
+            apply_options(kwargs, OptionGroup::Render, o);
+            return camera_for(scene, view, o);
+        },
+        py::arg("scene"), py::arg("view") = "corner2center",
+        "The camera of a static view strategy ('bev', 'center2corner', 'edge2center', 'corner2center'); "
+        "keywords size, fov_y_deg and corner as for render().");
+
+    m.def(
+        "render",
+        [](const Scene& scene, std::optional<Camera> camera, const std::string& view,
+           const std::string& backend, py::kwargs kwargs) {
+            GroundingOptions o;
+            apply_options(kwargs, OptionGroup::Render, o);
+            Camera cam = camera ? *camera : camera_for(scene, view, o);
+            if (camera && kwargs.contains("size"))
+                cam.width = o.view_options.width, cam.height = o.view_options.height;
+            RenderResult r;
+            {
+                py::gil_scoped_release release;
+                r = make_renderer(backend)->render(scene, cam, o.render_options);
+            }
+            return py::make_tuple(take_image(std::move(r.color)), take_depth(std::move(r.depth)));
+        },
+        py::arg("scene"), py::arg("camera") = py::none(), py::arg("view") = "corner2center",
+        py::arg("backend") = "auto", render_doc().c_str());
+
+    m.def(
+        "write_png",
+        [](const std::string& path, const py::array& image) {
+            const ImageRgb img = image_from_array(image);
+            py::gil_scoped_release release;
+            write_png(path, img);
+        },
+        py::arg("path"), py::arg("image"), "Write a (H, W, 3) uint8 array as a PNG file.");
+    m.def(
+        "read_png", [](const std::string& path) { return take_image(read_png(path)); }, py::arg("path"),
+        "Read a PNG file as a (H, W, 3) uint8 array.");
+}
+
+} // namespace sg::py_bind

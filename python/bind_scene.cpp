@@ -1,0 +1,153 @@
+// Box, Object, Scene and load_scene. Scenes are read-only from Python: ground() and evaluate() read
+// them with the GIL released, so nothing may change them meanwhile.
+#include "bindings.h"
+#include "convert.h"
+#include "pipeline/pipeline.h"
+#include "scene/io.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace sg::py_bind {
+
+namespace {
+std::string box_repr(const Box& b) {
+    char s[160];
+    std::snprintf(s, sizeof s, "Box(center=(%.3f, %.3f, %.3f), size=(%.3f, %.3f, %.3f))", b.center.x,
+                  b.center.y, b.center.z, b.size.x, b.size.y, b.size.z);
+    return s;
+}
+
+// An (N, 3) view of a vector of 3-component vectors, kept alive by the scene.
+template <typename V, typename T> py::object rows_view(const std::vector<V>& rows, py::handle owner) {
+    static_assert(sizeof(V) == 3 * sizeof(T));
+    py::array_t<T> a({py::ssize_t(rows.size()), py::ssize_t(3)}, reinterpret_cast<const T*>(rows.data()),
+                     owner);
+    a.attr("setflags")(py::arg("write") = false);
+    return a;
+}
+} // namespace
+
+void bind_scene(py::module_& m) {
+    py::class_<Box>(m, "Box", "Axis-aligned box: centre and full size in metres, +z up (the OLT convention).")
+        .def(py::init([](glm::vec3 center, glm::vec3 size) {
+                 return Box{center, size};
+             }),
+             py::arg("center"), py::arg("size"))
+        .def_readwrite("center", &Box::center, "(x, y, z) of the centre")
+        .def_readwrite("size", &Box::size, "full extent along x, y, z")
+        .def_property_readonly("min", &Box::min)
+        .def_property_readonly("max", &Box::max)
+        .def_property_readonly("volume", &Box::volume)
+        .def("contains", &Box::contains, py::arg("point"))
+        .def(
+            "iou", [](const Box& a, const Box& b) { return iou(a, b); }, py::arg("other"),
+            "Axis-aligned 3D intersection over union.")
+        .def(
+            "to_list",
+            [](const Box& b) {
+                return std::vector<float>{b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z};
+            },
+            "[cx, cy, cz, sx, sy, sz], as in result.json's predicted_box.")
+        .def("__eq__", [](const Box& a, const Box& b) { return a.center == b.center && a.size == b.size; })
+        .def("__repr__", &box_repr);
+
+    py::class_<Object>(m, "Object", "One entry of the Object Lookup Table.")
+        .def_readonly("id", &Object::id)
+        .def_readonly("label", &Object::label)
+        .def_readonly("box", &Object::box)
+        .def_readonly("score", &Object::score, "a detector's confidence, or None for annotated boxes")
+        .def_property_readonly(
+            "point_count", [](const Object& o) { return o.point_indices.size(); },
+            "points of Scene.points that belong to the object (0 when unknown)")
+        .def_property_readonly(
+            "point_indices",
+            [](py::object self) {
+                const auto& idx = self.cast<const Object&>().point_indices;
+                py::array_t<uint32_t> a(py::ssize_t(idx.size()), idx.data(), self);
+                a.attr("setflags")(py::arg("write") = false);
+                return a;
+            },
+            "indices into Scene.points (uint32 array)")
+        .def_readonly("extra", &Object::extra, "other OLT fields, verbatim")
+        .def("__repr__", [](const Object& o) {
+            return "Object(id=" + std::to_string(o.id) + ", label='" + o.label + "', box=" + box_repr(o.box) +
+                   ")";
+        });
+
+    py::class_<Scene, std::shared_ptr<Scene>>(
+        m, "Scene", "A scene: coloured points, an optional mesh and the objects (OLT).")
+        .def_readonly("name", &Scene::name)
+        .def_readonly("source", &Scene::source, "the path it was loaded from")
+        .def_property_readonly(
+            "objects",
+            [](py::object self) {
+                py::list out;
+                for (const auto& o : self.cast<const Scene&>().objects)
+                    out.append(py::cast(&o, py::return_value_policy::reference_internal, self));
+                return out;
+            },
+            "the objects, in table order")
+        .def(
+            "find", [](const Scene& s, int id) { return s.find(id); }, py::arg("id"),
+            py::return_value_policy::reference_internal, "The object with this id, or None.")
+        .def_property_readonly("bounds", &Scene::bounds,
+                               "bounds of the geometry (of the boxes when boxes-only)")
+        .def_property_readonly("labels", &scene_labels, "distinct object labels, in first-seen order")
+        .def_property_readonly("has_points", [](const Scene& s) { return !s.points.empty(); })
+        .def_property_readonly("has_mesh", [](const Scene& s) { return s.mesh && !s.mesh->empty(); })
+        .def_property_readonly("boxes_only", &Scene::boxes_only)
+        .def_property_readonly(
+            "points",
+            [](py::object self) {
+                return rows_view<glm::vec3, float>(self.cast<const Scene&>().points.positions, self);
+            },
+            "(N, 3) float32 positions, metres (read-only view)")
+        .def_property_readonly(
+            "colors",
+            [](py::object self) {
+                return rows_view<Rgb8, uint8_t>(self.cast<const Scene&>().points.colors, self);
+            },
+            "(N, 3) uint8 point colours (read-only view)")
+        .def_property_readonly(
+            "mesh_vertices",
+            [](py::object self) -> py::object {
+                const auto& s = self.cast<const Scene&>();
+                if (!s.mesh) return py::none();
+                return rows_view<glm::vec3, float>(s.mesh->positions, self);
+            },
+            "(V, 3) float32 mesh vertices, or None")
+        .def_property_readonly(
+            "mesh_faces",
+            [](py::object self) -> py::object {
+                const auto& s = self.cast<const Scene&>();
+                if (!s.mesh) return py::none();
+                return rows_view<glm::uvec3, uint32_t>(s.mesh->faces, self);
+            },
+            "(F, 3) uint32 triangle vertex indices, or None")
+        .def_property_readonly("memory_bytes", &Scene::memory_bytes)
+        .def("__len__", [](const Scene& s) { return s.objects.size(); })
+        .def("__repr__", [](const Scene& s) {
+            return "Scene('" + s.name + "', " + std::to_string(s.objects.size()) + " objects, " +
+                   std::to_string(s.points.size()) + " points" +
+                   (s.mesh && !s.mesh->empty() ? ", mesh" : "") + ")";
+        });
+
+    m.def(
+        "load_scene",
+        [](const std::string& path, bool ranked_olt) {
+            auto scene = std::make_shared<Scene>(load_scene(path));
+            if (ranked_olt) score_by_listing_order(scene->objects);
+            return scene;
+        },
+        py::arg("path"), py::arg("ranked_olt") = false, py::call_guard<py::gil_scoped_release>(),
+        R"(Load a scene, chosen by what the path is.
+
+path: a scene folder (points.ply / mesh.ply + objects.json), a ScanNet scan folder, a .ply file, or a
+    SeeGround OLT .json (a boxes-only scene).
+ranked_olt: the OLT lists a detector's boxes best first (SeeGround's Mask3D tables): boxes without a
+    "score" get one from that order.
+Raises seeground.Error naming the file and what is wrong.)");
+}
+
+} // namespace sg::py_bind

@@ -1,0 +1,25 @@
+// The `seeground` Python module: the engine's core library, with the names of its C++ headers.
+#include "bindings.h"
+#include "util/error.h"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(seeground, m) {
+    m.doc() = R"(SeeGround Inspector from Python: zero-shot 3D visual grounding (SeeGround, CVPR 2025).
+
+    scene = seeground.load_scene("data/scenes/synth_bedroom_01")
+    colour, depth = seeground.render(scene, view="bev")
+    trace = seeground.ground(scene, "the lamp closest to the wardrobe")
+    trace.predicted_id, trace.prompted_image, trace.to_json()
+
+An agent is "offline" (rules, no model), a seeground.VlmConfig (an OpenAI-compatible server), or any
+Python object with parse(query, labels) and choose(context). Errors of the engine raise seeground.Error.)";
+    // sg::Error -> seeground.Error with the engine's message (file, field, request).
+    py::register_exception<sg::Error>(m, "Error", PyExc_RuntimeError);
+    sg::py_bind::bind_scene(m);
+    sg::py_bind::bind_render(m);
+    sg::py_bind::bind_trace(m);
+    sg::py_bind::bind_agent(m);
+    sg::py_bind::bind_ground(m);
+    sg::py_bind::bind_eval(m);
+}

@@ -1,0 +1,171 @@
+#include "python_agent.h"
+
+#include "convert.h"
+#include "util/error.h"
+
+#include <chrono>
+
+namespace sg::py_bind {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// parse() may return a ParsedQuery, a dict {target, anchors, details}, a (target, anchors) pair or a
+// target string.
+ParsedQuery to_parsed(py::handle r, const std::string& where) {
+    if (py::isinstance<ParsedQuery>(r)) return r.cast<ParsedQuery>();
+    if (py::isinstance<py::str>(r)) return ParsedQuery{r.cast<std::string>(), {}, nlohmann::json::object()};
+    if (py::isinstance<py::dict>(r)) {
+        const auto d = r.cast<py::dict>();
+        ParsedQuery p;
+        p.target = d.contains("target") ? d["target"].cast<std::string>() : "";
+        if (d.contains("anchors")) p.anchors = d["anchors"].cast<std::vector<std::string>>();
+        if (d.contains("details")) p.details = python_to_json(d["details"], where + " details");
+        if (!p.details.is_object()) throw Error(where, "details must be a dict");
+        return p;
+    }
+    if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
+        const auto t = r.cast<py::tuple>();
+        return ParsedQuery{t[0].cast<std::string>(), t[1].cast<std::vector<std::string>>(),
+                           nlohmann::json::object()};
+    }
+    throw Error(
+        where, "returned " + std::string(py::str(r.get_type().attr("__name__"))) +
+                   "; expected a ParsedQuery, a dict {target, anchors, details}, (target, anchors) or a str");
+}
+
+// choose() may return a Choice, an id, None, (id, reason) or a dict {id, reason}.
+Choice to_choice(py::handle r, const std::string& where) {
+    if (py::isinstance<Choice>(r)) return r.cast<Choice>();
+    if (r.is_none()) return {};
+    if (py::isinstance<py::int_>(r) && !py::isinstance<py::bool_>(r)) return Choice{r.cast<int>(), ""};
+    if (py::isinstance<py::dict>(r)) {
+        const auto d = r.cast<py::dict>();
+        Choice c;
+        if (d.contains("id") && !d["id"].is_none()) c.id = d["id"].cast<int>();
+        if (d.contains("reason")) c.reason = d["reason"].cast<std::string>();
+        return c;
+    }
+    if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
+        const auto t = r.cast<py::tuple>();
+        return Choice{t[0].is_none() ? std::nullopt : std::optional<int>(t[0].cast<int>()),
+                      t[1].cast<std::string>()};
+    }
+    if (py::hasattr(r, "__index__")) return Choice{r.cast<int>(), ""}; // numpy integers
+    throw Error(where, "returned " + std::string(py::str(r.get_type().attr("__name__"))) +
+                           "; expected a Choice, an object id, None, (id, reason) or a dict {id, reason}");
+}
+
+PyChoiceContext copy_context(const ChoiceContext& c) {
+    PyChoiceContext p{c.query,
+                      c.parse,
+                      c.scene.name,
+                      {},
+                      c.candidate_ids,
+                      c.anchor_ids,
+                      c.marked_ids,
+                      c.camera,
+                      c.frame_camera.value_or(c.camera),
+                      c.spatial_text,
+                      std::nullopt,
+                      {}};
+    p.objects.reserve(c.scene.objects.size());
+    for (const auto& o : c.scene.objects) // without the point indices: a scan's are megabytes
+        p.objects.push_back(Object{o.id, o.label, o.box, {}, o.score, o.extra});
+    if (c.image) p.image = *c.image;
+    for (const ImageRgb* more : c.more_images)
+        if (more) p.more_images.push_back(*more);
+    return p;
+}
+} // namespace
+
+SharedPyObject share(py::object object) {
+    return SharedPyObject(new py::object(std::move(object)), [](py::object* p) {
+        py::gil_scoped_acquire gil;
+        delete p;
+    });
+}
+
+bool is_python_agent(py::handle object) {
+    return py::hasattr(object, "parse") && py::hasattr(object, "choose") &&
+           PyCallable_Check(object.attr("parse").ptr()) && PyCallable_Check(object.attr("choose").ptr());
+}
+
+std::string python_agent_name(py::handle object) {
+    if (py::hasattr(object, "name")) {
+        py::object n = object.attr("name");
+        if (PyCallable_Check(n.ptr())) n = n();
+        if (py::isinstance<py::str>(n)) return "python:" + n.cast<std::string>();
+    }
+    return "python:" + py::str(object.get_type().attr("__name__")).cast<std::string>();
+}
+
+PythonAgent::PythonAgent(SharedPyObject impl, std::string name)
+    : impl_(std::move(impl)), name_(std::move(name)) {}
+
+std::optional<py::error_already_set> PythonAgent::take_error() {
+    std::lock_guard lock(mutex_);
+    auto e = std::move(error_);
+    error_.reset();
+    return e;
+}
+
+ParsedQuery PythonAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
+                               std::vector<Exchange>& log) {
+    const std::string where = name_ + ".parse()";
+    const auto t0 = Clock::now();
+    py::gil_scoped_acquire gil;
+    try {
+        const ParsedQuery p = to_parsed(impl_->attr("parse")(query, scene_labels), where);
+        Exchange e;
+        e.stage = "parse";
+        e.request = query.utterance;
+        e.response =
+            nlohmann::json{{"target", p.target}, {"anchors", p.anchors}, {"details", p.details}}.dump();
+        e.latency_ms = ms_since(t0);
+        log.push_back(std::move(e));
+        return p;
+    } catch (py::error_already_set& e) {
+        std::lock_guard lock(mutex_);
+        const std::string message = e.what();
+        if (!error_) error_ = std::move(e);
+        throw Error(where, message);
+    } catch (const py::cast_error& e) {
+        throw Error(where, std::string("returned a value of the wrong type: ") + e.what());
+    }
+}
+
+Choice PythonAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log) {
+    const std::string where = name_ + ".choose()";
+    const auto t0 = Clock::now();
+    PyChoiceContext copy = copy_context(context); // before the GIL: the copies need no Python
+    py::gil_scoped_acquire gil;
+    try {
+        const Choice c = to_choice(impl_->attr("choose")(py::cast(std::move(copy))), where);
+        Exchange e;
+        e.stage = "choose";
+        e.request =
+            nlohmann::json{{"candidate_ids", context.candidate_ids}, {"marked_ids", context.marked_ids}}
+                .dump();
+        e.response = nlohmann::json{
+            {"id", c.id ? nlohmann::json(*c.id) : nlohmann::json()},
+            {"reason",
+             c.reason}}.dump();
+        e.latency_ms = ms_since(t0);
+        log.push_back(std::move(e));
+        return c;
+    } catch (py::error_already_set& e) {
+        std::lock_guard lock(mutex_);
+        const std::string message = e.what();
+        if (!error_) error_ = std::move(e);
+        throw Error(where, message);
+    } catch (const py::cast_error& e) {
+        throw Error(where, std::string("returned a value of the wrong type: ") + e.what());
+    }
+}
+
+} // namespace sg::py_bind
