@@ -119,6 +119,9 @@ if(SG_PYTHON_MODULE)
   set_target_properties(seeground_python PROPERTIES OUTPUT_NAME seeground
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(seeground_python PRIVATE seeground_core)
+  # The bindings only convert arguments (the work is in the -O3 core); -O1 compiles pybind11's templates
+  # several times faster.
+  target_compile_options(seeground_python PRIVATE -O1)
   message(STATUS "Python module: ${CMAKE_BINARY_DIR}/python (PYTHONPATH=${CMAKE_BINARY_DIR}/python)")
   if(SG_BUILD_TESTS)
     # run_pytest.py exits 77 (skipped) when pytest or numpy is missing.

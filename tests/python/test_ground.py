@@ -8,9 +8,10 @@ from conftest import BEDROOM, run_cli
 
 
 def without_timings(result):
-    """result.json minus what changes from run to run: stage times and agent latencies."""
+    """result.json minus what changes from run to run: stage times, the view search's and agent latencies."""
     r = json.loads(json.dumps(result))
     r.pop("times_ms")
+    r.get("view_search", {}).pop("ms", None)
     for e in r["exchanges"]:
         e.pop("latency_ms")
     return r

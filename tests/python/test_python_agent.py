@@ -8,7 +8,7 @@ from conftest import BEDROOM, SCENES_DIR
 
 
 class LargestAgent:
-    """Target: the first scene label the utterance mentions; answer: the largest candidate."""
+    """Target: the scene label the utterance mentions first; answer: the largest candidate."""
 
     def __init__(self):
         self.contexts = []
@@ -16,13 +16,18 @@ class LargestAgent:
 
     def parse(self, query, labels):
         self.threads.add(threading.get_ident())
-        words = query.utterance.lower()
-        return {"target": next((l for l in labels if l in words), ""), "anchors": [], "details": {"by": "test"}}
+        return {"target": first_label(query.utterance, labels), "anchors": [], "details": {"by": "test"}}
 
     def choose(self, context):
         self.contexts.append(context)
         best = max(context.candidate_ids, key=lambda i: context.object(i).box.volume)
         return best, "largest"
+
+
+def first_label(utterance, labels):
+    words = utterance.lower()
+    found = [(words.find(l), l) for l in labels if l in words]
+    return min(found)[1] if found else ""
 
 
 def largest_of(scene, label):
