@@ -10,5 +10,6 @@ except ImportError as missing:
     sys.exit(77)
 
 here = os.path.dirname(os.path.abspath(__file__))
-# No cache folder: the tests run from ctest and must leave the source tree as it was.
+# No cache folder and no __pycache__: the tests run from ctest and must leave the source tree as it was.
+sys.dont_write_bytecode = True
 sys.exit(pytest.main(["-q", "-p", "no:cacheprovider", "--rootdir", here, here]))
