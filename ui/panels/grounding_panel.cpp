@@ -21,16 +21,34 @@ struct GroundingPanelState {
     float zoom = 1.0f;                    // on top of the fit-to-panel scale
     ImVec2 pan{0, 0};
     bool boxes = true;
+    int view = 0;          // which of the query's views (--views N) is shown
+    int uploaded_view = 0; // of the uploaded texture
 };
 
-const ImageRgb* image_for(const GroundingTrace& t, ImageMode mode, ImageRgb& depth_scratch) {
-    if (mode == ImageMode::Raw) return &t.raw_image;
+// One of the trace's views: the first lives in the trace itself, the others in extra_views.
+struct ShownView {
+    const Camera& camera;
+    const std::vector<Marker>& markers;
+    const ImageRgb& prompted;
+    const ImageRgb& raw;
+    const DepthImage& depth;
+};
+
+ShownView shown_view(const GroundingTrace& t, int view) {
+    if (view <= 0 || view > int(t.extra_views.size()))
+        return {t.camera, t.markers, t.prompted_image, t.raw_image, t.depth};
+    const PromptView& v = t.extra_views[size_t(view - 1)];
+    return {v.camera, v.markers, v.prompted_image, v.raw_image, v.depth};
+}
+
+const ImageRgb* image_for(const ShownView& v, ImageMode mode, ImageRgb& depth_scratch) {
+    if (mode == ImageMode::Raw) return &v.raw;
     if (mode == ImageMode::Depth) {
-        if (t.depth.meters.empty()) return nullptr;
-        depth_scratch = depth_to_image(t.depth);
+        if (v.depth.meters.empty()) return nullptr;
+        depth_scratch = depth_to_image(v.depth);
         return &depth_scratch;
     }
-    return &t.prompted_image;
+    return &v.prompted;
 }
 
 std::string spatial_line(const std::string& text, int id) {
@@ -64,6 +82,17 @@ void marker_tooltip(const AppState& app, const GroundingTrace& t, const Marker& 
 }
 
 void toolbar(AppState& app, GroundingPanelState& st) {
+    // Several views of one query: the same marker ids in each, one shown at a time.
+    if (const GroundingTrace* t = app.trace.get(); t && !t->extra_views.empty()) {
+        const int n = int(t->extra_views.size()) + 1;
+        st.view = std::clamp(st.view, 0, n - 1);
+        for (int i = 0; i < n; ++i) {
+            ImGui::RadioButton(("view " + std::to_string(i + 1)).c_str(), &st.view, i);
+            ImGui::SameLine();
+        }
+    } else {
+        st.view = 0;
+    }
     int mode = int(app.image_mode);
     ImGui::RadioButton("prompted", &mode, int(ImageMode::Prompted));
     ImGui::SameLine();
@@ -99,6 +128,7 @@ void draw_box(ImDrawList* dl, const Camera& cam, const Box& box, ImVec2 o, float
 }
 
 void image_view(AppState& app, GroundingPanelState& st, const GroundingTrace& t) {
+    const ShownView view = shown_view(t, st.view);
     const ImVec2 img(float(st.texture.width()), float(st.texture.height()));
     const ImVec2 origin = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
     const ImVec2 size(std::max(avail.x, 32.0f), std::max(avail.y, 32.0f));
@@ -126,13 +156,13 @@ void image_view(AppState& app, GroundingPanelState& st, const GroundingTrace& t)
         const auto ok = is_correct(t, app.trace_truth);
         if (ok && !*ok)
             if (const Object* tr = scene.find(*app.trace_truth))
-                draw_box(dl, t.camera, tr->box, o, s, colors::truth);
+                draw_box(dl, view.camera, tr->box, o, s, colors::truth);
         if (t.predicted_id)
             if (const Object* p = scene.find(*t.predicted_id))
-                draw_box(dl, t.camera, p->box, o, s, answer_color(t, app.trace_truth));
+                draw_box(dl, view.camera, p->box, o, s, answer_color(t, app.trace_truth));
     }
     const Marker* hovered = nullptr;
-    for (const auto& m : t.markers) {
+    for (const auto& m : view.markers) {
         const ImVec2 lo(o.x + (m.x - m.width * 0.5f) * s, o.y + (m.y - m.height * 0.5f) * s);
         const ImVec2 hi(o.x + (m.x + m.width * 0.5f) * s, o.y + (m.y + m.height * 0.5f) * s);
         // The marker's own pixels again, over the box outlines: the numbers are what the agent read,
@@ -188,15 +218,16 @@ void grounding_panel(AppState& app) {
     }
     answer_line(app, *t);
     stale_banner(app, "grounding.stale");
-    if (st.serial != app.trace_serial || st.mode != app.image_mode) {
+    if (st.serial != app.trace_serial || st.mode != app.image_mode || st.uploaded_view != st.view) {
         ImageRgb depth;
-        const ImageRgb* img = image_for(*t, app.image_mode, depth);
+        const ImageRgb* img = image_for(shown_view(*t, st.view), app.image_mode, depth);
         if (img && !img->empty())
             st.texture.upload(*img);
         else
             st.texture.clear();
         st.serial = app.trace_serial;
         st.mode = app.image_mode;
+        st.uploaded_view = st.view;
     }
     if (st.texture.empty()) {
         ImGui::TextDisabled("rendering was off for this run: no image");

@@ -130,6 +130,15 @@ void view_settings(AppState& app, GroundingOptions& o, std::string& backend) {
         "framed: the paper's pose and its neighbours, the one whose probe render shows most of the "
         "candidates and an anchor.\npaper: start at the scene centre facing the anchor, step back and up.\n"
         "release: eye = centre + (centre - anchor), centre raised 1.5 m.");
+    int views = o.views == 4 ? 2 : o.views == 2 ? 1 : 0;
+    if (ImGui::Combo("views", &views,
+                     "1\0"
+                     "2\0"
+                     "4\0"))
+        o.views = views == 2 ? 4 : views == 1 ? 2 : 1;
+    help_marker(
+        "Framed placement: more views of the query when one cannot show every candidate and an anchor; "
+        "the same marker ids in each (the Grounding view shows one at a time).");
     int size = o.view_options.width;
     if (ImGui::SliderInt("image px", &size, 256, 1600)) o.view_options.width = o.view_options.height = size;
     ImGui::SliderFloat("fov", &o.view_options.fov_y_deg, 40.0f, 120.0f, "%.0f deg");
