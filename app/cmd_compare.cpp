@@ -47,6 +47,15 @@ int cmd_compare(const Argv& argv) {
         if (target >= 0) tile.frame = t.predicted_id && *t.predicted_id == target ? 1 : 2;
         std::printf("%-14s %s\n", to_string(s).c_str(), describe_answer(t, scene).c_str());
         tiles.push_back(std::move(tile));
+        for (size_t i = 0; i < t.extra_views.size(); ++i) { // --views N: every view of the query
+            Tile more;
+            more.image = t.extra_views[i].prompted_image;
+            more.caption = to_string(s) + ", view " + std::to_string(i + 2) + " of " +
+                           std::to_string(t.extra_views.size() + 1);
+            more.subcaption = std::to_string(t.extra_views[i].markers.size()) + " markers, same ids";
+            more.frame = tiles.back().frame;
+            tiles.push_back(std::move(more));
+        }
     }
     const ImageRgb sheet = contact_sheet(tiles, 3, 420);
     write_png(out / "compare.png", sheet);

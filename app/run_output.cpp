@@ -12,6 +12,15 @@ void write_trace_artifacts(const GroundingTrace& t, const std::filesystem::path&
         write_png(dir / "prompted.png", t.prompted_image);
         write_png(dir / "depth.png", depth_to_image(t.depth));
     }
+    // --views N: view k (from 2) as prompted_k.png, raw_k.png, depth_k.png; its camera and markers are
+    // in result.json's more_views.
+    for (size_t i = 0; i < t.extra_views.size(); ++i) {
+        const PromptView& v = t.extra_views[i];
+        const std::string k = std::to_string(i + 2);
+        write_png(dir / ("prompted_" + k + ".png"), v.prompted_image);
+        if (!v.raw_image.empty()) write_png(dir / ("raw_" + k + ".png"), v.raw_image);
+        if (!v.depth.meters.empty()) write_png(dir / ("depth_" + k + ".png"), depth_to_image(v.depth));
+    }
     write_text_atomic(dir / "spatial_text.txt", t.spatial_text);
     // replace: a query typed as $'\xff', or a folder name, may hold bytes that are not UTF-8.
     write_text_atomic(dir / "result.json",
