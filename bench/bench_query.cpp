@@ -29,13 +29,14 @@ class InstantAgent : public Agent {
     }
 };
 
-void BM_Query(benchmark::State& state, size_t n, Placement placement) {
+void BM_Query(benchmark::State& state, size_t n, Placement placement, int views) {
     const Scene& scene = room_with_points(n);
     auto renderer = make_renderer();
     InstantAgent agent;
     const QueryText q{"bench_q0", scene.name, "the chair next to the table"};
     GroundingOptions options;
     options.view_options.placement = placement;
+    options.views = views;
     ground(scene, q, agent, options, renderer.get()); // upload once, as an evaluation over one scene does
     StageTimes sum;
     for (auto _ : state) {
@@ -62,10 +63,15 @@ void BM_Query(benchmark::State& state, size_t n, Placement placement) {
 }
 
 [[maybe_unused]] const bool registered = [] {
-    // The default (framed) placement: its view_ms is the view search's probe renders.
-    timed(benchmark::RegisterBenchmark("query_overhead/200000", BM_Query, size_t(200000), Placement::Framed));
+    // The default (framed) placement: its view_ms is the view search's probe renders; this query's paper
+    // pose already shows everything, so the search stops after one probe, as it does for most queries.
+    timed(benchmark::RegisterBenchmark("query_overhead/200000", BM_Query, size_t(200000), Placement::Framed,
+                                       1));
     timed(benchmark::RegisterBenchmark("query_overhead/200000/paper", BM_Query, size_t(200000),
-                                       Placement::Paper));
+                                       Placement::Paper, 1));
+    // Every pose probed (a second view is always searched for) and two views rendered: the worst case.
+    timed(benchmark::RegisterBenchmark("query_overhead/200000/views2", BM_Query, size_t(200000),
+                                       Placement::Framed, 2));
     return true;
 }();
 

@@ -31,7 +31,8 @@ UNITS = {"time": "ms", "time_s": "s", "qps": "queries/s", "peak_mb": "MiB", "fps
 # Per-stage counters printed under a benchmark (ms per query).
 STAGES = {"query_overhead/200000": ["parse_match_ms", "view_ms", "render_ms", "visibility_ms",
                                     "markers_ms", "text_ms", "png_ms"],
-          "query_overhead/200000/paper": ["view_ms"]}
+          "query_overhead/200000/paper": ["view_ms"],
+          "query_overhead/200000/views2": ["view_ms", "render_ms"]}
 
 
 def base_name(run_name):
