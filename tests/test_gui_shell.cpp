@@ -142,3 +142,25 @@ TEST_CASE("the state file is rewritten when the state changes and only then") {
     CHECK(j["cancelled_jobs"] == 2);
     CHECK(j["serial"] == 2);
 }
+
+TEST_CASE("a run with a field out of range is refused with the CLI's message, no job started",
+          "[gui][hardening]") {
+    AppState app;
+    Scene s;
+    s.name = "one_box";
+    Object o;
+    o.id = 1;
+    o.label = "bed";
+    o.box = Box{{0, 0, 0.5f}, {2, 2, 1}};
+    s.objects.push_back(o);
+    app.scene.scene = std::make_shared<const Scene>(s);
+    set_query_text(app, "the bed");
+    app.form.options.view_options.fov_y_deg = 1e30f; // a slider's Ctrl+click typed value is not clamped
+    run_query(app);
+    CHECK_FALSE(app.job);
+    CHECK(app.job_error.find("fov") != std::string::npos);
+    app.form.options.view_options.fov_y_deg = 90.0f;
+    run_query(app);
+    CHECK(app.job);
+    cancel_job(app);
+}

@@ -1,5 +1,6 @@
 #include "shell/actions.h"
 
+#include "pipeline/option_limits.h"
 #include "results/results_view.h"
 #include "shell/layout.h"
 #include "shell/run_settings.h"
@@ -61,6 +62,13 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
     if (!app.scene.scene) return set_status(app, "open a scene first");
     if (app.form.text.find_first_not_of(" \t\r\n") == std::string::npos)
         return set_status(app, "type a query first");
+    // A slider's typed-in value (Ctrl+click) is not clamped: the fields go through the CLI's checks.
+    try {
+        limits::check_grounding_options(app.form.options, "");
+    } catch (const Error& e) {
+        app.job_error = e.what();
+        return set_status(app, std::string("not run: ") + e.what());
+    }
     retire_job(app);
     JobRequest r;
     r.kind = kind;
