@@ -6,6 +6,7 @@
 #include "run_output.h"
 #include "scene/io.h"
 #include "util/json_file.h"
+#include "util/terminal_text.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -50,10 +51,11 @@ int cmd_vlm_check(const Argv& argv) {
     write_trace_artifacts(t, out);
     for (const auto& e : t.exchanges) {
         const auto tokens = e.meta.value("tokens", nlohmann::json::object());
-        std::printf("%-7s %7.0f ms  attempts %d  tokens in %s out %s  %s\n", e.stage.c_str(), e.latency_ms,
-                    e.attempts, tokens.value("prompt", nlohmann::json("?")).dump().c_str(),
-                    tokens.value("completion", nlohmann::json("?")).dump().c_str(),
-                    e.response.substr(0, 160).c_str());
+        std::printf(
+            "%-7s %7.0f ms  attempts %d  tokens in %s out %s  %s\n", e.stage.c_str(), e.latency_ms,
+            e.attempts, tokens.value("prompt", nlohmann::json("?")).dump().c_str(),
+            tokens.value("completion", nlohmann::json("?")).dump().c_str(),
+            printable(e.response.substr(0, 160)).c_str()); // a server's text, escaped for the terminal
     }
     std::printf("answer: %s\nimage sent: %s\n", describe_answer(t, scene).c_str(),
                 (out / "prompted.png").c_str());

@@ -90,3 +90,18 @@ TEST_CASE("vlm-check reports latency and tokens of each exchange", "[cli][vlm]")
     CHECK_THAT(r.output, Catch::Contains("tokens in 120 out 9") && Catch::Contains("answer: id 2"));
     CHECK(server.count() == 2);
 }
+
+TEST_CASE("vlm-check shows a server's control characters escaped, never raw", "[cli][vlm][hardening]") {
+    sgtest::TestServer server([](const httplib::Request& req, httplib::Response& res, int) {
+        const bool choose = req.body.find("image_url") != std::string::npos;
+        res.set_content(sgtest::completion(choose ? "Predicted ID: 2\x1b]0;owned\x07\x1b[2J"
+                                                  : R"({"Target": "chair", "Anchor": "door"})"),
+                        "application/json");
+    });
+    test::TempDir dir("cli_vlm_check_escape");
+    const auto r = test::run_cli("vlm-check --vlm-url " + server.base_url() + " --model m --size 200 --out " +
+                                 (dir / "o").string());
+    INFO(r.output);
+    CHECK(r.output.find('\x1b') == std::string::npos);
+    CHECK(r.output.find("\\x1b") != std::string::npos);
+}
