@@ -90,6 +90,8 @@ void toolbar(AppState& app, GroundingPanelState& st) {
             ImGui::RadioButton(("view " + std::to_string(i + 1)).c_str(), &st.view, i);
             ImGui::SameLine();
         }
+        ImGui::TextDisabled("|");
+        ImGui::SameLine();
     } else {
         st.view = 0;
     }
