@@ -64,13 +64,6 @@ const char* kAgentHelp = R"(agents:
 )";
 
 namespace {
-std::filesystem::path default_cache_dir() {
-    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
-        return std::filesystem::path(x) / "seeground" / "vlm";
-    if (const char* h = std::getenv("HOME"); h && *h)
-        return std::filesystem::path(h) / ".cache" / "seeground" / "vlm";
-    return ".cache/seeground/vlm";
-}
 
 nlohmann::json extra_body(const std::string& value) {
     const bool from_file = !value.empty() && value[0] == '@';

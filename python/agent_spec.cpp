@@ -2,23 +2,13 @@
 
 #include "agent/offline_agent.h"
 #include "util/error.h"
+#include "vlm/response_cache.h"
 
 #include <cstdlib>
 
 namespace sg::py_bind {
 
 namespace py = pybind11;
-
-namespace {
-// Where `seeground --agent vlm` keeps its cache unless told otherwise (app/agent_args.cpp).
-std::filesystem::path default_cache_dir() {
-    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
-        return std::filesystem::path(x) / "seeground" / "vlm";
-    if (const char* h = std::getenv("HOME"); h && *h)
-        return std::filesystem::path(h) / ".cache" / "seeground" / "vlm";
-    return ".cache/seeground/vlm";
-}
-} // namespace
 
 AgentMaker agent_maker(py::handle agent, int in_flight) {
     AgentMaker m;

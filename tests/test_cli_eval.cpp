@@ -1,6 +1,7 @@
 // `seeground eval` through the real executable: output folder, resume rules, bad input, a kill -9
 // mid-run, the VLM agent with N requests in flight, the response cache, and a flaky server.
 #include "cli_runner.h"
+#include "eval_cli_fixture.h"
 #include "util/json_file.h"
 #include "vlm_test_server.h"
 
@@ -16,6 +17,11 @@
 using namespace sg;
 
 namespace {
+// Shared with the VLM eval tests (eval_cli_fixture.h).
+const auto records = sgtest::eval_cli::read_records;
+const auto q = sgtest::eval_cli::quoted;
+using sgtest::eval_cli::spawn;
+
 const std::filesystem::path kScenes = std::filesystem::path(SG_SOURCE_DIR) / "data" / "scenes";
 
 // An OLT folder with the shipped scenes' objects, and every shipped query (ids made unique per copy).
@@ -47,14 +53,6 @@ ShippedSet shipped_set(const std::filesystem::path& dir, size_t copies = 1, size
     return s;
 }
 
-std::vector<nlohmann::json> records(const std::filesystem::path& file) {
-    std::vector<nlohmann::json> out;
-    std::ifstream in(file);
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-    return out;
-}
-
 std::map<std::string, nlohmann::json> by_id(const std::vector<nlohmann::json>& rs) {
     std::map<std::string, nlohmann::json> m;
     for (const auto& r : rs)
@@ -71,28 +69,6 @@ std::string model_answer(const httplib::Request& req) {
     return std::regex_search(req.body, m, row) ? "It is this one. Predicted ID: " + m[1].str() : "no idea";
 }
 
-// Single-quoted for the shell. Appended piecewise: GCC 12's -Wrestrict misfires on "'" + s + "'".
-std::string q(const std::filesystem::path& p) {
-    std::string quoted = "'";
-    quoted += p.string();
-    quoted += '\'';
-    return quoted;
-}
-
-// Starts argv (argv[0] the executable) with its output discarded; returns the child's pid.
-pid_t spawn(const std::vector<std::string>& args) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::vector<char*> argv;
-        for (const auto& s : args)
-            argv.push_back(const_cast<char*>(s.c_str()));
-        argv.push_back(nullptr);
-        if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(126);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    return pid;
-}
 } // namespace
 
 TEST_CASE("eval writes results - summary and charts - refuses to overwrite or resume a different run",

@@ -5,6 +5,7 @@
 #include "util/sha256.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -107,6 +108,14 @@ ChatResponse ResponseCache::complete(ChatClient& client, const ChatRequest& requ
     ChatResponse fresh = send();
     store(key, key_json, fresh);
     return fresh;
+}
+
+std::filesystem::path default_cache_dir() {
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::filesystem::path(x) / "seeground" / "vlm";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::filesystem::path(h) / ".cache" / "seeground" / "vlm";
+    return ".cache/seeground/vlm";
 }
 
 } // namespace sg

@@ -26,6 +26,10 @@ std::string to_string(CacheMode mode);
 nlohmann::json cache_key_json(const ChatClient& client, const ChatRequest& request);
 std::string cache_key(const nlohmann::json& key_json);
 
+// Where a VLM run keeps its cache unless told otherwise: $XDG_CACHE_HOME/seeground/vlm, else
+// ~/.cache/seeground/vlm, else .cache/seeground/vlm (no home).
+std::filesystem::path default_cache_dir();
+
 class ResponseCache {
   public:
     ResponseCache(std::filesystem::path dir, CacheMode mode);
