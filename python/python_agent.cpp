@@ -114,21 +114,11 @@ std::optional<py::error_already_set> PythonAgent::take_error() {
     return e;
 }
 
-ParsedQuery PythonAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
-                               std::vector<Exchange>& log) {
-    const std::string where = name_ + ".parse()";
-    const auto t0 = Clock::now();
-    py::gil_scoped_acquire gil;
+// Runs a call into the agent (the GIL held): a Python exception is kept for ground() to raise again and
+// becomes the engine's error here; a return value of the wrong shape is an error naming the method.
+template <class Call> auto PythonAgent::guarded(const std::string& where, Call&& call) {
     try {
-        const ParsedQuery p = to_parsed(impl_->attr("parse")(query, scene_labels), where);
-        Exchange e;
-        e.stage = "parse";
-        e.request = query.utterance;
-        e.response =
-            nlohmann::json{{"target", p.target}, {"anchors", p.anchors}, {"details", p.details}}.dump();
-        e.latency_ms = ms_since(t0);
-        log.push_back(std::move(e));
-        return p;
+        return call();
     } catch (py::error_already_set& e) {
         std::lock_guard lock(mutex_);
         const std::string message = e.what();
@@ -139,12 +129,30 @@ ParsedQuery PythonAgent::parse(const QueryText& query, const std::vector<std::st
     }
 }
 
+ParsedQuery PythonAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
+                               std::vector<Exchange>& log) {
+    const std::string where = name_ + ".parse()";
+    const auto t0 = Clock::now();
+    py::gil_scoped_acquire gil;
+    return guarded(where, [&] {
+        const ParsedQuery p = to_parsed(impl_->attr("parse")(query, scene_labels), where);
+        Exchange e;
+        e.stage = "parse";
+        e.request = query.utterance;
+        e.response =
+            nlohmann::json{{"target", p.target}, {"anchors", p.anchors}, {"details", p.details}}.dump();
+        e.latency_ms = ms_since(t0);
+        log.push_back(std::move(e));
+        return p;
+    });
+}
+
 Choice PythonAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log) {
     const std::string where = name_ + ".choose()";
     const auto t0 = Clock::now();
     PyChoiceContext copy = copy_context(context); // before the GIL: the copies need no Python
     py::gil_scoped_acquire gil;
-    try {
+    return guarded(where, [&] {
         const Choice c = to_choice(impl_->attr("choose")(py::cast(std::move(copy))), where);
         Exchange e;
         e.stage = "choose";
@@ -158,14 +166,7 @@ Choice PythonAgent::choose(const ChoiceContext& context, std::vector<Exchange>& 
         e.latency_ms = ms_since(t0);
         log.push_back(std::move(e));
         return c;
-    } catch (py::error_already_set& e) {
-        std::lock_guard lock(mutex_);
-        const std::string message = e.what();
-        if (!error_) error_ = std::move(e);
-        throw Error(where, message);
-    } catch (const py::cast_error& e) {
-        throw Error(where, std::string("returned a value of the wrong type: ") + e.what());
-    }
+    });
 }
 
 } // namespace sg::py_bind

@@ -41,6 +41,7 @@ class PythonAgent : public Agent {
     std::optional<pybind11::error_already_set> take_error();
 
   private:
+    template <class Call> auto guarded(const std::string& where, Call&& call);
     SharedPyObject impl_;
     std::string name_;
     std::mutex mutex_;
