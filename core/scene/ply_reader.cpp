@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <type_traits>
 
 namespace sg {
 
@@ -200,29 +199,25 @@ void read_vertices(Cursor& c, const Element& e, const std::string& file, PlyCont
 }
 
 // How many triangles the faces fan out to, so the vector is allocated once: grown by doubling, its last
-// copy held 1.5 times the triangles (a 102 MB file of 255-sided faces peaked at 604 MB). Binary files are
-// counted exactly in a first pass, which reads only the list lengths; text would be parsed twice, so
-// there the reader guesses one triangle per face, as before.
+// copy held 1.5 times the triangles (a 102 MB file of 255-sided faces peaked at 604 MB). A first pass
+// reads only the list lengths; in text the other tokens are stepped over unparsed, which costs less than
+// the copies it saves.
 template <class Cursor> size_t triangle_count(Cursor c, const Element& e, int index_property) {
-    if constexpr (std::is_same_v<Cursor, ply::AsciiCursor>) {
-        return c.capacity_hint(e);
-    } else {
-        size_t triangles = 0;
-        for (size_t f = 0; f < e.count; ++f) {
-            c.begin_record(e, f);
-            for (size_t k = 0; k < e.properties.size(); ++k) {
-                const Property& prop = e.properties[k];
-                if (!prop.is_list) {
-                    c.skip_items(prop.type, 1);
-                    continue;
-                }
-                const size_t n = list_length(c, prop);
-                if (static_cast<int>(k) == index_property && n >= 3) triangles += n - 2;
-                c.skip_items(prop.type, n);
+    size_t triangles = 0;
+    for (size_t f = 0; f < e.count; ++f) {
+        c.begin_record(e, f);
+        for (size_t k = 0; k < e.properties.size(); ++k) {
+            const Property& prop = e.properties[k];
+            if (!prop.is_list) {
+                c.skip_items(prop.type, 1);
+                continue;
             }
+            const size_t n = list_length(c, prop);
+            if (static_cast<int>(k) == index_property && n >= 3) triangles += n - 2;
+            c.skip_items(prop.type, n);
         }
-        return triangles;
     }
+    return triangles;
 }
 
 template <class Cursor>
