@@ -100,6 +100,20 @@ if(SG_BUILD_TESTS)
   set_tests_properties(gui_real_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
+# An imported run of the SeeGround release is scored by the release's own eval scripts, run from the
+# reference copy beside the checkout (tests/release_eval); exit 77 (skipped) without that copy or numpy.
+if(SG_BUILD_TESTS)
+  set(SG_TEST_PYTHON python3)
+  if(EXISTS /usr/bin/python3)
+    set(SG_TEST_PYTHON /usr/bin/python3) # Debian's, which install-deps.sh equips with numpy
+  endif()
+  add_test(NAME release_import_scores
+           COMMAND ${SG_TEST_PYTHON} ${CMAKE_SOURCE_DIR}/tests/release_eval/check_release_scores.py
+                   $<TARGET_FILE:seeground> ${CMAKE_SOURCE_DIR}/../shared/reference/seeground-release
+                   ${CMAKE_BINARY_DIR}/release_import_scores)
+  set_tests_properties(release_import_scores PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
 # `import seeground` (python/): the same core from Python. Off under the sanitizers, whose runtime a
 # plain python3 does not load.
 set(SG_PYTHON_MODULE OFF)

@@ -1,38 +1,24 @@
 // seeground demo: the default query on the default shipped scene, with the offline agent.
 #include "agent_args.h"
 #include "commands.h"
+#include "default_scene.h"
 #include "eval/query.h"
 #include "options.h"
 #include "render/renderer.h"
 #include "run_output.h"
 #include "scene/io.h"
 #include "scene/procedural.h"
-#include "util/json_file.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 namespace sg::app {
 
 namespace {
-std::filesystem::path data_dir() {
-    const char* env = std::getenv("SG_DATA_DIR");
-    return env ? env : SG_DATA_DIR;
-}
-
-// The first scene of data/scenes/index.json with its first query; the procedural room when nothing is
-// shipped.
+// The first shipped scene with its first query; the procedural room when nothing is shipped.
 std::pair<Scene, QueryText> default_scene_and_query() {
-    const auto scenes = data_dir() / "scenes";
-    if (std::filesystem::exists(scenes / "index.json")) {
-        const auto index = read_json_file(scenes / "index.json");
-        const auto& list = require_field(index, "scenes", (scenes / "index.json").string());
-        if (list.is_array() && !list.empty()) {
-            const auto dir =
-                scenes / require_string(list[0], "path", (scenes / "index.json").string() + ".scenes[0]");
-            const auto queries = read_queries_jsonl(dir / "queries.jsonl");
-            if (!queries.empty()) return {load_scene(dir), queries.front().text};
-        }
+    if (const auto dir = first_shipped_scene()) {
+        const auto queries = read_queries_jsonl(*dir / "queries.jsonl");
+        if (!queries.empty()) return {load_scene(*dir), queries.front().text};
     }
     Scene s = make_procedural_room();
     return {s, QueryText{"demo", s.name, "the blue chair at the table"}};

@@ -146,6 +146,12 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     std::filesystem::create_directories(dir);
     AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs, &g_stop);
     if (agent.name != "offline") options.render = true; // the VLM is nothing without its image
+    const bool model_sees = ctx.args.get_or("agent", "offline") != "offline";
+    // Without --scenes every scene is its OLT's boxes: the images are box layouts whatever --layout says.
+    const bool boxes_only = options.render && !ctx.scenes && !options.layout;
+    if (model_sees && boxes_only)
+        std::fprintf(stderr, "%s: warning: %s\n", variant ? ("eval " + variant->name).c_str() : "eval",
+                     layout_notice(0, 0).c_str());
 
     nlohmann::json config = agent.config;
     config["queries"] = std::filesystem::absolute(*ctx.args.get("queries")).lexically_normal().string();
@@ -160,6 +166,10 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     config["ranked_olt"] = ranked;
     config["match"] = ctx.match == Nr3dMatch::ById ? "id" : "iou";
     config["options"] = grounding_options_json(options);
+    if (boxes_only) {
+        config["options"]["layout"] = true;
+        config["layout_reason"] = "no --scenes: every scene is its OLT, boxes only";
+    }
     config["variant"] = variant ? variant->name : "";
     check_or_write_config(dir, config, ctx.resume);
 
@@ -197,6 +207,18 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     in.nr3d_match = ctx.match;
     in.config = config;
     in.problems = problems;
+    if (model_sees && !options.layout) {
+        const nlohmann::json rendered = rendered_summary(outcome.records);
+        const size_t boxes = rendered.value("boxes", size_t(0));
+        size_t images = 0;
+        for (const auto& [mode, n] : rendered.items())
+            images += mode == "none" ? 0 : n.get<size_t>();
+        if (boxes > 0) {
+            in.notices.push_back(layout_notice(boxes, images));
+            if (!boxes_only)
+                std::fprintf(stderr, "%s: warning: %s\n", label.c_str(), in.notices.back().c_str());
+        }
+    }
     in.total_queries = ctx.queries.size();
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;

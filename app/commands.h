@@ -19,5 +19,6 @@ int cmd_gui(const Argv& args);
 int cmd_demo(const Argv& args);
 int cmd_sheet(const Argv& args);
 int cmd_merge(const Argv& args);
+int cmd_import_release(const Argv& args);
 
 } // namespace sg::app

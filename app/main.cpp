@@ -27,6 +27,8 @@ const Command kCommands[] = {
      "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
     {"merge", sg::app::cmd_merge,
      "OUT_DIR PART_DIR...         join the folders of `eval --shard K/N` runs into one"},
+    {"import-release", sg::app::cmd_import_release,
+     "PRED_DIR --gt-olt DIR [...] the SeeGround release's own answers as a results folder"},
     {"synth", sg::app::cmd_synth,
      "--out DIR [--room R] [--all] compose a furnished room with known-answer queries"},
     {"sheet", sg::app::cmd_sheet, "SCENE... -o sheet.png       one captioned view per scene"},

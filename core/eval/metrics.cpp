@@ -48,7 +48,10 @@ Prediction score_prediction(const QueryText& query, const GroundTruth& truth, st
 
 bool primary_hit(const GroundTruth& t, const Prediction& p, Nr3dMatch m) {
     if (t.dataset == "scanrefer") return p.iou >= 0.25f;
-    if (t.dataset == "nr3d" || t.dataset == "sr3d") return m == Nr3dMatch::ById ? p.id_match : p.iou >= 0.5f;
+    if (t.dataset == "nr3d" || t.dataset == "sr3d") {
+        if (m == Nr3dMatch::ById) return p.id_match;
+        return p.iou >= (m == Nr3dMatch::ByIou25 ? 0.25f : 0.5f);
+    }
     return p.id_match;
 }
 

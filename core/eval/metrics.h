@@ -30,7 +30,8 @@ struct Prediction {
 Prediction score_prediction(const QueryText& query, const GroundTruth& truth, std::optional<int> predicted_id,
                             std::optional<Box> predicted_box);
 
-enum class Nr3dMatch { ById, ByIou };
+// ByIou: IoU >= 0.5 (`eval --match iou`); ByIou25: IoU >= 0.25, as the SeeGround release's eval_nr3d.py.
+enum class Nr3dMatch { ById, ByIou, ByIou25 };
 
 // The headline hit of one query: ScanRefer Acc@0.25, Nr3D by the table's match, otherwise (the shipped
 // synthetic scenes) the id.

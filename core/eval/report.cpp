@@ -124,8 +124,30 @@ nlohmann::json summarize(const ReportInput& in) {
     j["mean_query_ms"] = n ? engine_ms / double(n) : 0.0;
     j["wall_s"] = in.wall_s;
     j["problems"] = in.problems;
+    j["notices"] = in.notices;
+    j["rendered"] = rendered_summary(in.records);
     j["config"] = in.config;
     return j;
+}
+
+nlohmann::json rendered_summary(const std::vector<nlohmann::json>& records) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& r : records) {
+        const auto it = r.find("render_mode");
+        if (it == r.end() || !it->is_string()) continue;
+        out[it->get<std::string>()] = out.value(it->get<std::string>(), 0) + 1;
+    }
+    return out;
+}
+
+std::string layout_notice(size_t boxes, size_t images) {
+    const std::string which = images == 0 || boxes == images
+                                  ? std::string("every image")
+                                  : std::to_string(boxes) + " of " + std::to_string(images) + " images";
+    return "The model saw box layouts, not the scans: " + which +
+           " showed the OLT's boxes (no --scenes, or no folder for the scene there), the paper's layout "
+           "ablation (Table 3 row b), not its setting. Give --scenes DIR, e.g. a ScanNet scans/ folder "
+           "(DIR/<scene_id>/<scene_id>_vh_clean_2.ply ...), for the scans' points and mesh.";
 }
 
 nlohmann::json answered_summary(const std::vector<nlohmann::json>& records, Nr3dMatch nr3d_match) {
@@ -209,6 +231,16 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     md += ", " + std::to_string(q.value("with_error", 0)) + " with an error; wall " +
           fixed(s.value("wall_s", 0.0), "%.2f") + " s; " + fixed(s.value("mean_query_ms", 0.0), "%.2f") +
           " ms per query in the engine.\n\n";
+    if (const auto& r = at_path(s, {"rendered"}); !r.empty() && !(r.size() == 1 && r.contains("none"))) {
+        md += "Images shown:";
+        for (const auto& [mode, n] : r.items())
+            if (mode != "none") md += " " + std::to_string(n.get<int>()) + " " + mode + ";";
+        md.back() = '.';
+        md += "\n\n";
+    }
+    if (s.contains("notices"))
+        for (const auto& n : s["notices"])
+            if (n.is_string()) md += "> **Note.** " + n.get<std::string>() + "\n\n";
     if (a.contains("scanrefer")) {
         auto c = [&](const char* acc, const char* split) {
             return pct(at_path(a, {"scanrefer", acc, split}));

@@ -19,8 +19,11 @@ struct ReportInput {
     Nr3dMatch nr3d_match = Nr3dMatch::ById;
     nlohmann::json config = nlohmann::json::object();
     std::vector<std::string> problems; // input lines skipped, queries without truth, repaired files
-    size_t total_queries = 0;          // queries in the run, finished or not
-    double wall_s = 0.0;               // of this invocation
+    // What a reader must know before comparing the numbers (a run that saw box layouts only, an imported
+    // run scored by other rules): on top of summary.md, and in summary.json's "notices".
+    std::vector<std::string> notices;
+    size_t total_queries = 0; // queries in the run, finished or not
+    double wall_s = 0.0;      // of this invocation
     bool stopped = false;
 };
 
@@ -46,6 +49,13 @@ double headline_percent(const nlohmann::json& summary);
 // (the table over answered queries only)}. summary["accuracy"] stays over all queries, failed ones
 // counting as misses, so a run with failures never looks better than it is.
 nlohmann::json answered_summary(const std::vector<nlohmann::json>& records, Nr3dMatch nr3d_match);
+// What the queries' images showed: {render_mode: count} ("points", "mesh", "boxes", "none"), from the
+// records' render_mode.
+nlohmann::json rendered_summary(const std::vector<nlohmann::json>& records);
+// The warning of a model run whose images were box layouts (scenes without geometry: no --scenes, or no
+// folder for the scene there), the paper's layout ablation (Table 3 row b) rather than its setting.
+// boxes of images queries were shown as layouts; 0 and 0: before the run, when every one will be.
+std::string layout_notice(size_t boxes, size_t images);
 // Per VLM endpoint: {url: {attempts, errors, latency_ms_mean}}, from the records' attempt logs.
 nlohmann::json endpoint_summary(const std::vector<nlohmann::json>& records);
 std::string answered_markdown(const nlohmann::json& summary);

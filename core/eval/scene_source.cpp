@@ -13,12 +13,19 @@ std::shared_ptr<const Scene> EvalSceneSource::load(const std::string& scene_id) 
     if (scene_id.empty() || scene_id.find('/') != std::string::npos ||
         scene_id.find("..") != std::string::npos)
         throw Error("scene_id '" + scene_id + "'", "not a plain scene name");
+    const auto olt = olt_dir_ / (scene_id + ".json");
     if (scenes_dir_ && std::filesystem::is_directory(*scenes_dir_ / scene_id)) {
         auto s = std::make_shared<Scene>(load_scene(*scenes_dir_ / scene_id));
         s->name = scene_id;
+        // The OLT names the objects (a detector's boxes must not be swapped for the scan's annotation);
+        // the folder brings the geometry, and its own objects only when there is no OLT.
+        if (std::filesystem::exists(olt)) {
+            std::vector<Object> table = read_olt(olt);
+            if (ranked_) score_by_listing_order(table);
+            use_table_objects(*s, std::move(table));
+        }
         return s;
     }
-    const auto olt = olt_dir_ / (scene_id + ".json");
     if (!std::filesystem::exists(olt)) {
         std::string tried = olt.string();
         if (scenes_dir_) tried = (*scenes_dir_ / scene_id).string() + " nor " + tried;

@@ -1,7 +1,9 @@
 #pragma once
-// Where an evaluation finds each query's scene: a scene folder under --scenes when one exists (points,
-// mesh), otherwise the boxes-only OLT <olt>/<scene_id>.json. Each scene is read once and shared by the
-// workers; a scene that cannot be read is remembered as an error, so its other queries fail fast.
+// Where an evaluation finds each query's scene: the objects of the OLT <olt>/<scene_id>.json over the
+// geometry (points, mesh) of the scene folder <scenes>/<scene_id> when one exists (a project scene folder
+// or a ScanNet scan folder as scans/ holds it), the boxes-only OLT when not, and a folder's own objects
+// when it has no OLT. Each scene is read once and shared by the workers; a scene that cannot be read is
+// remembered as an error, so its other queries fail fast.
 #include "scene/scene.h"
 
 #include <filesystem>

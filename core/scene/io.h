@@ -54,6 +54,11 @@ void write_olt(const fs::path& path, const std::vector<Object>& objects);
 // listed scores 1. Boxes that have a score keep it.
 void score_by_listing_order(std::vector<Object>& objects);
 
+// Replaces a scene's objects by a table's (an OLT over a scan's geometry): each object keeps the scene's
+// points of the same object when id, label and box agree (a copy of the folder's own table), and
+// otherwise takes the points inside its box (a detector's boxes, relabelled objects).
+void use_table_objects(Scene& scene, std::vector<Object> table);
+
 Scene read_scene_folder(const fs::path& dir);
 // Reads <scan>_vh_clean.aggregation.json when <scan>.aggregation.json is absent.
 Scene read_scannet_folder(const fs::path& dir, const LoadOptions& options = {});

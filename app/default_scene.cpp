@@ -1,0 +1,38 @@
+#include "default_scene.h"
+
+#include "util/json_file.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace sg::app {
+
+std::optional<std::filesystem::path> first_shipped_scene() {
+    const char* env = std::getenv("SG_DATA_DIR");
+    const std::filesystem::path scenes = std::filesystem::path(env ? env : SG_DATA_DIR) / "scenes";
+    if (!std::filesystem::exists(scenes / "index.json")) return std::nullopt;
+    const auto index = read_json_file(scenes / "index.json");
+    const auto& list = require_field(index, "scenes", (scenes / "index.json").string());
+    if (!list.is_array() || list.empty()) return std::nullopt;
+    return scenes / require_string(list[0], "path", (scenes / "index.json").string() + ".scenes[0]");
+}
+
+LabeledQuery query_for_scene(const Scene& scene, const std::filesystem::path& scene_path) {
+    const auto file = scene_path / "queries.jsonl";
+    if (std::filesystem::is_directory(scene_path) && std::filesystem::exists(file))
+        if (const auto queries = read_queries_jsonl(file); !queries.empty()) return queries.front();
+    LabeledQuery q;
+    q.text = {"query", scene.name, "the object"};
+    if (!scene.objects.empty()) {
+        const Object& first = scene.objects.front();
+        q.text.utterance = "the " + first.label;
+        q.truth.target_label = first.label;
+        // The answer is known only when no other object shares the label.
+        if (std::count_if(scene.objects.begin(), scene.objects.end(),
+                          [&](const Object& o) { return o.label == first.label; }) == 1)
+            q.truth.target_id = first.id;
+    }
+    return q;
+}
+
+} // namespace sg::app

@@ -1,0 +1,20 @@
+#pragma once
+// The scene and query of the commands that need a default (demo, vlm-check): the first scene of
+// data/scenes/index.json and a query that fits it.
+#include "eval/query.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace sg::app {
+
+// The first scene data/scenes/index.json lists (SG_DATA_DIR overrides the data folder); none when
+// nothing is shipped.
+std::optional<std::filesystem::path> first_shipped_scene();
+
+// A query about scene: the first of its folder's queries.jsonl (with its truth), else "the <label>" of
+// its first object, so the query never names something the scene does not hold.
+LabeledQuery query_for_scene(const Scene& scene, const std::filesystem::path& scene_path);
+
+} // namespace sg::app

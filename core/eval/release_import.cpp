@@ -1,0 +1,355 @@
+#include "eval/release_import.h"
+
+#include "eval/metrics.h"
+#include "scene/io.h"
+#include "util/base64.h"
+#include "util/error.h"
+#include "util/json_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace sg {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The release's scripts test these with Python's truth value; JSON can hold a bool or a number.
+bool truth_value(const nlohmann::json& answer, const char* field, const std::string& ctx) {
+    const auto& v = require_field(answer, field, ctx);
+    if (v.is_boolean()) return v.get<bool>();
+    if (v.is_number()) return v.get<double>() != 0.0;
+    throw Error(ctx + "." + field, "expected true or false, got " + v.dump());
+}
+
+// [cx, cy, cz, dx, dy, dz]; null only where the release writes null (no box for the answer).
+std::optional<Box> box_field(const nlohmann::json& answer, const char* field, const std::string& ctx,
+                             bool nullable) {
+    const auto& v = require_field(answer, field, ctx);
+    if (v.is_null() && nullable) return std::nullopt;
+    if (!v.is_array() || v.size() != 6 ||
+        !std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); }))
+        throw Error(ctx + "." + field, std::string("expected [cx, cy, cz, dx, dy, dz]") +
+                                           (nullable ? " or null" : "") + ", got " + v.dump().substr(0, 80));
+    const auto f = [&](int i) { return v[size_t(i)].get<float>(); };
+    return Box{{f(0), f(1), f(2)}, {f(3), f(4), f(5)}};
+}
+
+nlohmann::json box_json(const std::optional<Box>& b) {
+    if (!b) return nullptr;
+    return {b->center.x, b->center.y, b->center.z, b->size.x, b->size.y, b->size.z};
+}
+
+bool same_box(const Box& a, const Box& b, float tolerance) {
+    for (int k = 0; k < 3; ++k)
+        if (std::abs(a.center[k] - b.center[k]) > tolerance || std::abs(a.size[k] - b.size[k]) > tolerance)
+            return false;
+    return true;
+}
+
+// {"Target": "...", "Anchor": "..." | [...]} as the release's parse step writes it; anything else is
+// kept as the raw answer with no target.
+nlohmann::json parse_json(const nlohmann::json& answer) {
+    nlohmann::json parse = {{"target", ""}, {"anchors", nlohmann::json::array()}};
+    const auto it = answer.find("parsed_query");
+    if (it == answer.end()) return parse;
+    parse["details"] = {{"answer", *it}};
+    if (!it->is_object()) return parse;
+    if (auto t = it->find("Target"); t != it->end() && t->is_string()) parse["target"] = *t;
+    if (auto a = it->find("Anchor"); a != it->end()) {
+        if (a->is_string() && !a->get<std::string>().empty()) parse["anchors"].push_back(*a);
+        if (a->is_array())
+            for (const auto& x : *a)
+                if (x.is_string() && !x.get<std::string>().empty()) parse["anchors"].push_back(x);
+    }
+    return parse;
+}
+
+std::string normalized(const std::string& s) {
+    std::string out;
+    bool space = false;
+    for (unsigned char c : s) {
+        if (std::isspace(c)) {
+            space = !out.empty();
+            continue;
+        }
+        if (space) out += ' ';
+        space = false;
+        out += char(std::tolower(c));
+    }
+    return out;
+}
+
+// Our query ids for the release's answers: by scene, target and utterance, in order, so repeated
+// queries (Nr3D has some) take their ids one after another.
+class QueryIds {
+  public:
+    explicit QueryIds(const std::vector<LabeledQuery>& queries) {
+        for (const auto& q : queries)
+            by_key_[key(q.text.scene_id, q.truth.target_id, q.text.utterance)].push_back(&q);
+    }
+    const LabeledQuery* take(const std::string& scene, int target, const std::string& utterance) {
+        auto it = by_key_.find(key(scene, target, utterance));
+        if (it == by_key_.end() || it->second.empty()) return nullptr;
+        const LabeledQuery* q = it->second.front();
+        it->second.pop_front();
+        return q;
+    }
+
+  private:
+    static std::string key(const std::string& scene, int target, const std::string& utterance) {
+        return scene + '\n' + std::to_string(target) + '\n' + normalized(utterance);
+    }
+    std::map<std::string, std::deque<const LabeledQuery*>> by_key_;
+};
+
+// An OLT per scene, read once; a scene without one is remembered as missing.
+class Tables {
+  public:
+    explicit Tables(std::optional<fs::path> dir) : dir_(std::move(dir)) {}
+    const std::vector<Object>* get(const std::string& scene) {
+        if (!dir_) return nullptr;
+        auto it = cache_.find(scene);
+        if (it == cache_.end()) {
+            const fs::path file = *dir_ / (scene + ".json");
+            std::optional<std::vector<Object>> objects;
+            if (fs::exists(file)) objects = read_olt(file);
+            it = cache_.emplace(scene, std::move(objects)).first;
+        }
+        return it->second ? &*it->second : nullptr;
+    }
+    static const Object* find(const std::vector<Object>& objects, int id) {
+        for (const auto& o : objects)
+            if (o.id == id) return &o;
+        return nullptr;
+    }
+
+  private:
+    std::optional<fs::path> dir_;
+    std::map<std::string, std::optional<std::vector<Object>>> cache_;
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path.string(), "cannot open the file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string count_of(size_t n, const char* what) {
+    return std::to_string(n) + " " + what;
+}
+
+} // namespace
+
+ReleaseRoomLog parse_release_room_log(const std::string& text, const std::string& name) {
+    ReleaseRoomLog log;
+    // The table rows as the release's generate_objects_info formats them; inside the Python text of
+    // the message list they are separated by the two characters '\' 'n'.
+    static const std::regex row(R"(Object ID: (-?\d+), Type: (.*?), Dimensions: Width (-?[\d.]+), Length )"
+                                R"((-?[\d.]+), Height (-?[\d.]+), Center Coordinates: X (-?[\d.]+), Y )"
+                                R"((-?[\d.]+), Z (-?[\d.]+))");
+    std::map<int, Object> by_id; // the table is in the text once per image-less and image part: keep one
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), row); it != std::sregex_iterator(); ++it) {
+        const auto& m = *it;
+        Object o;
+        try {
+            o.id = std::stoi(m[1].str());
+            const auto n = [&](int i) { return std::stof(m[size_t(i)].str()); };
+            o.box = Box{{n(6), n(7), n(8)}, {n(3), n(4), n(5)}};
+        } catch (const std::exception&) {
+            throw Error(name, "an object row with an unreadable number: " + m[0].str().substr(0, 120));
+        }
+        o.label = std::regex_replace(m[2].str(), std::regex(R"(\\(['"\\]))"), "$1");
+        by_id.emplace(o.id, std::move(o));
+    }
+    for (auto& [id, o] : by_id)
+        log.table.push_back(std::move(o));
+    static const std::regex image(R"(data:image[^;,'"]*;base64,([A-Za-z0-9+/=]+))");
+    if (std::smatch m; std::regex_search(text, m, image)) {
+        try {
+            log.first_image = base64_decode(m[1].str());
+        } catch (const Error& e) {
+            throw e.within(name + ": the image of the first request");
+        }
+    }
+    return log;
+}
+
+ReleaseRun read_release_run(const ReleaseImportInput& in) {
+    if (!fs::is_directory(in.pred_dir))
+        throw Error(in.pred_dir.string(), "no such folder (expected the release's OUTPUT/pred folder)");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(in.pred_dir))
+        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty())
+        throw Error(in.pred_dir.string(),
+                    "no <scene>.json answer files (expected the release's OUTPUT/pred folder)");
+
+    ReleaseRun run;
+    run.files = files.size();
+    QueryIds ids(in.queries);
+    Tables gt(in.gt_olt), chosen_from(in.olt);
+    size_t unmatched = 0, flags_differ = 0, gt_box_differs = 0, no_gt_target = 0, pred_box_differs = 0;
+    std::vector<std::string> scenes_without_gt;
+    for (const auto& file : files) {
+        const std::string scene = file.stem().string();
+        const nlohmann::json answers = read_json_file(file);
+        if (!answers.is_array())
+            throw Error(file.string(), "expected a JSON list of answers, as the release's inference writes");
+        const bool has_gt = gt.get(scene) != nullptr;
+        if (in.gt_olt && !has_gt) scenes_without_gt.push_back(scene);
+        for (size_t i = 0; i < answers.size(); ++i) {
+            const std::string ctx = file.string() + "[" + std::to_string(i) + "]";
+            const nlohmann::json& a = answers[i];
+            if (!a.is_object()) throw Error(ctx, "expected an answer object");
+            const std::string dataset = a.contains("unique")                           ? "scanrefer"
+                                        : a.contains("easy") || a.contains("view_dep") ? "nr3d"
+                                                                                       : std::string();
+            if (dataset.empty())
+                throw Error(ctx, "neither 'easy' and 'view_dep' (Nr3D) nor 'unique' (ScanRefer)");
+            if (run.dataset.empty()) run.dataset = dataset;
+            if (dataset != run.dataset)
+                throw Error(ctx, "a " + dataset + " answer among " + run.dataset +
+                                     " answers (one run holds one dataset)");
+
+            nlohmann::json r;
+            const std::string utterance = require_string(a, "query", ctx);
+            const int target = require_int(a, "gt_id", ctx);
+            const auto& pid = require_field(a, "predicted_id", ctx);
+            if (!pid.is_null() && !pid.is_number_integer())
+                throw Error(ctx + ".predicted_id", "expected an integer or null, got " + pid.dump());
+            const bool answered = !pid.is_null();
+            const int predicted = answered ? pid.get<int>() : -1;
+            const Box gt_box = *box_field(a, "gt_bbox", ctx, false);
+            const std::optional<Box> pred_box = box_field(a, "pred_bbox", ctx, true);
+
+            const LabeledQuery* q = ids.take(scene, target, utterance);
+            if (q) ++run.matched_queries;
+            if (!q && !in.queries.empty()) ++unmatched;
+            r["id"] = q ? q->text.id : "release_" + scene + "_" + std::to_string(i);
+            r["scene_id"] = scene;
+            r["dataset"] = dataset;
+            r["utterance"] = utterance;
+            r["target_id"] = target;
+            std::string label = q ? q->truth.target_label : std::string();
+            if (const auto* objects = gt.get(scene)) {
+                if (const Object* o = Tables::find(*objects, target)) {
+                    if (label.empty()) label = o->label;
+                    if (!same_box(o->box, gt_box, 1e-3f)) ++gt_box_differs;
+                } else {
+                    ++no_gt_target;
+                }
+            }
+            r["target_label"] = label;
+            if (dataset == "nr3d") {
+                const bool easy = truth_value(a, "easy", ctx), view_dep = truth_value(a, "view_dep", ctx);
+                r["easy"] = easy;
+                r["view_dep"] = view_dep;
+                r["unique"] = nullptr;
+                if (q && ((q->truth.easy && *q->truth.easy != easy) ||
+                          (q->truth.view_dep && *q->truth.view_dep != view_dep)))
+                    ++flags_differ;
+            } else {
+                const bool unique = truth_value(a, "unique", ctx);
+                r["easy"] = nullptr;
+                r["view_dep"] = nullptr;
+                r["unique"] = unique;
+                if (q && q->truth.unique && *q->truth.unique != unique) ++flags_differ;
+            }
+            if (answered && pred_box)
+                if (const auto* objects = chosen_from.get(scene))
+                    if (const Object* o = Tables::find(*objects, predicted);
+                        !o || !same_box(o->box, *pred_box, 1e-3f))
+                        ++pred_box_differs;
+
+            // Scored from the recorded boxes, as the release's eval scripts do.
+            const float overlap = pred_box ? iou(gt_box, *pred_box) : 0.0f;
+            r["predicted_id"] = pid; // an integer or null, checked above
+            r["predicted_box"] = box_json(pred_box);
+            r["gt_box"] = box_json(gt_box);
+            r["iou"] = overlap;
+            r["id_match"] = answered && predicted == target;
+            r["acc25"] = overlap >= 0.25f;
+            r["acc50"] = overlap >= 0.5f;
+            r["correct"] = overlap >= 0.25f;
+            r["parse"] = parse_json(a);
+            r["explanation"] = a.contains("explanation") ? a["explanation"] : nlohmann::json();
+            if (a.contains("image_path")) r["release_image_path"] = a["image_path"];
+            r["source"] = "seeground-release";
+            r["usage"] = nlohmann::json::object();
+            r["error"] = pid.is_null() ? "the release's answer had no readable 'Predicted ID:' line"
+                         : !pred_box   ? "predicted id " + pid.dump() + " is not in the release's table"
+                                       : std::string();
+            r["failed"] = false;
+            run.records.push_back(std::move(r));
+        }
+    }
+    const std::string n = std::to_string(run.records.size());
+    if (unmatched)
+        run.problems.push_back(count_of(unmatched, "of ") + n +
+                               " release answers match no query of the query file by scene, target and "
+                               "utterance; they keep ids release_<scene>_<index>");
+    if (flags_differ)
+        run.problems.push_back(
+            count_of(flags_differ, "of ") + n +
+            " release answers carry split flags (easy / view_dep / unique) that differ from "
+            "the query file's; the release's flags are used, as its eval does");
+    if (!scenes_without_gt.empty())
+        run.problems.push_back(count_of(scenes_without_gt.size(), "scene(s)") +
+                               " without a ground-truth OLT in " + in.gt_olt->string() +
+                               " (first: " + scenes_without_gt.front() + "): no target labels there");
+    if (no_gt_target)
+        run.problems.push_back(count_of(no_gt_target, "release answers' gt_id") +
+                               " are not in the ground-truth OLT of their scene");
+    if (gt_box_differs)
+        run.problems.push_back(count_of(gt_box_differs, "release answers' gt_bbox") +
+                               " differ from the ground-truth OLT's box of gt_id (by more than 1 mm); "
+                               "scored with the recorded box, as the release does");
+    if (pred_box_differs)
+        run.problems.push_back(count_of(pred_box_differs, "release answers' pred_bbox") +
+                               " differ from the box of predicted_id in " + in.olt->string() +
+                               "; scored with the recorded box, as the release does");
+
+    const fs::path logs = in.room_info ? *in.room_info : in.pred_dir.parent_path() / "room_info";
+    if (fs::is_directory(logs)) {
+        run.room_info = logs;
+        for (const auto& e : fs::directory_iterator(logs)) {
+            if (!e.is_regular_file() || e.path().extension() != ".txt") continue;
+            run.room_logs[e.path().stem().string()] =
+                parse_release_room_log(read_text(e.path()), e.path().string());
+        }
+    } else if (in.room_info) {
+        throw Error(in.room_info->string(), "no such folder (expected the release's OUTPUT/room_info)");
+    }
+    return run;
+}
+
+std::vector<std::string> release_scoring_notes(const std::string& dataset) {
+    std::vector<std::string> notes = {
+        "Imported from the SeeGround release's own answers (pred/<scene>.json) and scored as its "
+        "eval/eval_*.py scores: from each answer's recorded pred_bbox and gt_bbox, a hit being IoU >= 0.25; "
+        "an answer without a box (no id, or an id not in its table) has IoU 0."};
+    if (dataset == "nr3d")
+        notes.push_back("Nr3D: the release counts a hit by IoU >= 0.25 against the target's box; "
+                        "`seeground eval` counts Nr3D by object id (or IoU >= 0.5 with --match iou), so a "
+                        "wrong object overlapping the target by a quarter counts here and not there. The "
+                        "release's per-room log (room_acc/) counts by id, its eval by IoU.");
+    if (dataset == "scanrefer")
+        notes.push_back("ScanRefer: Acc@0.25 and Acc@0.5 as ours, with the 'unique' flag each answer "
+                        "carries (the release's query files); the release's per-room log (room_acc/) "
+                        "counts IoU > 0.25, its eval IoU >= 0.25.");
+    notes.push_back("The release's answers were accepted for any id of its table, marked or not; ours only "
+                    "for marked ids.");
+    return notes;
+}
+
+} // namespace sg
