@@ -20,7 +20,8 @@ namespace {
 const char* kUsage = R"(usage: seeground import-release PRED_DIR --gt-olt DIR [options]
 Reads the SeeGround release's answers, PRED_DIR/<scene>.json as its inference/inference_*.py writes
 them (and room_info/<scene>.txt beside PRED_DIR, the logged first request of each scene: its object
-table and image), into a results folder that `seeground gui --results OUT/results.jsonl` opens. Scored
+table and image), into a results folder that the inspector's Results workspace opens (File > Open
+results, Ctrl+Shift+O: OUT/results.jsonl). Scored
 as the release's eval/eval_nr3d.py and eval_scanrefer.py score: from each answer's recorded boxes, a
 hit being IoU >= 0.25 (summary.md says where that differs from `seeground eval`).
   --gt-olt DIR     ground-truth OLT DIR/<scene>.json: target labels, and a check of each gt_bbox
