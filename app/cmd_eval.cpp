@@ -207,22 +207,13 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     in.nr3d_match = ctx.match;
     in.config = config;
     in.problems = problems;
-    if (model_sees && !options.layout) {
-        const nlohmann::json rendered = rendered_summary(outcome.records);
-        const size_t boxes = rendered.value("boxes", size_t(0));
-        size_t images = 0;
-        for (const auto& [mode, n] : rendered.items())
-            images += mode == "none" ? 0 : n.get<size_t>();
-        if (boxes > 0) {
-            in.notices.push_back(layout_notice(boxes, images));
-            if (!boxes_only)
-                std::fprintf(stderr, "%s: warning: %s\n", label.c_str(), in.notices.back().c_str());
-        }
-    }
     in.total_queries = ctx.queries.size();
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;
     nlohmann::json summary = summarize(in);
+    if (!boxes_only) // the warning given before the run already said every image would be boxes
+        for (const auto& n : summary["notices"])
+            std::fprintf(stderr, "%s: warning: %s\n", label.c_str(), n.get<std::string>().c_str());
     write_report(summary, dir, eval_report_title(variant ? variant->name : std::string()));
     std::printf("%s", summary.value("table_text", std::string()).c_str());
     if (const std::string c = ceiling_line(summary["prompt_ceiling"]); !c.empty())

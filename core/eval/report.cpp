@@ -125,6 +125,7 @@ nlohmann::json summarize(const ReportInput& in) {
     j["wall_s"] = in.wall_s;
     j["problems"] = in.problems;
     j["notices"] = in.notices;
+    if (const std::string n = layout_warning(in.config, in.records); !n.empty()) j["notices"].push_back(n);
     j["rendered"] = rendered_summary(in.records);
     j["config"] = in.config;
     return j;
@@ -138,6 +139,20 @@ nlohmann::json rendered_summary(const std::vector<nlohmann::json>& records) {
         out[it->get<std::string>()] = out.value(it->get<std::string>(), 0) + 1;
     }
     return out;
+}
+
+std::string layout_warning(const nlohmann::json& config, const std::vector<nlohmann::json>& records) {
+    // A model run (config "vlm") whose images were box layouts although --layout was not asked for
+    // (a "layout" forced by the missing --scenes carries its "layout_reason").
+    const auto& options = at_path(config, {"options"});
+    if (!config.contains("vlm") || (options.value("layout", false) && !config.contains("layout_reason")))
+        return {};
+    const nlohmann::json rendered = rendered_summary(records);
+    size_t images = 0;
+    for (const auto& [mode, n] : rendered.items())
+        images += mode == "none" ? 0 : n.get<size_t>();
+    const size_t boxes = rendered.value("boxes", size_t(0));
+    return boxes > 0 ? layout_notice(boxes, images) : std::string();
 }
 
 std::string layout_notice(size_t boxes, size_t images) {

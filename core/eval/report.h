@@ -56,6 +56,9 @@ nlohmann::json rendered_summary(const std::vector<nlohmann::json>& records);
 // folder for the scene there), the paper's layout ablation (Table 3 row b) rather than its setting.
 // boxes of images queries were shown as layouts; 0 and 0: before the run, when every one will be.
 std::string layout_notice(size_t boxes, size_t images);
+// That warning for a finished run from its config and records (summarize adds it to "notices"); empty
+// when the run was no model run, asked for --layout, or showed no box layout.
+std::string layout_warning(const nlohmann::json& config, const std::vector<nlohmann::json>& records);
 // Per VLM endpoint: {url: {attempts, errors, latency_ms_mean}}, from the records' attempt logs.
 nlohmann::json endpoint_summary(const std::vector<nlohmann::json>& records);
 std::string answered_markdown(const nlohmann::json& summary);
