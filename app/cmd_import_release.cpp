@@ -13,6 +13,7 @@
 #include "util/folder_lock.h"
 
 #include <cstdio>
+#include <set>
 
 namespace sg::app {
 
@@ -89,6 +90,15 @@ int cmd_import_release(const Argv& argv) {
                                      std::string(log.first_image.begin(), log.first_image.end()));
             ++images;
         }
+        std::set<std::string> unlogged;
+        for (const auto& r : run.records)
+            if (const auto it = run.room_logs.find(r["scene_id"].get<std::string>());
+                it == run.room_logs.end() || it->second.table.empty())
+                unlogged.insert(r["scene_id"].get<std::string>());
+        if (!unlogged.empty())
+            problems.push_back(std::to_string(unlogged.size()) + " scene(s) without an object table in " +
+                               run.room_info->string() + " (first: " + *unlogged.begin() +
+                               "): the inspector cannot show their answers' objects; give --olt");
     }
     std::vector<std::string> notices = release_scoring_notes(run.dataset);
     if (!in.olt && run.room_logs.empty() && run.dataset == "scanrefer")

@@ -47,7 +47,7 @@ TEST_CASE("use_table_objects keeps a folder's own membership and gives a detecto
     CHECK(scan.find(7) == nullptr); // the table is not in the table given
 }
 
-TEST_CASE("eval --scenes takes a ScanNet scans/ folder; without it the model sees box layouts and is told",
+TEST_CASE("eval --scenes takes a ScanNet scans/ folder - without it the model sees box layouts and is told",
           "[cli][eval][vlm][scannet]") {
     sgtest::TestServer server([](const httplib::Request& req, httplib::Response& res, int) {
         const bool choose = req.body.find("image_url") != std::string::npos;
