@@ -243,9 +243,12 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     std::string md = "# " + title + "\n\n";
     md += std::to_string(q.value("finished", 0)) + " of " + std::to_string(q.value("total", 0)) + " queries";
     if (s.value("stopped", false)) md += " (stopped early: `--resume` continues)";
-    md += ", " + std::to_string(q.value("with_error", 0)) + " with an error; wall " +
-          fixed(s.value("wall_s", 0.0), "%.2f") + " s; " + fixed(s.value("mean_query_ms", 0.0), "%.2f") +
-          " ms per query in the engine.\n\n";
+    md += ", " + std::to_string(q.value("with_error", 0)) + " with an error";
+    // An imported run (import-release) ran elsewhere: it has no times of ours to show.
+    if (at_path(s, {"config"}).value("source", std::string()) != "import-release")
+        md += "; wall " + fixed(s.value("wall_s", 0.0), "%.2f") + " s; " +
+              fixed(s.value("mean_query_ms", 0.0), "%.2f") + " ms per query in the engine";
+    md += ".\n\n";
     if (const auto& r = at_path(s, {"rendered"}); !r.empty() && !(r.size() == 1 && r.contains("none"))) {
         md += "Images shown:";
         for (const auto& [mode, n] : r.items())
