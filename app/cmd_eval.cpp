@@ -146,6 +146,12 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     std::filesystem::create_directories(dir);
     AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs, &g_stop);
     if (agent.name != "offline") options.render = true; // the VLM is nothing without its image
+    const bool model_sees = ctx.args.get_or("agent", "offline") != "offline";
+    // Without --scenes every scene is its OLT's boxes: the images are box layouts whatever --layout says.
+    const bool boxes_only = options.render && !ctx.scenes && !options.layout;
+    if (model_sees && boxes_only)
+        std::fprintf(stderr, "%s: warning: %s\n", variant ? ("eval " + variant->name).c_str() : "eval",
+                     layout_notice(0, 0).c_str());
 
     nlohmann::json config = agent.config;
     config["queries"] = std::filesystem::absolute(*ctx.args.get("queries")).lexically_normal().string();
@@ -160,6 +166,10 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     config["ranked_olt"] = ranked;
     config["match"] = ctx.match == Nr3dMatch::ById ? "id" : "iou";
     config["options"] = grounding_options_json(options);
+    if (boxes_only) {
+        config["options"]["layout"] = true;
+        config["layout_reason"] = "no --scenes: every scene is its OLT, boxes only";
+    }
     config["variant"] = variant ? variant->name : "";
     check_or_write_config(dir, config, ctx.resume);
 
@@ -201,6 +211,9 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;
     nlohmann::json summary = summarize(in);
+    if (!boxes_only) // the warning given before the run already said every image would be boxes
+        for (const auto& n : summary["notices"])
+            std::fprintf(stderr, "%s: warning: %s\n", label.c_str(), n.get<std::string>().c_str());
     write_report(summary, dir, eval_report_title(variant ? variant->name : std::string()));
     std::printf("%s", summary.value("table_text", std::string()).c_str());
     if (const std::string c = ceiling_line(summary["prompt_ceiling"]); !c.empty())
