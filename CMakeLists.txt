@@ -30,6 +30,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Figures (core/figure): PNG, and PDF / SVG with their captions as text.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # A fuzz tree holds nothing else: the parsers get their own instrumented build (see fuzz/CMakeLists.txt).
 if(SG_FUZZ)
@@ -48,13 +50,22 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders")
 
 file(GLOB_RECURSE SG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS})
+# The one file that draws with cairo sees its headers (glib, pixman, freetype: a long include path),
+# the rest of the core does not: adding them to every core file's flags recompiled all of it.
+set(SG_CAIRO_SOURCES ${CMAKE_SOURCE_DIR}/core/figure/cairo_canvas.cpp)
+list(REMOVE_ITEM SG_CORE_SOURCES ${SG_CAIRO_SOURCES})
+add_library(seeground_cairo OBJECT ${SG_CAIRO_SOURCES})
+target_include_directories(seeground_cairo PRIVATE ${CMAKE_SOURCE_DIR}/core)
+target_compile_definitions(seeground_cairo PRIVATE GLM_FORCE_XYZW_ONLY)
+target_link_libraries(seeground_cairo PRIVATE PkgConfig::CAIRO glm::glm nlohmann_json::nlohmann_json)
+set_target_properties(seeground_cairo PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS} $<TARGET_OBJECTS:seeground_cairo>)
 target_include_directories(seeground_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
 target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                  GLM_FORCE_XYZW_ONLY)
 target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads
-                      PRIVATE CURL::libcurl stb ZLIB::ZLIB ${CMAKE_DL_LIBS})
+                      PRIVATE CURL::libcurl stb ZLIB::ZLIB ${CAIRO_LINK_LIBRARIES} ${CMAKE_DL_LIBS})
 # OSMesa is opened at run time (render/osmesa_context.cpp) when its backend is asked for: linked, it
 # pulled in LLVM, whose relocations cost every command ~70 ms at start. Only its header is needed here.
 target_include_directories(seeground_core PRIVATE ${OSMESA_INCLUDE_DIRS})

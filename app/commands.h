@@ -12,6 +12,7 @@ int cmd_info(const Argv& args);
 int cmd_render(const Argv& args);
 int cmd_ground(const Argv& args);
 int cmd_compare(const Argv& args);
+int cmd_figure(const Argv& args);
 int cmd_eval(const Argv& args);
 int cmd_synth(const Argv& args);
 int cmd_vlm_check(const Argv& args);

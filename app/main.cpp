@@ -23,6 +23,8 @@ const Command kCommands[] = {
      "SCENE -o out.png [...]      render a view (snapshot checks with --reference)"},
     {"ground", sg::app::cmd_ground, "SCENE \"query\" [...]        ground one query, write every artifact"},
     {"compare", sg::app::cmd_compare, "SCENE \"query\" [...]        every view strategy side by side"},
+    {"figure", sg::app::cmd_figure,
+     "SCENE \"query\" | --results DIR  a paper figure (PNG, PDF, SVG) of one or more cases"},
     {"eval", sg::app::cmd_eval,
      "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
     {"merge", sg::app::cmd_merge,

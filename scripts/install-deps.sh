@@ -11,6 +11,7 @@ packages=(
   catch2 libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   fonts-dejavu-core
+  libcairo2-dev poppler-utils
   xvfb xauth
   xdotool jq imagemagick
 )

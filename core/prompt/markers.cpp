@@ -1,6 +1,7 @@
 #include "prompt/markers.h"
 
 #include "prompt/font.h"
+#include "prompt/marker_font.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +11,6 @@
 namespace sg {
 
 namespace {
-float font_px(const MarkerStyle& s, int image_height) {
-    return s.font_px > 0.0f ? s.font_px : std::max(11.0f, 26.0f * float(image_height) / 1000.0f);
-}
-
 void fill_rect(ImageRgb& img, int x0, int y0, int x1, int y1, const uint8_t c[3]) {
     for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
         for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
@@ -33,6 +30,10 @@ void draw_line(ImageRgb& img, glm::vec2 a, glm::vec2 b, const uint8_t c[3]) {
 }
 } // namespace
 
+float marker_font_px(const MarkerStyle& s, int image_height) {
+    return s.font_px > 0.0f ? s.font_px : std::max(11.0f, 26.0f * float(image_height) / 1000.0f);
+}
+
 bool Marker::overlaps(const Marker& o, int margin) const {
     return std::fabs(x - o.x) * 2.0f < float(width + o.width + 2 * margin) &&
            std::fabs(y - o.y) * 2.0f < float(height + o.height + 2 * margin);
@@ -41,7 +42,7 @@ bool Marker::overlaps(const Marker& o, int margin) const {
 std::vector<Marker> place_markers(const std::vector<ObjectVisibility>& visibility, int w, int h,
                                   int min_visible_pixels, const MarkerStyle& style) {
     const Font& font = Font::default_font();
-    const float px = font_px(style, h);
+    const float px = marker_font_px(style, h);
     std::vector<Marker> wanted;
     for (const auto& v : visibility) {
         if (v.visible_pixels < std::max(1, min_visible_pixels)) continue;
@@ -98,7 +99,7 @@ std::vector<Marker> place_markers(const std::vector<ObjectVisibility>& visibilit
 
 void draw_markers(ImageRgb& image, const std::vector<Marker>& markers, const MarkerStyle& style) {
     const Font& font = Font::default_font();
-    const float px = font_px(style, image.height);
+    const float px = marker_font_px(style, image.height);
     const uint8_t white[3] = {255, 255, 255}, red[3] = {200, 0, 0}, blue[3] = {20, 60, 200},
                   dark[3] = {40, 40, 40};
     for (const auto& m : markers) {

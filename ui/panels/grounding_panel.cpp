@@ -6,7 +6,7 @@
 #include "panels/panels.h"
 #include "shell/layout.h"
 #include "shell/theme.h"
-#include "view3d/overlay_geometry.h"
+#include "view/overlay_geometry.h"
 
 #include <algorithm>
 #include <sstream>

@@ -8,7 +8,7 @@
 #include "shell/layout.h"
 #include "shell/probe.h"
 #include "shell/theme.h"
-#include "view3d/cutaway.h"
+#include "view/cutaway.h"
 #include "view3d/highlights.h"
 #include "view3d/orbit_camera.h"
 #include "view3d/picking.h"
@@ -315,6 +315,10 @@ void view3d_panel(AppState& app) {
     background_around(dl, lo, hi);
     dl->ChannelsMerge();
     ImGui::End();
+}
+
+Camera view3d_camera(AppState& /*app*/, int width, int height) {
+    return state().orbit.camera(width, height);
 }
 
 ImageRgb render_view3d_image(AppState& app, int width, int height) {

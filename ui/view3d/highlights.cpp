@@ -2,7 +2,7 @@
 
 #include "panels/common.h"
 #include "shell/theme.h"
-#include "view3d/overlay_geometry.h"
+#include "view/overlay_geometry.h"
 
 #include <algorithm>
 #include <cmath>

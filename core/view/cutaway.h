@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace sg::ui {
+namespace sg {
 
 // Bits of the sides the eye is beyond: 1 = -x, 2 = +x, 4 = -y, 8 = +y. 0 when the eye is above the
 // room's footprint, or inside it.
@@ -16,4 +16,4 @@ namespace sg::ui {
 // A copy of the scene without its points and mesh faces near the given sides (objects unchanged).
 [[nodiscard]] Scene cut_walls(const Scene& scene, const Box& room, uint8_t sides, float band_m = 0.25f);
 
-} // namespace sg::ui
+} // namespace sg

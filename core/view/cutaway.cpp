@@ -1,6 +1,6 @@
-#include "view3d/cutaway.h"
+#include "view/cutaway.h"
 
-namespace sg::ui {
+namespace sg {
 
 namespace {
 struct Cutter {
@@ -80,4 +80,4 @@ Scene cut_walls(const Scene& scene, const Box& room, uint8_t sides, float band_m
     return out;
 }
 
-} // namespace sg::ui
+} // namespace sg

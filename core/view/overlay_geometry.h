@@ -1,13 +1,13 @@
 #pragma once
-// Lines the views draw over a rendered image: object boxes and the grounding camera's frustum, clipped
-// at the near plane so geometry behind the viewer never turns into lines across the screen.
+// Lines drawn over a rendered image (the inspector's views, figures): object boxes and the grounding camera's
+// frustum, clipped at the near plane so geometry behind the viewer never turns into lines across the screen.
 #include "scene/box.h"
 #include "view/camera.h"
 
 #include <optional>
 #include <vector>
 
-namespace sg::ui {
+namespace sg {
 
 struct Segment2 {
     glm::vec2 a, b; // pixels of the viewing camera's image, y down
@@ -24,4 +24,4 @@ bool clip_to_rect(Segment2& segment, glm::vec2 lo, glm::vec2 hi);
 // Centre of the box's top face, where a label goes; nullopt when behind the viewer.
 std::optional<glm::vec2> label_anchor(const Camera& viewer, const Box& box);
 
-} // namespace sg::ui
+} // namespace sg

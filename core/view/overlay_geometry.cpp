@@ -1,10 +1,10 @@
-#include "view3d/overlay_geometry.h"
+#include "view/overlay_geometry.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace sg::ui {
+namespace sg {
 
 namespace {
 float view_depth(const Camera& c, const glm::vec3& p) {
@@ -84,4 +84,4 @@ std::optional<glm::vec2> label_anchor(const Camera& viewer, const Box& box) {
     return glm::vec2(p.x, p.y);
 }
 
-} // namespace sg::ui
+} // namespace sg

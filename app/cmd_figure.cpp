@@ -1,0 +1,358 @@
+// seeground figure: qualitative figures for a paper, from one query or from an evaluation's results.
+#include "agent_args.h"
+#include "commands.h"
+#include "figure/figure.h"
+#include "jobs/replay_agent.h"
+#include "options.h"
+#include "panels/common.h"
+#include "render/renderer.h"
+#include "results/results_file.h"
+#include "run_output.h"
+#include "scene/io.h"
+#include "sources/scene_source.h"
+#include "util/terminal_text.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <tuple>
+
+namespace sg::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* kUsage = R"(usage: seeground figure SCENE "query" [options]
+       seeground figure --results DIR (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
+       seeground figure --queries FILE (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
+
+A figure for a paper: per case the view the agent was shown, with its markers and the outlines of the
+answer's box (green when right, red when wrong) and of the truth's (purple, when it was missed), and
+captions with the utterance, the answer and the truth with their labels. Several cases make a grid.
+Every view is rendered again at the size it has in the figure.
+  -o, --out FILE        .png, .pdf or .svg (default out/figure/figure.png); PDF and SVG keep the
+                        captions as text and the views at their full resolution
+  --width W             7in (default), 180mm or 2400px: the PNG is exactly that many pixels wide, a
+                        PDF / SVG page exactly that wide
+  --dpi N               pixels per inch of the views and of a width in in / mm (default 300)
+  --cols N              cases per row (default 3; --strategies: 5); a last row with fewer cases spans
+                        the whole width, so no cell is empty
+  --font-pt P           caption size in points (default 7); --title-pt P for the titles (default 8)
+  --raw                 the raw view (no markers) beside the prompted one
+  --overview            a 3D overview of the room beside it: candidates, anchors, the answer, the
+                        truth and the agent's camera outlined
+  --dark-overview       the overview on the inspector's dark background (default light)
+  --no-legend           leave out the line that says what each outline colour means
+one query:
+  --target ID           the right answer, for the outlines and captions (default: the scene's
+                        queries.jsonl when it holds the same utterance)
+  --strategies          every view strategy of the query, one row
+from a results folder (`seeground eval --out DIR`, or a results .jsonl), each case replaying its
+recorded answer, or from labelled queries (`--queries FILE`, e.g. a shipped scene's queries.jsonl),
+each grounded by the agent asked for:
+  --ids A,B,...         these query ids, in this order
+  --wrong N, --right N  the first N wrong / right cases by id (both: the wrong ones first)
+  --scene S             only cases of scene S
+  --scenes DIR          where the scenes are (default: the run's config.json, beside the results or
+                        the queries, the shipped scenes)
+)";
+
+const std::set<std::string> kFigureFlags = {"raw", "overview", "dark-overview", "no-legend", "strategies"};
+
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
+
+fs::path data_dir() {
+    const char* env = std::getenv("SG_DATA_DIR");
+    return env ? env : SG_DATA_DIR;
+}
+
+// The grounded cases and what they need kept alive.
+struct Cases {
+    std::vector<std::shared_ptr<const Scene>> scenes;
+    std::vector<std::unique_ptr<GroundingTrace>> traces;
+    std::vector<FigureCase> cases;
+};
+
+void add_case(Cases& out, std::shared_ptr<const Scene> scene, GroundingTrace trace, std::optional<int> truth,
+              std::string title, const GroundingOptions& options) {
+    out.traces.push_back(std::make_unique<GroundingTrace>(std::move(trace)));
+    FigureCase c;
+    c.scene = scene.get();
+    c.trace = out.traces.back().get();
+    c.truth_id = truth;
+    c.title = std::move(title);
+    c.options = options;
+    out.cases.push_back(std::move(c));
+    out.scenes.push_back(std::move(scene));
+}
+
+Cases cases_from_query(const Args& a, GroundingOptions options, Renderer& renderer,
+                       const fs::path& out_file) {
+    if (a.positional().size() != 2)
+        throw Error("figure", "expected SCENE and a quoted query, or --results DIR");
+    const std::string text = a.positional()[1];
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("figure", "the query is empty");
+    check_utterance_size({"cli", "", text});
+    ui::LoadedScene loaded = ui::load_scene_source(a.positional()[0], a.flag("ranked-olt"));
+    std::optional<int> truth;
+    if (a.get("target")) {
+        truth = a.int_or("target", -1);
+        if (!loaded.scene->find(*truth))
+            throw Error("--target", std::to_string(*truth) + " is no object of " + loaded.scene->name);
+    } else {
+        for (const auto& q : loaded.queries)
+            if (q.text.utterance == text) truth = q.truth.target_id;
+    }
+    auto agent = make_agent_from_args(a, out_file.parent_path());
+    const QueryText query{"cli", loaded.scene->name, text};
+    Cases out;
+    const std::vector<ViewStrategy> strategies =
+        a.flag("strategies") ? all_view_strategies() : std::vector<ViewStrategy>{options.view};
+    for (const ViewStrategy s : strategies) {
+        options.view = s;
+        GroundingTrace t = ground(*loaded.scene, query, *agent, options, &renderer);
+        add_case(out, loaded.scene, std::move(t), truth, a.flag("strategies") ? ui::strategy_name(s) : "",
+                 options);
+    }
+    return out;
+}
+
+// One case of a list: a results record (its answer replayed) or a labelled query (grounded here).
+struct ListedCase {
+    std::string id, scene_id, utterance;
+    int target_id = -1;
+    std::optional<ui::RecordedAnswer> recorded; // results: the recorded answer
+    std::optional<bool> correct;                // results: as recorded; queries: once grounded
+};
+
+struct CaseList {
+    fs::path file;
+    std::vector<ListedCase> rows;
+    std::vector<fs::path> scene_roots;
+};
+
+ui::RecordedAnswer recorded_answer(const ui::ResultRow& r, const fs::path& file) {
+    ui::RecordedAnswer answer;
+    answer.chosen_id = r.predicted_id;
+    answer.source = file.filename().string() + ":" + std::to_string(r.line);
+    if (r.parse.is_object()) {
+        answer.has_parse = true;
+        answer.target = r.parse.value("target", "");
+        if (r.parse.contains("anchors") && r.parse["anchors"].is_array())
+            for (const auto& s : r.parse["anchors"])
+                if (s.is_string()) answer.anchors.push_back(s.get<std::string>());
+    }
+    return answer;
+}
+
+CaseList results_list(const Args& a) {
+    const fs::path given = *a.get("results");
+    std::error_code ec;
+    if (!fs::exists(given, ec)) throw Error("--results", given.string() + " does not exist");
+    CaseList list;
+    list.file = fs::is_directory(given, ec) ? given / "results.jsonl" : given;
+    if (!fs::exists(list.file, ec))
+        throw Error("--results",
+                    given.string() + " holds no results.jsonl (the folder of `seeground eval --out`)");
+    for (const auto& r : ui::read_results_jsonl(list.file))
+        list.rows.push_back(
+            {r.id, r.scene_id, r.utterance, r.target_id, recorded_answer(r, list.file), r.correct});
+    const ui::RecordedRoots recorded = ui::recorded_scene_roots(list.file);
+    list.scene_roots = recorded.roots;
+    for (const fs::path& p : {list.file.parent_path(), list.file.parent_path() / "scenes"})
+        list.scene_roots.push_back(p);
+    return list;
+}
+
+CaseList queries_list(const Args& a) {
+    CaseList list;
+    list.file = *a.get("queries");
+    std::error_code ec;
+    if (!fs::exists(list.file, ec)) throw Error("--queries", list.file.string() + " does not exist");
+    for (const auto& q : read_queries_jsonl(list.file))
+        list.rows.push_back(
+            {q.text.id, q.text.scene_id, q.text.utterance, q.truth.target_id, std::nullopt, std::nullopt});
+    // A scene's own queries.jsonl sits in the scene's folder; a dataset's beside the scene folders.
+    list.scene_roots = {list.file.parent_path(), list.file.parent_path().parent_path()};
+    return list;
+}
+
+// The cases asked for (--ids, else the first --wrong N / --right N by id), grounded.
+Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& options, Renderer& renderer,
+                    const fs::path& out_file) {
+    auto& rows = list.rows;
+    // By id, so that a run's worker order (results.jsonl is written as queries finish) picks nothing.
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+    if (const auto scene = a.get("scene")) {
+        std::erase_if(rows, [&](const ListedCase& r) { return r.scene_id != *scene; });
+        if (rows.empty())
+            throw Error("--scene", "no case of scene '" + *scene + "' in " + list.file.string());
+    }
+    std::vector<const ListedCase*> wanted;
+    if (const auto ids = a.get("ids")) {
+        std::string missing;
+        for (const auto& id : split_list(*ids)) {
+            const auto it = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.id == id; });
+            if (it != rows.end()) {
+                wanted.push_back(&*it);
+                continue;
+            }
+            if (!missing.empty()) missing += ", ";
+            missing += id;
+        }
+        if (!missing.empty()) throw Error("--ids", "not found in " + list.file.string() + ": " + missing);
+        if (wanted.empty()) throw Error("--ids", "no id given");
+    } else {
+        for (const auto& r : rows)
+            wanted.push_back(&r);
+    }
+    const auto count = [&](const char* option) {
+        if (!a.get(option)) return 0;
+        const int n = a.int_or(option, 0);
+        if (n < 1) throw Error(std::string("--") + option, "must be at least 1");
+        return n;
+    };
+    const int want_wrong = count("wrong"), want_right = count("right");
+    const bool by_outcome = !a.get("ids");
+    if (by_outcome && want_wrong + want_right == 0)
+        throw Error("figure", "--results / --queries need --ids, --wrong N or --right N");
+
+    std::vector<fs::path> roots;
+    if (const auto s = a.get("scenes")) roots.push_back(*s);
+    roots.insert(roots.end(), list.scene_roots.begin(), list.scene_roots.end());
+    roots.push_back(data_dir() / "scenes");
+    std::unique_ptr<Agent> agent; // for queries: the one asked for on the command line
+    std::map<std::string, std::shared_ptr<const Scene>> scenes;
+    struct Grounded {
+        const ListedCase* row;
+        GroundingTrace trace;
+        std::shared_ptr<const Scene> scene;
+    };
+    std::vector<Grounded> wrong, right, listed;
+    for (const ListedCase* r : wanted) {
+        if (by_outcome && int(wrong.size()) >= want_wrong && int(right.size()) >= want_right) break;
+        // A recorded outcome that is not wanted needs no grounding.
+        if (by_outcome && r->correct &&
+            (*r->correct ? int(right.size()) >= want_right : int(wrong.size()) >= want_wrong))
+            continue;
+        auto& scene = scenes[r->scene_id];
+        if (!scene) {
+            const auto path = ui::find_scene(r->scene_id, roots);
+            if (!path)
+                throw Error("figure", "scene " + r->scene_id + " of case " + r->id + " not found beside " +
+                                          list.file.string() + " or in data/scenes: give --scenes DIR");
+            scene = ui::load_scene_source(*path, a.flag("ranked-olt")).scene;
+        }
+        const QueryText query{r->id, r->scene_id, r->utterance};
+        GroundingTrace t;
+        if (r->recorded) { // the recorded answer, replayed: every other step runs again, as in Results
+            ui::ReplayAgent replay(*r->recorded);
+            t = ground(*scene, query, replay, options, &renderer);
+        } else {
+            if (!agent) agent = make_agent_from_args(a, out_file.parent_path());
+            t = ground(*scene, query, *agent, options, &renderer);
+        }
+        const bool correct = r->correct ? *r->correct : t.predicted_id && *t.predicted_id == r->target_id;
+        auto& bucket = !by_outcome ? listed : correct ? right : wrong;
+        if (by_outcome && int(bucket.size()) >= (correct ? want_right : want_wrong)) continue;
+        bucket.push_back({r, std::move(t), scene});
+    }
+    for (const auto& [option, n, got] :
+         {std::tuple{"wrong", want_wrong, wrong.size()}, std::tuple{"right", want_right, right.size()}}) {
+        if (n == 0) continue;
+        if (got == 0)
+            throw Error(std::string("--") + option,
+                        std::string("no ") + option + " case in " + list.file.string());
+        if (int(got) < n)
+            std::fprintf(stderr, "seeground figure: note: only %zu %s case%s in %s\n", got, option,
+                         got == 1 ? "" : "s", list.file.c_str());
+    }
+    Cases out;
+    for (auto* bucket : {&listed, &wrong, &right})
+        for (auto& g : *bucket)
+            add_case(out, g.scene, std::move(g.trace), g.row->target_id, g.row->id, options);
+    return out;
+}
+
+FigureOptions figure_options(const Args& a, bool strategies) {
+    FigureOptions o;
+    o.width = parse_figure_width(a.get_or("width", "7in"));
+    o.dpi = check_dpi(a.number_or("dpi", 300.0));
+    o.cols = a.int_or("cols", strategies ? 5 : 3);
+    if (o.cols < 1 || o.cols > 32) throw Error("--cols", std::to_string(o.cols) + " is outside 1-32");
+    o.caption_pt = a.number_in("font-pt", 7.0, {0.5, 72.0});
+    o.title_pt = a.number_in("title-pt", 8.0, {0.5, 72.0});
+    if (a.flag("raw")) o.panels.push_back(FigurePanel::Raw);
+    if (a.flag("overview")) o.panels.push_back(FigurePanel::Overview);
+    o.light_overview = !a.flag("dark-overview");
+    o.legend = !a.flag("no-legend");
+    return o;
+}
+} // namespace
+
+int cmd_figure(const Argv& argv) {
+    std::set<std::string> flags = kFlagNames;
+    flags.insert(kFigureFlags.begin(), kFigureFlags.end());
+    const Args a(argv, flags);
+    if (a.flag("help")) {
+        std::printf("%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp);
+        return 0;
+    }
+    std::set<std::string> allowed =
+        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
+              {"o", "out", "width", "dpi", "cols", "font-pt", "title-pt", "target", "results", "queries",
+               "ids", "wrong", "right", "scene", "scenes"});
+    allowed.insert(kFigureFlags.begin(), kFigureFlags.end());
+    a.allow_only(allowed);
+    const fs::path out = a.get("o") ? *a.get("o") : a.get_or("out", "out/figure/figure.png");
+    figure_format(out); // a wrong extension is an error before any work
+    const FigureOptions fo = figure_options(a, a.flag("strategies"));
+    GroundingOptions options = grounding_options(a);
+    if (!options.render) throw Error("figure", "--no-render leaves nothing to draw");
+    if ((a.get("results") || a.get("queries")) && a.flag("strategies"))
+        throw Error("figure", "--strategies is for one query, not --results");
+    for (const char* o : {"ids", "wrong", "right", "scene", "scenes"})
+        if (a.get(o) && !a.get("results") && !a.get("queries"))
+            throw Error(std::string("--") + o, "needs --results DIR or --queries FILE");
+
+    auto renderer = make_renderer();
+    const bool listed = a.get("results") || a.get("queries");
+    if (a.get("results") && a.get("queries")) throw Error("figure", "--results or --queries, not both");
+    if (listed && !a.positional().empty())
+        throw Error("figure", "--results / --queries take no SCENE or query");
+    const Cases cases = !listed ? cases_from_query(a, options, *renderer, out)
+                                : ground_listed(a, a.get("results") ? results_list(a) : queries_list(a),
+                                                options, *renderer, out);
+    const FigureInfo info = write_figure(out, cases.cases, fo, *renderer);
+    for (const auto& c : cases.cases) {
+        const auto& t = *c.trace;
+        const char* verdict = !c.truth_id                                        ? ""
+                              : t.predicted_id && *t.predicted_id == *c.truth_id ? "  correct"
+                                                                                 : "  wrong";
+        std::printf("%-24s %s%s\n", printable(c.title.empty() ? t.query.utterance : c.title).c_str(),
+                    describe_answer(t, *c.scene).c_str(), verdict);
+    }
+    std::string rows;
+    for (const int n : info.row_counts) {
+        if (!rows.empty()) rows += '+';
+        rows += std::to_string(n);
+    }
+    std::printf("wrote %s (%d x %d px, %.1f x %.1f pt, rows of %s, views %d x %d px)\n", out.c_str(),
+                info.width_px, info.height_px, info.width_pt, info.height_pt, rows.c_str(),
+                info.view_px.front().first, info.view_px.front().second);
+    return 0;
+}
+
+} // namespace sg::app

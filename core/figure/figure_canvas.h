@@ -1,0 +1,52 @@
+#pragma once
+// What the composer draws with, in figure pixels (y down): raster views, lines, rectangles and text.
+// Cairo draws PNG and PDF (text as text, images at their own resolution); SVG is written directly so
+// that its captions are <text> elements (cairo's SVG output turns glyphs into outlines). Text is
+// measured by one cairo font for all three, so every format has the same layout.
+#include "render/image.h"
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace sg::figure {
+
+struct TextStyle {
+    double px = 20.0;
+    bool bold = false;
+    bool italic = false;
+};
+
+inline constexpr const char* kFontFamily = "DejaVu Sans";
+
+// Advance width of `text` and the font's ascent / descent, in pixels.
+double text_width(const std::string& text, const TextStyle& style);
+double text_ascent(const TextStyle& style);
+double text_descent(const TextStyle& style);
+
+class Canvas {
+  public:
+    virtual ~Canvas() = default;
+    // One image pixel per figure pixel, top-left corner at (x, y) (whole pixels).
+    virtual void image(const ImageRgb& image, int x, int y) = 0;
+    virtual void line(glm::vec2 a, glm::vec2 b, Rgb8 color, double width) = 0;
+    virtual void fill_rect(double x, double y, double w, double h, Rgb8 color) = 0;
+    virtual void stroke_rect(double x, double y, double w, double h, Rgb8 color, double width) = 0;
+    // (x, baseline) is where the text starts.
+    virtual void text(double x, double baseline, const std::string& text, const TextStyle& style,
+                      Rgb8 color) = 0;
+    // Writes the file; the canvas is spent.
+    virtual void finish() = 0;
+};
+
+// width_pt / height_pt: the page of a PDF or SVG (ignored for PNG).
+std::unique_ptr<Canvas> make_png_canvas(const std::filesystem::path& file, int width, int height);
+std::unique_ptr<Canvas> make_pdf_canvas(const std::filesystem::path& file, int width, int height,
+                                        double width_pt, double height_pt);
+std::unique_ptr<Canvas> make_svg_canvas(const std::filesystem::path& file, int width, int height,
+                                        double width_pt, double height_pt);
+
+} // namespace sg::figure

@@ -1,0 +1,76 @@
+#include "figure/figure_size.h"
+
+#include "util/error.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace sg {
+
+namespace {
+double inches(const FigureWidth& w, double dpi) {
+    switch (w.unit) {
+    case LengthUnit::Inch:
+        return w.value;
+    case LengthUnit::Millimetre:
+        return w.value / 25.4;
+    case LengthUnit::Pixel:
+        return w.value / dpi;
+    }
+    return w.value;
+}
+} // namespace
+
+FigureWidth parse_figure_width(const std::string& text, const std::string& option) {
+    const auto fail = [&](const std::string& why) {
+        return Error(option, "'" + text + "': " + why + " (examples: 7in, 180mm, 2400px)");
+    };
+    size_t split = text.size();
+    while (split > 0 && std::isalpha(static_cast<unsigned char>(text[split - 1])))
+        --split;
+    const std::string number = text.substr(0, split), unit = text.substr(split);
+    FigureWidth w;
+    if (unit == "in")
+        w.unit = LengthUnit::Inch;
+    else if (unit == "mm")
+        w.unit = LengthUnit::Millimetre;
+    else if (unit == "px")
+        w.unit = LengthUnit::Pixel;
+    else if (unit.empty())
+        throw fail("no unit");
+    else
+        throw fail("unknown unit '" + unit + "' (in, mm or px)");
+    char* end = nullptr;
+    w.value = number.empty() ? 0.0 : std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(w.value))
+        throw fail("not a number");
+    if (w.value <= 0.0) throw fail("the width must be more than zero");
+    return w;
+}
+
+double check_dpi(double dpi, const std::string& option) {
+    if (!std::isfinite(dpi) || dpi < kMinDpi || dpi > kMaxDpi) {
+        char why[96];
+        std::snprintf(why, sizeof why, "%g is outside %g to %g dots per inch", dpi, kMinDpi, kMaxDpi);
+        throw Error(option, why);
+    }
+    return dpi;
+}
+
+int width_px(const FigureWidth& width, double dpi) {
+    const double px = width.unit == LengthUnit::Pixel ? width.value : inches(width, dpi) * dpi;
+    const long n = std::lround(px);
+    if (n < 64 || n > kMaxFigurePx)
+        throw Error("figure width", std::to_string(n) + " px at " + std::to_string(int(dpi)) +
+                                        " dpi: a figure is 64 to " + std::to_string(kMaxFigurePx) +
+                                        " px wide");
+    return int(n);
+}
+
+double width_pt(const FigureWidth& width, double dpi) {
+    return inches(width, dpi) * 72.0;
+}
+
+} // namespace sg

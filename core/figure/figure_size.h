@@ -1,0 +1,32 @@
+#pragma once
+// A figure's width as a paper asks for it (7in, 180mm, 2400px) and the resolution its pixels have.
+// Font sizes are in points; a point is 1/72 in, so a figure at `dpi` has dpi / 72 pixels per point.
+#include <string>
+
+namespace sg {
+
+enum class LengthUnit { Inch, Millimetre, Pixel };
+
+struct FigureWidth {
+    double value = 7.0;
+    LengthUnit unit = LengthUnit::Inch;
+};
+
+// "7in", "180mm", "2400px" (a bare number is refused: the unit is what a reader checks first).
+// Throws sg::Error naming `option` for an unknown unit, a value that is not a positive number, or
+// a size over the limits below.
+FigureWidth parse_figure_width(const std::string& text, const std::string& option = "--width");
+// Refuses resolutions outside [kMinDpi, kMaxDpi].
+double check_dpi(double dpi, const std::string& option = "--dpi");
+
+inline constexpr double kMinDpi = 36.0, kMaxDpi = 1200.0;
+inline constexpr int kMaxFigurePx = 12000; // wider than any journal page at 1200 dpi
+
+// The figure's width in pixels (rounded) and in points (exact: a PDF page is this wide).
+int width_px(const FigureWidth& width, double dpi);
+double width_pt(const FigureWidth& width, double dpi);
+inline double pt_to_px(double pt, double dpi) {
+    return pt * dpi / 72.0;
+}
+
+} // namespace sg

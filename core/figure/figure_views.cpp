@@ -1,0 +1,85 @@
+#include "figure/figure_views.h"
+
+#include "prompt/marker_font.h"
+#include "view/cutaway.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sg::figure {
+
+namespace {
+// The renderer's splats are sized in pixels: a larger image needs larger ones to look the same.
+RenderOptions scaled_points(RenderOptions ro, float scale) {
+    if (ro.point_radius_m <= 0.0f) ro.point_px = std::max(1.0f, ro.point_px * scale);
+    return ro;
+}
+
+// The inspector's home view: three-quarters from above, the whole room in the picture.
+Camera room_camera(const Box& room, int width, int height) {
+    Camera cam;
+    cam.fov_y_deg = 40.0f;
+    cam.width = width;
+    cam.height = height;
+    const float yaw = glm::radians(-60.0f), pitch = glm::radians(55.0f);
+    const glm::vec3 dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    const float radius = std::max(0.5f * glm::length(room.size), 0.3f);
+    const float half_y = glm::radians(cam.fov_y_deg) * 0.5f;
+    const float half_x = std::atan(std::tan(half_y) * float(width) / float(height));
+    const float distance = 1.02f * radius / std::sin(std::min(half_x, half_y));
+    cam.target = room.center;
+    cam.eye = room.center + dir * distance;
+    cam.up = {0.0f, 0.0f, 1.0f};
+    cam.far_plane = std::max(100.0f, 4.0f * distance);
+    return cam;
+}
+} // namespace
+
+RenderedView render_agent_view(const FigureCase& c, int width, int height, bool markers, Renderer& renderer) {
+    const GroundingTrace& t = *c.trace;
+    RenderedView v;
+    v.camera = t.camera;
+    v.camera.width = width;
+    v.camera.height = height;
+    const float scale = float(height) / float(std::max(1, t.camera.height));
+    RenderOptions ro = scaled_points(c.options.render_options, scale);
+    ro.mode = t.render_mode; // what the agent's image was drawn with (layout ablation: boxes)
+    ro.texture = ro.texture && c.options.texture;
+    v.image = renderer.render(*c.scene, v.camera, ro).color;
+    if (!markers) return v;
+    // The markers where the agent saw them, in the same proportion to the image.
+    v.markers = t.markers;
+    for (Marker& m : v.markers) {
+        m.x *= scale;
+        m.y *= scale;
+        m.anchor_x *= scale;
+        m.anchor_y *= scale;
+        m.width = std::max(1, int(std::lround(float(m.width) * scale)));
+        m.height = std::max(1, int(std::lround(float(m.height) * scale)));
+    }
+    MarkerStyle style;
+    style.font_px = marker_font_px(MarkerStyle{}, t.camera.height) * scale;
+    draw_markers(v.image, v.markers, style);
+    return v;
+}
+
+RenderedView render_overview(const FigureCase& c, int width, int height, bool light, Renderer& renderer) {
+    const Box room = c.scene->bounds();
+    RenderedView v;
+    v.camera = c.overview_camera ? *c.overview_camera : room_camera(room, width, height);
+    v.camera.width = width;
+    v.camera.height = height;
+    RenderOptions ro = scaled_points(c.options.render_options, float(height) / 1000.0f);
+    ro.mode = c.options.layout ? RenderMode::Boxes : RenderMode::Auto;
+    ro.background = light ? Rgb8{255, 255, 255} : Rgb8{38, 41, 48};
+    const uint8_t sides = c.scene->boxes_only() ? 0 : sides_facing(room, v.camera.eye);
+    if (sides == 0) {
+        v.image = renderer.render(*c.scene, v.camera, ro).color;
+    } else {
+        const Scene cut = cut_walls(*c.scene, room, sides);
+        v.image = renderer.render(cut, v.camera, ro).color;
+    }
+    return v;
+}
+
+} // namespace sg::figure

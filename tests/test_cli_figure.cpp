@@ -1,0 +1,225 @@
+// `seeground figure` as a user runs it: a PNG snapshot, a PDF that poppler reads at the asked page size
+// with its captions as text, SVG text, exact pixel widths, results-folder cases and clear errors.
+#include "cli_runner.h"
+#include "render/image.h"
+#include "scene_test_files.h"
+#include "snapshot_helpers.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+using namespace sg;
+
+namespace {
+const std::string kScene = std::string(SG_SOURCE_DIR) + "/data/scenes/synth_living_01";
+const std::string kQuery = "the window above the radiator"; // its queries.jsonl knows the truth: id 1
+
+std::string capture(const std::string& cmd) {
+    std::string out;
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    if (!p) return out;
+    char buf[4096];
+    size_t n = 0;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+        out.append(buf, n);
+    pclose(p);
+    return out;
+}
+
+bool have(const std::string& tool) {
+    return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+double luminance_stddev(const ImageRgb& img) {
+    double sum = 0, sum2 = 0;
+    const double n = double(img.width) * img.height;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* p = img.at(x, y);
+            const double l = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+            sum += l;
+            sum2 += l * l;
+        }
+    return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+}
+
+std::string read_text(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+std::string figure_cmd(const std::string& args) {
+    return "figure " + kScene + " \"" + kQuery + "\" " + args;
+}
+} // namespace
+
+TEST_CASE("seeground figure PNG matches its golden: the view with outlines, the overview, the captions",
+          "[cli][figure][snapshot]") {
+    test::TempDir dir("cli_figure_png");
+    const auto png = dir / "figure.png";
+    const auto r = test::run_cli(figure_cmd("--overview --width 4in --dpi 150 -o " + png.string()));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("id 1 (window)  correct"));
+    const ImageRgb img = read_png(png);
+    CHECK(img.width == 600);
+    test::require_matches_golden(img, "figure");
+}
+
+TEST_CASE("seeground figure: PNG widths are exact for every unit and dpi", "[cli][figure]") {
+    test::TempDir dir("cli_figure_sizes");
+    // (width, dpi) -> pixels
+    const std::vector<std::tuple<std::string, int, int>> combos = {
+        {"2in", 150, 300}, {"50mm", 300, 591}, {"640px", 300, 640}, {"1.5in", 600, 900}};
+    for (const auto& [width, dpi, px] : combos) {
+        INFO(width << " at " << dpi << " dpi");
+        const auto png = dir / (std::to_string(px) + "px.png");
+        const auto r = test::run_cli(figure_cmd("--mode boxes --width " + width + " --dpi " +
+                                                std::to_string(dpi) + " -o " + png.string()));
+        INFO(r.output);
+        REQUIRE(r.exit_code == 0);
+        const ImageRgb img = read_png(png);
+        CHECK(img.width == px);
+        const std::string size = std::to_string(px) + " x " + std::to_string(img.height) + " px";
+        CHECK_THAT(r.output, Catch::Contains(size));
+    }
+}
+
+TEST_CASE("seeground figure PDF: poppler reads the page size asked, the utterance as text, a non-blank page "
+          "and the views at full resolution",
+          "[cli][figure]") {
+    if (!have("pdfinfo") || !have("pdftotext") || !have("pdftoppm") || !have("pdfimages")) {
+        WARN("SKIPPED: poppler-utils (pdfinfo, pdftotext, pdftoppm, pdfimages) not installed");
+        return;
+    }
+    test::TempDir dir("cli_figure_pdf");
+    const auto pdf = dir / "figure.pdf";
+    const auto r = test::run_cli(figure_cmd("--raw --width 7in --dpi 150 -o " + pdf.string()));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+
+    const std::string info = capture("pdfinfo " + pdf.string());
+    INFO(info);
+    std::smatch m;
+    REQUIRE(std::regex_search(info, m, std::regex(R"(Page size:\s+([0-9.]+) x ([0-9.]+) pts)")));
+    CHECK(std::stod(m[1]) == Approx(504.0).margin(0.01)); // 7 in
+    CHECK(std::stod(m[2]) > 100.0);
+
+    CHECK_THAT(capture("pdftotext " + pdf.string() + " -"),
+               Catch::Contains(kQuery) && Catch::Contains("truth: 1 window"));
+
+    REQUIRE(std::system(("pdftoppm -r 40 -png -singlefile " + pdf.string() + " " + (dir / "page").string())
+                            .c_str()) == 0);
+    const ImageRgb page = read_png(dir / "page.png");
+    CHECK(page.width == 280); // 7 in at 40 dpi
+    CHECK(luminance_stddev(page) > 15.0);
+
+    // The views are embedded at the pixel size they were rendered at (printed by the command).
+    REQUIRE(std::regex_search(r.output, m, std::regex(R"(views (\d+) x (\d+) px)")));
+    const std::string images = capture("pdfimages -list " + pdf.string());
+    INFO(images);
+    CHECK(std::regex_search(images, std::regex("image\\s+" + m[1].str() + "\\s+" + m[2].str() + "\\s")));
+}
+
+TEST_CASE("seeground figure SVG: the page in points, captions as <text>, the views embedded",
+          "[cli][figure]") {
+    test::TempDir dir("cli_figure_svg");
+    const auto svg = dir / "figure.svg";
+    const auto r = test::run_cli(figure_cmd("--mode boxes --width 180mm --dpi 100 -o " + svg.string()));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const std::string text = read_text(svg);
+    CHECK_THAT(text, Catch::Contains("width=\"510.236"));
+    CHECK_THAT(text, Catch::Contains(kQuery + "\u201d</text>"));
+    CHECK_THAT(text, Catch::Contains("<image ") && Catch::Contains("data:image/png;base64,"));
+}
+
+TEST_CASE("seeground figure --results: --wrong / --right pick by id whatever the file's order",
+          "[cli][figure]") {
+    test::TempDir dir("cli_figure_results");
+    // Out of order, as a run with several workers writes them; q003's truth is 6, q000's is 1.
+    test::write_file(
+        dir / "run" / "results.jsonl",
+        R"({"id":"synth_living_01_q003","scene_id":"synth_living_01","utterance":"the green plant","predicted_id":13,"target_id":6,"correct":false}
+{"id":"synth_living_01_q000","scene_id":"synth_living_01","utterance":"the window above the radiator","predicted_id":2,"target_id":1,"correct":false}
+{"id":"synth_living_01_q011","scene_id":"synth_living_01","utterance":"the coffee table","predicted_id":4,"target_id":4,"correct":true}
+{"id":"synth_living_01_q001","scene_id":"synth_living_01","utterance":"the window between the shelf and the bookshelf","predicted_id":2,"target_id":2,"correct":true}
+)");
+    const auto png = dir / "cases.png";
+    const auto r = test::run_cli("figure --results " + (dir / "run").string() +
+                                 " --wrong 2 --right 1 --cols 2 --mode boxes --width 500px --dpi 100 -o " +
+                                 png.string());
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const size_t q0 = r.output.find("synth_living_01_q000"), q3 = r.output.find("synth_living_01_q003"),
+                 q1 = r.output.find("synth_living_01_q001");
+    REQUIRE(q0 != std::string::npos);
+    REQUIRE(q3 != std::string::npos);
+    REQUIRE(q1 != std::string::npos);
+    CHECK(q0 < q3); // the wrong ones by id, then the right one
+    CHECK(q3 < q1);
+    CHECK(r.output.find("synth_living_01_q011") == std::string::npos);
+    CHECK_THAT(r.output, Catch::Contains("id 2 (window)  wrong")); // the recorded answer, replayed
+    CHECK_THAT(r.output, Catch::Contains("rows of 2+1"));
+    CHECK(read_png(png).width == 500);
+
+    const auto ids = test::run_cli("figure --results " + (dir / "run").string() +
+                                   " --ids synth_living_01_q011,nope,q9 -o " + png.string());
+    CHECK(ids.exit_code == 1);
+    CHECK_THAT(ids.output,
+               Catch::Contains("--ids: not found in") && Catch::Contains("results.jsonl: nope, q9"));
+}
+
+TEST_CASE("seeground figure: bad input is a clear error before any work", "[cli][figure]") {
+    test::TempDir dir("cli_figure_errors");
+    const std::string out = " -o " + (dir / "f.png").string();
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {figure_cmd("--width 7cm" + out), "--width: '7cm': unknown unit 'cm' (in, mm or px)"},
+        {figure_cmd("--width 0in" + out), "--width: '0in': the width must be more than zero"},
+        {figure_cmd("--width 7" + out), "'7': no unit"},
+        {figure_cmd("--dpi 0" + out), "--dpi: 0 is outside"},
+        {figure_cmd("--cols 0" + out), "--cols: 0 is outside 1-32"},
+        {figure_cmd("-o " + (dir / "f.jpg").string()), "unknown figure format '.jpg'"},
+        {"figure --results " + (dir / "missing").string() + out, "missing does not exist"},
+        {"figure --results " + dir.path().string() + out, "holds no results.jsonl"},
+        {"figure --ids a" + out, "--ids: needs --results DIR or --queries FILE"},
+        {"figure " + kScene + out, "expected SCENE and a quoted query"},
+        {figure_cmd("--target 999" + out), "--target: 999 is no object of synth_living_01"},
+    };
+    for (const auto& [args, message] : cases) {
+        INFO(args);
+        const auto r = test::run_cli(args);
+        INFO(r.output);
+        CHECK(r.exit_code == 1);
+        CHECK_THAT(r.output, Catch::Contains(message));
+    }
+    CHECK_FALSE(std::filesystem::exists(dir / "f.png"));
+}
+
+TEST_CASE("seeground figure --queries: labelled queries grounded by the agent, picked by id or outcome",
+          "[cli][figure]") {
+    test::TempDir dir("cli_figure_queries");
+    const std::string queries = kScene + "/queries.jsonl";
+    const auto png = dir / "q.png";
+    auto r = test::run_cli(
+        "figure --queries " + queries +
+        " --ids synth_living_01_q003,synth_living_01_q000 --mode boxes --width 500px --dpi 100 -o " +
+        png.string());
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output.find("synth_living_01_q003") < r.output.find("synth_living_01_q000")); // as listed
+    CHECK_THAT(r.output, Catch::Contains("id 6 (plant)  correct") && Catch::Contains("rows of 2"));
+    r = test::run_cli("figure --queries " + queries + " --right 3 --mode boxes --width 500px --dpi 100 -o " +
+                      png.string());
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("synth_living_01_q000") && Catch::Contains("synth_living_01_q002") &&
+                             Catch::Contains("rows of 3"));
+    CHECK(r.output.find("synth_living_01_q003") == std::string::npos);
+}
