@@ -118,13 +118,14 @@ TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screensh
             CHECK(drawn.count(w) == 1);
         }
     }
-    // Export writes the comparison grid through core's contact sheet.
+    // Export writes figures through core's composer: every strategy in one row at the width asked.
     const ImageRgb grid = read_png(out / "06-export-compare-grid.png");
-    CHECK(grid.width > 1000);
+    CHECK(grid.width == 1500);
     CHECK(luminance_stddev(grid) > 15.0);
-    // And the 3D view re-rendered at the size asked for, on the window's own GL context.
+    // And the 3D view from its camera on screen, at 1200 px wide with the 4:3 view asked for plus its legend.
     const ImageRgb view = read_png(out / "07-export-3d-view.png");
     CHECK(view.width == 1200);
-    CHECK(view.height == 900);
+    CHECK(view.height > 880);
+    CHECK(view.height < 1200);
     CHECK(luminance_stddev(view) > 15.0);
 }

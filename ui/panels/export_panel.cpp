@@ -1,73 +1,131 @@
-// Export: figures for papers and bug reports. The grounding image (as the agent saw it, resampled to
-// the chosen size), the strategy comparison grid (core's contact sheet, as `seeground compare` writes
-// it), or the 3D view re-rendered at the chosen size with its outlines.
+// Export: the figure composer of core/figure with the inspector's result. The agent's view with its
+// outlines and captions, the raw view, every strategy in a row, or the 3D view from its camera on
+// screen (light or dark, with a legend); PNG, PDF or SVG at a paper's width and dpi; never over an
+// earlier export.
+#include "panels/export.h"
+
 #include "panels/common.h"
 #include "panels/panels.h"
-#include "prompt/contact_sheet.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/theme.h"
 #include "util/error.h"
+#include "util/sha256.h"
 
 #include <imgui_stdlib.h>
 
 namespace sg::ui {
 
+namespace fs = std::filesystem;
+
+const char* export_what_label(ExportWhat what) {
+    switch (what) {
+    case ExportWhat::Grounding:
+        return "the agent's view: markers, outlines, captions";
+    case ExportWhat::Raw:
+        return "the raw view (no markers)";
+    case ExportWhat::Compare:
+        return "every strategy in a row (Compare)";
+    case ExportWhat::Overview:
+        return "the 3D view, with a legend";
+    }
+    return "";
+}
+
+const char* export_what_name(ExportWhat what) {
+    switch (what) {
+    case ExportWhat::Grounding:
+        return "grounding";
+    case ExportWhat::Raw:
+        return "raw";
+    case ExportWhat::Compare:
+        return "compare";
+    case ExportWhat::Overview:
+        return "view3d";
+    }
+    return "export";
+}
+
 namespace {
-const char* const kWhat[] = {"grounding image (prompted)", "grounding image (raw)", "compare grid",
-                             "3D view"};
-const char* const kDefaultNames[] = {"grounding.png", "grounding_raw.png", "compare.png", "view3d.png"};
+std::string file_safe(const std::string& s) {
+    std::string out;
+    for (const char ch : s)
+        out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+    return out.empty() ? "scene" : out;
+}
+
+const std::string& query_of(const AppState& app, ExportWhat what) {
+    static const std::string none;
+    if (what == ExportWhat::Compare) return app.compare_utterance;
+    return app.trace ? app.trace->query.utterance : none;
+}
+
+FigureCase case_of(const AppState& app, const GroundingTrace& t, std::optional<int> truth,
+                   std::string title) {
+    FigureCase c;
+    c.scene = app.scene.scene.get();
+    c.trace = &t;
+    c.truth_id = truth;
+    c.title = std::move(title);
+    c.options = app.form.options; // the stale banner says when the shown result was made otherwise
+    return c;
+}
 
 struct ExportPanelState {
-    int what = 0;
-    int width = 1600, height = 1600;
+    ExportRequest request;
+    int what = 0, format = 0;
     std::string folder = "out/gui";
     std::string last, error;
 };
-
-ImageRgb compare_grid(const AppState& app, int width) {
-    std::vector<Tile> tiles;
-    for (const auto& t : app.compare) {
-        Tile tile;
-        tile.image = t->prompted_image;
-        tile.caption = strategy_name(t->view) + ": " + answer_text(*t, app.scene.scene.get(), std::nullopt);
-        tile.subcaption = std::to_string(t->markers.size()) + " markers, " +
-                          std::to_string(t->hidden_ids.size()) + " hidden";
-        if (const auto ok = is_correct(*t, app.compare_truth)) tile.frame = *ok ? 1 : 2;
-        tiles.push_back(std::move(tile));
-    }
-    return tiles.empty() ? ImageRgb() : contact_sheet(tiles, 3, std::max(64, width / 3));
-}
 } // namespace
 
-ImageRgb export_image(AppState& app, int what, int width, int height) {
-    const GroundingTrace* t = app.trace.get();
-    switch (what) {
-    case 0:
-    case 1: {
-        if (!t) throw Error("export", "no grounding image yet: run a query first");
-        const ImageRgb& img = what == 0 ? t->prompted_image : t->raw_image;
-        if (img.empty()) throw Error("export", "this run had rendering switched off");
-        return img.width == width && img.height == height ? img : resize(img, width, height);
-    }
-    case 2: {
-        ImageRgb grid = compare_grid(app, width);
-        if (grid.empty()) throw Error("export", "no comparison yet: press Compare strategies first");
-        return grid;
-    }
-    default:
-        if (!app.scene.scene) throw Error("export", "no scene is open");
-        return render_view3d_image(app, width, height);
-    }
+fs::path export_file_name(const AppState& app, const ExportRequest& r) {
+    if (!r.file.empty()) return r.folder / r.file;
+    const std::string scene = file_safe(app.scene.scene ? app.scene.scene->name : "scene");
+    const std::string stem =
+        scene + "_" + sha256_hex(query_of(app, r.what)).substr(0, 8) + "_" + export_what_name(r.what);
+    const std::string ext = "." + extension(r.format);
+    fs::path p = r.folder / (stem + ext);
+    std::error_code ec;
+    for (int n = 2; fs::exists(p, ec); ++n)
+        p = r.folder / (stem + "_" + std::to_string(n) + ext);
+    return p;
 }
 
-std::string export_to(AppState& app, int what, int width, int height, const std::filesystem::path& file) {
-    const ImageRgb img = export_image(app, what, width, height);
-    std::error_code ec;
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-    write_png(file, img);
-    return std::filesystem::absolute(file).string() + " (" + std::to_string(img.width) + "x" +
-           std::to_string(img.height) + ")";
+std::string export_to(AppState& app, const ExportRequest& r) {
+    if (!app.scene.scene) throw Error("export", "no scene is open");
+    FigureOptions o;
+    o.width = parse_figure_width(r.width, "width");
+    o.dpi = check_dpi(r.dpi, "dpi");
+    o.light_overview = r.light_overview;
+    o.legend = r.legend;
+    std::vector<FigureCase> cases;
+    if (r.what == ExportWhat::Compare) {
+        if (app.compare.empty()) throw Error("export", "no comparison yet: press Compare strategies first");
+        for (const auto& t : app.compare)
+            cases.push_back(case_of(app, *t, app.compare_truth, strategy_name(t->view)));
+        o.cols = int(cases.size());
+    } else {
+        const GroundingTrace* t = app.trace.get();
+        if (!t) throw Error("export", "no result yet: run a query first");
+        if (t->prompted_image.empty()) throw Error("export", "this run had rendering switched off");
+        cases.push_back(case_of(app, *t, app.trace_truth, ""));
+        o.cols = 1;
+        if (r.what == ExportWhat::Raw) o.panels = {FigurePanel::Raw};
+        if (r.what == ExportWhat::Overview) {
+            o.panels = {FigurePanel::Overview};
+            const int w = width_px(o.width, o.dpi);
+            const int h = r.overview_height_px > 0 ? r.overview_height_px : w * 3 / 4;
+            cases.back().overview_camera = view3d_camera(app, w, h);
+        }
+    }
+    const fs::path file = export_file_name(app, r);
+    if (figure_format(file) != r.format && !r.file.empty())
+        throw Error("export", file.string() + ": the name's extension is not ." + extension(r.format));
+    auto renderer = make_renderer("cpu");
+    const FigureInfo info = write_figure(file, cases, o, *renderer);
+    return fs::absolute(file).string() + " (" + std::to_string(info.width_px) + "x" +
+           std::to_string(info.height_px) + " px)";
 }
 
 void export_panel(AppState& app) {
@@ -76,28 +134,33 @@ void export_panel(AppState& app) {
     place_window(app, kExportWindow);
     if (!ImGui::Begin(kExportWindow, &app.show_export, ImGuiWindowFlags_NoCollapse)) return ImGui::End();
     app.log.submitted(kExportWindow);
-    for (int i = 0; i < 4; ++i)
-        ImGui::RadioButton(kWhat[i], &st.what, i);
+    ExportRequest& r = st.request;
+    for (int i = 0; i < kExportWhatCount; ++i)
+        ImGui::RadioButton(export_what_label(ExportWhat(i)), &st.what, i);
+    r.what = ExportWhat(st.what);
     ImGui::Separator();
-    if (st.what == 2) {
-        ImGui::InputInt("width", &st.width, 100);
-        ImGui::TextDisabled("3 tiles per row; the height follows");
-    } else {
-        ImGui::InputInt("width", &st.width, 100);
-        ImGui::InputInt("height", &st.height, 100);
-        if (st.what < 2)
-            ImGui::TextDisabled("resampled from the %s image the agent saw",
-                                app.trace ? (std::to_string(app.trace->prompted_image.width) + " px").c_str()
-                                          : "");
-    }
-    st.width = std::clamp(st.width, 64, 8192);
-    st.height = std::clamp(st.height, 64, 8192);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+    ImGui::InputText("width", &r.width);
+    help_marker("7in, 180mm or 2400px: a PNG is exactly this many pixels wide, a PDF or SVG page exactly "
+                "this wide. The views are rendered again at the size they have in the figure.");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+    ImGui::InputDouble("dpi", &r.dpi, 50, 100, "%.0f");
+    ImGui::RadioButton("PNG", &st.format, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("PDF", &st.format, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("SVG", &st.format, 2);
+    r.format = FigureFormat(st.format);
+    help_marker("PDF and SVG keep the captions as text and the views at their full resolution.");
+    if (r.what == ExportWhat::Overview) ImGui::Checkbox("light background", &r.light_overview);
+    ImGui::Checkbox("legend", &r.legend);
     ImGui::InputText("folder", &st.folder);
-    const std::filesystem::path file = std::filesystem::path(st.folder) / kDefaultNames[st.what];
-    ImGui::TextDisabled("-> %s", file.string().c_str());
-    if (ImGui::Button("Save PNG")) {
+    r.folder = st.folder;
+    ImGui::TextDisabled("-> %s", export_file_name(app, r).string().c_str());
+    if (ImGui::Button("Export")) {
         try {
-            st.last = "saved " + export_to(app, st.what, st.width, st.height, file);
+            st.last = "saved " + export_to(app, r);
             st.error.clear();
             set_status(app, st.last);
         } catch (const std::exception& e) {

@@ -32,10 +32,8 @@ void orbit_view3d(float dx_px, float dy_px);
 void toggle_view3d_ceiling_cut();
 // Shows Compare's tile i large, as a click on it does; -1 closes it.
 void enlarge_compare_tile(int index);
-// Export: 0 prompted grounding image, 1 raw, 2 compare grid, 3 the 3D view. Returns what was written;
-// throws sg::Error when there is nothing to export yet.
-ImageRgb export_image(AppState& app, int what, int width, int height);
-std::string export_to(AppState& app, int what, int width, int height, const std::filesystem::path& file);
+// The 3D view's current camera at another size (Export's overview is the view on screen).
+Camera view3d_camera(AppState& app, int width, int height);
 // Visible result rows after the Results panel's filters, for stepping with the keyboard.
 const std::vector<size_t>& visible_result_rows();
 void toggle_wrong_only();

@@ -1,10 +1,12 @@
 #include "shell/script.h"
 
+#include "panels/export.h"
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/theme.h"
 #include "util/error.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <unistd.h>
@@ -197,10 +199,19 @@ void ScriptRunner::start(AppState& app, const Step& st) {
     } else if (op == "help") {
         app.show_help = a.value("show", true);
     } else if (op == "export") {
+        // {"what": 0-3, "width": px or "7in", "dpi", "height": the 3D view's px, "light", "file"}
         try {
-            const fs::path file = shots_ / a.value("file", "export.png");
-            app.log.note("exported " + export_to(app, a.value("what", 0), a.value("width", 1600),
-                                                 a.value("height", 1600), file));
+            ExportRequest r;
+            r.what = ExportWhat(std::clamp(a.value("what", 0), 0, kExportWhatCount - 1));
+            const auto& w = a.contains("width") ? a["width"] : nlohmann::json(1600);
+            r.width = w.is_number() ? std::to_string(w.get<int>()) + "px" : w.get<std::string>();
+            r.dpi = a.value("dpi", 300.0);
+            r.overview_height_px = a.value("height", 0);
+            r.light_overview = a.value("light", true);
+            r.folder = shots_;
+            r.file = a.value("file", "");
+            if (!r.file.empty()) r.format = figure_format(r.file);
+            app.log.note("exported " + export_to(app, r));
         } catch (const std::exception& e) {
             fail(app, e.what());
         }

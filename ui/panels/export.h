@@ -1,0 +1,35 @@
+#pragma once
+// Export (Ctrl+E, and the scripted tour's "export" step): figures through core's composer
+// (core/figure), the same that `seeground figure` writes, so the choices here are the command's.
+#include "figure/figure.h"
+#include "shell/app_state.h"
+
+#include <filesystem>
+#include <string>
+
+namespace sg::ui {
+
+enum class ExportWhat { Grounding, Raw, Compare, Overview };
+inline constexpr int kExportWhatCount = 4;
+const char* export_what_label(ExportWhat what); // for the panel
+const char* export_what_name(ExportWhat what);  // in file names: grounding raw compare view3d
+
+struct ExportRequest {
+    ExportWhat what = ExportWhat::Grounding;
+    std::string width = "7in"; // as `seeground figure --width`
+    double dpi = 300.0;
+    FigureFormat format = FigureFormat::Png;
+    bool light_overview = true, legend = true;
+    int overview_height_px = 0; // the 3D view's aspect: this height at the figure's width (0: 3:4)
+    std::filesystem::path folder = "out/gui";
+    std::string file; // a name inside folder; empty: export_file_name
+};
+
+// <scene>_<first 8 hex of the query's sha256>_<what>.<ext>, or with _2, _3, ... before the extension
+// when that file exists, so an export never overwrites an earlier one.
+std::filesystem::path export_file_name(const AppState& app, const ExportRequest& request);
+// Writes the figure; returns "<absolute path> (W x H px)". Throws sg::Error when there is nothing to
+// export yet (no query run, no comparison) or the size is wrong.
+std::string export_to(AppState& app, const ExportRequest& request);
+
+} // namespace sg::ui
