@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates screenshots/*.png, the README's pictures of the inspector: the scripted tour in
+# Regenerates screenshots/*.png, the README's pictures of the inspector (and its paper figure,
+# screenshots/figure.png, from `seeground figure`): the scripted tour in
 # scripts/gui-tour.json (open the default scene, run a query, compare strategies, open a results file,
 # light theme with help), run under xvfb-run at 1600x1000.
 #   scripts/make-screenshots.sh [OUT_DIR]      (default: screenshots/)
@@ -44,4 +45,10 @@ fi
 
 xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" gui "${scene_args[@]}" \
   --script "$root/scripts/gui-tour.json" --screenshots "$out" --window-log "$log_dir/windows.json"
+# The README's paper figure (`seeground figure`, no window needed): four cases of a shipped bedroom.
+if [ -f "$root/data/scenes/synth_bedroom_01/queries.jsonl" ]; then
+  ids=synth_bedroom_01_q024,synth_bedroom_01_q012,synth_bedroom_01_q010,synth_bedroom_01_q014
+  "$exe" figure --queries "$root/data/scenes/synth_bedroom_01/queries.jsonl" --ids "$ids" --overview \
+    --cols 2 --width 7in -o "$out/figure.png" > "$log_dir/figure.txt"
+fi
 echo "make-screenshots: wrote $(ls "$out"/*.png | wc -l) images to $out (window log: $log_dir/windows.json)"
