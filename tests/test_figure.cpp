@@ -131,7 +131,7 @@ TEST_CASE("figure views are rendered at the figure's size, not resampled from th
     CHECK(w > 750);
     const ImageRgb img = read_png(dir / "one.png");
     CHECK(img.width == 800);
-    // The view in the figure (at the outer margin, 2 pt) against a render at its size and against
+    // The view in the figure (at the outer margin, 2 pt) against a plain render at its size and against
     // the agent's image scaled up to it.
     const int margin = int(std::lround(2.0 * 200 / 72.0));
     ImageRgb shown(w, h);
@@ -145,8 +145,10 @@ TEST_CASE("figure views are rendered at the figure's size, not resampled from th
     const ImageRgb direct = renderer->render(g.scene, cam, ro).color;
     const double off_direct = compare_images(shown, direct).fraction_off;
     const double off_upscaled = compare_images(shown, resize(g.trace.raw_image, w, h)).fraction_off;
-    CHECK(off_direct < 0.002);
-    CHECK(off_upscaled > 10 * off_direct + 0.01);
+    // The figure samples each pixel 2 x 2 times, so edges differ a little from a plain render; the
+    // agent's image scaled up differs wherever there is detail (measured: 0.55 % against 3.4 %).
+    CHECK(off_direct < 0.015);
+    CHECK(off_upscaled > 4 * off_direct);
 }
 
 TEST_CASE("figure: bad requests are errors that say what to change", "[figure]") {

@@ -203,7 +203,7 @@ void draw_prompted(Canvas& canvas, const FigureCase& c, const RenderedView& v, i
 }
 
 float frustum_depth(const Box& room) {
-    return std::max(0.3f, 0.18f * std::max({room.size.x, room.size.y, room.size.z}));
+    return std::max(0.3f, 0.12f * std::max({room.size.x, room.size.y, room.size.z}));
 }
 
 void draw_overview(Canvas& canvas, const FigureCase& c, const RenderedView& v, int x, int y,

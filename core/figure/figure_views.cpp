@@ -15,6 +15,29 @@ RenderOptions scaled_points(RenderOptions ro, float scale) {
     return ro;
 }
 
+// Two by two samples per pixel: a figure is looked at closely, and single-sample edges of walls and
+// furniture read as jagged at print resolution. Views past kMaxSamples samples render once per pixel.
+constexpr size_t kMaxSamples = size_t(6000) * 6000;
+
+ImageRgb render_smooth(Renderer& renderer, const Scene& scene, const Camera& camera, RenderOptions ro) {
+    if (size_t(camera.width) * camera.height * 4 > kMaxSamples)
+        return renderer.render(scene, camera, ro).color;
+    Camera fine = camera;
+    fine.width *= 2;
+    fine.height *= 2;
+    ro = scaled_points(ro, 2.0f);
+    const ImageRgb big = renderer.render(scene, fine, ro).color;
+    ImageRgb out(camera.width, camera.height);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const int sum = big.at(2 * x, 2 * y)[c] + big.at(2 * x + 1, 2 * y)[c] +
+                                big.at(2 * x, 2 * y + 1)[c] + big.at(2 * x + 1, 2 * y + 1)[c];
+                out.at(x, y)[c] = uint8_t((sum + 2) / 4);
+            }
+    return out;
+}
+
 // The inspector's home view: three-quarters from above, the whole room in the picture.
 Camera room_camera(const Box& room, int width, int height) {
     Camera cam;
@@ -45,7 +68,7 @@ RenderedView render_agent_view(const FigureCase& c, int width, int height, bool 
     RenderOptions ro = scaled_points(c.options.render_options, scale);
     ro.mode = t.render_mode; // what the agent's image was drawn with (layout ablation: boxes)
     ro.texture = ro.texture && c.options.texture;
-    v.image = renderer.render(*c.scene, v.camera, ro).color;
+    v.image = render_smooth(renderer, *c.scene, v.camera, ro);
     if (!markers) return v;
     // The markers where the agent saw them, in the same proportion to the image.
     v.markers = t.markers;
@@ -74,10 +97,10 @@ RenderedView render_overview(const FigureCase& c, int width, int height, bool li
     ro.background = light ? Rgb8{255, 255, 255} : Rgb8{38, 41, 48};
     const uint8_t sides = c.scene->boxes_only() ? 0 : sides_facing(room, v.camera.eye);
     if (sides == 0) {
-        v.image = renderer.render(*c.scene, v.camera, ro).color;
+        v.image = render_smooth(renderer, *c.scene, v.camera, ro);
     } else {
         const Scene cut = cut_walls(*c.scene, room, sides);
-        v.image = renderer.render(cut, v.camera, ro).color;
+        v.image = render_smooth(renderer, cut, v.camera, ro);
     }
     return v;
 }
