@@ -1,6 +1,7 @@
 // seeground figure: qualitative figures for a paper, from one query or from an evaluation's results.
 #include "agent_args.h"
 #include "commands.h"
+#include "eval/experiments.h"
 #include "figure/figure.h"
 #include "jobs/replay_agent.h"
 #include "options.h"
@@ -10,6 +11,7 @@
 #include "run_output.h"
 #include "scene/io.h"
 #include "sources/scene_source.h"
+#include "util/json_file.h"
 #include "util/terminal_text.h"
 
 #include <algorithm>
@@ -157,6 +159,33 @@ ui::RecordedAnswer recorded_answer(const ui::ResultRow& r, const fs::path& file)
     return answer;
 }
 
+// The figure grounds each case again with the options given here; a run made with others (another
+// --view, say) showed its agent other views. Says which recorded options differ.
+void note_other_options(const fs::path& results_file, const GroundingOptions& options) {
+    const fs::path config = results_file.parent_path() / "config.json";
+    std::error_code ec;
+    if (!fs::exists(config, ec)) return;
+    nlohmann::json recorded;
+    try {
+        recorded = read_json_file(config).value("options", nlohmann::json::object());
+    } catch (const Error&) {
+        return; // the figure does not need it
+    }
+    const nlohmann::json now = grounding_options_json(options);
+    std::string differ;
+    for (const auto& [key, value] : recorded.items())
+        if (key != "render" && now.contains(key) && now[key] != value) {
+            if (!differ.empty()) differ += ", ";
+            differ += key + " " + value.dump() + " (here " + now[key].dump() + ")";
+        }
+    if (!differ.empty())
+        std::fprintf(
+            stderr,
+            "seeground figure: note: %s was run with %s; give the same options to show the views its "
+            "agent saw\n",
+            config.c_str(), printable(differ).c_str());
+}
+
 CaseList results_list(const Args& a) {
     const fs::path given = *a.get("results");
     std::error_code ec;
@@ -193,6 +222,7 @@ CaseList queries_list(const Args& a) {
 Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& options, Renderer& renderer,
                     const fs::path& out_file) {
     auto& rows = list.rows;
+    if (a.get("results")) note_other_options(list.file, options);
     // By id, so that a run's worker order (results.jsonl is written as queries finish) picks nothing.
     std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
     if (const auto scene = a.get("scene")) {
