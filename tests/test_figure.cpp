@@ -151,6 +151,29 @@ TEST_CASE("figure views are rendered at the figure's size, not resampled from th
     CHECK(off_upscaled > 4 * off_direct);
 }
 
+TEST_CASE("figure overview: light or dark background, and a legend that can be left out", "[figure]") {
+    const Grounded& g = grounded();
+    test::TempDir dir("figure_overview");
+    auto renderer = make_renderer("cpu");
+    FigureOptions o;
+    o.width = parse_figure_width("400px");
+    o.dpi = 100;
+    o.panels = {FigurePanel::Overview};
+    const FigureInfo light = write_figure(dir / "light.png", {g.figure_case(1)}, o, *renderer);
+    o.light_overview = false;
+    write_figure(dir / "dark.png", {g.figure_case(1)}, o, *renderer);
+    // The overview's top-left corner is background: white, or the inspector's dark grey.
+    const int margin = int(std::lround(2.0 * 100 / 72.0));
+    const ImageRgb light_png = read_png(dir / "light.png"), dark_png = read_png(dir / "dark.png");
+    const uint8_t* l = light_png.at(margin + 2, margin + 2);
+    const uint8_t* d = dark_png.at(margin + 2, margin + 2);
+    CHECK(int(l[0]) + l[1] + l[2] > 740);
+    CHECK(int(d[0]) + d[1] + d[2] < 200);
+    o.legend = false;
+    const FigureInfo bare = write_figure(dir / "bare.png", {g.figure_case(1)}, o, *renderer);
+    CHECK(bare.height_px < light.height_px);
+}
+
 TEST_CASE("figure: bad requests are errors that say what to change", "[figure]") {
     const Grounded& g = grounded();
     test::TempDir dir("figure_bad");

@@ -84,7 +84,8 @@ fs::path export_file_name(const AppState& app, const ExportRequest& r) {
     const std::string scene = file_safe(app.scene.scene ? app.scene.scene->name : "scene");
     const std::string stem =
         scene + "_" + sha256_hex(query_of(app, r.what)).substr(0, 8) + "_" + export_what_name(r.what);
-    const std::string ext = "." + extension(r.format);
+    std::string ext = ".";
+    ext += extension(r.format);
     fs::path p = r.folder / (stem + ext);
     std::error_code ec;
     for (int n = 2; fs::exists(p, ec); ++n)
@@ -107,6 +108,16 @@ std::string export_to(AppState& app, const ExportRequest& r) {
         o.cols = int(cases.size());
     } else {
         const GroundingTrace* t = app.trace.get();
+        if (!t && r.what == ExportWhat::Overview) { // no answer to outline or caption: the view alone
+            if (r.format != FigureFormat::Png)
+                throw Error("export", "the 3D view without a result is a PNG: run a query for a PDF or SVG");
+            const int w = width_px(o.width, o.dpi);
+            const int h = r.overview_height_px > 0 ? r.overview_height_px : w * 3 / 4;
+            const fs::path file = export_file_name(app, r);
+            if (file.has_parent_path()) fs::create_directories(file.parent_path());
+            write_png(file, render_view3d_image(app, w, h));
+            return fs::absolute(file).string() + " (" + std::to_string(w) + "x" + std::to_string(h) + " px)";
+        }
         if (!t) throw Error("export", "no result yet: run a query first");
         if (t->prompted_image.empty()) throw Error("export", "this run had rendering switched off");
         cases.push_back(case_of(app, *t, app.trace_truth, ""));
