@@ -1,8 +1,8 @@
 // The inspector's view geometry: overlay lines clipped at the near plane and the image edge, the orbit
 // camera, and picking an object from a depth image.
 #include "view/cutaway.h"
-#include "view3d/orbit_camera.h"
 #include "view/overlay_geometry.h"
+#include "view3d/orbit_camera.h"
 #include "view3d/picking.h"
 
 #include <catch2/catch.hpp>
