@@ -337,17 +337,19 @@ int cmd_figure(const Argv& argv) {
     flags.insert(kFigureFlags.begin(), kFigureFlags.end());
     const Args a(argv, flags);
     if (a.flag("help")) {
-        std::printf("%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp);
+        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
         return 0;
     }
     std::set<std::string> allowed =
-        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
+        names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
               {"o", "out", "width", "dpi", "cols", "font-pt", "title-pt", "target", "results", "queries",
                "ids", "wrong", "right", "scene", "scenes"});
     allowed.insert(kFigureFlags.begin(), kFigureFlags.end());
     a.allow_only(allowed);
     const fs::path out = a.get("o") ? *a.get("o") : a.get_or("out", "out/figure/figure.png");
-    figure_format(out); // a wrong extension is an error before any work
+    // A wrong extension is an error before any work.
+    if (figure_format(out) != FigureFormat::Png && a.get("reference"))
+        throw Error("--reference", "compares PNG figures: write the figure as .png");
     const FigureOptions fo = figure_options(a, a.flag("strategies"));
     GroundingOptions options = grounding_options(a);
     if (!options.render) throw Error("figure", "--no-render leaves nothing to draw");
@@ -382,7 +384,7 @@ int cmd_figure(const Argv& argv) {
     std::printf("wrote %s (%d x %d px, %.1f x %.1f pt, rows of %s, views %d x %d px)\n", out.c_str(),
                 info.width_px, info.height_px, info.width_pt, info.height_pt, rows.c_str(),
                 info.view_px.front().first, info.view_px.front().second);
-    return 0;
+    return figure_format(out) == FigureFormat::Png ? snapshot_check(a, read_png(out), out) : 0;
 }
 
 } // namespace sg::app

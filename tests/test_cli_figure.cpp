@@ -72,6 +72,26 @@ TEST_CASE("seeground figure PNG matches its golden: the view with outlines, the 
     test::require_matches_golden(img, "figure");
 }
 
+TEST_CASE("seeground figure --reference: your CI's snapshot check, as for render and ground",
+          "[cli][figure]") {
+    test::TempDir dir("cli_figure_reference");
+    const std::string args = "--mode boxes --width 300px --reference " + (dir / "ref.png").string() + " -o ";
+    auto r = test::run_cli(figure_cmd(args + (dir / "a.png").string()));
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("no reference image: wrote"));
+    r = test::run_cli(figure_cmd(args + (dir / "b.png").string()));
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("snapshot: "));
+    r = test::run_cli(figure_cmd("--mode boxes --width 300px --target 2 --reference " +
+                                 (dir / "ref.png").string() + " -o " +
+                                 (dir / "c.png").string())); // another truth: other outlines
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Catch::Contains("differs from"));
+    r = test::run_cli(figure_cmd("--reference x.png -o " + (dir / "d.pdf").string()));
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Catch::Contains("--reference: compares PNG figures"));
+}
+
 TEST_CASE("seeground figure: PNG widths are exact for every unit and dpi", "[cli][figure]") {
     test::TempDir dir("cli_figure_sizes");
     // (width, dpi) -> pixels
