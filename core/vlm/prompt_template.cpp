@@ -107,6 +107,15 @@ PromptTemplate PromptTemplate::from_text(const std::string& text, const std::str
     }
     close_section();
     if (t.sections_.empty()) throw Error(origin, "no sections (expected lines such as [system] and [user])");
+    return from_sections(t.sections_, origin, allowed);
+}
+
+PromptTemplate PromptTemplate::from_sections(const std::map<std::string, std::string>& sections,
+                                             const std::string& origin,
+                                             const std::set<std::string>& allowed) {
+    PromptTemplate t;
+    t.origin_ = origin;
+    t.sections_ = sections;
     for (const auto& [name, section] : t.sections_)
         for (const auto& p : placeholders_in(section))
             if (!allowed.count(p)) {

@@ -21,6 +21,11 @@ class PromptTemplate {
     static PromptTemplate from_text(const std::string& text, const std::string& origin,
                                     const std::set<std::string>& allowed);
 
+    // Sections given as they are, without a file's trimming of blank edges: texts another program
+    // sends byte for byte (the release profile's). Same placeholder check.
+    static PromptTemplate from_sections(const std::map<std::string, std::string>& sections,
+                                        const std::string& origin, const std::set<std::string>& allowed);
+
     [[nodiscard]] bool has_section(const std::string& name) const { return sections_.count(name) > 0; }
     // The section with its placeholders replaced; a placeholder without a value is an error.
     [[nodiscard]] std::string fill(const std::string& section,
