@@ -31,6 +31,7 @@ EncodedImage encode_prompt_image(const ImageRgb& image, const ImageEncoding& enc
         out.mime = "image/png";
     }
     out.sha256 = sha256_hex(out.bytes);
+    out.url_media_type = encoding.url_media_type;
     return out;
 }
 
@@ -49,15 +50,18 @@ nlohmann::json messages_to_json(const std::vector<ChatMessage>& messages, ImageJ
             if (!p.image) {
                 parts.push_back({{"type", "text"}, {"text", p.text}});
             } else if (images == ImageJson::Inline) {
-                const std::string url = "data:" + p.image->mime + ";base64," + base64_encode(p.image->bytes);
+                const std::string& type =
+                    p.image->url_media_type.empty() ? p.image->mime : p.image->url_media_type;
+                const std::string url = "data:" + type + ";base64," + base64_encode(p.image->bytes);
                 parts.push_back({{"type", "image_url"}, {"image_url", {{"url", url}}}});
             } else {
-                parts.push_back({{"type", "image_url"},
-                                 {"image_url",
-                                  {{"image_sha256", p.image->sha256},
-                                   {"mime", p.image->mime},
-                                   {"width", p.image->width},
-                                   {"height", p.image->height}}}});
+                nlohmann::json ref = {{"image_sha256", p.image->sha256},
+                                      {"mime", p.image->mime},
+                                      {"width", p.image->width},
+                                      {"height", p.image->height}};
+                // Only when set, so the cache keys of every run without it stay as they were.
+                if (!p.image->url_media_type.empty()) ref["url_media_type"] = p.image->url_media_type;
+                parts.push_back({{"type", "image_url"}, {"image_url", ref}});
             }
         }
         // System and assistant turns go as plain strings: some OpenAI-compatible servers reject part

@@ -19,11 +19,15 @@ struct ImageEncoding {
     ImageFormat format = ImageFormat::Png;
     int jpeg_quality = 90;
     int max_side = 0; // downscale (keeping the aspect ratio) so the longer side fits; 0 = send as is
+    // The media type the data URL names; empty: the image's own (image/png). The release profile's is
+    // "image", as the release's encode_img writes it (data:image;base64,...).
+    std::string url_media_type;
 };
 
 struct EncodedImage {
     std::vector<uint8_t> bytes;
-    std::string mime; // image/png or image/jpeg
+    std::string mime;           // image/png or image/jpeg
+    std::string url_media_type; // what the data URL says; empty: mime
     int width = 0;
     int height = 0;
     std::string sha256; // of bytes: names the image in cache keys and transcripts
