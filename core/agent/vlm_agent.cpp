@@ -2,6 +2,7 @@
 
 #include "util/cpu_gate.h"
 #include "vlm/answer_parse.h"
+#include "vlm/release_answer.h"
 
 #include <algorithm>
 #include <set>
@@ -44,10 +45,13 @@ VlmAgent::VlmAgent(VlmAgentConfig config, std::shared_ptr<RequestPool> pool,
     const auto prompts = !config_.prompts_dir.empty()
                              ? config_.prompts_dir
                              : (config_.data_dir.empty() ? default_data_dir() : config_.data_dir) / "prompts";
-    parse_prompt_ = PromptTemplate::load(prompts / "parse.txt", {"query", "labels"});
+    parse_prompt_ = config_.parse_template ? *config_.parse_template
+                                           : PromptTemplate::load(prompts / "parse.txt", {"query", "labels"});
     choose_prompt_ =
-        PromptTemplate::load(prompts / "choose.txt", {"query", "labels", "spatial_text", "marker_ids",
-                                                      "target", "anchors", "problem"});
+        config_.choose_template
+            ? *config_.choose_template
+            : PromptTemplate::load(prompts / "choose.txt", {"query", "labels", "spatial_text", "marker_ids",
+                                                            "target", "anchors", "problem"});
     for (const auto* t : {&*parse_prompt_, &*choose_prompt_})
         if (!t->has_section("user")) throw Error(t->origin(), "no [user] section");
     if (config_.corrective_turns > 0 && !choose_prompt_->has_section("correction"))
@@ -208,6 +212,16 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
         }
         auto& parts = request.messages.back().content;
         parts.insert(parts.begin(), pictures.begin(), pictures.end());
+    }
+    if (config_.answer_rule == AnswerRule::ReleaseAnyId) {
+        // One turn, and the id taken whatever it is: the release neither checks it nor asks again.
+        const ChatResponse r = ask_whole("choose", context.query.id, 0, request, log);
+        const PredictedId answer = parse_predicted_id_release(r.text);
+        auto& meta = log.back().meta;
+        meta["predicted_id"] = answer.id ? nlohmann::json(*answer.id) : nlohmann::json();
+        meta["accepted"] = answer.id.has_value();
+        meta["answer_rule"] = "release";
+        return Choice{answer.id, answer.reason};
     }
     for (int turn = 0;; ++turn) {
         const ChatResponse r = ask_whole("choose", context.query.id, turn, request, log);

@@ -17,6 +17,10 @@
 
 namespace sg {
 
+// Which answers choose takes: an id on the image, read leniently, with corrective turns (the project,
+// the paper profile), or any id at all, read as the release reads it (vlm/release_answer.h).
+enum class AnswerRule { MarkedIds, ReleaseAnyId };
+
 struct VlmAgentConfig {
     ChatConfig chat;
     ImageEncoding image;
@@ -25,7 +29,11 @@ struct VlmAgentConfig {
     std::filesystem::path cache_dir;   // empty: no cache
     CacheMode cache_mode = CacheMode::Normal;
     std::filesystem::path transcript_path; // empty: no transcript
-    int corrective_turns = 1;              // follow-ups after an unusable id before giving up
+    // Set: these prompts instead of the files in the prompts folder (the release profile's, read from
+    // the user's clone of the release). Same checks as the files get.
+    std::optional<PromptTemplate> parse_template, choose_template;
+    AnswerRule answer_rule = AnswerRule::MarkedIds;
+    int corrective_turns = 1; // follow-ups after an unusable id before giving up
     // An answer cut off by the token budget (finish_reason "length") is asked again once with this
     // budget when it is larger than the first; otherwise, or cut off again, the exchange is an error.
     int retry_max_tokens = 0;

@@ -138,7 +138,10 @@ nlohmann::json grounding_options_json(const GroundingOptions& o) {
             {"texture", o.texture && r.texture},
             {"fam", o.fam},
             {"pam", o.pam},
+            {"profile", o.profile},
             {"markers", o.markers == Scope::All ? "all" : "candidates+anchors"},
+            {"marker_placement", o.marker_placement == MarkerPlacement::BoxTop ? "box-top" : "visible-part"},
+            {"table", o.table_format ? o.table_format->origin : "project"},
             {"text", o.text == Scope::All ? "all" : "candidates+anchors"},
             {"depth_tolerance_m", o.depth_tolerance_m},
             {"min_visible_pixels", o.min_visible_pixels}};

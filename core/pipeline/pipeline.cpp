@@ -3,6 +3,7 @@
 #include "language/label_match.h"
 #include "language/stand_ins.h"
 #include "pipeline/view_search.h"
+#include "prompt/box_top_markers.h"
 #include "prompt/spatial_text.h"
 #include "prompt/visibility.h"
 #include "render/frame_buffers.h"
@@ -126,6 +127,23 @@ PromptView render_view(const Scene& scene, const GroundingOptions& o, const Rend
     v.depth = std::move(r.depth);
     t.times.render_ms += ms_since(t0);
 
+    if (o.marker_placement == MarkerPlacement::BoxTop) {
+        t0 = Clock::now();
+        v.markers = box_top_markers(scene, camera, scope);
+        for (auto& m : v.markers) {
+            m.is_candidate = contains(t.candidate_ids, m.id);
+            m.is_anchor = contains(t.anchor_ids, m.id);
+        }
+        v.prompted_image = o.keep_frames ? v.raw_image : std::move(v.raw_image);
+        if (!o.keep_frames) {
+            v.raw_image = {};
+            frame_buffers::recycle(std::move(v.depth));
+            v.depth = {};
+        }
+        draw_markers(v.prompted_image, v.markers);
+        t.times.markers_ms += ms_since(t0);
+        return v;
+    }
     t0 = Clock::now();
     VisibilityOptions vo;
     vo.depth_tolerance_m = o.depth_tolerance_m;
@@ -243,7 +261,8 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, 
         so.only_ids = t.candidate_ids;
         so.only_ids.insert(so.only_ids.end(), t.anchor_ids.begin(), t.anchor_ids.end());
     }
-    t.spatial_text = spatial_text(scene, so);
+    t.spatial_text =
+        o.table_format ? format_table(scene, *o.table_format, so.only_ids) : spatial_text(scene, so);
     t.times.text_ms = ms_since(t0);
 
     t0 = Clock::now();

@@ -3,11 +3,13 @@
 // The trace holds every intermediate, so the inspector shows exactly what the engine did.
 #include "agent/agent.h"
 #include "prompt/markers.h"
+#include "prompt/table_format.h"
 #include "render/renderer.h"
 #include "view/strategy.h"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +17,9 @@
 namespace sg {
 
 enum class Scope { All, CandidatesAndAnchors }; // paper: all; release: candidates + anchors
+// Where a marker goes: on the object's visible part (paper, project) or at its box's projected top-face
+// centre without a depth test (the release).
+enum class MarkerPlacement { VisiblePart, BoxTop };
 
 struct GroundingOptions {
     ViewStrategy view = ViewStrategy::QueryAligned;
@@ -30,8 +35,12 @@ struct GroundingOptions {
     int views = 1;                 // query-aligned views handed to the agent (framed placement): 1, 2 or 4
     bool free_space = true;        // static strategies: move an eye that sits in a wall into the room
     Scope markers = Scope::All;
+    MarkerPlacement marker_placement = MarkerPlacement::VisiblePart;
     Scope text = Scope::All;
-    float depth_tolerance_m = 0.1f; // a projected point is visible when within this of the depth buffer
+    // Set: the object table in this format (the release's, read from its clone); null: spatial_text.h's.
+    std::shared_ptr<const TableFormat> table_format;
+    std::string profile = "project"; // the profile (pipeline/profile.h) these options started from
+    float depth_tolerance_m = 0.1f;  // a projected point is visible when within this of the depth buffer
     // Fewer visible pixels -> no marker, reported hidden. Above 1 because point renders have pinholes
     // through which a hidden object can show a stray pixel.
     int min_visible_pixels = 8;
