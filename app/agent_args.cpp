@@ -46,8 +46,9 @@ const char* kAgentHelp = R"(agents:
   --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY; OPENAI_API_KEY
                         is used for https URLs only, or when named here)
   --allow-insecure-key  send the key over plain http to a host other than this machine (refused otherwise)
-  --temperature T       default 0; `none` leaves it out (models that accept only their own)
-  --max-tokens N        answer budget (default 512); 0 leaves it out (the server decides)
+  --temperature T       default 0 (release profile: left out); `none` leaves it out (models that accept
+                        only their own)
+  --max-tokens N        answer budget (default 512; release profile: 0); 0 leaves it out (the server decides)
   --max-tokens-retry N  an answer cut off by the budget (finish_reason "length", e.g. a reasoning
                         model still thinking) is asked again once with N tokens (default 4 x
                         --max-tokens; 0: no retry); cut off again, the query is an error, never a guess
@@ -60,7 +61,8 @@ const char* kAgentHelp = R"(agents:
   --cache DIR           response cache (default ~/.cache/seeground/vlm); --no-cache; --replay (cache only)
   --image-format F      png (default) | jpeg;  --image-max-side N  downscale the image sent
   --prompts DIR         folder with parse.txt and choose.txt (default data/prompts)
-  --corrective-turns N  follow-ups after an id that is not on the image (default 1)
+  --corrective-turns N  follow-ups after an id that is not on the image (default 1; release profile: 0,
+                        and any id is taken)
 )";
 
 namespace {
@@ -98,8 +100,9 @@ nlohmann::json without_secrets(const nlohmann::json& j) {
 }
 
 VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& out_dir,
-                                    const std::atomic<bool>* cancel = nullptr) {
+                                    const ProfileChoice& profile, const std::atomic<bool>* cancel = nullptr) {
     VlmAgentConfig c;
+    apply_profile(*profile.profile, profile.release, c); // the options below override its choices
     const auto urls = a.get_all("vlm-url");
     if (!urls.empty()) c.chat.base_url = urls.front();
     c.chat.replica_urls.assign(urls.size() > 1 ? urls.begin() + 1 : urls.end(), urls.end());
@@ -110,8 +113,8 @@ VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& 
     c.chat.allow_insecure_key = a.flag("allow-insecure-key");
     if (a.get("temperature") == std::optional<std::string>("none"))
         c.chat.temperature.reset();
-    else
-        c.chat.temperature = a.number_or("temperature", *c.chat.temperature);
+    else if (a.get("temperature"))
+        c.chat.temperature = a.number_or("temperature", 0.0);
     c.chat.max_tokens = a.int_or("max-tokens", c.chat.max_tokens);
     if (c.chat.max_tokens < 0) throw Error("--max-tokens", "expected 0 (leave it out) or a positive count");
     c.retry_max_tokens = a.int_or("max-tokens-retry", 4 * c.chat.max_tokens);
@@ -146,7 +149,9 @@ VlmAgentConfig vlm_config_from_args(const Args& a, const std::filesystem::path& 
 }
 
 // The exact templates used travel with the run's output, so a result can be traced to its prompt.
+// Texts read from the release's clone are named in config.json instead (the project copies none of them).
 void copy_templates(const VlmAgentConfig& c, const std::filesystem::path& out_dir) {
+    if (c.parse_template || c.choose_template) return;
     const auto used = c.prompts_dir.empty() ? default_data_dir() / "prompts" : c.prompts_dir;
     std::filesystem::create_directories(out_dir / "prompts");
     for (const char* f : {"parse.txt", "choose.txt"})
@@ -154,8 +159,9 @@ void copy_templates(const VlmAgentConfig& c, const std::filesystem::path& out_di
                                    std::filesystem::copy_options::overwrite_existing);
 }
 
-std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path& out_dir) {
-    const VlmAgentConfig c = vlm_config_from_args(a, out_dir);
+std::unique_ptr<Agent> make_vlm_agent(const Args& a, const std::filesystem::path& out_dir,
+                                      const ProfileChoice& profile) {
+    const VlmAgentConfig c = vlm_config_from_args(a, out_dir, profile);
     auto agent = std::make_unique<VlmAgent>(c); // loads and checks the templates
     copy_templates(c, out_dir);
     return agent;
@@ -172,7 +178,10 @@ nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
         {"extra_body", without_secrets(c.chat.extra_params)},
         {"image_format", c.image.format == ImageFormat::Png ? "png" : "jpeg"},
         {"image_max_side", c.image.max_side},
-        {"prompts", c.prompts_dir.empty() ? "data/prompts" : c.prompts_dir.string()},
+        {"prompts", c.choose_template       ? c.choose_template->origin()
+                    : c.prompts_dir.empty() ? "data/prompts"
+                                            : c.prompts_dir.string()},
+        {"answer_rule", c.answer_rule == AnswerRule::ReleaseAnyId ? "release: any id" : "marked ids"},
         {"corrective_turns", c.corrective_turns}};
     j["seed"] = c.chat.seed ? nlohmann::json(*c.chat.seed) : nlohmann::json();
     return j;
@@ -180,7 +189,8 @@ nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
 } // namespace
 
 AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_dir, int in_flight,
-                                const std::atomic<bool>* cancel) {
+                                const std::atomic<bool>* cancel, const ProfileChoice* profile) {
+    const ProfileChoice choice = profile ? *profile : profile_from_args(a);
     const std::string name = a.get_or("agent", "offline");
     AgentFactory f;
     if (name == "offline") {
@@ -192,7 +202,7 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
         f.name = OfflineAgent(params).name();
         f.make = [params] { return std::make_unique<OfflineAgent>(params); };
     } else if (name == "vlm") {
-        const VlmAgentConfig c = vlm_config_from_args(a, out_dir, cancel);
+        const VlmAgentConfig c = vlm_config_from_args(a, out_dir, choice, cancel);
         // Both fail now, before any worker starts: a bad URL, a key that must not go out, a broken
         // template. The client's endpoints hold the per-endpoint limits; the pool the overall one.
         auto client = std::make_shared<ChatClient>(c.chat);
@@ -207,13 +217,17 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
         throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
     }
     f.config["agent"] = f.name;
+    f.config["profile"] = choice.profile->name;
+    if (choice.release)
+        f.config["release_dir"] = std::filesystem::absolute(choice.release->dir).lexically_normal().string();
     return f;
 }
 
-std::unique_ptr<Agent> make_agent_from_args(const Args& a, const std::filesystem::path& out_dir) {
+std::unique_ptr<Agent> make_agent_from_args(const Args& a, const std::filesystem::path& out_dir,
+                                            const ProfileChoice* profile) {
     const std::string name = a.get_or("agent", "offline");
     if (name == "offline") return std::make_unique<OfflineAgent>();
-    if (name == "vlm") return make_vlm_agent(a, out_dir);
+    if (name == "vlm") return make_vlm_agent(a, out_dir, profile ? *profile : profile_from_args(a));
     throw Error("--agent", "unknown agent '" + name + "' (expected offline or vlm)");
 }
 

@@ -2,6 +2,7 @@
 // --agent and its settings (the VLM endpoint, model, cache) -> an Agent.
 #include "agent/agent.h"
 #include "args.h"
+#include "profile_args.h"
 
 #include <nlohmann/json.hpp>
 
@@ -31,10 +32,13 @@ struct AgentFactory {
     int workers_per_request = 1;
 };
 // cancel (Ctrl-C's flag): set, the agents' requests in flight are aborted at once.
+// profile: the choices the agent starts from (null: --profile read from args); its options override them.
 AgentFactory make_agent_factory(const Args& args, const std::filesystem::path& out_dir, int in_flight,
-                                const std::atomic<bool>* cancel = nullptr);
+                                const std::atomic<bool>* cancel = nullptr,
+                                const ProfileChoice* profile = nullptr);
 
 // out_dir: where a VLM agent keeps its transcript (and copies of the prompt templates) for this run.
-std::unique_ptr<Agent> make_agent_from_args(const Args& args, const std::filesystem::path& out_dir);
+std::unique_ptr<Agent> make_agent_from_args(const Args& args, const std::filesystem::path& out_dir,
+                                            const ProfileChoice* profile = nullptr);
 
 } // namespace sg::app

@@ -18,19 +18,20 @@ int cmd_compare(const Argv& argv) {
                     "Grounds the query once per view strategy (Center2Corner, Edge2Center, Corner2Center, "
                     "bird's-eye,\n"
                     "query-aligned) and writes compare.png; with --target ID each tile is framed green when "
-                    "right.\n\n%s\n%s\n%s",
-                    kGroundingHelp, kAgentHelp, kRenderHelp);
+                    "right.\n\n%s\n%s\n%s\n%s",
+                    kProfileHelp, kGroundingHelp, kAgentHelp, kRenderHelp);
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
                        {"out", "target"}));
     if (a.positional().size() != 2) throw Error("compare", "expected SCENE and a quoted query");
     const std::filesystem::path out = a.get_or("out", "out/compare");
-    GroundingOptions options = grounding_options(a);
+    const ProfileChoice profile = profile_from_args(a);
+    GroundingOptions options = grounding_options(a, &profile);
     const Scene scene = load_scene_for(a, a.positional()[0]);
     if (!options.render) throw Error("compare", "--no-render leaves nothing to compare");
     const int target = a.int_or("target", -1);
-    auto agent = make_agent_from_args(a, out);
+    auto agent = make_agent_from_args(a, out, &profile);
     auto renderer = make_renderer();
     const QueryText query{"cli", scene.name, a.positional()[1]};
 
@@ -38,7 +39,7 @@ int cmd_compare(const Argv& argv) {
     for (const ViewStrategy s : all_view_strategies()) {
         options.view = s;
         const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
-        write_trace_artifacts(t, out / to_string(s));
+        write_trace_artifacts(t, out / to_string(s), {{"profile", options.profile}});
         Tile tile;
         tile.image = t.prompted_image;
         tile.caption = to_string(s) + ": " + describe_answer(t, scene);

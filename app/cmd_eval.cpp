@@ -136,7 +136,17 @@ struct RunContext {
     bool ranked_olt = false; // applies to --olt only, never to the ground truth
     std::optional<Shard> shard;
     size_t failed = 0, finished = 0; // over every run_one, for the exit status
+    ProfileChoice profile{};
 };
+
+// The release has one script per dataset: a query file of ScanRefer queries reads its texts from
+// inference_scanrefer.py, any other from inference_nr3d.py.
+std::string release_dataset(const std::vector<LabeledQuery>& queries) {
+    const bool scanrefer =
+        !queries.empty() && std::all_of(queries.begin(), queries.end(),
+                                        [](const LabeledQuery& q) { return q.truth.dataset == "scanrefer"; });
+    return scanrefer ? "scanrefer" : "nr3d";
+}
 
 // One run into dir; returns its summary.
 nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const EvalVariant* variant) {
@@ -144,7 +154,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     if (variant && variant->apply) variant->apply(options);
     const std::filesystem::path olt = variant && variant->olt ? *variant->olt : ctx.olt;
     std::filesystem::create_directories(dir);
-    AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs, &g_stop);
+    AgentFactory agent = make_agent_factory(ctx.args, dir, ctx.jobs, &g_stop, &ctx.profile);
     if (agent.name != "offline") options.render = true; // the VLM is nothing without its image
 
     nlohmann::json config = agent.config;
@@ -226,7 +236,7 @@ int cmd_eval(const Argv& argv) {
     flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
     const Args args(argv, flags);
     if (args.flag("help")) {
-        std::printf("%s\n%s", kUsage, kAgentHelp);
+        std::printf("%s\n%s\n%s", kUsage, kProfileHelp, kAgentHelp);
         return 0;
     }
     std::set<std::string> allowed =
@@ -258,7 +268,8 @@ int cmd_eval(const Argv& argv) {
     ctx.ranked_olt = args.flag("ranked-olt");
     ctx.gt_olt = args.get_or("gt-olt", *args.get("olt"));
     ctx.match = match == "id" ? Nr3dMatch::ById : Nr3dMatch::ByIou;
-    ctx.options = grounding_options(args);
+    ctx.profile = profile_from_args(args, release_dataset(ctx.queries));
+    ctx.options = grounding_options(args, &ctx.profile);
     ctx.options.render = args.flag("render");
     if (const int limit = args.int_or("limit", 0); limit > 0 && size_t(limit) < ctx.queries.size())
         ctx.queries.resize(size_t(limit));

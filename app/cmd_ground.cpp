@@ -26,7 +26,8 @@ Exits 1 when there is no answer (the reason is printed and in result.json), afte
 int cmd_ground(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
+        std::printf("%s\n%s\n%s\n%s\n%s\n%s", kUsage, kProfileHelp, kGroundingHelp, kAgentHelp, kRenderHelp,
+                    kSnapshotHelp);
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
@@ -39,15 +40,17 @@ int cmd_ground(const Argv& argv) {
     check_utterance_size({"cli", "", query_text});
     const std::filesystem::path out = a.get_or("out", "out/ground");
 
-    const GroundingOptions options = grounding_options(a);
+    const ProfileChoice profile = profile_from_args(a);
+    const GroundingOptions options = grounding_options(a, &profile);
     const Scene scene = load_scene_for(a, a.positional()[0]);
-    auto agent = make_agent_from_args(a, out);
+    auto agent = make_agent_from_args(a, out, &profile);
     std::unique_ptr<Renderer> renderer;
     if (options.render) renderer = make_renderer();
 
     const QueryText query{"cli", scene.name, query_text};
     const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
-    write_trace_artifacts(t, out);
+    write_trace_artifacts(t, out, {{"profile", options.profile}});
+    std::printf("profile: %s (%s)\n", profile.profile->name, profile.profile->summary);
     std::printf("query:  %s\nscene:  %s (%zu objects)\nanswer: %s\n", printable(query_text).c_str(),
                 printable(scene.name).c_str(), scene.objects.size(), describe_answer(t, scene).c_str());
     for (const auto& note : t.notes) // the loader's warnings are on stderr already

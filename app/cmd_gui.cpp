@@ -29,6 +29,8 @@ default: the first shipped scene, else the procedural room). `seeground` alone d
 The Query panel starts with these agent settings (all can be changed there):
   --agent NAME          offline (default) | vlm | replay
   --vlm-url URL  --model NAME  --api-key-env VAR  --no-cache   as for seeground ground
+  --profile P  --release-dir DIR   the choices the Query panel and the agent start from, as for
+                        seeground ground (project, release or paper)
 )";
 
 std::filesystem::path config_dir() {
@@ -41,7 +43,8 @@ std::filesystem::path config_dir() {
 
 // The UI's agent settings as --agent arguments. Only options this build's agent factory declares are
 // passed, so the inspector keeps working as agents gain or drop settings.
-std::unique_ptr<Agent> make_agent(const ui::AgentSettings& s, const std::filesystem::path& out) {
+std::unique_ptr<Agent> make_agent(const ui::AgentSettings& s, const std::filesystem::path& out,
+                                  const ProfileChoice& profile) {
     Argv argv = {"--agent", s.name};
     auto add = [&](const std::string& name, const std::string& value) {
         if (kAgentOptionNames.count(name) && !value.empty()) {
@@ -57,7 +60,7 @@ std::unique_ptr<Agent> make_agent(const ui::AgentSettings& s, const std::filesys
         if (s.cache == "off" && kAgentOptionNames.count("no-cache")) argv.push_back("--no-cache");
         if (s.cache == "replay" && kAgentOptionNames.count("replay")) argv.push_back("--replay");
     }
-    return make_agent_from_args(Args(argv, kFlagNames), out);
+    return make_agent_from_args(Args(argv, kFlagNames), out, &profile);
 }
 } // namespace
 
@@ -70,7 +73,9 @@ int cmd_gui(const Argv& argv) {
         return 0;
     }
     a.allow_only({"help", "light", "out", "size", "script", "screenshots", "window-log", "timeout",
-                  "ranked-olt", "state-file", "agent", "vlm-url", "model", "api-key-env", "no-cache"});
+                  "ranked-olt", "state-file", "agent", "vlm-url", "model", "api-key-env", "no-cache",
+                  "profile", "release-dir"});
+    const ProfileChoice profile = profile_from_args(a);
     if (a.positional().size() > 1) throw Error("gui", "expected at most one SCENE (see --help)");
     ui::InspectorOptions o;
     if (!a.positional().empty()) o.scene = a.positional()[0];
@@ -99,7 +104,9 @@ int cmd_gui(const Argv& argv) {
     const char* data = std::getenv("SG_DATA_DIR");
     o.data_dir = data ? data : SG_DATA_DIR;
     const std::filesystem::path out = a.get_or("out", "out/gui");
-    o.make_agent = [out](const ui::AgentSettings& s) { return make_agent(s, out); };
+    // Not grounding_options(a): --size is the window's here, not the image's.
+    apply_profile(*profile.profile, profile.release, o.grounding);
+    o.make_agent = [out, profile](const ui::AgentSettings& s) { return make_agent(s, out, profile); };
     return ui::run_inspector(o);
 }
 

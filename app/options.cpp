@@ -12,10 +12,10 @@ const std::set<std::string> kRenderOptionNames = {"size",           "fov",      
                                                   "point-px",       "point-radius", "ceiling-cut",
                                                   "no-ceiling-cut", "background",   "no-texture"};
 const std::set<std::string> kGroundingOptionNames = {
-    "view",           "placement",  "agent",  "no-render",    "no-positions",
-    "layout",         "no-fam",     "no-pam", "markers",      "text",
-    "corner",         "back",       "rise",   "eye-height",   "depth-tolerance",
-    "min-visible-px", "ranked-olt", "views",  "no-free-space"};
+    "view",          "placement",  "agent",           "no-render",      "no-positions", "layout",
+    "no-fam",        "no-pam",     "markers",         "text",           "corner",       "back",
+    "rise",          "eye-height", "depth-tolerance", "min-visible-px", "ranked-olt",   "views",
+    "no-free-space", "profile",    "release-dir"};
 const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
 const std::set<std::string> kFlagNames = {"no-ceiling-cut",
                                           "no-texture",
@@ -55,8 +55,9 @@ const char* kGroundingHelp = R"(grounding:
   --back M --rise M     paper placement: step back / up from the scene centre (default 1.0 / 1.0)
   --eye-height M        height of the scene centre above the floor (default 1.5)
   --corner K            corner / edge index 0-3 of the static strategies
-  --markers S           all (paper) | candidates (release: candidates and anchors only)
-  --text S              all (paper) | candidates: objects listed in the spatial text
+  --markers S           all (paper, project) | candidates (the release: matched targets and anchors only)
+  --text S              all (paper, project, release: every object in the table) | candidates: only the
+                        candidates and anchors listed
   --no-render           skip rendering and markers (offline agent only)
   ablations (paper, Table 3): --no-positions --layout --no-texture --no-fam --no-pam
   --depth-tolerance M   visibility depth test tolerance (default 0.1)
@@ -94,12 +95,14 @@ float option_float(const Args& a, const char* name, float fallback, const Number
 
 void apply_render_options(const Args& a, ViewOptions& view, RenderOptions& render) {
     apply_view_args(a, view);
-    render.mode = parse_render_mode(a.get_or("mode", "auto"));
+    if (auto mode = a.get("mode")) render.mode = parse_render_mode(*mode);
     render.point_px = option_float(a, "point-px", render.point_px, limits::kPointPx);
     render.point_radius_m = option_float(a, "point-radius", render.point_radius_m, limits::kPointRadius);
     render.ceiling_cut_m = option_float(a, "ceiling-cut", render.ceiling_cut_m, limits::kCeilingCut);
-    render.ceiling_cut = !a.flag("no-ceiling-cut");
-    render.texture = !a.flag("no-texture");
+    if (a.get("ceiling-cut"))
+        render.ceiling_cut = true; // a depth given turns the cut on (the release has none)
+    if (a.flag("no-ceiling-cut")) render.ceiling_cut = false;
+    if (a.flag("no-texture")) render.texture = false;
     if (auto bg = a.get("background")) {
         const glm::vec3 c = parse_vec3(*bg, "background");
         for (int i = 0; i < 3; ++i)
@@ -109,28 +112,32 @@ void apply_render_options(const Args& a, ViewOptions& view, RenderOptions& rende
     limits::check_render_options(render, "--");
 }
 
-GroundingOptions grounding_options(const Args& a) {
+GroundingOptions grounding_options(const Args& a, const ProfileChoice* profile) {
     GroundingOptions o;
+    // The profile first, then every option given on top of it.
+    const ProfileChoice choice = profile ? *profile : profile_from_args(a);
+    apply_profile(*choice.profile, choice.release, o);
     apply_render_options(a, o.view_options, o.render_options);
     o.view = parse_view_strategy(a.get_or("view", "query"));
-    o.views = a.int_or("views", 1);
+    o.views = a.int_or("views", o.views);
     if (o.views != 1 && o.views != 2 && o.views != 4)
         throw Error("--views", "expected 1, 2 or 4, got " + std::to_string(o.views));
-    o.free_space = !a.flag("no-free-space");
-    o.render = !a.flag("no-render");
-    o.positions_in_text = !a.flag("no-positions");
-    o.layout = a.flag("layout");
-    o.texture = !a.flag("no-texture");
-    o.fam = !a.flag("no-fam");
-    o.pam = !a.flag("no-pam");
-    auto scope = [&](const char* name) {
-        const std::string s = a.get_or(name, "all");
-        if (s == "all") return Scope::All;
-        if (s == "candidates") return Scope::CandidatesAndAnchors;
-        throw Error(std::string("--") + name, "expected all or candidates, got '" + printable(s) + "'");
+    if (a.flag("no-free-space")) o.free_space = false;
+    if (a.flag("no-render")) o.render = false;
+    if (a.flag("no-positions")) o.positions_in_text = false;
+    if (a.flag("layout")) o.layout = true;
+    if (a.flag("no-texture")) o.texture = false;
+    if (a.flag("no-fam")) o.fam = false;
+    if (a.flag("no-pam")) o.pam = false;
+    auto scope = [&](const char* name, Scope fallback) {
+        const auto given = a.get(name);
+        if (!given) return fallback;
+        if (*given == "all") return Scope::All;
+        if (*given == "candidates") return Scope::CandidatesAndAnchors;
+        throw Error(std::string("--") + name, "expected all or candidates, got '" + printable(*given) + "'");
     };
-    o.markers = scope("markers");
-    o.text = scope("text");
+    o.markers = scope("markers", o.markers);
+    o.text = scope("text", o.text);
     o.depth_tolerance_m = option_float(a, "depth-tolerance", o.depth_tolerance_m, limits::kDepthTolerance);
     o.min_visible_pixels = a.int_or("min-visible-px", o.min_visible_pixels);
     limits::check_grounding_options(o, "--"); // the defaults too, and the fields set above

@@ -3,6 +3,7 @@
 // --help) and a function that turns parsed arguments into the engine's typed option structs.
 #include "args.h"
 #include "pipeline/pipeline.h"
+#include "profile_args.h"
 #include "render/snapshot.h"
 #include "view_args.h"
 
@@ -24,7 +25,8 @@ std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
                             std::initializer_list<std::string> extra = {});
 
 void apply_render_options(const Args& args, ViewOptions& view, RenderOptions& render);
-GroundingOptions grounding_options(const Args& args);
+// The profile's choices (profile, or --profile read from args when null), then the options given.
+GroundingOptions grounding_options(const Args& args, const ProfileChoice* profile = nullptr);
 // load_scene, then --ranked-olt.
 Scene load_scene_for(const Args& args, const std::filesystem::path& path);
 

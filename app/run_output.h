@@ -6,7 +6,9 @@
 
 namespace sg::app {
 
-void write_trace_artifacts(const GroundingTrace& trace, const std::filesystem::path& dir);
+// extra: fields added to result.json beside the trace's own (the profile the run used).
+void write_trace_artifacts(const GroundingTrace& trace, const std::filesystem::path& dir,
+                           const nlohmann::json& extra = nlohmann::json::object());
 // "id 3 (chair)" or "no answer: <why>"
 std::string describe_answer(const GroundingTrace& trace, const Scene& scene);
 

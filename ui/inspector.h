@@ -3,6 +3,7 @@
 // commands use. It shows the GroundingTrace that ground() returns and computes nothing of its own.
 // The app hands in how agents are made, so the UI knows the Agent interface and no agent type.
 #include "agent/agent.h"
+#include "pipeline/pipeline.h"
 
 #include <filesystem>
 #include <functional>
@@ -36,6 +37,7 @@ struct InspectorOptions {
     double script_timeout_s = 60.0;   // a script that runs longer fails instead of hanging CI
     bool ranked_olt = false;          // scenes' objects are a detector's, listed best first
     AgentSettings agent;              // what the Query panel starts with (from seeground gui --agent ...)
+    GroundingOptions grounding;       // the Query panel's first options (seeground gui --profile ...)
     std::filesystem::path
         state_file; // JSON of the app's state, rewritten on each change (shell/state_file.h)
 };

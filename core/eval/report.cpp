@@ -204,6 +204,8 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     const std::string method = at_path(s, {"config"}).value("agent", std::string("agent")) + " (" +
                                at_path(s, {"config"}).value("olt_name", std::string("OLT")) + ")";
     std::string md = "# " + title + "\n\n";
+    md += "Profile: `" + at_path(s, {"config"}).value("profile", std::string("project")) +
+          "` (what the model is sent and how its answer is read; the README's profile table).\n\n";
     md += std::to_string(q.value("finished", 0)) + " of " + std::to_string(q.value("total", 0)) + " queries";
     if (s.value("stopped", false)) md += " (stopped early: `--resume` continues)";
     md += ", " + std::to_string(q.value("with_error", 0)) + " with an error; wall " +

@@ -167,6 +167,7 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
     app.get_proc = [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); };
     app.gl_table = &table;
     app.form.agent = options.agent;
+    app.form.options = options.grounding;
     app.wakeup = std::make_shared<Wakeup>([] { glfwPostEmptyEvent(); });
     if (!options.config_dir.empty()) app.recent = read_recent(options.config_dir / "recent.txt");
     set_workspace(app, Workspace::Inspect); // the documented layout, whatever imgui.ini remembers
