@@ -39,7 +39,7 @@ int cmd_compare(const Argv& argv) {
     for (const ViewStrategy s : all_view_strategies()) {
         options.view = s;
         const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
-        write_trace_artifacts(t, out / to_string(s), {{"profile", options.profile}});
+        write_trace_artifacts(t, out / to_string(s));
         Tile tile;
         tile.image = t.prompted_image;
         tile.caption = to_string(s) + ": " + describe_answer(t, scene);

@@ -49,7 +49,7 @@ int cmd_ground(const Argv& argv) {
 
     const QueryText query{"cli", scene.name, query_text};
     const GroundingTrace t = ground(scene, query, *agent, options, renderer.get());
-    write_trace_artifacts(t, out, {{"profile", options.profile}});
+    write_trace_artifacts(t, out);
     std::printf("profile: %s (%s)\n", profile.profile->name, profile.profile->summary);
     std::printf("query:  %s\nscene:  %s (%zu objects)\nanswer: %s\n", printable(query_text).c_str(),
                 printable(scene.name).c_str(), scene.objects.size(), describe_answer(t, scene).c_str());

@@ -39,7 +39,8 @@ const char* kRenderHelp = R"(rendering:
   --mode M              auto | points | mesh | boxes (default auto: mesh, else points, else boxes)
   --point-px N          splat diameter in pixels (default 3)
   --point-radius M      splat radius in metres instead (perspective-correct)
-  --ceiling-cut M       remove everything above top - M metres (default 0.3)
+  --ceiling-cut M       remove everything above top - M metres (default 0.3; turns the cut on where the
+                        profile has none, as the release's)
   --no-ceiling-cut      keep the ceiling
   --background R,G,B    background colour 0-255 (default 255,255,255)
   --no-texture          draw geometry in flat grey (texture ablation)

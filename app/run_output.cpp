@@ -5,8 +5,7 @@
 
 namespace sg::app {
 
-void write_trace_artifacts(const GroundingTrace& t, const std::filesystem::path& dir,
-                           const nlohmann::json& extra) {
+void write_trace_artifacts(const GroundingTrace& t, const std::filesystem::path& dir) {
     std::filesystem::create_directories(dir);
     if (!t.raw_image.empty()) {
         write_png(dir / "raw.png", t.raw_image);
@@ -24,11 +23,8 @@ void write_trace_artifacts(const GroundingTrace& t, const std::filesystem::path&
     }
     write_text_atomic(dir / "spatial_text.txt", t.spatial_text);
     // replace: a query typed as $'\xff', or a folder name, may hold bytes that are not UTF-8.
-    nlohmann::json j = t.to_json();
-    for (const auto& [k, v] : extra.items())
-        j[k] = v;
     write_text_atomic(dir / "result.json",
-                      j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+                      t.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 std::string describe_answer(const GroundingTrace& t, const Scene& scene) {

@@ -6,9 +6,7 @@
 
 namespace sg::app {
 
-// extra: fields added to result.json beside the trace's own (the profile the run used).
-void write_trace_artifacts(const GroundingTrace& trace, const std::filesystem::path& dir,
-                           const nlohmann::json& extra = nlohmann::json::object());
+void write_trace_artifacts(const GroundingTrace& trace, const std::filesystem::path& dir);
 // "id 3 (chair)" or "no answer: <why>"
 std::string describe_answer(const GroundingTrace& trace, const Scene& scene);
 

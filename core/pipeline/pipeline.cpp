@@ -228,6 +228,7 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent, 
     GroundingTrace t;
     t.query = query;
     t.agent = agent.name();
+    t.profile = o.profile;
     t.notes = scene.load_warnings; // what the loader had to guess (an unaligned scan, ...)
     if (scene.objects.empty()) {
         t.error = "the scene has no objects to ground";

@@ -67,6 +67,7 @@ struct PromptView {
 struct GroundingTrace {
     QueryText query;
     std::string agent;
+    std::string profile = "project"; // the options' profile (pipeline/profile.h)
     ParsedQuery parse;
     std::vector<std::string> target_labels; // scene labels the target phrase matched
     std::vector<std::string> anchor_labels;

@@ -34,6 +34,7 @@ nlohmann::json GroundingTrace::to_json() const {
     nlohmann::json j;
     j["query"] = {{"id", query.id}, {"scene_id", query.scene_id}, {"utterance", query.utterance}};
     j["agent"] = agent;
+    j["profile"] = profile;
     j["parse"] = {{"target", parse.target}, {"anchors", parse.anchors}, {"details", parse.details}};
     j["target_labels"] = target_labels;
     j["anchor_labels"] = anchor_labels;
