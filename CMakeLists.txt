@@ -98,6 +98,15 @@ if(SG_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/gui_input/real_input_test.sh $<TARGET_FILE:seeground>
                    $<TARGET_FILE:sg_slow_vlm_server> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gui_real_input)
   set_tests_properties(gui_real_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # --profile release against the release's own message building (tests/conformance, Python standard
+  # library only); exit 77 (skipped) where ../shared/reference is missing.
+  find_program(SG_PYTHON3 NAMES python3)
+  if(SG_PYTHON3)
+    add_test(NAME release_conformance
+             COMMAND ${SG_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/conformance/release_requests.py
+                     --seeground $<TARGET_FILE:seeground> --source ${CMAKE_SOURCE_DIR})
+    set_tests_properties(release_conformance PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endif()
 endif()
 
 # `import seeground` (python/): the same core from Python. Off under the sanitizers, whose runtime a
