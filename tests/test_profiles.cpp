@@ -358,3 +358,22 @@ TEST_CASE("profiles on the command line: options override, config.json and summa
     CHECK(rconfig["options"]["marker_placement"] == "box-top");
     CHECK(rconfig["options"]["ceiling_cut"] == false);
 }
+
+TEST_CASE("release profile: an answer the server cut off is read like any other", "[profile][release][vlm]") {
+    TempDir dir("release-length");
+    const auto texts = fake_texts(dir);
+    sgtest::TestServer server([](const httplib::Request&, httplib::Response& res, int) {
+        auto body = nlohmann::json::parse(sgtest::completion("Predicted ID: 7\nExplanation: the one by"));
+        body["choices"][0]["finish_reason"] = "length";
+        res.set_content(body.dump(), "application/json");
+    });
+    VlmAgentConfig c = sgtest::agent_config(server);
+    apply_profile(find_profile("release"), texts, c);
+    VlmAgent agent(c);
+    std::vector<Exchange> log;
+    sgtest::ChoiceFixture f;
+    const Choice choice = agent.choose(f.context(), log);
+    CHECK(choice.id == 7);
+    CHECK(log.back().meta["truncated"] == true);
+    CHECK(server.received().size() == 1); // no retry with a larger budget: the release sends none
+}

@@ -214,10 +214,12 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
         parts.insert(parts.begin(), pictures.begin(), pictures.end());
     }
     if (config_.answer_rule == AnswerRule::ReleaseAnyId) {
-        // One turn, and the id taken whatever it is: the release neither checks it nor asks again.
-        const ChatResponse r = ask_whole("choose", context.query.id, 0, request, log);
+        // One turn, and the id taken whatever it is: the release neither checks it nor asks again, and
+        // reads an answer the server cut off as it reads any other.
+        const ChatResponse r = ask("choose", context.query.id, 0, request, log);
         const PredictedId answer = parse_predicted_id_release(r.text);
         auto& meta = log.back().meta;
+        if (r.finish_reason == "length") meta["truncated"] = true;
         meta["predicted_id"] = answer.id ? nlohmann::json(*answer.id) : nlohmann::json();
         meta["accepted"] = answer.id.has_value();
         meta["answer_rule"] = "release";
