@@ -239,7 +239,7 @@ TEST_CASE("release profile: 680 px, markers only on targets and anchors at their
     CHECK_THAT(release.spatial_text, Contains("#5 chair") && Contains("#6 shelf") && !Contains("wall"));
 }
 
-TEST_CASE("release profile: nothing matched marks every object; a box out of view gets none",
+TEST_CASE("release profile: nothing matched marks every object and a box out of view gets none",
           "[profile][release]") {
     Scene s = shelf_over_chair();
     Camera cam;
