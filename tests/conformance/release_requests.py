@@ -156,6 +156,38 @@ def compare(ours, theirs, where, failures):
                                 f"  release: {pb['text'][max(0, k - 60):k + 80]!r}")
 
 
+def check_pair(release, r, olt, pair, theirs_parse, where, work):
+    """What differs between our (parse, choose) requests and the release's for query row r."""
+    failures = []
+    parse_body, choose_body = pair
+    # The release's client sends model and messages only; our client adds "stream": false, which is
+    # what a server does without it.
+    for stage, body in (("parse", parse_body), ("choose", choose_body)):
+        extra = set(body) - {"model", "messages", "stream"}
+        if extra or body.get("stream", False) is not False:
+            failures.append(f"{where}: the {stage} request sets {sorted(extra) or 'stream'}; "
+                            "the release sends only model and messages")
+    compare(parse_body["messages"], theirs_parse, where + " parse", failures)
+    ours = choose_body["messages"]
+    image = next((p for p in ours[-1]["content"] if p["type"] == "image_url"), None)
+    if image is None:
+        return failures + [f"{where}: the choose request has no image"]
+    head, data = split_data_url(image["image_url"]["url"])
+    image_path = os.path.join(work, "image.png")
+    with open(image_path, "wb") as f:
+        f.write(data)
+    theirs = release.choose(r["utterance"], olt, r["scene_id"], image_path)
+    their_head, _ = split_data_url(theirs[1]["content"][0]["image_url"]["url"])
+    if head != their_head:
+        failures.append(f"{where}: image URL starts {head!r}, the release's {their_head!r}")
+    size = png_size(data)
+    if size != (release.image_size, release.image_size):
+        failures.append(f"{where}: image {size[0]}x{size[1]}, the release renders "
+                        f"{release.image_size}x{release.image_size}")
+    compare(ours, theirs, where + " choose", failures)
+    return failures
+
+
 def run_dataset(args, dataset, queries_file, olt, gt_olt, work, failures):
     release = Release(args.reference, dataset)
     rows = [json.loads(l) for l in open(queries_file) if l.strip()][:QUERIES_PER_DATASET]
@@ -179,45 +211,29 @@ def run_dataset(args, dataset, queries_file, olt, gt_olt, work, failures):
         failures.append(f"{dataset}: seeground eval exited {done.returncode}\n{done.stderr[-2000:]}")
         return 0
     bodies = list(Recorder.bodies)
-    by_parse_text = {}
+    # Requests in pairs (parse, choose: one worker), keyed by the parse text. Queries of different
+    # scenes may share an utterance: each takes the pair whose choose request matches its own scene.
+    pairs = {}
     for i in range(0, len(bodies) - 1, 2):
-        by_parse_text[bodies[i]["messages"][-1]["content"][-1]["text"]] = (bodies[i], bodies[i + 1])
+        pairs.setdefault(bodies[i]["messages"][-1]["content"][-1]["text"], []).append((bodies[i], bodies[i + 1]))
     checked = 0
     for n, r in enumerate(rows):
         where = f"{dataset} query {n} ({r['scene_id']}: {r['utterance'][:40]!r})"
         theirs_parse = release.parse(r["utterance"])
-        pair = by_parse_text.get(theirs_parse[1]["content"][0]["text"])
-        if not pair:
+        candidates = pairs.get(theirs_parse[1]["content"][0]["text"], [])
+        if not candidates:
             failures.append(f"{where}: no parse request with the release's user text")
             continue
-        parse_body, choose_body = pair
-        # The release's client sends model and messages only; our client adds "stream": false, which is
-        # what a server does without it.
-        for stage, body in (("parse", parse_body), ("choose", choose_body)):
-            extra = set(body) - {"model", "messages", "stream"}
-            if extra or body.get("stream", False) is not False:
-                failures.append(f"{where}: the {stage} request sets {sorted(extra) or 'stream'}; "
-                                "the release sends only model and messages")
-        compare(parse_body["messages"], theirs_parse, where + " parse", failures)
-        ours = choose_body["messages"]
-        image = next((p for p in ours[-1]["content"] if p["type"] == "image_url"), None)
-        if image is None:
-            failures.append(f"{where}: the choose request has no image")
-            continue
-        head, data = split_data_url(image["image_url"]["url"])
-        image_path = os.path.join(work, "image.png")
-        with open(image_path, "wb") as f:
-            f.write(data)
-        theirs = release.choose(r["utterance"], olt, r["scene_id"], image_path)
-        their_head, _ = split_data_url(theirs[1]["content"][0]["image_url"]["url"])
-        if head != their_head:
-            failures.append(f"{where}: image URL starts {head!r}, the release's {their_head!r}")
-        size = png_size(data)
-        if size != (release.image_size, release.image_size):
-            failures.append(f"{where}: image {size[0]}x{size[1]}, the release renders "
-                            f"{release.image_size}x{release.image_size}")
-        compare(ours, theirs, where + " choose", failures)
-        checked += 1
+        best = None
+        for pair in candidates:
+            found = check_pair(release, r, olt, pair, theirs_parse, where, work)
+            if best is None or len(found) < len(best[1]):
+                best = (pair, found)
+            if not found:
+                break
+        candidates.remove(best[0])
+        failures.extend(best[1])
+        checked += not best[1]
     # The answer as the release reads it: "Predicted ID: 0" is id 0 whether or not 0 carries a marker.
     want = release.utils["parse_response"](Recorder.choose_answer)[0]
     for line in open(os.path.join(out, "results.jsonl")):
