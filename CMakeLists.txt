@@ -87,8 +87,10 @@ if(SG_BUILD_TESTS)
     SG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SG_BINARY_DIR="${CMAKE_BINARY_DIR}"
     SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
   add_dependencies(seeground_tests seeground)
+  # A test whose resource is missing prints "SKIPPED: ..." (tests/test_skip.h): ctest reports it skipped.
   catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
-                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
   # The inspector driven with real X input events against a slow loopback VLM (tests/gui_input);
   # exit 77 (skipped) where Xvfb, xdotool, jq or ImageMagick is missing.
   add_executable(sg_slow_vlm_server tests/gui_input/slow_vlm_server.cpp)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test update-golden bench scenes screenshots test-asan fuzz clean
+.PHONY: deps configure build demo test update-golden parse-corpus bench scenes screenshots test-asan fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -24,6 +24,12 @@ test: build
 # Rewrites tests/golden/*.png on purpose: look at them before committing.
 update-golden: build
 	@SG_UPDATE_GOLDEN=1 ./$(BUILD)/seeground_tests "[snapshot]"
+
+# Rewrites tests/golden/parse_corpus/*.jsonl from the parser as it is now, printing each changed parse
+# beside its utterance: review them before committing.
+parse-corpus: build
+	@SG_UPDATE_PARSE_CORPUS=1 ./$(BUILD)/seeground_tests "[parse-corpus]"
+	@git diff --stat -- tests/golden/parse_corpus
 
 # Rewrites screenshots/*.png from the inspector's scripted tour (needs xvfb-run).
 screenshots: build

@@ -3,6 +3,7 @@
 #include "scene/io.h"
 #include "scene/procedural.h"
 #include "scene_test_files.h"
+#include "test_skip.h"
 
 #include <catch2/catch.hpp>
 
@@ -96,12 +97,8 @@ TEST_CASE("seeground info describes a scene", "[cli]") {
 
 TEST_CASE("the real ScanNet scan scene0000_00 renders as a room (skipped without ../shared)",
           "[cli][render][real]") {
-    const auto scan =
-        std::filesystem::path(SG_SOURCE_DIR) / ".." / "shared" / "datasets" / "scenes" / "scene0000_00";
-    if (!std::filesystem::exists(scan)) {
-        SUCCEED("skipped: " << scan << " is not present");
-        return;
-    }
+    const auto scan = sg::test::shared_datasets() / "scenes" / "scene0000_00";
+    if (!std::filesystem::exists(scan)) SG_SKIP_TEST(scan << " is not present");
     test::TempDir dir("cli_real");
     const auto out = dir / "scan.png";
     const auto r = test::run_cli("render " + scan.string() + " -o " + out.string() + " --point-px 5");

@@ -4,6 +4,7 @@
 // the panel that matters) and that the expected windows were submitted, from the app's window log.
 // Skips cleanly where xvfb-run is missing.
 #include "render/image.h"
+#include "test_skip.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -68,10 +69,8 @@ std::string sanitizer_env() {
 } // namespace
 
 TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screenshots", "[gui][smoke]") {
-    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
-        WARN("SKIPPED: xvfb-run is not installed (apt-get install xvfb xauth)");
-        return;
-    }
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+        SG_SKIP_TEST("xvfb-run is not installed (apt-get install xvfb xauth)");
     const fs::path out = fs::path(SG_BINARY_DIR) / "gui_smoke";
     fs::remove_all(out);
     fs::create_directories(out);

@@ -5,6 +5,7 @@
 #include "eval/query.h"
 #include "ground_no_render.h"
 #include "scene/io.h"
+#include "test_skip.h"
 #include "util/json_file.h"
 
 #include <catch2/catch.hpp>
@@ -15,10 +16,7 @@ namespace fs = std::filesystem;
 
 TEST_CASE("the offline agent keeps its accuracy on the shipped scenes' queries", "[agent][shipped]") {
     const fs::path root = fs::path(SG_SOURCE_DIR) / "data" / "scenes";
-    if (!fs::exists(root / "index.json")) {
-        SUCCEED("data/scenes not generated; skipped");
-        return;
-    }
+    if (!fs::exists(root / "index.json")) SG_SKIP_TEST("data/scenes not generated");
     const auto index = sg::read_json_file(root / "index.json");
     sg::OfflineAgent agent;
     int total = 0, correct = 0;

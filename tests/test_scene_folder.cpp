@@ -1,5 +1,6 @@
 #include "scene/io.h"
 #include "scene_test_files.h"
+#include "test_skip.h"
 
 #include <catch2/catch.hpp>
 
@@ -132,12 +133,8 @@ TEST_CASE("a bare OLT JSON is a boxes-only scene", "[scene][olt]") {
 }
 
 TEST_CASE("the shipped scene0000_00 loads with its points and objects", "[scene][data]") {
-    const fs::path folder =
-        fs::path(SG_SOURCE_DIR) / ".." / "shared" / "datasets" / "scenes" / "scene0000_00";
-    if (!fs::exists(folder / "points.ply")) {
-        SUCCEED("skipped: " + folder.string() + " is not present");
-        return;
-    }
+    const fs::path folder = sg::test::shared_datasets() / "scenes" / "scene0000_00";
+    if (!fs::exists(folder / "points.ply")) SG_SKIP_TEST(folder.string() << " is not present");
     const Scene scene = load_scene(folder);
     CHECK(scene.name == "scene0000_00");
     CHECK(scene.points.size() == 40684);

@@ -2,6 +2,7 @@
 #include "synth/compose.h"
 #include "synth/piece_source.h"
 #include "synth_test_files.h"
+#include "test_skip.h"
 #include "util/error.h"
 
 #include <catch2/catch.hpp>
@@ -124,10 +125,7 @@ TEST_CASE("a model that fails to load is skipped with a warning naming it", "[sy
 
 TEST_CASE("the real furniture package, when installed, composes every room type", "[synth][package]") {
     const fs::path dir = "/usr/share/sweethome3d/furniture";
-    if (!fs::exists(dir / "BlendSwap-CC-0.sh3f")) {
-        SUCCEED("sweethome3d-furniture not installed; skipped");
-        return;
-    }
+    if (!fs::exists(dir / "BlendSwap-CC-0.sh3f")) SG_SKIP_TEST("sweethome3d-furniture is not installed");
     const auto libs = open_libraries(dir, {"blendswap-cc-0"});
     for (const char* room : {"bedroom", "living", "kitchen", "office", "meeting", "bathroom"}) {
         INFO(room);

@@ -2,6 +2,7 @@
 // project's own readers: scene folder, OLT and queries.
 #include "eval/query.h"
 #include "scene/io.h"
+#include "test_skip.h"
 #include "util/json_file.h"
 
 #include <catch2/catch.hpp>
@@ -12,10 +13,7 @@ namespace fs = std::filesystem;
 
 TEST_CASE("shipped synthetic scenes load, and every query names an object with its box", "[synth][shipped]") {
     const fs::path root = fs::path(SG_SOURCE_DIR) / "data" / "scenes";
-    if (!fs::exists(root / "index.json")) {
-        SUCCEED("data/scenes not generated; skipped");
-        return;
-    }
+    if (!fs::exists(root / "index.json")) SG_SKIP_TEST("data/scenes not generated");
     const auto index = sg::read_json_file(root / "index.json");
     REQUIRE(index["scenes"].size() >= 6);
     uintmax_t bytes = 0;

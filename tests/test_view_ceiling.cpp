@@ -9,6 +9,7 @@
 #include "pipeline/view_search.h"
 #include "render/renderer.h"
 #include "scene/io.h"
+#include "test_skip.h"
 #include "util/json_file.h"
 
 #include <catch2/catch.hpp>
@@ -197,10 +198,7 @@ TEST_CASE("a target no label matches is named in the trace", "[ceiling]") {
 
 TEST_CASE("the framed query view marks the target on the shipped scenes", "[ceiling][shipped]") {
     const fs::path root = fs::path(SG_SOURCE_DIR) / "data" / "scenes";
-    if (!fs::exists(root / "index.json")) {
-        WARN("SKIPPED: data/scenes not generated");
-        return;
-    }
+    if (!fs::exists(root / "index.json")) SG_SKIP_TEST("data/scenes not generated");
     const auto index = read_json_file(root / "index.json");
     OfflineAgent agent;
     auto renderer = make_renderer("cpu");
