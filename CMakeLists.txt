@@ -50,6 +50,9 @@ add_custom_command(
 file(GLOB_RECURSE SG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS})
 target_include_directories(seeground_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
+# A switch over an enum lists every value, with no default: a new value (a RelationKind, say) that some
+# switch does not handle is a build error.
+target_compile_options(seeground_core PRIVATE -Werror=switch)
 target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                  GLM_FORCE_XYZW_ONLY)

@@ -1,5 +1,6 @@
 // Box, Object, Scene and load_scene. Scenes are read-only from Python: ground() and evaluate() read
 // them with the GIL released, so nothing may change them meanwhile.
+#include "agent/object_lookup.h"
 #include "bindings.h"
 #include "convert.h"
 #include "pipeline/pipeline.h"

@@ -2,17 +2,12 @@
 
 #include "convert.h"
 #include "util/error.h"
-
-#include <chrono>
+#include "util/stopwatch.h"
 
 namespace sg::py_bind {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = Stopwatch;
 
 // parse() may return a ParsedQuery, a dict {target, anchors, details}, a (target, anchors) pair or a
 // target string.

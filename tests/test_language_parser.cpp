@@ -1,10 +1,12 @@
 // Real query forms (Nr3D / ScanRefer style) and what the rule parser must get out of them.
 #include "language/label_match.h"
 #include "language/query_parser.h"
+#include "util/error.h"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <optional>
 
 using namespace sg;
 
@@ -30,10 +32,10 @@ bool has_relation(const QueryStructure& q, RelationKind kind, const std::string&
 
 struct Case {
     const char* utterance;
-    const char* target; // best label of the target phrase
-    RelationKind kind;
-    const char* anchor; // best label of the relation's anchor; "" for a unary relation
-    const char* facing; // best label of the viewpoint's faced object, "" for none
+    const char* target;               // best label of the target phrase
+    std::optional<RelationKind> kind; // none: the utterance relates nothing to the target
+    const char* anchor;               // best label of the relation's anchor; "" for a unary relation
+    const char* facing;               // best label of the viewpoint's faced object, "" for none
 };
 } // namespace
 
@@ -57,7 +59,8 @@ TEST_CASE("parser: target, relation and anchor of real query forms", "[language]
         {"the chair in the corner of the room", "chair", K::Corner, "", ""},
         {"the table in the middle of the room", "table", K::RoomCenter, "", ""},
         {"the towels closet to the sink", "towel", K::Closest, "sink", ""},
-        {"there is a shirt thrown on top of this chair", "chair", K::Near, "", ""},
+        // The shirt is on the chair: the chair is the shirt's anchor, which says nothing of where it is.
+        {"there is a shirt thrown on top of this chair", "chair", std::nullopt, "", ""},
         {"this is a black chair . it is next to the desk .", "chair", K::Near, "desk", ""},
         {"the monitor on the top of the tall desk", "monitor", K::On, "desk", ""},
         {"facing the couches it is the couch on the left", "couch", K::Left, "", "couch"},
@@ -68,8 +71,10 @@ TEST_CASE("parser: target, relation and anchor of real query forms", "[language]
         INFO(c.utterance);
         const QueryStructure q = parse_query(c.utterance, kLabels);
         CHECK(label_of(q.target.phrase) == c.target);
-        if (std::string(c.utterance).find("shirt") == std::string::npos)
-            CHECK(has_relation(q, c.kind, c.anchor));
+        if (c.kind)
+            CHECK(has_relation(q, *c.kind, c.anchor));
+        else
+            CHECK(q.relations.empty());
         CHECK(label_of(q.viewpoint.facing) == (*c.facing ? c.facing : "(none)"));
     }
 }
@@ -143,7 +148,12 @@ TEST_CASE("query structure round-trips through JSON", "[language][parser]") {
         parse_query("facing the bed, the second lamp from the left that is not on the desk", kLabels);
     const auto back = QueryStructure::from_json(q.to_json());
     CHECK(back.to_json() == q.to_json());
-    CHECK(QueryStructure::from_json(nlohmann::json("garbage")).relations.empty());
+    CHECK_THROWS_AS(QueryStructure::from_json(nlohmann::json("garbage")), Error);
+    // A kind no row names is an error, not "near".
+    auto j = q.to_json();
+    j["relations"][0]["kind"] = "along_the_ceiling";
+    CHECK_THROWS_WITH(QueryStructure::from_json(j), Catch::Contains("along_the_ceiling"));
+    CHECK(QueryStructure::from_json(nlohmann::json::object()).to_json() == QueryStructure{}.to_json());
 }
 
 TEST_CASE("parser: a side word that places another object is reversed onto it", "[language][parser]") {

@@ -102,16 +102,31 @@ TEST_CASE("the choose exchange explains the pick", "[agent][robust]") {
     CHECK(choose.response.find("Predicted ID: 2") != std::string::npos);
 }
 
-TEST_CASE("choose works on a parse from another agent", "[agent][robust]") {
+TEST_CASE("choose judges the parse it is given, not the utterance", "[agent][robust]") {
     const Scene s = three_chairs();
     OfflineAgent agent;
-    ParsedQuery foreign;
-    foreign.target = "chair";
-    foreign.anchors = {"table"};
     std::vector<Exchange> log;
-    const QueryText q{"q", s.name, "the chair closest to the table"};
-    const ChoiceContext ctx{q, s, foreign, {1, 2, 3}, {4}, Camera{}, nullptr, "", {1, 2, 3, 4}};
-    CHECK(agent.choose(ctx, log).id == 2);
+    // The utterance asks for the farthest chair (3); the parses say otherwise, and choose follows them.
+    const QueryText q{"q", s.name, "the chair farthest from the table"};
+    SECTION("another agent's parse: target and anchors only, each anchor read as near") {
+        ParsedQuery foreign;
+        foreign.target = "chair";
+        foreign.anchors = {"table"};
+        const ChoiceContext ctx{q, s, foreign, {1, 2, 3}, {4}, Camera{}, nullptr, "", {1, 2, 3, 4}};
+        CHECK(agent.choose(ctx, log).id == 2);
+    }
+    SECTION("an offline parse of another utterance") {
+        const ParsedQuery closest =
+            agent.parse(QueryText{"q", s.name, "the chair closest to the table"}, {"chair", "table"}, log);
+        REQUIRE(closest.structure);
+        const ChoiceContext ctx{q, s, closest, {1, 2, 3}, {4}, Camera{}, nullptr, "", {1, 2, 3, 4}};
+        CHECK(agent.choose(ctx, log).id == 2);
+    }
+    SECTION("the offline parse of this utterance") {
+        const ParsedQuery farthest = agent.parse(q, {"chair", "table"}, log);
+        const ChoiceContext ctx{q, s, farthest, {1, 2, 3}, {4}, Camera{}, nullptr, "", {1, 2, 3, 4}};
+        CHECK(agent.choose(ctx, log).id == 3);
+    }
 }
 
 TEST_CASE("odd and random utterances never crash parse or choose", "[agent][robust]") {

@@ -8,11 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace sg {
+
+struct QueryStructure; // language/query_structure.h
 
 // One question and its answer, kept for the inspector and the transcript.
 struct Exchange {
@@ -28,6 +31,9 @@ struct ParsedQuery {
     std::string target;                                // target phrase, e.g. "chair"
     std::vector<std::string> anchors;                  // anchor phrases, may be empty
     nlohmann::json details = nlohmann::json::object(); // agent-specific: relations, attributes
+    // The offline parser's reading, handed to the offline agent's choose() as it is; null from agents
+    // that do not produce one (its JSON form is in `details`, for the trace).
+    std::shared_ptr<const QueryStructure> structure = nullptr;
 };
 
 struct ChoiceContext {

@@ -76,9 +76,63 @@ float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const
         const float inside = d.x * d.y * d.z / std::max(s.volume(), 1e-6f);
         return 0.2f * near + 0.8f * std::min(1.0f, inside);
     }
-    default:
-        return 0.0f;
+    case K::Near:
+    case K::Closest:
+    case K::Farthest:
+    case K::Opposite:
+    case K::Between:
+    case K::Facing:
+    case K::Largest:
+    case K::Smallest:
+    case K::Tallest:
+    case K::Shortest:
+    case K::Longest:
+    case K::Highest:
+    case K::Lowest:
+    case K::Corner:
+    case K::RoomCenter:
+    case K::Middle:
+    case K::NearWall:
+        return 0.0f; // measured by distance (score_binary), or not a relation to one anchor
     }
+    return 0.0f;
+}
+
+// How a kind measures a candidate against its anchors: by the gap ("next to"), by the distance
+// between centres ("farthest", "across from"), or by a fit of the two boxes (pair_fit).
+enum class Measure { Gap, CentreDistance, Fit };
+Measure measure_of(K kind) {
+    switch (kind) {
+    case K::Near:
+    case K::Closest:
+    case K::Facing:
+        return Measure::Gap;
+    case K::Farthest:
+    case K::Opposite:
+        return Measure::CentreDistance;
+    case K::Left:
+    case K::Right:
+    case K::Front:
+    case K::Behind:
+    case K::On:
+    case K::Above:
+    case K::Under:
+    case K::Inside:
+    case K::Between:
+    case K::Largest:
+    case K::Smallest:
+    case K::Tallest:
+    case K::Shortest:
+    case K::Longest:
+    case K::Highest:
+    case K::Lowest:
+    case K::Corner:
+    case K::RoomCenter:
+    case K::Middle:
+    case K::NearWall:
+        return Measure::Fit;
+    }
+    return Measure::Fit;
 }
 
 // "across from the door": on the far side of the room from the wall the door is on, facing it. The
@@ -156,7 +210,7 @@ std::vector<float> score_count(const Relation& r, const RelationInput& in) {
         int k = 0;
         for (const Object* a : in.anchors) {
             if (a == c) continue;
-            const bool by_gap = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing;
+            const bool by_gap = measure_of(r.kind) == Measure::Gap;
             const float fit = by_gap       ? (gap(c->box, a->box) < 0.4f ? 1.0f : 0.0f)
                               : r.reversed ? pair_fit(r.kind, a->box, c->box, in.viewer, in.params)
                                            : pair_fit(r.kind, c->box, a->box, in.viewer, in.params);
@@ -211,8 +265,8 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         return best_anchor_fit(in, [&](const Box& c, const Box& a) {
             return std::exp(-gap(c, a) / in.params.near_tau) * corner_fit(c, a);
         });
-    const bool by_distance = r.kind == K::Near || r.kind == K::Closest || r.kind == K::Facing ||
-                             r.kind == K::Farthest || r.kind == K::Opposite;
+    const Measure measure = measure_of(r.kind);
+    const bool by_distance = measure != Measure::Fit;
     std::vector<float> values;
     bool any = false;
     for (const Object* c : in.candidates) {
@@ -220,7 +274,7 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         for (const Object* a : in.anchors) {
             if (a == c) continue;
             any = true;
-            if (r.kind == K::Farthest || r.kind == K::Opposite)
+            if (measure == Measure::CentreDistance)
                 v = std::min(v, horizontal_centre_distance(c->box, a->box));
             else if (by_distance)
                 v = std::min(v, trusted_distance(proximity_distance(c->box, a->box, in.params.centre_share),
@@ -242,7 +296,7 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         if (v < inf) worst = std::max(worst, v);
     for (auto& v : values)
         if (v == inf) v = worst + 1.0f;
-    if (r.kind == K::Farthest || r.kind == K::Opposite)
+    if (measure == Measure::CentreDistance)
         return r.ordinal > 0 ? pick_rank(std::vector<float>(values.begin(), values.end()),
                                          int(values.size()) + 1 - r.ordinal)
                              : prefer_high(values, in.params.far_tau);

@@ -7,7 +7,6 @@
 namespace sg {
 
 namespace {
-using K = RelationKind;
 
 // "on the left bed": of the beds, keep the one the side / size words pick.
 std::vector<const Object*> select_anchors(const Relation& r, std::vector<const Object*> anchors,
@@ -78,27 +77,15 @@ void judge(RelationEvidence& ev, const std::vector<const Object*>& pool,
 bool is_pick(const Relation& r) {
     if (r.negated) return false;
     if (r.ordinal > 0) return true;
-    switch (r.kind) {
-    case K::Closest:
-    case K::Farthest:
-        return true;
-    case K::Left:
-    case K::Right:
-    case K::Front:
-    case K::Behind:
-    case K::Middle:
-        return r.anchors.empty();
-    case K::Largest:
-    case K::Smallest:
-    case K::Tallest:
-    case K::Shortest:
-    case K::Longest:
-    case K::Highest:
-    case K::Lowest:
-        return true;
-    default:
+    switch (relation_spec(r.kind).pick) {
+    case PickRule::Never:
         return false;
+    case PickRule::Always:
+        return true;
+    case PickRule::WithoutAnchor:
+        return r.anchors.empty();
     }
+    return false;
 }
 
 std::vector<RelationEvidence> gather_evidence(const std::vector<Relation>& relations, const EvidenceInput& in,

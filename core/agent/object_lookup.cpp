@@ -7,7 +7,7 @@
 
 namespace sg {
 
-std::vector<std::string> distinct_labels(const Scene& scene) {
+std::vector<std::string> scene_labels(const Scene& scene) {
     std::vector<std::string> out;
     for (const auto& o : scene.objects)
         if (std::find(out.begin(), out.end(), o.label) == out.end()) out.push_back(o.label);

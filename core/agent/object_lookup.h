@@ -8,7 +8,7 @@
 
 namespace sg {
 
-std::vector<std::string> distinct_labels(const Scene& scene); // first-seen order
+std::vector<std::string> scene_labels(const Scene& scene); // distinct, in first-seen order
 
 // Do two phrases name the same kind of object here ("couches" / "sofa")? Compares their best labels.
 bool same_class(const std::string& a, const std::string& b, const std::vector<std::string>& labels);

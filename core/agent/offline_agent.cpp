@@ -11,18 +11,14 @@
 #include "language/label_match.h"
 #include "language/query_parser.h"
 #include "language/stand_ins.h"
+#include "util/stopwatch.h"
 #include "view/strategy.h"
 
 #include <algorithm>
-#include <chrono>
 
 namespace sg {
 
 namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // The target's name matches nothing here, so every object is a candidate; the objects the query names
 // as references are not what it describes.
 std::vector<float> unnamed_target_prior(const QueryStructure& s, const std::vector<std::string>& labels,
@@ -58,6 +54,20 @@ bool widen_lone_label(const TargetPhrase& target, const ScoringParams& params, s
     return widened;
 }
 
+// Another agent's parse names a target and anchors but no relations: each anchor is taken as "near".
+QueryStructure structure_of(const ParsedQuery& parse) {
+    QueryStructure s;
+    s.target.phrase = parse.target;
+    s.target_reason = "another agent's parse";
+    for (const auto& a : parse.anchors) {
+        Relation r;
+        r.anchors = {a};
+        r.text = a;
+        s.relations.push_back(std::move(r));
+    }
+    return s;
+}
+
 std::string summarise(const QueryStructure& s) {
     std::string out = "target: " + (s.target.phrase.empty() ? std::string("(none)") : s.target.phrase);
     out += " (" + s.target_reason + ")\n";
@@ -90,8 +100,7 @@ std::vector<std::string> engine_anchors(const QueryStructure& s, const std::vect
         return out;
     }
     for (const auto& r : s.relations)
-        if (r.kind == RelationKind::Left || r.kind == RelationKind::Right || r.kind == RelationKind::Front ||
-            r.kind == RelationKind::Behind)
+        if (is_view_kind(r.kind))
             for (const auto& a : r.anchors)
                 add(a);
     if (!out.empty()) return out;
@@ -103,12 +112,14 @@ std::vector<std::string> engine_anchors(const QueryStructure& s, const std::vect
 
 ParsedQuery OfflineAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
                                 std::vector<Exchange>& log) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const QueryStructure s = parse_query(query.utterance, scene_labels);
+    const auto t0 = Stopwatch::now();
+    auto structure = std::make_shared<const QueryStructure>(parse_query(query.utterance, scene_labels));
+    const QueryStructure& s = *structure;
     ParsedQuery p;
     p.target = s.target.phrase;
     p.anchors = engine_anchors(s, scene_labels);
     p.details = s.to_json();
+    p.structure = std::move(structure);
 
     Exchange e;
     e.stage = "parse";
@@ -126,12 +137,9 @@ ParsedQuery OfflineAgent::parse(const QueryText& query, const std::vector<std::s
 }
 
 Choice OfflineAgent::choose(const ChoiceContext& ctx, std::vector<Exchange>& log) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto labels = distinct_labels(ctx.scene);
-    // Another agent's parse carries no relations: read the utterance again then.
-    const QueryStructure s = ctx.parse.details.contains("relations")
-                                 ? QueryStructure::from_json(ctx.parse.details)
-                                 : parse_query(ctx.query.utterance, labels);
+    const auto t0 = Stopwatch::now();
+    const auto labels = scene_labels(ctx.scene);
+    const QueryStructure s = ctx.parse.structure ? *ctx.parse.structure : structure_of(ctx.parse);
     std::vector<const Object*> candidates;
     for (int id : ctx.candidate_ids)
         if (const Object* o = ctx.scene.find(id)) candidates.push_back(o);

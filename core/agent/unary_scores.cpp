@@ -118,7 +118,7 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
         return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), p.wall_tau);
     case K::RoomCenter:
         return prefer_low(each([&](const Box& b) { return floor_distance(b.center, in.room.center); }),
-                          p.room_centre_tau);
+                          p.room_center_tau);
     case K::Middle: {
         glm::vec3 mean(0.0f);
         for (const Object* c : in.candidates)
@@ -131,9 +131,19 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
                           }),
                           p.middle_tau);
     }
-    default:
-        return {};
+    case K::Near:
+    case K::Closest:
+    case K::Farthest:
+    case K::Opposite:
+    case K::On:
+    case K::Above:
+    case K::Under:
+    case K::Inside:
+    case K::Between:
+    case K::Facing:
+        return {}; // these need an anchor
     }
+    return {};
 }
 
 } // namespace sg::relation_detail

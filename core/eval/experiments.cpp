@@ -1,5 +1,6 @@
 #include "eval/experiments.h"
 
+#include "agent/object_lookup.h"
 #include "agent/offline_agent.h"
 #include "language/label_match.h"
 
@@ -80,9 +81,7 @@ std::vector<EvalVariant> strategy_variants() {
 }
 
 Scene remove_anchor_objects(const Scene& scene, const LabeledQuery& query) {
-    std::vector<std::string> labels;
-    for (const auto& o : scene.objects)
-        if (std::find(labels.begin(), labels.end(), o.label) == labels.end()) labels.push_back(o.label);
+    const std::vector<std::string> labels = scene_labels(scene);
     OfflineAgent parser;
     std::vector<Exchange> log;
     const ParsedQuery parse = parser.parse(query.text, labels, log);

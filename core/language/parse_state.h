@@ -1,6 +1,7 @@
 #pragma once
 // Shared working state of the offline parser's passes (viewpoint, target, relations). Internal to
 // core/language; callers use parse_query() in query_parser.h.
+#include "language/lexicon.h"
 #include "language/mentions.h"
 #include "language/query_structure.h"
 #include "language/relation_words.h"

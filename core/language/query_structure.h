@@ -1,7 +1,10 @@
 #pragma once
 // What the offline parser understood from an utterance, independent of any scene geometry: the
 // target phrase with its attributes, the relations it must satisfy, and the viewpoint the speaker
-// assumed. It round-trips through JSON because the engine hands it back to the agent's choose().
+// assumed. The offline agent hands it from parse() to choose() as it is (ParsedQuery::structure); its
+// JSON form goes to the trace and the golden parse corpus.
+#include "language/relation_spec.h"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -9,37 +12,6 @@
 #include <vector>
 
 namespace sg {
-
-enum class RelationKind {
-    Near,
-    Closest,
-    Farthest,
-    Opposite, // distance, measured as the gap between boxes
-    Left,
-    Right,
-    Front,
-    Behind, // in the viewer's frame
-    On,
-    Above,
-    Under,
-    Inside,
-    Between,
-    Facing, // contact / vertical / containment
-    Largest,
-    Smallest,
-    Tallest,
-    Shortest,
-    Longest,
-    Highest,
-    Lowest, // superlatives over the candidates
-    Corner,
-    RoomCenter,
-    Middle,
-    NearWall, // places in the room; Middle = among the candidates
-};
-
-std::string to_string(RelationKind kind);
-std::optional<RelationKind> relation_kind_from_string(const std::string& name);
 
 struct Relation {
     RelationKind kind = RelationKind::Near;
@@ -91,7 +63,22 @@ struct QueryStructure {
     std::string target_reason;         // why this mention was taken as the target
 
     [[nodiscard]] nlohmann::json to_json() const;
+    // Fields missing from `j` keep their defaults; a field of the wrong type or an unknown relation
+    // kind throws sg::Error naming it.
     static QueryStructure from_json(const nlohmann::json& j);
 };
+
+// The JSON forms: keys as the fields are named, a RelationKind by its spec's name (an unknown name
+// throws sg::Error), missing keys keep the defaults.
+void to_json(nlohmann::json& j, RelationKind kind);
+void from_json(const nlohmann::json& j, RelationKind& kind);
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Relation, kind, anchors, negated, excludes_one, reversed,
+                                                ordinal, strength, text, anchor_selectors, count, within_m,
+                                                at_end, at_corner)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TargetPhrase, phrase, colors, shapes, negated_colors,
+                                                restrictive)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Viewpoint, facing, standing_at, text)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(QueryStructure, target, relations, viewpoint, mentions,
+                                                target_reason)
 
 } // namespace sg

@@ -134,19 +134,15 @@ void RelationBinder::add(K kind, std::vector<std::string> anchors, const Trigger
 }
 
 void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float strength) {
-    K k = kind;
     // "closest to the mushroom", a thing no label knows: an anchor was meant, not the viewer.
     const std::string& last = st_.word(t.end - 1);
     const std::string& next = st_.word(t.end);
     const std::string& noun = next == "the" ? st_.word(t.end + 1) : next;
     const bool viewer = noun == "you" || noun == "me" || noun == "us" || noun == "viewer";
     if ((kind == K::Closest || kind == K::Farthest) && (last == "to" || last == "from") && !viewer) return;
-    if (kind == K::Closest) k = K::Front; // "the closest one": to the viewer
-    if (kind == K::Farthest) k = K::Behind;
-    if (kind == K::Near || kind == K::On || kind == K::Above || kind == K::Under || kind == K::Inside ||
-        kind == K::Between || kind == K::Facing || kind == K::Opposite)
-        return;
-    add(k, {}, t, negated, false, ordinal_before(t.begin), strength);
+    // "the closest one": to the viewer; "the one next to": nothing.
+    if (const auto k = relation_spec(kind).without_anchor)
+        add(*k, {}, t, negated, false, ordinal_before(t.begin), strength);
 }
 
 // A side word that places another object, not the target: "to it 's right is a chair", "to the left
@@ -192,95 +188,23 @@ void RelationBinder::bind(const Trigger& t) {
     // "the fridge is under it": a sentence about another object still says where the target is.
     if (st_.in_viewpoint[t.begin] || consumed_.count(t.begin) || (!about_target(t.begin) && !points_back(t)))
         return;
-    // "outside of the bathroom" is "in" it, negated.
-    const bool negated = negated_before(t.begin, false) != (st_.word(t.begin) == "outside");
+    const bool negated = negated_before(t.begin, false) != t.negates;
     if (t.kind == K::Middle || t.kind == K::Corner) return bind_middle(t, negated);
-
-    if (t.arity == Arity::Unary) {
-        if (is_size_or_height_kind(t.kind) && modified_object(t) >= 0) return;
-        // "to its right", "with two tables in front": the other object is the subject.
-        const std::string& before = t.begin > 0 ? st_.word(t.begin - 1) : std::string();
-        if (is_view_kind(t.kind) && (before == "its" || before == "their")) {
-            if (const int a = previous_object(t.begin); a >= 0)
-                return add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true),
-                           true, 0, t.strength);
-            // "to its right is a white board"
-            if (const int a = anchor_after(st_, t.end + (st_.word(t.end) == "is" ? 1 : 0), 6);
-                a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
-                return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
-        }
-        // "a dresser with a television on top": the television is on the dresser.
-        if (t.kind == K::Highest && join_text(st_.tokens, t.begin, t.end) == "on top")
-            if (const int a = described_neighbour(t); a >= 0)
-                return add(K::On, {phrase_of(a)}, t, negated, true, 0, t.strength);
-        if (is_view_kind(t.kind))
-            if (const int a = described_neighbour(t); a >= 0)
-                return add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
-        // "at the front left of the table": the depth word shares the side's anchor.
-        if (t.kind == K::Front || t.kind == K::Behind)
-            if (const int n = st_.trigger_at(t.end); // "back - right": the tokenizer drops hyphens
-                n >= 0 && st_.triggers[size_t(n)].arity == Arity::Binary &&
-                (st_.triggers[size_t(n)].kind == K::Left || st_.triggers[size_t(n)].kind == K::Right))
-                if (const int a = anchor_after(st_, st_.triggers[size_t(n)].end);
-                    a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a))
-                    return add(t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
-        return bind_unary(t.kind, t, negated, t.strength);
-    }
-
-    const std::string& next = st_.word(t.end);
-    if (next == "it" || next == "them" || next == "itself" || (next == "of" && st_.word(t.end + 1) == "it")) {
-        if (const int a = previous_object(t.begin); a >= 0) {
-            // "in front of the table with magazines on it": "it" is the table, which has them.
-            if (st_.word(st_.mentions[size_t(a)].end) == "with") return;
-            add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
-                t.strength);
-            const size_t from = st_.mentions[size_t(a)].begin >= 4 ? st_.mentions[size_t(a)].begin - 4 : 0;
-            out_.back().count = count_before(st_.mentions[size_t(a)].begin, from);
-        } else if (const int b = object_after_pronoun(t); b >= 0) {
-            // "in front of it is a long table": the table is the subject.
-            add(t.kind, {phrase_of(b)}, t, negated, true, 0, t.strength);
-        }
-        return;
-    }
-    if ((t.kind == K::Closest || t.kind == K::Farthest) && st_.trigger_at(t.end) >= 0 &&
-        (st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Closest ||
-         st_.triggers[size_t(st_.trigger_at(t.end))].kind == K::Farthest))
-        return; // "farthest, away from the window": the next words carry the anchor
-    int a = anchor_after(st_, t.end);
-    // "behind and to the left of the couch": both relations take the couch.
-    if (a < 0 && t.arity == Arity::Binary) {
-        size_t i = t.end + (st_.word(t.end) == "," ? 1 : 0);
-        if (st_.word(i) == "and") {
-            ++i;
-            while (i < st_.tokens.size() && i < t.end + 5 && st_.trigger_at(i) < 0 && st_.mention_at(i) < 0 &&
-                   !st_.tokens[i].is_punctuation())
-                ++i; // "and partially to the left of"
-            if (const int n = st_.trigger_at(i); n >= 0 && st_.triggers[size_t(n)].begin == i &&
-                                                 st_.triggers[size_t(n)].arity == Arity::Binary)
-                a = anchor_after(st_, st_.triggers[size_t(n)].end);
-        }
-    }
-    // "the closest one to the door": a bare superlative's "one" is the target's kind, not an anchor.
-    const std::string& last_word = st_.word(t.end - 1);
-    const bool target_one = a >= 0 && (t.kind == K::Closest || t.kind == K::Farthest) &&
-                            st_.mentions[size_t(a)].pronoun && last_word != "to" && last_word != "from" &&
-                            last_word != "of";
-    if (a >= 0 && (is_target(a) || target_one)) {
+    if (t.arity == Arity::Unary) return bind_unary_word(t, negated);
+    if (points_back(t)) return bind_to_pronoun(t, negated);
+    if (defers_to_next_superlative(t)) return;
+    int a = anchor_or_shared(t);
+    if (a >= 0 && names_the_target(t, a)) {
         // "the closest chair to the door"; "the furthest keyboard to the right" is the rightmost.
         const size_t after = st_.mentions[size_t(a)].end;
         const std::string& w = st_.word(after);
         a = (w == "to" || w == "from") ? anchor_after(st_, after + 1) : -1;
-        if (a < 0 && t.kind == K::Farthest &&
-            side_follows(Trigger{after, after, t.kind, t.arity, 1.0f, false}))
-            return;
-        if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
+        if (a < 0) return bind_without_anchor(t, negated, after);
     }
     // "between two others", "between the other two": the target's own kind on either side.
     if (a < 0 && t.kind == K::Between && target_ && names_others(t.end))
         return add(K::Between, {target_->text}, t, negated, false, 0, t.strength);
-    // "the furthest to the right", "the furthest left picture": the side word says which way.
-    if (a < 0 && t.kind == K::Farthest && side_follows(t)) return;
-    if (a < 0) return bind_unary(t.kind, t, negated, t.strength);
+    if (a < 0) return bind_without_anchor(t, negated, t.end);
     const Mention& m = st_.mentions[size_t(a)];
     if (m.structural) return bind_structural(t, m, negated);
     // "behind the other pillows" is behind all of them, the backmost; "left of another chair" is left
@@ -288,6 +212,115 @@ void RelationBinder::bind(const Trigger& t) {
     const Token& last = st_.tokens[m.end - 1];
     const bool group = last.text != last.stem && !last.text.empty() && last.text.back() == 's';
     if (is_view_kind(t.kind) && same_as_target(a) && group) return bind_unary(t.kind, t, negated, t.strength);
+    bind_to_anchor(t, a, negated);
+}
+
+void RelationBinder::bind_unary_word(const Trigger& t, bool negated) {
+    if (is_selector_kind(t.kind) && modified_object(t) >= 0) return;
+    if (bind_possessive_side(t, negated) || bind_on_neighbour(t, negated) ||
+        bind_depth_beside_side(t, negated))
+        return;
+    bind_unary(t.kind, t, negated, t.strength);
+}
+
+// "to its right", "with two tables in front": the other object is the subject.
+bool RelationBinder::bind_possessive_side(const Trigger& t, bool negated) {
+    const std::string& before = t.begin > 0 ? st_.word(t.begin - 1) : std::string();
+    if (!is_view_kind(t.kind) || (before != "its" && before != "their")) return false;
+    if (const int a = previous_object(t.begin); a >= 0) {
+        add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
+            t.strength);
+        return true;
+    }
+    // "to its right is a white board"
+    if (const int a = anchor_after(st_, t.end + (st_.word(t.end) == "is" ? 1 : 0), 6);
+        a >= 0 && st_.is_object(st_.mentions[size_t(a)]) && !is_target(a)) {
+        add(t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
+        return true;
+    }
+    return false;
+}
+
+// "a dresser with a television on top": the television is on the dresser; "to the right is a chair":
+// the chair is right of the target.
+bool RelationBinder::bind_on_neighbour(const Trigger& t, bool negated) {
+    const bool on_top = t.kind == K::Highest && join_text(st_.tokens, t.begin, t.end) == "on top";
+    if (!on_top && !is_view_kind(t.kind)) return false;
+    const int a = described_neighbour(t);
+    if (a < 0) return false;
+    add(on_top ? K::On : t.kind, {phrase_of(a)}, t, negated, true, 0, t.strength);
+    return true;
+}
+
+// "at the front left of the table": the depth word shares the side's anchor.
+bool RelationBinder::bind_depth_beside_side(const Trigger& t, bool negated) {
+    if (t.kind != K::Front && t.kind != K::Behind) return false;
+    const int n = st_.trigger_at(t.end); // "back - right": the tokenizer drops hyphens
+    if (n < 0 || st_.triggers[size_t(n)].arity != Arity::Binary ||
+        (st_.triggers[size_t(n)].kind != K::Left && st_.triggers[size_t(n)].kind != K::Right))
+        return false;
+    const int a = anchor_after(st_, st_.triggers[size_t(n)].end);
+    if (a < 0 || !st_.is_object(st_.mentions[size_t(a)]) || is_target(a)) return false;
+    add(t.kind, {phrase_of(a)}, t, negated, false, 0, t.strength);
+    return true;
+}
+
+// "next to it", "on top of them": the anchor is the object before ("in front of the table with
+// magazines on it": "it" is the table, which has them), or the one named after ("in front of it is a
+// long table": the table is the subject).
+void RelationBinder::bind_to_pronoun(const Trigger& t, bool negated) {
+    if (const int a = previous_object(t.begin); a >= 0) {
+        if (st_.word(st_.mentions[size_t(a)].end) == "with") return;
+        add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
+            t.strength);
+        const size_t from = st_.mentions[size_t(a)].begin >= 4 ? st_.mentions[size_t(a)].begin - 4 : 0;
+        out_.back().count = count_before(st_.mentions[size_t(a)].begin, from);
+    } else if (const int b = object_after_pronoun(t); b >= 0) {
+        add(t.kind, {phrase_of(b)}, t, negated, true, 0, t.strength);
+    }
+}
+
+// "farthest, away from the window": the next words carry the anchor.
+bool RelationBinder::defers_to_next_superlative(const Trigger& t) const {
+    const auto distance = [](K k) { return k == K::Closest || k == K::Farthest; };
+    const int n = st_.trigger_at(t.end);
+    return distance(t.kind) && n >= 0 && distance(st_.triggers[size_t(n)].kind);
+}
+
+// The anchor after the relation word; "behind and to the left of the couch": both relations take the
+// couch.
+int RelationBinder::anchor_or_shared(const Trigger& t) const {
+    if (const int a = anchor_after(st_, t.end); a >= 0) return a;
+    size_t i = t.end + (st_.word(t.end) == "," ? 1 : 0);
+    if (st_.word(i) != "and") return -1;
+    ++i;
+    while (i < st_.tokens.size() && i < t.end + 5 && st_.trigger_at(i) < 0 && st_.mention_at(i) < 0 &&
+           !st_.tokens[i].is_punctuation())
+        ++i; // "and partially to the left of"
+    if (const int n = st_.trigger_at(i);
+        n >= 0 && st_.triggers[size_t(n)].begin == i && st_.triggers[size_t(n)].arity == Arity::Binary)
+        return anchor_after(st_, st_.triggers[size_t(n)].end);
+    return -1;
+}
+
+// Is the mention after the relation word the target itself ("the closest chair to the door"), or a
+// bare superlative's "one" ("the closest one to the door"), which is the target's kind?
+bool RelationBinder::names_the_target(const Trigger& t, int a) const {
+    if (is_target(a)) return true;
+    const std::string& last_word = st_.word(t.end - 1);
+    return (t.kind == K::Closest || t.kind == K::Farthest) && st_.mentions[size_t(a)].pronoun &&
+           last_word != "to" && last_word != "from" && last_word != "of";
+}
+
+// No anchor: "the furthest to the right", "the furthest left picture": the side word says which way;
+// otherwise the word is read on its own ("the closest one").
+void RelationBinder::bind_without_anchor(const Trigger& t, bool negated, size_t after) {
+    if (t.kind == K::Farthest && side_follows(after)) return;
+    bind_unary(t.kind, t, negated, t.strength);
+}
+
+void RelationBinder::bind_to_anchor(const Trigger& t, int a, bool negated) {
+    const Mention& m = st_.mentions[size_t(a)];
     std::vector<std::string> anchors{phrase_of(a)};
     if (t.kind == K::Between && (st_.word(m.end) == "and" || st_.word(m.end) == "&")) {
         const int b = anchor_after(st_, m.end + 1, 5);
@@ -308,16 +341,21 @@ void RelationBinder::bind(const Trigger& t) {
     // "closest to the two doors" just describe the anchors.
     if (!same_as_target(a) && t.kind == K::Near && t.strength < 0.5f)
         out_.back().count = count_before(st_.mentions[size_t(a)].begin, t.end);
-    // "next to the door and the dresser": near both, not only the first.
-    if (t.kind != K::Between && st_.word(m.end) == "and")
-        if (const int b = anchor_after(st_, m.end + 1, 4); b >= 0 && !is_target(b) && !same_as_target(b)) {
-            const Mention& mb = st_.mentions[size_t(b)];
-            const std::string& after = st_.word(mb.end);
-            const bool new_clause = after == "is" || after == "are" || after == "was" || after == "were";
-            const bool counted = count_before(mb.begin, m.end + 1) >= 0; // "five chairs and no plant"
-            if (st_.is_object(mb) && !mb.structural && !new_clause && !counted && phrase_of(b) != anchors[0])
-                add(kind, {phrase_of(b)}, t, negated, false, 0, t.strength);
-        }
+    if (t.kind != K::Between) bind_conjoined_anchor(t, m, kind, anchors[0], negated);
+}
+
+// "next to the door and the dresser": near both, not only the first.
+void RelationBinder::bind_conjoined_anchor(const Trigger& t, const Mention& first, K kind,
+                                           const std::string& first_phrase, bool negated) {
+    if (st_.word(first.end) != "and") return;
+    const int b = anchor_after(st_, first.end + 1, 4);
+    if (b < 0 || is_target(b) || same_as_target(b)) return;
+    const Mention& mb = st_.mentions[size_t(b)];
+    const std::string& after = st_.word(mb.end);
+    const bool new_clause = after == "is" || after == "are" || after == "was" || after == "were";
+    const bool counted = count_before(mb.begin, first.end + 1) >= 0; // "five chairs and no plant"
+    if (st_.is_object(mb) && !mb.structural && !new_clause && !counted && phrase_of(b) != first_phrase)
+        add(kind, {phrase_of(b)}, t, negated, false, 0, t.strength);
 }
 
 bool RelationBinder::names_others(size_t begin) const {
@@ -330,9 +368,9 @@ bool RelationBinder::names_others(size_t begin) const {
     return false;
 }
 
-bool RelationBinder::side_follows(const Trigger& t) const {
+bool RelationBinder::side_follows(size_t pos) const {
     // Right after it: in "the farthest tower under the left desk" the side word is the desk's.
-    const int s = st_.trigger_at(t.end);
+    const int s = st_.trigger_at(pos);
     return s >= 0 && (st_.triggers[size_t(s)].kind == K::Left || st_.triggers[size_t(s)].kind == K::Right);
 }
 
@@ -357,9 +395,7 @@ int RelationBinder::count_before(size_t mention_begin, size_t lower_bound) const
         if (w == "no" || w == "zero") return 0;
         if (w == "most" || w == "more") return Relation::kMost;
         if (w == "fewest" || w == "fewer" || w == "least" || w == "less") return Relation::kFewest;
-        static const char* const kNumbers[] = {"one", "two", "three", "four", "five", "six"};
-        for (int n = 0; n < 6; ++n)
-            if (w == kNumbers[n] || w == std::to_string(n + 1)) return n + 1;
+        if (const int n = number_value(w); n > 0) return n;
         if (st_.trigger_at(i) >= 0 && i < mention_begin - 1) break;
     }
     return -1;

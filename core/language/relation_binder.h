@@ -17,13 +17,6 @@ using K = RelationKind;
 inline std::string structural_name(const Mention& m) {
     return m.concepts.empty() ? std::string() : Vocabulary::builtin().concept_at(m.concepts[0]).name;
 }
-inline bool is_view_kind(K k) {
-    return k == K::Left || k == K::Right || k == K::Front || k == K::Behind;
-}
-inline bool is_size_or_height_kind(K k) {
-    return k == K::Largest || k == K::Smallest || k == K::Tallest || k == K::Shortest || k == K::Longest ||
-           k == K::Highest || k == K::Lowest || is_view_kind(k);
-}
 } // namespace binder_detail
 
 class RelationBinder {
@@ -70,11 +63,26 @@ class RelationBinder {
     // "to the left of it is [a blue chair]": the object named after the pronoun, or -1.
     [[nodiscard]] int object_after_pronoun(const Trigger& t) const;
     [[nodiscard]] int described_neighbour(const Trigger& t) const; // "to the right is a chair"
+    // One relation word: its anchor, or a reading without one. The steps below, in the order bind
+    // tries them.
     void bind(const Trigger& t);
+    void bind_unary_word(const Trigger& t, bool negated);
+    bool bind_possessive_side(const Trigger& t, bool negated);             // "to its right"
+    bool bind_on_neighbour(const Trigger& t, bool negated);                // "with a television on top"
+    bool bind_depth_beside_side(const Trigger& t, bool negated);           // "the front left of the table"
+    void bind_to_pronoun(const Trigger& t, bool negated);                  // "next to it"
+    [[nodiscard]] bool defers_to_next_superlative(const Trigger& t) const; // "farthest, away from"
+    [[nodiscard]] int anchor_or_shared(const Trigger& t) const; // "behind and to the left of the couch"
+    [[nodiscard]] bool names_the_target(const Trigger& t, int mention) const;
+    void bind_without_anchor(const Trigger& t, bool negated, size_t after);
+    void bind_to_anchor(const Trigger& t, int mention, bool negated);
+    void bind_conjoined_anchor(const Trigger& t, const Mention& first, K kind,
+                               const std::string& first_phrase,
+                               bool negated);                        // "next to the door and the dresser"
     [[nodiscard]] bool names_an_end(size_t begin, size_t end) const; // "the end / head / foot of"
     [[nodiscard]] bool names_others(size_t begin) const;             // "two others", "the other two"
     [[nodiscard]] bool goes_towards(const Trigger& t) const;         // "farthest [to / towards] the bed"
-    [[nodiscard]] bool side_follows(const Trigger& t) const;         // "furthest [to the right]"
+    [[nodiscard]] bool side_follows(size_t pos) const;               // "furthest [to the right]"
     // "with two monitors", "has no chairs", "the most chairs": how many anchors the relation wants.
     [[nodiscard]] int count_before(size_t mention_begin, size_t lower_bound) const;
     // "the third chair from the door": an ordinal that no direction word took, counted from an object.

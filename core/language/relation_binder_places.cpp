@@ -24,7 +24,7 @@ int RelationBinder::modified_object(const Trigger& t) const {
         const std::string& w = st_.word(i);
         const int other = st_.trigger_at(i); // "the large tall cabinet"
         const bool adjective = other >= 0 && st_.triggers[size_t(other)].arity == Arity::Unary &&
-                               is_size_or_height_kind(st_.triggers[size_t(other)].kind);
+                               is_selector_kind(st_.triggers[size_t(other)].kind);
         if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
             w != "light" && w != "hand" && w != "most" && !adjective)
             return -1;
@@ -34,7 +34,7 @@ int RelationBinder::modified_object(const Trigger& t) const {
 
 void RelationBinder::collect_selectors() {
     for (const auto& t : st_.triggers)
-        if (t.arity == Arity::Unary && is_size_or_height_kind(t.kind))
+        if (t.arity == Arity::Unary && is_selector_kind(t.kind))
             if (const int m = modified_object(t); m >= 0 && st_.is_object(st_.mentions[size_t(m)]))
                 selectors_[m].push_back(t.kind);
     // "the back left corner": the side words also say which corner of the room.
@@ -46,7 +46,7 @@ void RelationBinder::collect_selectors() {
         const bool of_object = of >= 0 && st_.is_object(st_.mentions[size_t(of)]);
         for (size_t j = k; j > 0;) {
             const Trigger& side = st_.triggers[--j];
-            if (side.arity != Arity::Unary || !is_size_or_height_kind(side.kind) ||
+            if (side.arity != Arity::Unary || !is_selector_kind(side.kind) ||
                 side.end + 3 < st_.triggers[k].begin || !st_.same_sentence(side.begin, st_.triggers[k].begin))
                 break;
             corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest  ? K::Behind

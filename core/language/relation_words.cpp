@@ -2,9 +2,11 @@
 // ("right next to" is not a side, "its back to the wall" is not the back of the room).
 #include "language/relation_words.h"
 
-#include "language/relation_patterns.h"
+#include "language/lexicon.h"
 
 #include <set>
+#include <sstream>
+#include <string>
 
 namespace sg {
 
@@ -25,10 +27,9 @@ bool is_intensifying_right(const std::vector<Token>& t, size_t i) {
 // the chair" are about an object's own back and say nothing about where it is.
 bool is_back_of_room(const std::vector<Token>& t, size_t i) {
     static const std::set<std::string> kBefore = {"the", "in", "at", "towards", "toward", "very", "far"};
-    static const std::set<std::string> kOwner = {"its", "his", "her", "your", "their", "my"};
     const std::string prev = i > 0 ? t[i - 1].text : "";
     const std::string next = i + 1 < t.size() ? t[i + 1].text : "";
-    if (kOwner.count(prev) || next == "to" || prev == "to") return false;
+    if (is_possessive(prev) || next == "to" || prev == "to") return false;
     if (next == "of") return i >= 2 && (t[i - 2].text == "in" || t[i - 2].text == "at"); // "at the back of"
     return kBefore.count(prev) > 0;
 }
@@ -39,28 +40,38 @@ bool is_own_back_to(const std::vector<Token>& t, size_t i) {
     const std::string& prev = t[i - 1].text;
     return prev == "its" || prev == "their" || (prev == "s" && i >= 2 && t[i - 2].text == "it"); // "it 's"
 }
+
+struct Pattern {
+    std::vector<std::string> words;
+    RelationKind kind;
+    RelationPhrase phrase;
+    bool superlative; // unary phrases, and binary ones of kinds that pick ("closest to")
+};
+
+// Every spec's phrases, split into words once.
+const std::vector<Pattern>& patterns() {
+    static const std::vector<Pattern> all = [] {
+        std::vector<Pattern> out;
+        for (const RelationSpec& spec : relation_specs())
+            for (const RelationPhrase& p : spec.phrases) {
+                std::istringstream in(p.words);
+                std::vector<std::string> words;
+                for (std::string w; in >> w;)
+                    words.push_back(w);
+                out.push_back({std::move(words), spec.kind, p,
+                               p.arity == Arity::Unary || spec.pick == PickRule::Always});
+            }
+        return out;
+    }();
+    return all;
+}
 } // namespace
 
-int ordinal_value(const std::string& w) {
-    static const std::pair<const char*, int> kOrd[] = {
-        {"first", 1}, {"second", 2}, {"third", 3}, {"fourth", 4}, {"fifth", 5}, {"sixth", 6}, {"1st", 1},
-        {"2nd", 2},   {"3rd", 3},    {"4th", 4},   {"5th", 5},    {"6th", 6},   {"last", 1}};
-    for (const auto& [s, v] : kOrd)
-        if (w == s) return v;
-    return 0;
-}
-
-bool is_negation_word(const std::string& w) {
-    return w == "not" || w == "no" || w == "without" || w == "never" || w == "neither" || w == "except" ||
-           w == "nor";
-}
-
 std::vector<Trigger> find_triggers(const std::vector<Token>& tokens, const std::vector<bool>& in_mention) {
-    const auto& patterns = relation_patterns();
     std::vector<Trigger> out;
     for (size_t i = 0; i < tokens.size();) {
-        const RelationPattern* best = nullptr;
-        for (const auto& p : patterns) {
+        const Pattern* best = nullptr;
+        for (const auto& p : patterns()) {
             if (i + p.words.size() > tokens.size() || (best && p.words.size() <= best->words.size()))
                 continue;
             bool ok = true;
@@ -76,8 +87,8 @@ std::vector<Trigger> find_triggers(const std::vector<Token>& tokens, const std::
             ++i;
             continue;
         }
-        out.push_back(
-            {i, i + best->words.size(), best->kind, best->arity, best->strength, best->superlative});
+        out.push_back({i, i + best->words.size(), best->kind, best->phrase.arity, best->phrase.strength,
+                       best->superlative, best->phrase.negates});
         i += best->words.size();
     }
     return out;

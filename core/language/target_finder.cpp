@@ -88,8 +88,7 @@ int marked_mention(const ParseState& st) {
 }
 
 bool is_count_word(const std::string& w) {
-    return w == "two" || w == "three" || w == "four" || w == "five" || w == "six" || w == "several" ||
-           w == "multiple" || w == "many" || w == "2" || w == "3" || w == "4" || w == "5";
+    return number_value(w) >= 2 || w == "several" || w == "multiple" || w == "many";
 }
 
 // "one" stands for an object named elsewhere: "one of the chairs", the thing faced, or the first object.

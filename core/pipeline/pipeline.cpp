@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include "agent/object_lookup.h"
 #include "language/label_match.h"
 #include "language/stand_ins.h"
 #include "pipeline/view_search.h"
@@ -8,6 +9,7 @@
 #include "render/frame_buffers.h"
 #include "util/cpu_gate.h"
 #include "util/error.h"
+#include "util/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,10 +18,7 @@
 namespace sg {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = Stopwatch;
 
 std::vector<int> ids_with_labels(const Scene& scene, const std::vector<std::string>& labels) {
     std::vector<int> ids;
@@ -183,14 +182,6 @@ void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& re
         if (!marked.count(id)) t.hidden_ids.push_back(id);
 }
 } // namespace
-
-std::vector<std::string> scene_labels(const Scene& scene) {
-    std::vector<std::string> labels;
-    std::set<std::string> seen;
-    for (const auto& o : scene.objects)
-        if (seen.insert(o.label).second) labels.push_back(o.label);
-    return labels;
-}
 
 glm::vec3 scene_center(const Scene& scene) {
     return scene.bounds().center;

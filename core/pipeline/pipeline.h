@@ -102,7 +102,6 @@ GroundingTrace ground(const Scene& scene, const QueryText& query, Agent& agent,
                       const GroundingOptions& options, Renderer* renderer);
 
 // The steps, exposed for tests and the inspector.
-std::vector<std::string> scene_labels(const Scene& scene); // distinct, in first-seen order
-glm::vec3 scene_center(const Scene& scene);                // centre of the bounds
+glm::vec3 scene_center(const Scene& scene); // centre of the bounds
 
 } // namespace sg

@@ -233,12 +233,6 @@ void bathroom(Planner& P) {
 }
 } // namespace
 
-const std::vector<std::string>& room_types() {
-    static const std::vector<std::string> t = {"bedroom", "living",  "kitchen",
-                                               "office",  "meeting", "bathroom"};
-    return t;
-}
-
 Room make_room(const std::string& type, Rng& rng) {
     struct Spec {
         const char* type;

@@ -5,8 +5,6 @@
 
 namespace sg::synth {
 
-const std::vector<std::string>& room_types(); // bedroom, living, kitchen, office, meeting, bathroom
-
 // Size and openings of a room of that type; throws sg::Error for an unknown type.
 Room make_room(const std::string& type, Rng& rng);
 

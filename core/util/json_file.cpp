@@ -55,14 +55,6 @@ const nlohmann::json& require_field(const nlohmann::json& obj, const std::string
     return *it;
 }
 
-double require_number(const nlohmann::json& obj, const std::string& field, const std::string& context) {
-    const auto& v = require_field(obj, field, context);
-    if (!v.is_number()) throw Error(context + "." + field, "expected a number, got " + v.dump());
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw Error(context + "." + field, "not a finite number");
-    return d;
-}
-
 int require_int(const nlohmann::json& obj, const std::string& field, const std::string& context) {
     const auto& v = require_field(obj, field, context);
     const std::string name = context + "." + field;

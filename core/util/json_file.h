@@ -18,7 +18,6 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
 // Typed field access: throws sg::Error "<context>.<field>: missing" / "expected <type>".
 const nlohmann::json& require_field(const nlohmann::json& obj, const std::string& field,
                                     const std::string& context);
-double require_number(const nlohmann::json& obj, const std::string& field, const std::string& context);
 int require_int(const nlohmann::json& obj, const std::string& field, const std::string& context);
 std::string require_string(const nlohmann::json& obj, const std::string& field, const std::string& context);
 
