@@ -137,8 +137,7 @@ Measure measure_of(K kind) {
 
 // "across from the door": on the far side of the room from the wall the door is on, facing it. The
 // anchor's nearest wall says which way is across; the candidate should be past the room's middle
-// that way and not far to one side. (A line through the room's middle, the old reading, and the
-// farthest object, the one before, both pick wrong more often on Nr3D.)
+// that way and not far to one side.
 float opposite_fit(const Box& c, const Box& a, const Box& room) {
     const glm::vec3 lo = room.min(), hi = room.max();
     const float to_wall[4] = {a.center.x - lo.x, hi.x - a.center.x, a.center.y - lo.y, hi.y - a.center.y};

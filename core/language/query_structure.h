@@ -29,8 +29,7 @@ struct Relation {
     static constexpr int kMost = 1000, kFewest = 1001;
     // Near as a region: every candidate within this many metres fits fully ("in the bathroom").
     float within_m = 0.0f;
-    // Near one end of the anchor: "at the end of the table", "at the foot of the bed". (Telling the
-    // head from the foot by which end is nearer a wall lost more than it won on the dev split.)
+    // Near one end of the anchor, either end: "at the end of the table", "at the foot of the bed".
     bool at_end = false;
     // Near one corner of the anchor's footprint: "at the corner of the table" (not a room corner).
     bool at_corner = false;
