@@ -65,3 +65,13 @@ TEST_CASE("relation specs: a phrase that negates its kind", "[language][spec]") 
     REQUIRE(in.relations.size() == 1);
     CHECK_FALSE(in.relations[0].negated);
 }
+
+TEST_CASE("relation specs: along an object is its own kind, along a wall a place", "[language][spec]") {
+    const auto q = parse_query("the chair along the table", {"chair", "table"});
+    REQUIRE(q.relations.size() == 1);
+    CHECK(q.relations[0].kind == RelationKind::Along);
+    CHECK(q.relations[0].anchors == std::vector<std::string>{"table"});
+    const auto w = parse_query("the shelf along the wall", {"shelf", "table"});
+    REQUIRE(w.relations.size() == 1);
+    CHECK(w.relations[0].kind == RelationKind::NearWall);
+}

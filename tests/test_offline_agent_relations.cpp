@@ -73,6 +73,16 @@ TEST_CASE("at the end of the table is off a short side, not along a long one", "
     CHECK(ask(s, "the chair on the long side of the table") != 4);
 }
 
+TEST_CASE("along the table is beside a long side, within its length", "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "table", {0.0f, 0.0f, 0.4f}, {2.4f, 0.9f, 0.8f}));
+    // Chair 3 touches the table's end; chair 2 stands a little off its long side.
+    s.objects.push_back(box_object(2, "chair", {0.9f, 0.8f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(3, "chair", {1.45f, 0.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    CHECK(ask(s, "the chair along the table") == 2);
+    CHECK(ask(s, "the chair next to the table") == 3);
+}
+
 TEST_CASE("duplicate detections are one candidate when asked to be", "[agent][relations]") {
     Scene s = test::room_scene();
     s.objects.push_back(box_object(1, "chair", {-1.0f, 1.0f, 0.45f}, {0.3f, 0.3f, 0.5f})); // a fragment of 2

@@ -36,6 +36,17 @@ float horizontal_centre_distance(const Box& a, const Box& b) {
     return glm::length(glm::vec2(a.center.x - b.center.x, a.center.y - b.center.y));
 }
 
+// "along the table": beside one of the anchor's long sides, within its length. A round or square
+// anchor has no long side, so any side will do.
+float long_side_fit(const Box& c, const Box& a) {
+    const bool x_long = a.size.x >= a.size.y;
+    const float len = std::max(x_long ? a.size.x : a.size.y, 1e-3f);
+    const float width = std::max(x_long ? a.size.y : a.size.x, 1e-3f);
+    if (len < 1.25f * width) return 1.0f;
+    const float along = std::abs(x_long ? c.center.x - a.center.x : c.center.y - a.center.y) / (0.5f * len);
+    return sigmoid((1.0f - along) / 0.1f);
+}
+
 // How well `s` (the subject) relates to `ref` by a directional or vertical relation.
 float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
     const float near = std::exp(-gap(s, ref) / p.side_near_tau);
@@ -76,6 +87,8 @@ float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const
         const float inside = d.x * d.y * d.z / std::max(s.volume(), 1e-6f);
         return 0.2f * near + 0.8f * std::min(1.0f, inside);
     }
+    case K::Along:
+        return std::exp(-gap(s, ref) / p.near_tau) * long_side_fit(s, ref);
     case K::Near:
     case K::Closest:
     case K::Farthest:
@@ -110,6 +123,7 @@ Measure measure_of(K kind) {
     case K::Farthest:
     case K::Opposite:
         return Measure::CentreDistance;
+    case K::Along:
     case K::Left:
     case K::Right:
     case K::Front:

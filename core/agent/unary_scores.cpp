@@ -141,6 +141,7 @@ std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
     case K::Inside:
     case K::Between:
     case K::Facing:
+    case K::Along:
         return {}; // these need an anchor
     }
     return {};

@@ -30,7 +30,6 @@ constexpr RelationPhrase kNear[] = {
     {"besides", B, 1},
     {"adjacent to", B, 1},
     {"alongside", B, 1},
-    {"along", B, 0.8f},
     {"touching", B, 1},
     {"against", B, 1},
     {"back to", B, 1},
@@ -239,6 +238,10 @@ constexpr RelationPhrase kMiddle[] = {
     {"central", U, 1},
 };
 
+constexpr RelationPhrase kAlong[] = {
+    {"along", B, 0.8f}, // "along the wall" is a place (near_wall), made by the binder from the room word
+};
+
 // RoomCenter and NearWall have no phrase of their own: the binder makes them from room words
 // ("in the middle of the room", "against the wall").
 // kind, name, family, pick, default weight, meaning without an anchor, phrases
@@ -268,6 +271,7 @@ constexpr std::array<RelationSpec, kRelationKindCount> kSpecs{{
     {K::RoomCenter, "room_center", F::Place, P::Never, 0.45f, K::RoomCenter, {}},
     {K::Middle, "middle", F::Place, P::WithoutAnchor, 0.7f, K::Middle, kMiddle},
     {K::NearWall, "near_wall", F::Place, P::Never, 0.5f, K::NearWall, {}},
+    {K::Along, "along", F::Distance, P::Never, 1.33f, std::nullopt, kAlong},
 }};
 
 // A kind added to SG_RELATION_KINDS without its row (or with rows out of order) does not compile.

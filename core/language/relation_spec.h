@@ -18,7 +18,7 @@ namespace sg {
     X(Left) X(Right) X(Front) X(Behind)                                                        \
     X(On) X(Above) X(Under) X(Inside) X(Between) X(Facing)                                     \
     X(Largest) X(Smallest) X(Tallest) X(Shortest) X(Longest) X(Highest) X(Lowest)              \
-    X(Corner) X(RoomCenter) X(Middle) X(NearWall)
+    X(Corner) X(RoomCenter) X(Middle) X(NearWall) X(Along)
 // clang-format on
 
 #define SG_RELATION_KIND_ENUMERATOR(name) name,
