@@ -61,6 +61,9 @@ target_link_libraries(seeground_cairo PRIVATE PkgConfig::CAIRO glm::glm nlohmann
 set_target_properties(seeground_cairo PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS} $<TARGET_OBJECTS:seeground_cairo>)
 target_include_directories(seeground_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
+# A switch over an enum lists every value, with no default: a new value (a RelationKind, say) that some
+# switch does not handle is a build error.
+target_compile_options(seeground_core PRIVATE -Werror=switch)
 target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                  GLM_FORCE_XYZW_ONLY)
@@ -98,8 +101,10 @@ if(SG_BUILD_TESTS)
     SG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SG_BINARY_DIR="${CMAKE_BINARY_DIR}"
     SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
   add_dependencies(seeground_tests seeground)
+  # A test whose resource is missing prints "SKIPPED: ..." (tests/test_skip.h): ctest reports it skipped.
   catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
-                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
   # The inspector driven with real X input events against a slow loopback VLM (tests/gui_input);
   # exit 77 (skipped) where Xvfb, xdotool, jq or ImageMagick is missing.
   add_executable(sg_slow_vlm_server tests/gui_input/slow_vlm_server.cpp)
