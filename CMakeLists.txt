@@ -47,19 +47,7 @@ add_custom_command(
   DEPENDS ${SG_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding GLSL shaders")
 
-file(GLOB_RECURSE SG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-add_library(seeground_core STATIC ${SG_CORE_SOURCES} ${SG_EMBEDDED_SHADERS})
-target_include_directories(seeground_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
-target_include_directories(seeground_core SYSTEM PUBLIC /usr/include/stb)
-target_compile_definitions(seeground_core PUBLIC SG_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
-                                                 GLM_FORCE_XYZW_ONLY)
-target_link_libraries(seeground_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads
-                      PRIVATE CURL::libcurl stb ZLIB::ZLIB ${CMAKE_DL_LIBS})
-# OSMesa is opened at run time (render/osmesa_context.cpp) when its backend is asked for: linked, it
-# pulled in LLVM, whose relocations cost every command ~70 ms at start. Only its header is needed here.
-target_include_directories(seeground_core PRIVATE ${OSMESA_INCLUDE_DIRS})
-# The Python module (python/) links this library into a shared object.
-set_target_properties(seeground_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(core)
 
 # The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
 file(GLOB_RECURSE SG_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
@@ -79,6 +67,14 @@ if(SG_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
   include(Catch)
+  # The layering, checked: a file of the scene module that includes a renderer header must not compile.
+  add_library(sg_layering_probe OBJECT EXCLUDE_FROM_ALL
+              ${CMAKE_SOURCE_DIR}/tests/layering/scene_includes_render.cpp)
+  target_link_libraries(sg_layering_probe PRIVATE sg_scene)
+  add_test(NAME layering_is_enforced
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target sg_layering_probe)
+  set_tests_properties(layering_is_enforced PROPERTIES
+    PASS_REGULAR_EXPRESSION "render/renderer.h: No such file or directory")
   file(GLOB SG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(seeground_tests ${SG_TEST_SOURCES})
   target_link_libraries(seeground_tests PRIVATE seeground_core seeground_ui Catch2::Catch2WithMain

@@ -2,6 +2,7 @@
 
 #include "agent/offline_agent.h"
 #include "agent/vlm_agent.h"
+#include "util/checked_number.h"
 #include "util/error.h"
 #include "util/json_file.h"
 
@@ -11,57 +12,72 @@
 
 namespace sg::app {
 
-const std::set<std::string> kAgentOptionNames = {"agent",
-                                                 "vlm-url",
-                                                 "model",
-                                                 "api-key-env",
-                                                 "temperature",
-                                                 "max-tokens",
-                                                 "seed",
-                                                 "timeout",
-                                                 "retries",
-                                                 "cache",
-                                                 "no-cache",
-                                                 "replay",
-                                                 "image-format",
-                                                 "image-max-side",
-                                                 "prompts",
-                                                 "corrective-turns",
-                                                 "max-response-mb",
-                                                 "extra-body",
-                                                 "max-tokens-retry",
-                                                 "endpoint-limit",
-                                                 "allow-insecure-key"};
+namespace {
+std::string whole(double v) {
+    return number_text(v);
+}
 
-const std::set<std::string> kAgentFlagNames = {"allow-insecure-key"};
+OptionSection make_agent_section() {
+    const ChatConfig chat;
+    const VlmAgentConfig vlm;
+    return {
+        "agents",
+        {{"agent", "NAME", "offline (no network, no model) | vlm (any OpenAI-compatible server)", "offline"},
+         {"vlm-url", "URL",
+          "API base, http or https (vLLM: http://127.0.0.1:8000/v1; Ollama: http://127.0.0.1:11434/v1). "
+          "Give it several times for replicas of one model: each request goes to the least busy one, one "
+          "that refuses connections is rested and retried later",
+          chat.base_url},
+         {"endpoint-limit", "N", "at most N requests in flight to each endpoint (0: no limit)",
+          std::to_string(chat.endpoint_limit)},
+         {"model", "NAME", "model name as the server knows it (required for vlm)", ""},
+         {"api-key-env", "VAR",
+          "environment variable holding the key (OPENAI_API_KEY is used for https URLs only, or when "
+          "named here)",
+          chat.api_key_env},
+         {"allow-insecure-key", "",
+          "send the key over plain http to a host other than this machine "
+          "(refused otherwise)",
+          ""},
+         {"temperature", "T",
+          "sampling temperature; `none` leaves it out (models that accept only their own)",
+          whole(*chat.temperature)},
+         {"max-tokens", "N", "answer budget; 0 leaves it out (the server decides)",
+          std::to_string(chat.max_tokens)},
+         {"max-tokens-retry", "N",
+          "an answer cut off by the budget (finish_reason \"length\", e.g. a reasoning model still "
+          "thinking) is asked again once with N tokens (0: no retry); cut off again, the query is an "
+          "error, never a guess",
+          "4 x --max-tokens"},
+         {"extra-body", "JSON",
+          "an object merged into every request body, or @FILE holding one, e.g. '{\"top_p\": 0.9}' or "
+          "vLLM's '{\"chat_template_kwargs\": {\"enable_thinking\": false}}'; recorded in config.json",
+          ""},
+         {"seed", "N", "sampling seed sent with each request", ""},
+         {"timeout", "S", "per-request timeout in seconds", whole(double(chat.request_timeout_ms) / 1000.0)},
+         {"retries", "N", "attempts per request", std::to_string(chat.max_attempts)},
+         {"max-response-mb", "N", "a larger answer is an error, not a memory hog",
+          std::to_string(chat.max_response_bytes >> 20)},
+         {"cache", "DIR", "response cache", default_cache_dir().string()},
+         {"no-cache", "", "no response cache", ""},
+         {"replay", "", "answer from the cache only (a miss is an error)", ""},
+         {"image-format", "F", "png | jpeg", "png"},
+         {"image-max-side", "N",
+          "downscale the image sent to this many pixels on its longer side (0: as rendered)",
+          std::to_string(vlm.image.max_side)},
+         {"prompts", "DIR", "folder with parse.txt and choose.txt", "data/prompts"},
+         {"corrective-turns", "N", "follow-ups after an id that is not on the image",
+          std::to_string(vlm.corrective_turns)}}};
+}
+} // namespace
 
-const char* kAgentHelp = R"(agents:
-  --agent NAME          offline (default: no network, no model) | vlm (any OpenAI-compatible server)
-  --vlm-url URL         API base, http or https (default http://127.0.0.1:8000/v1: vLLM; Ollama
-                        http://127.0.0.1:11434/v1). Give it several times for replicas of one model:
-                        each request goes to the least busy one, one that refuses connections is
-                        rested and retried later
-  --endpoint-limit N    at most N requests in flight to each endpoint (default: no limit)
-  --model NAME          model name as the server knows it (required for vlm)
-  --api-key-env VAR     environment variable holding the key (default SEEGROUND_API_KEY; OPENAI_API_KEY
-                        is used for https URLs only, or when named here)
-  --allow-insecure-key  send the key over plain http to a host other than this machine (refused otherwise)
-  --temperature T       default 0; `none` leaves it out (models that accept only their own)
-  --max-tokens N        answer budget (default 512); 0 leaves it out (the server decides)
-  --max-tokens-retry N  an answer cut off by the budget (finish_reason "length", e.g. a reasoning
-                        model still thinking) is asked again once with N tokens (default 4 x
-                        --max-tokens; 0: no retry); cut off again, the query is an error, never a guess
-  --extra-body JSON     an object merged into every request body, or @FILE holding one, e.g.
-                        '{"max_completion_tokens": 2048, "top_p": 0.9}' or vLLM's
-                        '{"chat_template_kwargs": {"enable_thinking": false}}'; recorded in config.json
-  --seed N
-  --timeout S           per-request timeout in seconds (default 120); --retries N attempts (default 4)
-  --max-response-mb N   a larger answer is an error, not a memory hog (default 16)
-  --cache DIR           response cache (default ~/.cache/seeground/vlm); --no-cache; --replay (cache only)
-  --image-format F      png (default) | jpeg;  --image-max-side N  downscale the image sent
-  --prompts DIR         folder with parse.txt and choose.txt (default data/prompts)
-  --corrective-turns N  follow-ups after an id that is not on the image (default 1)
-)";
+const OptionSection& agent_section() {
+    static const OptionSection section = make_agent_section();
+    return section;
+}
+
+const std::set<std::string> kAgentOptionNames = agent_section().names();
+const std::string kAgentHelp = agent_section().help();
 
 namespace {
 

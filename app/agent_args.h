@@ -2,6 +2,7 @@
 // --agent and its settings (the VLM endpoint, model, cache) -> an Agent.
 #include "agent/agent.h"
 #include "args.h"
+#include "option_help.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,9 +14,10 @@
 
 namespace sg::app {
 
+// --agent and the VLM's options, declared once: names, switches and --help come from it.
+const OptionSection& agent_section();
 extern const std::set<std::string> kAgentOptionNames;
-extern const std::set<std::string> kAgentFlagNames; // switches among them (no value follows)
-extern const char* kAgentHelp;
+extern const std::string kAgentHelp;
 
 // A maker of agents for the evaluation's workers (one each), sharing one request pool of in_flight
 // requests for VLM agents; config describes the agent for config.json (no key).

@@ -19,7 +19,7 @@ int cmd_compare(const Argv& argv) {
                     "bird's-eye,\n"
                     "query-aligned) and writes compare.png; with --target ID each tile is framed green when "
                     "right.\n\n%s\n%s\n%s",
-                    kGroundingHelp, kAgentHelp, kRenderHelp);
+                    kGroundingHelp.c_str(), kAgentHelp.c_str(), kRenderHelp.c_str());
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},

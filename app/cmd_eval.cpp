@@ -9,6 +9,7 @@
 #include "args.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
+#include "pipeline/grounding_settings.h"
 #include "eval/prompt_ceiling.h"
 #include "eval/report.h"
 #include "eval/runner.h"
@@ -223,10 +224,9 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
 int cmd_eval(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
     flags.insert({"resume", "render", "ablation", "strategies", "robustness", "gt-vs-pred"});
-    flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
     const Args args(argv, flags);
     if (args.flag("help")) {
-        std::printf("%s\n%s", kUsage, kAgentHelp);
+        std::printf("%s\n%s", kUsage, kAgentHelp.c_str());
         return 0;
     }
     std::set<std::string> allowed =

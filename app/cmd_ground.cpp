@@ -26,7 +26,7 @@ Exits 1 when there is no answer (the reason is printed and in result.json), afte
 int cmd_ground(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
+        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp.c_str(), kAgentHelp.c_str(), kRenderHelp.c_str(), kSnapshotHelp.c_str());
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},

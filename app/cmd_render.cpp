@@ -26,7 +26,7 @@ output:
 int cmd_render(const Argv& argv) {
     const Args a(argv, kFlagNames);
     if (a.flag("help")) {
-        std::printf("%s\n%s\n%s", kUsage, kRenderHelp, kSnapshotHelp);
+        std::printf("%s\n%s\n%s", kUsage, kRenderHelp.c_str(), kSnapshotHelp.c_str());
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kSnapshotOptionNames},

@@ -37,7 +37,7 @@ int cmd_sheet(const Argv& argv) {
         std::printf(
             "usage: seeground sheet SCENE... -o sheet.png [--view V] [--columns N] [--tile-width W]\n\n"
             "A folder that holds scene folders stands for all of them (e.g. data/scenes).\n\n%s",
-            kRenderHelp);
+            kRenderHelp.c_str());
         return 0;
     }
     a.allow_only(names({kRenderOptionNames}, {"o", "out", "view", "corner", "columns", "tile-width"}));

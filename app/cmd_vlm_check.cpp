@@ -25,7 +25,6 @@ std::filesystem::path first_shipped_scene() {
 
 int cmd_vlm_check(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
-    flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
     const Args a(argv, flags);
     if (a.flag("help")) {
         std::printf(
@@ -33,7 +32,7 @@ int cmd_vlm_check(const Argv& argv) {
             "DIR]\n\n"
             "Sends one prompted image of a shipped scene (parse, then choose) and prints the answer, the\n"
             "latency and the token counts of each exchange. The cache is off unless --cache is given.\n\n%s",
-            kAgentHelp);
+            kAgentHelp.c_str());
         return 0;
     }
     a.allow_only(names({kAgentOptionNames, kRenderOptionNames}, {"scene", "query", "out"}));

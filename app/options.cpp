@@ -1,75 +1,58 @@
 #include "options.h"
 
+#include "agent_args.h"
+
+#include "pipeline/grounding_settings.h"
 #include "pipeline/option_limits.h"
 #include "scene/io.h"
+#include "util/checked_number.h"
 #include "util/terminal_text.h"
 
 #include <cstdio>
 
 namespace sg::app {
 
-const std::set<std::string> kRenderOptionNames = {"size",           "fov",          "mode",
-                                                  "point-px",       "point-radius", "ceiling-cut",
-                                                  "no-ceiling-cut", "background",   "no-texture"};
-const std::set<std::string> kGroundingOptionNames = {
-    "view",           "placement",  "agent",  "no-render",    "no-positions",
-    "layout",         "no-fam",     "no-pam", "markers",      "text",
-    "corner",         "back",       "rise",   "eye-height",   "depth-tolerance",
-    "min-visible-px", "ranked-olt", "views",  "no-free-space"};
-const std::set<std::string> kSnapshotOptionNames = {"reference", "threshold"};
-const std::set<std::string> kFlagNames = {"no-ceiling-cut",
-                                          "no-texture",
-                                          "no-render",
-                                          "no-positions",
-                                          "layout",
-                                          "no-fam",
-                                          "no-pam",
-                                          "help",
-                                          "json",
-                                          "no-cache",
-                                          "replay",
-                                          "ranked-olt",
-                                          "no-free-space",
-                                          "require-alignment",
-                                          "allow-insecure-key"};
+namespace {
+OptionSection grounding_section() {
+    OptionSection s{"grounding", setting_options(SettingGroup::Grounding)};
+    s.options.push_back({"ranked-olt", "",
+                         "the OLT lists a detector's boxes best first (SeeGround's Mask3D tables do): boxes "
+                         "without a \"score\" field are scored by that order, and the offline agent trusts "
+                         "the early ones more",
+                         ""});
+    return s;
+}
 
-const char* kRenderHelp = R"(rendering:
-  --size W[xH]          image size (default 1000x1000)
-  --fov DEG             vertical field of view (default 90)
-  --mode M              auto | points | mesh | boxes (default auto: mesh, else points, else boxes)
-  --point-px N          splat diameter in pixels (default 3)
-  --point-radius M      splat radius in metres instead (perspective-correct)
-  --ceiling-cut M       remove everything above top - M metres (default 0.3)
-  --no-ceiling-cut      keep the ceiling
-  --background R,G,B    background colour 0-255 (default 255,255,255)
-  --no-texture          draw geometry in flat grey (texture ablation)
-)";
-const char* kGroundingHelp = R"(grounding:
-  --agent NAME          offline (default) | vlm
-  --view NAME           query (default, Perspective Adaptation) | bev | center2corner | edge2center | corner2center
-  --placement P         how the query-aligned camera is placed: framed (default: the paper's pose and
-                        its neighbours, scored by how much of the candidates and an anchor a probe render
-                        shows) | paper (the paper's pose exactly) | release (the public code's)
-  --views N             1 (default), 2 or 4 views of the query, with the same marker ids (framed placement)
-  --no-free-space       static strategies keep their eye where the bounding box puts it, even in a wall
-  --back M --rise M     paper placement: step back / up from the scene centre (default 1.0 / 1.0)
-  --eye-height M        height of the scene centre above the floor (default 1.5)
-  --corner K            corner / edge index 0-3 of the static strategies
-  --markers S           all (paper) | candidates (release: candidates and anchors only)
-  --text S              all (paper) | candidates: objects listed in the spatial text
-  --no-render           skip rendering and markers (offline agent only)
-  ablations (paper, Table 3): --no-positions --layout --no-texture --no-fam --no-pam
-  --depth-tolerance M   visibility depth test tolerance (default 0.1)
-  --min-visible-px N    fewer visible pixels means no marker (default 8)
-  --ranked-olt          the OLT lists a detector's boxes best first (SeeGround's Mask3D tables do): boxes
-                        without a "score" field are scored by that order, and the offline agent trusts
-                        the early ones more
-)";
-const char* kSnapshotHelp = R"(snapshot checks (for your CI):
-  --reference PNG       compare the image with PNG: exit 1 on mismatch and write <name>.diff.png beside the
-                        output; a missing reference is written and reported
-  --threshold T         share of pixels allowed to differ by more than 8 levels (default 0.002)
-)";
+const OptionSection kRenderSection{"rendering", setting_options(SettingGroup::Render)};
+const OptionSection kGroundingSection = grounding_section();
+const OptionSection kSnapshotSection{
+    "snapshot checks (for your CI)",
+    {{"reference", "PNG",
+      "compare the image with PNG: exit 1 on mismatch and write <name>.diff.png beside the output; a "
+      "missing reference is written and reported",
+      ""},
+     {"threshold", "T", "share of pixels allowed to differ by more than 8 levels",
+      number_text(SnapshotMetric{}.threshold)}}};
+
+// Switches that belong to single commands (their usage texts describe them).
+const std::set<std::string> kCommandSwitches = {"help", "json", "require-alignment"};
+
+std::set<std::string> all_switches() {
+    std::set<std::string> out = kCommandSwitches;
+    for (const OptionSection* s : {&kRenderSection, &kGroundingSection, &kSnapshotSection, &agent_section()})
+        for (const auto& name : s->switches())
+            out.insert(name);
+    return out;
+}
+} // namespace
+
+const std::set<std::string> kRenderOptionNames = kRenderSection.names();
+const std::set<std::string> kGroundingOptionNames = kGroundingSection.names();
+const std::set<std::string> kSnapshotOptionNames = kSnapshotSection.names();
+const std::set<std::string> kFlagNames = all_switches();
+const std::string kRenderHelp = kRenderSection.help();
+const std::string kGroundingHelp = kGroundingSection.help();
+const std::string kSnapshotHelp = kSnapshotSection.help();
 
 Scene load_scene_for(const Args& args, const std::filesystem::path& path) {
     Scene scene = load_scene(path, LoadOptions{args.flag("require-alignment")});
@@ -86,54 +69,18 @@ std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
     return out;
 }
 
-namespace {
-float option_float(const Args& a, const char* name, float fallback, const NumberRange& range) {
-    return float(a.number_in(name, fallback, range));
-}
-} // namespace
-
 void apply_render_options(const Args& a, ViewOptions& view, RenderOptions& render) {
-    apply_view_args(a, view);
-    render.mode = parse_render_mode(a.get_or("mode", "auto"));
-    render.point_px = option_float(a, "point-px", render.point_px, limits::kPointPx);
-    render.point_radius_m = option_float(a, "point-radius", render.point_radius_m, limits::kPointRadius);
-    render.ceiling_cut_m = option_float(a, "ceiling-cut", render.ceiling_cut_m, limits::kCeilingCut);
-    render.ceiling_cut = !a.flag("no-ceiling-cut");
-    render.texture = !a.flag("no-texture");
-    if (auto bg = a.get("background")) {
-        const glm::vec3 c = parse_vec3(*bg, "background");
-        for (int i = 0; i < 3; ++i)
-            check_range(c[i], {0, 255, "(a colour channel)"}, "--background");
-        render.background = Rgb8(c);
-    }
-    limits::check_render_options(render, "--");
+    GroundingOptions o;
+    o.view_options = view;
+    o.render_options = render;
+    apply_settings(a, o);
+    view = o.view_options;
+    render = o.render_options;
 }
 
 GroundingOptions grounding_options(const Args& a) {
     GroundingOptions o;
-    apply_render_options(a, o.view_options, o.render_options);
-    o.view = parse_view_strategy(a.get_or("view", "query"));
-    o.views = a.int_or("views", 1);
-    if (o.views != 1 && o.views != 2 && o.views != 4)
-        throw Error("--views", "expected 1, 2 or 4, got " + std::to_string(o.views));
-    o.free_space = !a.flag("no-free-space");
-    o.render = !a.flag("no-render");
-    o.positions_in_text = !a.flag("no-positions");
-    o.layout = a.flag("layout");
-    o.texture = !a.flag("no-texture");
-    o.fam = !a.flag("no-fam");
-    o.pam = !a.flag("no-pam");
-    auto scope = [&](const char* name) {
-        const std::string s = a.get_or(name, "all");
-        if (s == "all") return Scope::All;
-        if (s == "candidates") return Scope::CandidatesAndAnchors;
-        throw Error(std::string("--") + name, "expected all or candidates, got '" + printable(s) + "'");
-    };
-    o.markers = scope("markers");
-    o.text = scope("text");
-    o.depth_tolerance_m = option_float(a, "depth-tolerance", o.depth_tolerance_m, limits::kDepthTolerance);
-    o.min_visible_pixels = a.int_or("min-visible-px", o.min_visible_pixels);
-    limits::check_grounding_options(o, "--"); // the defaults too, and the fields set above
+    apply_settings(a, o);
     return o;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Options shared by the commands, declared once: each group has its names (for Args::allow_only and
-// --help) and a function that turns parsed arguments into the engine's typed option structs.
+// Options shared by the commands. The render and grounding options are the settings table of
+// pipeline/grounding_settings.h; their names (for Args::allow_only), switches and --help come from it.
 #include "args.h"
+#include "image/snapshot.h"
+#include "option_help.h"
 #include "pipeline/pipeline.h"
-#include "render/snapshot.h"
 #include "view_args.h"
 
 #include <optional>
@@ -16,9 +17,9 @@ extern const std::set<std::string> kRenderOptionNames;    // --size --fov --mode
 extern const std::set<std::string> kGroundingOptionNames; // --view --agent ablations ...
 extern const std::set<std::string> kSnapshotOptionNames;  // --reference --threshold
 extern const std::set<std::string> kFlagNames;            // every switch without a value
-extern const char* kRenderHelp;
-extern const char* kGroundingHelp;
-extern const char* kSnapshotHelp;
+extern const std::string kRenderHelp;
+extern const std::string kGroundingHelp;
+extern const std::string kSnapshotHelp;
 
 std::set<std::string> names(std::initializer_list<std::set<std::string>> groups,
                             std::initializer_list<std::string> extra = {});

@@ -1,5 +1,6 @@
 #include "view_args.h"
 
+#include "pipeline/grounding_settings.h"
 #include "pipeline/option_limits.h"
 #include "util/terminal_text.h"
 
@@ -19,31 +20,23 @@ glm::vec3 parse_vec3(const std::string& text, const std::string& option) {
     return v;
 }
 
-namespace {
-// W or WxH, whole numbers only ("16x16junk" and "1e3" are refused).
-void parse_size(const std::string& s, ViewOptions& view) {
-    const size_t x = s.find('x');
-    const auto side = [&](std::string_view text) {
-        return int(check_range(parse_integer(text, "--size"), limits::kImageSide, "--size"));
-    };
-    view.width = side(std::string_view(s).substr(0, x));
-    view.height = x == std::string::npos ? view.width : side(std::string_view(s).substr(x + 1));
+void apply_settings(const Args& a, GroundingOptions& o) {
+    for (const Setting& s : grounding_settings()) {
+        const std::string where = "--" + s.option;
+        if (s.is_switch()) {
+            if (a.flag(s.option)) s.set(o, s.switch_value, where);
+        } else if (const auto text = a.get(s.option)) {
+            s.set(o, s.parse(*text, where), where);
+        }
+    }
+    limits::check_grounding_options(o, "--"); // the defaults too
 }
-
-float option_float(const Args& a, const char* name, float fallback, const NumberRange& range) {
-    return float(a.number_in(name, fallback, range));
-}
-} // namespace
 
 void apply_view_args(const Args& a, ViewOptions& view) {
-    if (auto s = a.get("size")) parse_size(*s, view);
-    view.fov_y_deg = option_float(a, "fov", view.fov_y_deg, limits::kFov);
-    if (const auto placement = a.get("placement")) view.placement = parse_placement(printable(*placement));
-    view.back_m = option_float(a, "back", view.back_m, limits::kCameraOffset);
-    view.rise_m = option_float(a, "rise", view.rise_m, limits::kCameraOffset);
-    view.eye_height_m = option_float(a, "eye-height", view.eye_height_m, limits::kCameraOffset);
-    view.corner = int(check_range(int64_t(a.int_or("corner", view.corner)), limits::kCorner, "--corner"));
-    limits::check_view_options(view, "--");
+    GroundingOptions o;
+    o.view_options = view;
+    apply_settings(a, o);
+    view = o.view_options;
 }
 
 } // namespace sg::app

@@ -5,7 +5,7 @@
 #include "bench_common.h"
 
 #include "pipeline/pipeline.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "render/renderer.h"
 
 #include <chrono>

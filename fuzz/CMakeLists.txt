@@ -35,6 +35,8 @@ add_library(seeground_view_options STATIC
   ${CMAKE_SOURCE_DIR}/app/args.cpp
   ${CMAKE_SOURCE_DIR}/app/view_args.cpp
   ${CMAKE_SOURCE_DIR}/core/pipeline/option_limits.cpp
+  ${CMAKE_SOURCE_DIR}/core/pipeline/grounding_settings.cpp
+  ${CMAKE_SOURCE_DIR}/core/render/render_options.cpp
   ${CMAKE_SOURCE_DIR}/core/view/strategy.cpp
   ${CMAKE_SOURCE_DIR}/core/view/camera.cpp
   ${CMAKE_SOURCE_DIR}/core/scene/scene.cpp)

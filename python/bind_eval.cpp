@@ -4,6 +4,7 @@
 #include "convert.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
+#include "pipeline/grounding_settings.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "options.h"

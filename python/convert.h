@@ -1,7 +1,7 @@
 #pragma once
 // Conversions the bindings share: glm::vec3 <-> (x, y, z), nlohmann::json <-> Python values, and the
 // engine's images -> numpy arrays without copying the pixels.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
 #pragma once
-// Golden-image checks for the test suite (the metric is documented in core/render/snapshot.h:
+// Golden-image checks for the test suite (the metric is documented in core/image/snapshot.h:
 // at most 0.2 % of pixels may differ by more than 8 levels in any channel).
 // SG_UPDATE_GOLDEN=1 rewrites the goldens on purpose (`make update-golden`); a missing golden is
 // written and the test fails, so a new golden is always looked at before it is committed.
-#include "render/snapshot.h"
+#include "image/snapshot.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 #include "cli_runner.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/io.h"
 #include "scene/procedural.h"
 #include "scene_test_files.h"

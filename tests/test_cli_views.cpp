@@ -2,7 +2,7 @@
 // and compare shows them all; the placements are named as --help says.
 #include "cli_runner.h"
 #include "irregular_rooms.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/io.h"
 #include "scene_test_files.h"
 #include "util/json_file.h"

@@ -1,6 +1,6 @@
 // The VLM path end to end through the real executable, against a local OpenAI-compatible test server.
 #include "cli_runner.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "scene_test_files.h"
 #include "vlm_test_server.h"
 

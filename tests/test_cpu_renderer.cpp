@@ -1,12 +1,12 @@
 // The CPU backend against the GL backend (osmesa on llvmpipe), which stays the reference for what a
-// render should look like. Colour: the snapshot metric of render/snapshot.h (share of pixels off by more
+// render should look like. Colour: the snapshot metric of image/snapshot.h (share of pixels off by more
 // than 8 levels) must stay within its default limit of 0.2 %; measured on these views it is 0.002-0.03 %
 // for points (pixel centres within a hair of a splat's rim, and splats whose depths tie in GL's 24-bit
 // z-buffer) and under 0.01 % for meshes and boxes (edge pixels). Depth: the same pixels are covered
 // (all but 0.1 %) and where both drew, depths agree within 1 mm (all but 0.1 %).
 #include "render/cpu_renderer.h"
 #include "render/renderer.h"
-#include "render/snapshot.h"
+#include "image/snapshot.h"
 #include "scene/procedural.h"
 #include "scene/procedural_mesh.h"
 #include "snapshot_helpers.h"

@@ -4,7 +4,7 @@
 #include "eval/experiments.h"
 #include "eval/report.h"
 #include "eval/runner.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "render/renderer.h"
 #include "scene/io.h"
 #include "scene_builders.h"

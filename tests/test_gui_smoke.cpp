@@ -3,7 +3,7 @@
 // through the real binary. It checks that the screenshots are not blank (pixel variance, overall and in
 // the panel that matters) and that the expected windows were submitted, from the app's window log.
 // Skips cleanly where xvfb-run is missing.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 #include "pipeline/option_limits.h"
 #include "prompt/contact_sheet.h"
 #include "prompt/spatial_text.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/io.h"
 #include "scene/scene_limits.h"
 #include "scene_test_files.h"

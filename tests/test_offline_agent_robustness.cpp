@@ -1,6 +1,7 @@
 // The offline agent never crashes and never sees the answer: empty and unknown queries, tiny scenes,
 // an anchor of the target's own class, and the compile-time guarantee that agents only get QueryText.
 #include "agent/offline_agent.h"
+#include "eval/query.h"
 #include "ground_no_render.h"
 #include "scene_builders.h"
 

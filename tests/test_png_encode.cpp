@@ -1,6 +1,6 @@
 // encode_png writes its own PNG (zlib, slices deflated in parallel): the pixels must come back
 // exactly, for one slice and for several, odd sizes included.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <catch2/catch.hpp>
 

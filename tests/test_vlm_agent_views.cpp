@@ -1,6 +1,6 @@
 // Several views of one query (--views N): the VLM agent sends every picture, announced, before the
 // question, so the model reads the markers of all of them as one set of ids.
-#include "render/image.h"
+#include "image/image.h"
 #include "util/base64.h"
 #include "vlm_agent_fixture.h"
 

@@ -1,6 +1,6 @@
 #include "eval/chart.h"
 
-#include "prompt/font.h"
+#include "image/font.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #pragma once
 // Bar charts as PNG-ready images, drawn with the marker font: one per split table of a run (and one
 // per experiment), so a report has its figure without a plotting stack.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <string>
 #include <vector>

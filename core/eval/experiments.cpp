@@ -114,34 +114,4 @@ std::vector<EvalVariant> olt_variants(const std::filesystem::path& gt, const std
             {"pred", "predicted OLT", nullptr, {}, pred}};
 }
 
-nlohmann::json grounding_options_json(const GroundingOptions& o) {
-    const auto& v = o.view_options;
-    const auto& r = o.render_options;
-    return {{"view", to_string(o.view)},
-            {"placement", to_string(v.placement)},
-            {"views", o.views},
-            {"free_space", o.free_space},
-            {"eye_height_m", v.eye_height_m},
-            {"back_m", v.back_m},
-            {"rise_m", v.rise_m},
-            {"fov_y_deg", v.fov_y_deg},
-            {"size", {v.width, v.height}},
-            {"corner", v.corner},
-            {"render", o.render},
-            {"render_mode", to_string(r.mode)},
-            {"point_px", r.point_px},
-            {"point_radius_m", r.point_radius_m},
-            {"ceiling_cut", r.ceiling_cut},
-            {"ceiling_cut_m", r.ceiling_cut_m},
-            {"positions_in_text", o.positions_in_text},
-            {"layout", o.layout},
-            {"texture", o.texture && r.texture},
-            {"fam", o.fam},
-            {"pam", o.pam},
-            {"markers", o.markers == Scope::All ? "all" : "candidates+anchors"},
-            {"text", o.text == Scope::All ? "all" : "candidates+anchors"},
-            {"depth_tolerance_m", o.depth_tolerance_m},
-            {"min_visible_pixels", o.min_visible_pixels}};
-}
-
 } // namespace sg

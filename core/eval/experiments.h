@@ -37,7 +37,4 @@ std::vector<EvalVariant> olt_variants(const std::filesystem::path& gt, const std
 
 Scene remove_anchor_objects(const Scene& scene, const LabeledQuery& query);
 
-// The settings that change results, for config.json and the resume check.
-nlohmann::json grounding_options_json(const GroundingOptions& options);
-
 } // namespace sg

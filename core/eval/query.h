@@ -1,6 +1,7 @@
 #pragma once
 // Queries. The split into QueryText (what an agent may see) and GroundTruth (what only the scorer may
 // see) is deliberate: agents take a QueryText, so they cannot read the answer even by accident.
+#include "language/query_text.h"
 #include "scene/box.h"
 
 #include <nlohmann/json.hpp>
@@ -11,12 +12,6 @@
 #include <vector>
 
 namespace sg {
-
-struct QueryText {
-    std::string id;
-    std::string scene_id;
-    std::string utterance;
-};
 
 struct GroundTruth {
     std::string dataset; // nr3d, sr3d, scanrefer, synth

@@ -1,28 +1,27 @@
 #include "pipeline/option_limits.h"
 
+#include "pipeline/grounding_settings.h"
+
 namespace sg::limits {
 
+// Each setting's own check, run on the value it holds: the ranges stay where the settings are declared.
+void check_grounding_options(const GroundingOptions& o, const std::string& p) {
+    for (const Setting& s : grounding_settings()) {
+        GroundingOptions scratch = o;
+        s.set(scratch, s.get(o), p + s.option);
+    }
+}
+
 void check_view_options(const ViewOptions& v, const std::string& p) {
-    check_range(int64_t(v.width), kImageSide, p + "size");
-    check_range(int64_t(v.height), kImageSide, p + "size");
-    check_range(v.fov_y_deg, kFov, p + "fov");
-    check_range(v.back_m, kCameraOffset, p + "back");
-    check_range(v.rise_m, kCameraOffset, p + "rise");
-    check_range(v.eye_height_m, kCameraOffset, p + "eye-height");
-    check_range(int64_t(v.corner), kCorner, p + "corner");
+    GroundingOptions o;
+    o.view_options = v;
+    check_grounding_options(o, p);
 }
 
 void check_render_options(const RenderOptions& r, const std::string& p) {
-    check_range(r.point_px, kPointPx, p + "point-px");
-    check_range(r.point_radius_m, kPointRadius, p + "point-radius");
-    check_range(r.ceiling_cut_m, kCeilingCut, p + "ceiling-cut");
-}
-
-void check_grounding_options(const GroundingOptions& o, const std::string& p) {
-    check_view_options(o.view_options, p);
-    check_render_options(o.render_options, p);
-    check_range(o.depth_tolerance_m, kDepthTolerance, p + "depth-tolerance");
-    check_range(int64_t(o.min_visible_pixels), kMinVisiblePixels, p + "min-visible-px");
+    GroundingOptions o;
+    o.render_options = r;
+    check_grounding_options(o, p);
 }
 
 } // namespace sg::limits

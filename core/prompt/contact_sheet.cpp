@@ -1,6 +1,6 @@
 #include "prompt/contact_sheet.h"
 
-#include "prompt/font.h"
+#include "image/font.h"
 #include "util/terminal_text.h"
 
 #include <algorithm>

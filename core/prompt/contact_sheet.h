@@ -1,6 +1,6 @@
 #pragma once
 // A grid of captioned images (strategy comparisons, the shipped-scene overview).
-#include "render/image.h"
+#include "image/image.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "prompt/markers.h"
 
-#include "prompt/font.h"
+#include "image/font.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Numbered markers of the visual prompt: placed at the centre of each object's visible part, nudged
 // so that no two overlap, drawn with a real font so they stay readable at 1000 x 1000.
 #include "prompt/visibility.h"
-#include "render/image.h"
+#include "image/image.h"
 
 #include <vector>
 

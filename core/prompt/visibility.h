@@ -1,6 +1,6 @@
 #pragma once
 // The depth test of Fusion Alignment: which pixels of each object survive against the rendered depth.
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/scene.h"
 #include "view/camera.h"
 

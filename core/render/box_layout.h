@@ -11,7 +11,7 @@
 // Every face is culled by its plane against the eye, so a box around the eye draws no face at all.
 // Both backends draw these same primitives and share composite_glass(), so they agree as for any render.
 #include "render/box_geometry.h"
-#include "render/image.h"
+#include "image/image.h"
 
 #include <cstdint>
 #include <vector>

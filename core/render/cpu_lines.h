@@ -3,7 +3,7 @@
 // (per row of a y-major one) where the line crosses the pixel-centre line, like GL's diamond-exit rule
 // away from the end points. Flat colour, depth interpolated perspective-correctly.
 #include "render/cpu_target.h"
-#include "render/thread_pool.h"
+#include "util/thread_pool.h"
 
 #include <glm/glm.hpp>
 

@@ -3,7 +3,7 @@
 // its splat diameter around its projected centre, at one depth, like an llvmpipe point sprite with the
 // gl_PointCoord discard of shaders/points.frag.glsl.
 #include "render/cpu_target.h"
-#include "render/thread_pool.h"
+#include "util/thread_pool.h"
 
 #include <glm/glm.hpp>
 

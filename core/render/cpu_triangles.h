@@ -4,7 +4,7 @@
 // the face normal. Coverage follows GL's rules: pixel centres, 1/256-pixel vertex snapping, a strict
 // fill rule on shared edges; triangles crossing the near plane are clipped.
 #include "render/cpu_target.h"
-#include "render/thread_pool.h"
+#include "util/thread_pool.h"
 
 #include <glm/glm.hpp>
 

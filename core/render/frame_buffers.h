@@ -6,7 +6,7 @@
 // nearly idle. Whoever is done with a frame recycles it; the next render on any thread takes it warm.
 // One global arena would share the memory too, but made the offline agent's small allocations
 // contend (Nr3D with 2 jobs: 0.9 -> 2.7 s).
-#include "render/image.h"
+#include "image/image.h"
 
 #include <cstdint>
 #include <vector>

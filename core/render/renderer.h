@@ -7,7 +7,7 @@
 //            reference machine cpu beats osmesa for points at every size, meshes and boxes
 //            (bench/RESULTS.md), and its images agree with GL's within the snapshot tolerance
 //            (tests/test_cpu_renderer.cpp). cpu needs nothing at run time, so nothing follows it.
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/scene.h"
 #include "view/camera.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // What a chat request and its answer are made of, in the shape of the OpenAI chat-completions API.
 // Images are encoded once, up front, so the bytes sent, the cache key and the transcript all agree.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <nlohmann/json.hpp>
 

@@ -42,7 +42,7 @@ def test_render_shapes_not_blank_and_equal_to_the_cli(sg, bedroom, tmp_path):
 def test_render_from_a_camera_and_the_mode(sg, bedroom):
     c = bedroom.bounds.center
     cam = sg.Camera(eye=(c[0], c[1] - 3.0, c[2] + 1.0), target=c, width=64, height=48)
-    colour, depth = sg.render(bedroom, cam, mode="boxes")
+    colour, depth = sg.render(bedroom, cam, render_mode="boxes")
     assert colour.shape == (48, 64, 3) and depth.shape == (48, 64)
     assert (depth > 0).any()
     x, y, d = cam.project(c)
@@ -65,7 +65,7 @@ def test_bad_input_raises_with_the_engines_message(sg, bedroom, tmp_path):
     with pytest.raises(ValueError, match="size"):
         sg.render(bedroom, size=4)
     with pytest.raises(ValueError, match="mode"):
-        sg.render(bedroom, mode="sketch")
+        sg.render(bedroom, render_mode="sketch")
     assert issubclass(sg.Error, RuntimeError)
 
 

@@ -1,6 +1,6 @@
 #pragma once
 // An RGB image on the GPU for ImGui::Image, uploaded through the project's GL table (never gl* by name).
-#include "render/image.h"
+#include "image/image.h"
 
 #include <imgui.h>
 

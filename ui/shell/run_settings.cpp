@@ -1,6 +1,6 @@
 #include "shell/run_settings.h"
 
-#include "eval/experiments.h"
+#include "pipeline/grounding_settings.h"
 
 namespace sg::ui {
 

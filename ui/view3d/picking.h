@@ -1,7 +1,7 @@
 #pragma once
 // Which object is under a pixel of a rendered view: the depth buffer gives the world point, and the
 // smallest object box holding it wins (a cushion on a sofa, not the sofa).
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/scene.h"
 #include "view/camera.h"
 

@@ -1,4 +1,4 @@
-#include "prompt/font.h"
+#include "image/font.h"
 
 #include "util/error.h"
 

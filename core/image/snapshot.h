@@ -2,7 +2,7 @@
 // Image regression checks, shared by the test suite and `--reference` on the CLI.
 // Metric: the share of pixels whose largest channel difference exceeds `level` (default 8 of 255).
 // A check passes when that share is at most `threshold` (default 0.002, i.e. 0.2 % of the pixels).
-#include "render/image.h"
+#include "image/image.h"
 
 #include <filesystem>
 #include <string>

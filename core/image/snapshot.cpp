@@ -1,4 +1,4 @@
-#include "render/snapshot.h"
+#include "image/snapshot.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -4,8 +4,8 @@
 // large flat areas, so no filter at zlib level 1 is about as small (150-200 KB) in a fraction of
 // the time. Slices are raw deflate streams joined pigz-style: every slice but the last ends on a
 // full flush (byte-aligned, no final block), so their concatenation is one valid stream.
-#include "render/image.h"
-#include "render/thread_pool.h"
+#include "image/image.h"
+#include "util/thread_pool.h"
 #include "util/error.h"
 
 #include <zlib.h>

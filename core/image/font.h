@@ -1,7 +1,7 @@
 #pragma once
 // TrueType text onto images (marker labels, contact-sheet captions). DejaVu Sans Bold from Debian's
 // fonts-dejavu-core by default; SG_FONT overrides the path.
-#include "render/image.h"
+#include "image/image.h"
 
 #include <memory>
 #include <string>
