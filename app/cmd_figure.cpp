@@ -337,7 +337,7 @@ int cmd_figure(const Argv& argv) {
     flags.insert(kFigureFlags.begin(), kFigureFlags.end());
     const Args a(argv, flags);
     if (a.flag("help")) {
-        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp, kAgentHelp, kRenderHelp, kSnapshotHelp);
+        std::printf("%s\n%s\n%s\n%s\n%s", kUsage, kGroundingHelp.c_str(), kAgentHelp.c_str(), kRenderHelp.c_str(), kSnapshotHelp.c_str());
         return 0;
     }
     std::set<std::string> allowed =

@@ -65,10 +65,9 @@ std::vector<std::string> check_failures(const GroundingTrace& t) {
 
 int cmd_vlm_check(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
-    flags.insert(kAgentFlagNames.begin(), kAgentFlagNames.end());
     const Args a(argv, flags);
     if (a.flag("help")) {
-        std::printf("%s%s", kUsage, kAgentHelp);
+        std::printf("%s%s", kUsage, kAgentHelp.c_str());
         return 0;
     }
     a.allow_only(names({kAgentOptionNames, kRenderOptionNames}, {"scene", "query", "out"}));

@@ -1,7 +1,7 @@
 // `seeground figure` as a user runs it: a PNG snapshot, a PDF that poppler reads at the asked page size
 // with its captions as text, SVG text, exact pixel widths, results-folder cases and clear errors.
 #include "cli_runner.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "scene_test_files.h"
 #include "snapshot_helpers.h"
 

@@ -3,7 +3,7 @@
 #include "agent/offline_agent.h"
 #include "figure/figure.h"
 #include "panels/export.h"
-#include "render/snapshot.h"
+#include "image/snapshot.h"
 #include "scene/procedural.h"
 #include "scene_test_files.h"
 #include "util/error.h"

@@ -3,7 +3,7 @@
 // Cairo draws PNG and PDF (text as text, images at their own resolution); SVG is written directly so
 // that its captions are <text> elements (cairo's SVG output turns glyphs into outlines). Text is
 // measured by one cairo font for all three, so every format has the same layout.
-#include "render/image.h"
+#include "image/image.h"
 #include "scene/scene.h"
 
 #include <glm/glm.hpp>

@@ -1,6 +1,6 @@
 #include "prompt/box_top_markers.h"
 
-#include "prompt/font.h"
+#include "image/font.h"
 #include "view/point_projector.h"
 
 #include <algorithm>

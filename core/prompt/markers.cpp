@@ -1,6 +1,6 @@
 #include "prompt/markers.h"
 
-#include "prompt/font.h"
+#include "image/font.h"
 #include "prompt/marker_font.h"
 
 #include <algorithm>

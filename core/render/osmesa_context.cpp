@@ -82,9 +82,4 @@ void OsmesaContext::make_current() {
     if (table_.GetString) set_current_gl(&table_);
 }
 
-std::string OsmesaContext::renderer_name() const {
-    const auto* s = reinterpret_cast<const char*>(table_.GetString(GL_RENDERER));
-    return s ? s : "unknown";
-}
-
 } // namespace sg

@@ -16,7 +16,6 @@ class OsmesaContext {
 
     void make_current(); // also sets the thread's GL table
     [[nodiscard]] const GlTable& table() const { return table_; }
-    [[nodiscard]] std::string renderer_name() const;
 
   private:
     struct Impl;

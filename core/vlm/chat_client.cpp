@@ -1,5 +1,6 @@
 #include "vlm/chat_client.h"
 
+#include "util/stopwatch.h"
 #include "vlm/retry.h"
 
 #include <curl/curl.h>
@@ -16,10 +17,6 @@ namespace sg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::string env_value(const std::string& name) {
     if (name.empty()) return {};

@@ -15,13 +15,6 @@ namespace {
 constexpr int kFormat = 1; // bump when the key material or the entry layout changes
 } // namespace
 
-CacheMode parse_cache_mode(const std::string& name) {
-    if (name == "normal" || name == "on") return CacheMode::Normal;
-    if (name == "off") return CacheMode::Off;
-    if (name == "replay") return CacheMode::Replay;
-    throw Error("cache mode", "unknown mode '" + name + "' (expected normal, off or replay)");
-}
-
 std::string to_string(CacheMode mode) {
     switch (mode) {
     case CacheMode::Normal:

@@ -19,7 +19,6 @@ enum class CacheMode {
     Replay, // read only; a miss is an error, so a replay can never reach a server
 };
 
-CacheMode parse_cache_mode(const std::string& name); // "normal", "off", "replay"
 std::string to_string(CacheMode mode);
 
 // The canonical key material (no API key, no base64) and its hash.

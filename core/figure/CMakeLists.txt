@@ -1,0 +1,15 @@
+# Paper figures of grounded queries: layout, captions, PNG / PDF / SVG through cairo.
+sg_module(figure
+  SOURCES
+    cairo_canvas.cpp
+    figure.cpp
+    figure_panels.cpp
+    figure_size.cpp
+    figure_style.cpp
+    figure_text.cpp
+    figure_views.cpp
+    svg_canvas.cpp
+  PUBLIC image pipeline scene
+  PRIVATE prompt util view
+  EXTERNAL_PRIVATE PkgConfig::CAIRO
+)

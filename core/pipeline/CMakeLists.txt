@@ -1,0 +1,12 @@
+# One query grounded: parse, view, render, markers, choice, every stage in a trace.
+sg_module(pipeline
+  SOURCES
+    grounding_settings.cpp
+    option_limits.cpp
+    pipeline.cpp
+    profile.cpp
+    trace_json.cpp
+    view_search.cpp
+  PUBLIC agent prompt render scene util view vlm
+  PRIVATE language
+)

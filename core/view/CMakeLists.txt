@@ -1,0 +1,10 @@
+# Cameras and the static and query-aligned view strategies.
+sg_module(view
+  SOURCES
+    camera.cpp
+    cutaway.cpp
+    overlay_geometry.cpp
+    strategy.cpp
+  PUBLIC scene
+  PRIVATE util
+)
