@@ -48,6 +48,8 @@ add_custom_command(
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${SG_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding GLSL shaders")
+# The render module (core/render) compiles that file: a target there can build it only through this one.
+add_custom_target(sg_embedded_shaders DEPENDS ${SG_EMBEDDED_SHADERS})
 
 add_subdirectory(core)
 

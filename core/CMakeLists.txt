@@ -35,6 +35,7 @@ foreach(module util scene view image render prompt language vlm agent pipeline e
   add_subdirectory(${module})
 endforeach()
 
+add_dependencies(sg_render sg_embedded_shaders)
 # OSMesa is opened at run time (render/osmesa_context.cpp) when its backend is asked for: linked, it
 # pulled in LLVM, whose relocations cost every command ~70 ms at start. Only its header is needed here.
 target_include_directories(sg_render PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -113,6 +113,25 @@ std::vector<Camera> frame_views(const Scene& scene, const GroundingOptions& o, c
     return cameras;
 }
 
+// The markers drawn on the view, which keeps its raw frames only when the options ask for them.
+void finish_view(std::vector<Marker> markers, const GroundingOptions& o, const GroundingTrace& t,
+                 PromptView& v) {
+    v.markers = std::move(markers);
+    for (auto& m : v.markers) {
+        m.is_candidate = contains(t.candidate_ids, m.id);
+        m.is_anchor = contains(t.anchor_ids, m.id);
+    }
+    if (o.keep_frames) {
+        v.prompted_image = v.raw_image;
+    } else {
+        v.prompted_image = std::move(v.raw_image);
+        v.raw_image = {};
+        frame_buffers::recycle(std::move(v.depth));
+        v.depth = {};
+    }
+    draw_markers(v.prompted_image, v.markers);
+}
+
 // Steps 4-5 for one view: render, depth-tested visibility, markers.
 PromptView render_view(const Scene& scene, const GroundingOptions& o, const RenderOptions& ro,
                        const std::vector<int>& scope, const Camera& camera, Renderer& renderer,
@@ -128,18 +147,7 @@ PromptView render_view(const Scene& scene, const GroundingOptions& o, const Rend
 
     if (o.marker_placement == MarkerPlacement::BoxTop) {
         t0 = Clock::now();
-        v.markers = box_top_markers(scene, camera, scope);
-        for (auto& m : v.markers) {
-            m.is_candidate = contains(t.candidate_ids, m.id);
-            m.is_anchor = contains(t.anchor_ids, m.id);
-        }
-        v.prompted_image = o.keep_frames ? v.raw_image : std::move(v.raw_image);
-        if (!o.keep_frames) {
-            v.raw_image = {};
-            frame_buffers::recycle(std::move(v.depth));
-            v.depth = {};
-        }
-        draw_markers(v.prompted_image, v.markers);
+        finish_view(box_top_markers(scene, camera, scope), o, t, v);
         t.times.markers_ms += ms_since(t0);
         return v;
     }
@@ -153,20 +161,7 @@ PromptView render_view(const Scene& scene, const GroundingOptions& o, const Rend
     t.times.visibility_ms += ms_since(t0);
 
     t0 = Clock::now();
-    v.markers = place_markers(visibility, camera.width, camera.height, o.min_visible_pixels);
-    for (auto& m : v.markers) {
-        m.is_candidate = contains(t.candidate_ids, m.id);
-        m.is_anchor = contains(t.anchor_ids, m.id);
-    }
-    if (o.keep_frames) {
-        v.prompted_image = v.raw_image;
-    } else {
-        v.prompted_image = std::move(v.raw_image);
-        v.raw_image = {};
-        frame_buffers::recycle(std::move(v.depth));
-        v.depth = {};
-    }
-    draw_markers(v.prompted_image, v.markers);
+    finish_view(place_markers(visibility, camera.width, camera.height, o.min_visible_pixels), o, t, v);
     t.times.markers_ms += ms_since(t0);
     return v;
 }

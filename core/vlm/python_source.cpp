@@ -1,6 +1,7 @@
 #include "vlm/python_source.h"
 
 #include "util/error.h"
+#include "util/utf8.h"
 
 #include <cctype>
 #include <fstream>
@@ -13,24 +14,6 @@ namespace {
 bool is_prefix_letter(char c) {
     const char l = char(std::tolower(static_cast<unsigned char>(c)));
     return l == 'f' || l == 'r' || l == 'b' || l == 'u';
-}
-
-void append_utf8(std::string& out, unsigned long cp) {
-    if (cp < 0x80) {
-        out += char(cp);
-    } else if (cp < 0x800) {
-        out += char(0xC0 | (cp >> 6));
-        out += char(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-        out += char(0xE0 | (cp >> 12));
-        out += char(0x80 | ((cp >> 6) & 0x3F));
-        out += char(0x80 | (cp & 0x3F));
-    } else {
-        out += char(0xF0 | (cp >> 18));
-        out += char(0x80 | ((cp >> 12) & 0x3F));
-        out += char(0x80 | ((cp >> 6) & 0x3F));
-        out += char(0x80 | (cp & 0x3F));
-    }
 }
 
 // Python's escapes; an unknown one keeps its backslash, as Python does.
@@ -198,7 +181,7 @@ std::vector<FStringPiece> split_fstring(const std::string& v, const std::string&
     return out;
 }
 
-PythonSource PythonSource::load(const std::filesystem::path& path) {
+std::string read_release_file(const std::filesystem::path& path) {
     std::ifstream f(path, std::ios::binary);
     if (!f)
         throw Error(path.string(), std::filesystem::exists(path)
@@ -207,7 +190,11 @@ PythonSource PythonSource::load(const std::filesystem::path& path) {
                                          "SeeGround's release?)");
     std::stringstream text;
     text << f.rdbuf();
-    return from_text(text.str(), path.string());
+    return text.str();
+}
+
+PythonSource PythonSource::load(const std::filesystem::path& path) {
+    return from_text(read_release_file(path), path.string());
 }
 
 PythonSource PythonSource::from_text(std::string text, std::string origin) {

@@ -22,6 +22,10 @@ struct FStringPiece {
     std::string spec; // a field's format spec after ':' (empty when none)
 };
 
+// A file of the user's clone of the release, whole; a missing one is an error that names it and asks
+// whether --release-dir is a clone.
+std::string read_release_file(const std::filesystem::path& path);
+
 class PythonSource {
   public:
     // Throws sg::Error naming the file when it is missing or unreadable.

@@ -12,18 +12,6 @@ namespace sg {
 
 namespace {
 
-std::string read_whole(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f)
-        throw Error(path.string(), std::filesystem::exists(path)
-                                       ? "cannot open the file"
-                                       : "no such file (is --release-dir a clone of "
-                                         "SeeGround's release?)");
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
 // An f-string's fields replaced: module constants by their values, the script's variables by our
 // placeholders. Anything else is an expression we do not evaluate.
 std::string template_text(const PyString& literal, const PythonSource& source,
@@ -102,8 +90,9 @@ ReleaseTexts load_release_texts(const std::filesystem::path& dir, const std::str
     const std::string parse_user =
         template_text(parse_script.fstring_after("process_reference_item", "input_prompt"), parse_script,
                       {{"caption", "query"}}, "input_prompt");
-    r.parse = PromptTemplate::from_sections({{"system", read_whole(prompt_file)}, {"user", parse_user}},
-                                            prompt_file.string() + " + " + parse_script.origin(), {"query"});
+    r.parse =
+        PromptTemplate::from_sections({{"system", read_release_file(prompt_file)}, {"user", parse_user}},
+                                      prompt_file.string() + " + " + parse_script.origin(), {"query"});
 
     const PythonSource inference = PythonSource::load(dir / "inference" / ("inference_" + dataset + ".py"));
     // The release always sends the image (use_image defaults to True): the text of that branch.
