@@ -177,6 +177,8 @@ if(SG_BUILD_BENCH)
     # one serves it a slow fake VLM.
     target_link_libraries(seeground_bench PRIVATE seeground_core benchmark::benchmark PkgConfig::HTTPLIB)
     target_compile_definitions(seeground_bench PRIVATE SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
+    # The slow server answers as the tests' stand-in servers do (tests/fake_vlm_replies.h).
+    target_include_directories(seeground_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     add_dependencies(seeground_bench seeground)
   endif()
 endif()

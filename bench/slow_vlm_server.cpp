@@ -1,36 +1,11 @@
 #include "slow_vlm_server.h"
 
-#include <nlohmann/json.hpp>
+#include "fake_vlm_replies.h"
 
 #include <csignal>
 #include <stdexcept>
 
 namespace sg::bench {
-
-namespace {
-std::string completion(const std::string& text) {
-    return nlohmann::json{
-        {"id", "cmpl-bench"},
-        {"object", "chat.completion"},
-        {"model", "bench-model"},
-        {"choices",
-         {{{"index", 0},
-           {"message", {{"role", "assistant"}, {"content", text}}},
-           {"finish_reason", "stop"}}}},
-        {"usage", {{"prompt_tokens", 100}, {"completion_tokens", 10}, {"total_tokens", 110}}}}
-        .dump();
-}
-
-// The first id after "Marked object ids:" in a choose prompt; empty for a parse prompt.
-std::string first_marked_id(const std::string& body) {
-    const std::string key = "Marked object ids:";
-    size_t at = body.find(key);
-    if (at == std::string::npos) return "";
-    at = body.find_first_of("0123456789", at + key.size());
-    if (at == std::string::npos) return "0";
-    return body.substr(at, body.find_first_not_of("0123456789", at) - at);
-}
-} // namespace
 
 SlowVlmServer::SlowVlmServer(std::chrono::milliseconds latency) {
     std::signal(SIGPIPE, SIG_IGN); // a client that hung up must not kill the benchmark
@@ -40,20 +15,21 @@ SlowVlmServer::SlowVlmServer(std::chrono::milliseconds latency) {
     // Headers and body leave in two writes; with Nagle on, the body waits for the client's delayed ACK
     // (40 ms on Linux), so each answer would come L + 40 ms late. Servers such as vLLM's set it too.
     server_.set_tcp_nodelay(true);
-    server_.Post("/v1/chat/completions", [this, latency](const httplib::Request& req,
-                                                         httplib::Response& res) {
-        const int now = ++in_flight_;
-        for (int seen = max_in_flight_.load();
-             now > seen && !max_in_flight_.compare_exchange_weak(seen, now);) {
-        }
-        ++requests_;
-        std::this_thread::sleep_for(latency);
-        const std::string id = first_marked_id(req.body);
-        res.set_content(completion(id.empty() ? R"({"Target": "object", "Anchor": []})"
+    server_.Post(
+        "/v1/chat/completions", [this, latency](const httplib::Request& req, httplib::Response& res) {
+            const int now = ++in_flight_;
+            for (int seen = max_in_flight_.load();
+                 now > seen && !max_in_flight_.compare_exchange_weak(seen, now);) {
+            }
+            ++requests_;
+            std::this_thread::sleep_for(latency);
+            const std::string id = sgtest::first_marked_id(req.body);
+            res.set_content(
+                sgtest::completion(id.empty() ? R"({"Target": "object", "Anchor": []})"
                                               : "Predicted ID: " + id + "\nReason: the first marked object."),
-                        "application/json");
-        --in_flight_;
-    });
+                "application/json");
+            --in_flight_;
+        });
     port_ = server_.bind_to_any_port("127.0.0.1");
     if (port_ <= 0) throw std::runtime_error("slow vlm server: cannot bind");
     thread_ = std::thread([this] { server_.listen_after_bind(); });

@@ -1,11 +1,12 @@
 // Numbers, ids and text from outside, checked where they enter: every reader and option refuses what
 // would reach a camera as NaN or be truncated, with an error naming the field.
+#include "error_of.h"
 #include "eval/dataset_readers.h"
 #include "eval/query.h"
+#include "image/image.h"
 #include "pipeline/option_limits.h"
 #include "prompt/contact_sheet.h"
 #include "prompt/spatial_text.h"
-#include "image/image.h"
 #include "scene/io.h"
 #include "scene/scene_limits.h"
 #include "scene_test_files.h"
@@ -21,16 +22,9 @@
 
 using namespace sg;
 using Catch::Contains;
+using sgtest::error_of;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 std::string olt_with_box(const std::string& box, const std::string& id = "1") {
     return R"([{"bbox_id":0,"target":"bed","bbox_3d":[1,1,0.5,2,2,1]},{"bbox_id":)" + id +

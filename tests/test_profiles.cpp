@@ -2,6 +2,7 @@
 // invented stand-in), the release's marker rule, image size, request parameters and answer rule.
 #include "agent/vlm_agent.h"
 #include "cli_runner.h"
+#include "error_of.h"
 #include "eval_cli_fixture.h"
 #include "pipeline/profile.h"
 #include "prompt/box_top_markers.h"
@@ -20,17 +21,10 @@
 
 using namespace sg;
 using Catch::Matchers::Contains;
+using sgtest::error_of;
 using sgtest::TempDir;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 std::shared_ptr<const ReleaseTexts> fake_texts(const TempDir& dir) {
     sgtest::write_fake_release(dir.path());

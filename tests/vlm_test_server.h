@@ -2,6 +2,8 @@
 // A scripted OpenAI-compatible server for the vlm tests: cpp-httplib on 127.0.0.1, a free port, a
 // background thread. Each test supplies the handler; the server records what it received, when, and how
 // many requests were in flight at once.
+#include "fake_vlm_replies.h"
+
 #include <arpa/inet.h>
 #include <httplib.h>
 #include <netinet/in.h>
@@ -31,22 +33,6 @@ struct Received {
     std::chrono::steady_clock::time_point at;
     [[nodiscard]] nlohmann::json json() const { return nlohmann::json::parse(body); }
 };
-
-// An OpenAI chat-completions body answering `text`.
-inline std::string completion(const std::string& text, int prompt_tokens = 11, int completion_tokens = 7) {
-    return nlohmann::json{{"id", "cmpl-test"},
-                          {"object", "chat.completion"},
-                          {"model", "test-model"},
-                          {"choices",
-                           {{{"index", 0},
-                             {"message", {{"role", "assistant"}, {"content", text}}},
-                             {"finish_reason", "stop"}}}},
-                          {"usage",
-                           {{"prompt_tokens", prompt_tokens},
-                            {"completion_tokens", completion_tokens},
-                            {"total_tokens", prompt_tokens + completion_tokens}}}}
-        .dump();
-}
 
 class TestServer {
   public:

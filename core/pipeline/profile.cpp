@@ -4,21 +4,27 @@
 
 namespace sg {
 
+namespace {
+const GroundingOptions kDefaults;
+const VlmAgentConfig kAgentDefaults;
+} // namespace
+
 // The README's profile table explains each difference; keep the two in step.
 const std::array<Profile, 3> kProfiles = {{
+    // The project's own choices are the options' defaults, read from the structs that declare them.
     {.name = "project",
      .summary = "the project's own prompts and choices",
-     .image_side = 1000,
-     .ceiling_cut = true,
-     .ceiling_cut_m = 0.3f,
-     .placement = Placement::Framed,
-     .markers = Scope::All,
-     .marker_placement = MarkerPlacement::VisiblePart,
-     .depth_test = true,
+     .image_side = kDefaults.view_options.width,
+     .ceiling_cut = kDefaults.render_options.ceiling_cut,
+     .ceiling_cut_m = kDefaults.render_options.ceiling_cut_m,
+     .placement = kDefaults.view_options.placement,
+     .markers = kDefaults.markers,
+     .marker_placement = kDefaults.marker_placement,
+     .depth_test = kDefaults.fam,
      .release_texts = false,
      .sampling = true,
      .answer = AnswerRule::MarkedIds,
-     .corrective_turns = 1,
+     .corrective_turns = kAgentDefaults.corrective_turns,
      .image_url_type = ""},
     {.name = "release",
      .summary = "what SeeGround's public release sends, its texts read from --release-dir",

@@ -3,8 +3,9 @@
 // logged (one line per request as it arrives: "<ms since start> parse|choose") so the test can check
 // that a cancelled job sends no further request. Prints its port on stdout (and into --port-file).
 //   sg_slow_vlm_server --latency-ms 4000 --log requests.txt [--port-file port.txt]
+#include "../fake_vlm_replies.h"
+
 #include <httplib.h>
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <csignal>
@@ -16,29 +17,6 @@
 #include <thread>
 
 namespace {
-std::string completion(const std::string& text) {
-    return nlohmann::json{
-        {"id", "cmpl-slow"},
-        {"object", "chat.completion"},
-        {"model", "slow-model"},
-        {"choices",
-         {{{"index", 0},
-           {"message", {{"role", "assistant"}, {"content", text}}},
-           {"finish_reason", "stop"}}}},
-        {"usage", {{"prompt_tokens", 100}, {"completion_tokens", 10}, {"total_tokens", 110}}}}
-        .dump();
-}
-
-// The first id after "Marked object ids:" (data/prompts/choose.txt); empty for a parse request.
-std::string first_marked_id(const std::string& body) {
-    const std::string key = "Marked object ids:";
-    size_t at = body.find(key);
-    if (at == std::string::npos) return "";
-    at = body.find_first_of("0123456789", at + key.size());
-    if (at == std::string::npos) return "0";
-    return body.substr(at, body.find_first_not_of("0123456789", at) - at);
-}
-
 std::string arg(int argc, char** argv, const std::string& name, const std::string& fallback) {
     for (int i = 1; i + 1 < argc; ++i)
         if (argv[i] == name) return argv[i + 1];
@@ -60,7 +38,7 @@ int main(int argc, char** argv) {
     httplib::Server server;
     server.new_task_queue = [] { return new httplib::ThreadPool(16); };
     server.Post("/v1/chat/completions", [&](const httplib::Request& req, httplib::Response& res) {
-        const std::string id = first_marked_id(req.body);
+        const std::string id = sgtest::first_marked_id(req.body);
         {
             const std::lock_guard lock(log_mutex);
             const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -68,9 +46,10 @@ int main(int argc, char** argv) {
             if (log.is_open()) log << ms.count() << ' ' << (id.empty() ? "parse" : "choose") << std::endl;
         }
         std::this_thread::sleep_for(latency);
-        res.set_content(completion(id.empty() ? R"({"Target": "object", "Anchor": []})"
-                                              : "Predicted ID: " + id + "\nReason: the first marked object."),
-                        "application/json");
+        res.set_content(
+            sgtest::completion(id.empty() ? R"({"Target": "object", "Anchor": []})"
+                                          : "Predicted ID: " + id + "\nReason: the first marked object."),
+            "application/json");
     });
     const int port = server.bind_to_any_port("127.0.0.1");
     if (port <= 0) {
