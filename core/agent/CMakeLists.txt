@@ -10,6 +10,7 @@ sg_module(agent
     fragment_prior.cpp
     object_lookup.cpp
     offline_agent.cpp
+    relation_scorers.cpp
     relation_scores.cpp
     scoring_params.cpp
     unary_scores.cpp

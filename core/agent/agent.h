@@ -1,8 +1,8 @@
 #pragma once
 // An agent answers the two questions of the method: what does the query refer to (parse), and which
 // marked object is it (choose). The offline agent answers from geometry; the VLM agent asks a server.
-#include "language/query_text.h"
 #include "image/image.h"
+#include "language/query_text.h"
 #include "scene/scene.h"
 #include "view/camera.h"
 

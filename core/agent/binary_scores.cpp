@@ -1,6 +1,6 @@
 // Relations between a candidate and anchor objects. Each pair gets a fit in [0, 1]; a candidate
 // takes its best anchor (any of the three doors will do for "next to the door").
-#include "agent/relation_scores.h"
+#include "agent/relation_scorers.h"
 
 #include "agent/detection_confidence.h"
 
@@ -47,106 +47,70 @@ float long_side_fit(const Box& c, const Box& a) {
     return sigmoid((1.0f - along) / 0.1f);
 }
 
-// How well `s` (the subject) relates to `ref` by a directional or vertical relation.
-float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
-    const float near = std::exp(-gap(s, ref) / p.side_near_tau);
-    switch (kind) {
-    case K::Left:
-        return sigmoid(-(v.lateral(s.center) - v.lateral(ref.center)) / p.side_tau) * near;
-    case K::Right:
-        return sigmoid((v.lateral(s.center) - v.lateral(ref.center)) / p.side_tau) * near;
-    case K::Front:
-        return sigmoid(-(v.depth(s.center) - v.depth(ref.center)) / p.side_tau) * near;
-    case K::Behind:
-        return sigmoid((v.depth(s.center) - v.depth(ref.center)) / p.side_tau) * near;
-    case K::On: {
-        const float overlap = footprint_overlap(ref, s);
-        const float dz = s.min().z - ref.max().z;
-        // A pillow on a bed sits below the headboard, inside the bed's box: within the upper half
-        // of the anchor and over it counts as resting on it, however tall the anchor's back is.
-        const bool within_upper = s.center.z > ref.center.z && s.center.z < ref.max().z && overlap > 0.5f;
-        const float on_top = std::exp(-std::max(0.0f, std::abs(dz) - 0.1f) / 0.3f);
-        const float resting = within_upper                ? std::max(0.8f, on_top)
-                              : s.center.z > ref.center.z ? on_top
-                                                          : 0.05f;
-        return (0.1f + 0.9f * overlap) * resting * std::exp(-footprint_gap(s, ref) / 0.3f);
-    }
-    case K::Above: {
-        const float higher = sigmoid((s.min().z - ref.max().z + 0.1f) / 0.1f);
-        const float overlap = footprint_overlap(ref, s);
-        return higher * (0.4f + 0.6f * overlap) * std::exp(-footprint_gap(s, ref) / 0.5f);
-    }
-    case K::Under: {
-        const float lower = sigmoid((ref.center.z - s.center.z) / 0.1f);
-        const float overlap = footprint_overlap(ref, s);
-        return lower * (0.3f + 0.7f * overlap) * std::exp(-footprint_gap(s, ref) / 0.4f);
-    }
-    case K::Inside: {
-        const glm::vec3 lo = glm::max(s.min(), ref.min()), hi = glm::min(s.max(), ref.max());
-        const glm::vec3 d = glm::max(hi - lo, glm::vec3(0.0f));
-        const float inside = d.x * d.y * d.z / std::max(s.volume(), 1e-6f);
-        return 0.2f * near + 0.8f * std::min(1.0f, inside);
-    }
-    case K::Along:
-        return std::exp(-gap(s, ref) / p.near_tau) * long_side_fit(s, ref);
-    case K::Near:
-    case K::Closest:
-    case K::Farthest:
-    case K::Opposite:
-    case K::Between:
-    case K::Facing:
-    case K::Largest:
-    case K::Smallest:
-    case K::Tallest:
-    case K::Shortest:
-    case K::Longest:
-    case K::Highest:
-    case K::Lowest:
-    case K::Corner:
-    case K::RoomCenter:
-    case K::Middle:
-    case K::NearWall:
-        return 0.0f; // measured by distance (score_binary), or not a relation to one anchor
-    }
-    return 0.0f;
+// The view words: on that side of the anchor in the viewer's frame, and near it.
+float side_fit(float offset, const Box& s, const Box& ref, const ScoringParams& p) {
+    return sigmoid(offset / p.side_tau) * std::exp(-gap(s, ref) / p.side_near_tau);
 }
 
-// How a kind measures a candidate against its anchors: by the gap ("next to"), by the distance
-// between centres ("farthest", "across from"), or by a fit of the two boxes (pair_fit).
-enum class Measure { Gap, CentreDistance, Fit };
-Measure measure_of(K kind) {
-    switch (kind) {
-    case K::Near:
-    case K::Closest:
-    case K::Facing:
-        return Measure::Gap;
-    case K::Farthest:
-    case K::Opposite:
-        return Measure::CentreDistance;
-    case K::Along:
-    case K::Left:
-    case K::Right:
-    case K::Front:
-    case K::Behind:
-    case K::On:
-    case K::Above:
-    case K::Under:
-    case K::Inside:
-    case K::Between:
-    case K::Largest:
-    case K::Smallest:
-    case K::Tallest:
-    case K::Shortest:
-    case K::Longest:
-    case K::Highest:
-    case K::Lowest:
-    case K::Corner:
-    case K::RoomCenter:
-    case K::Middle:
-    case K::NearWall:
-        return Measure::Fit;
-    }
-    return Measure::Fit;
+} // namespace
+
+float left_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    return side_fit(-(v.lateral(s.center) - v.lateral(ref.center)), s, ref, p);
+}
+float right_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    return side_fit(v.lateral(s.center) - v.lateral(ref.center), s, ref, p);
+}
+float in_front_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    return side_fit(-(v.depth(s.center) - v.depth(ref.center)), s, ref, p);
+}
+float behind_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    return side_fit(v.depth(s.center) - v.depth(ref.center), s, ref, p);
+}
+
+float on_fit(const Box& s, const Box& ref, const ViewerFrame&, const ScoringParams&) {
+    const float overlap = footprint_overlap(ref, s);
+    const float dz = s.min().z - ref.max().z;
+    // A pillow on a bed sits below the headboard, inside the bed's box: within the upper half of the
+    // anchor and over it counts as resting on it, however tall the anchor's back is.
+    const bool within_upper = s.center.z > ref.center.z && s.center.z < ref.max().z && overlap > 0.5f;
+    const float on_top = std::exp(-std::max(0.0f, std::abs(dz) - 0.1f) / 0.3f);
+    const float resting = within_upper ? std::max(0.8f, on_top) : s.center.z > ref.center.z ? on_top : 0.05f;
+    return (0.1f + 0.9f * overlap) * resting * std::exp(-footprint_gap(s, ref) / 0.3f);
+}
+
+float above_fit(const Box& s, const Box& ref, const ViewerFrame&, const ScoringParams&) {
+    const float higher = sigmoid((s.min().z - ref.max().z + 0.1f) / 0.1f);
+    const float overlap = footprint_overlap(ref, s);
+    return higher * (0.4f + 0.6f * overlap) * std::exp(-footprint_gap(s, ref) / 0.5f);
+}
+
+float under_fit(const Box& s, const Box& ref, const ViewerFrame&, const ScoringParams&) {
+    const float lower = sigmoid((ref.center.z - s.center.z) / 0.1f);
+    const float overlap = footprint_overlap(ref, s);
+    return lower * (0.3f + 0.7f * overlap) * std::exp(-footprint_gap(s, ref) / 0.4f);
+}
+
+float inside_fit(const Box& s, const Box& ref, const ViewerFrame&, const ScoringParams& p) {
+    const glm::vec3 lo = glm::max(s.min(), ref.min()), hi = glm::min(s.max(), ref.max());
+    const glm::vec3 d = glm::max(hi - lo, glm::vec3(0.0f));
+    const float inside = d.x * d.y * d.z / std::max(s.volume(), 1e-6f);
+    return 0.2f * std::exp(-gap(s, ref) / p.side_near_tau) + 0.8f * std::min(1.0f, inside);
+}
+
+float along_fit(const Box& s, const Box& ref, const ViewerFrame&, const ScoringParams& p) {
+    return std::exp(-gap(s, ref) / p.near_tau) * long_side_fit(s, ref);
+}
+
+namespace {
+
+// The subject's fit to the anchor, for a kind measured by one; 0 for the others.
+float pair_fit(K kind, const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+    const RelationScorer& scorer = relation_scorer(kind);
+    return scorer.with_anchor == AnchorMeasure::Fit ? scorer.fit(s, ref, v, p) : 0.0f;
+}
+
+AnchorMeasure measure_of(K kind) {
+    return relation_scorer(kind).with_anchor;
 }
 
 // "across from the door": on the far side of the room from the wall the door is on, facing it. The
@@ -223,7 +187,7 @@ std::vector<float> score_count(const Relation& r, const RelationInput& in) {
         int k = 0;
         for (const Object* a : in.anchors) {
             if (a == c) continue;
-            const bool by_gap = measure_of(r.kind) == Measure::Gap;
+            const bool by_gap = measure_of(r.kind) == AnchorMeasure::Gap;
             const float fit = by_gap       ? (gap(c->box, a->box) < 0.4f ? 1.0f : 0.0f)
                               : r.reversed ? pair_fit(r.kind, a->box, c->box, in.viewer, in.params)
                                            : pair_fit(r.kind, c->box, a->box, in.viewer, in.params);
@@ -266,7 +230,7 @@ template <class Fit> std::vector<float> best_anchor_fit(const RelationInput& in,
 
 std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
     const float inf = std::numeric_limits<float>::max();
-    if (r.kind == K::Between) return score_between(r, in);
+    if (measure_of(r.kind) == AnchorMeasure::Between) return score_between(r, in);
     if (r.count >= 0) return score_count(r, in);
     if (r.kind == K::Opposite && r.ordinal == 0)
         return best_anchor_fit(in, [&](const Box& c, const Box& a) { return opposite_fit(c, a, in.room); });
@@ -278,8 +242,8 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         return best_anchor_fit(in, [&](const Box& c, const Box& a) {
             return std::exp(-gap(c, a) / in.params.near_tau) * corner_fit(c, a);
         });
-    const Measure measure = measure_of(r.kind);
-    const bool by_distance = measure != Measure::Fit;
+    const AnchorMeasure measure = measure_of(r.kind);
+    const bool by_distance = measure == AnchorMeasure::Gap || measure == AnchorMeasure::CentreDistance;
     std::vector<float> values;
     bool any = false;
     for (const Object* c : in.candidates) {
@@ -287,7 +251,7 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         for (const Object* a : in.anchors) {
             if (a == c) continue;
             any = true;
-            if (measure == Measure::CentreDistance)
+            if (measure == AnchorMeasure::CentreDistance)
                 v = std::min(v, horizontal_centre_distance(c->box, a->box));
             else if (by_distance)
                 v = std::min(v, trusted_distance(proximity_distance(c->box, a->box, in.params.centre_share),
@@ -309,7 +273,7 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         if (v < inf) worst = std::max(worst, v);
     for (auto& v : values)
         if (v == inf) v = worst + 1.0f;
-    if (measure == Measure::CentreDistance)
+    if (measure == AnchorMeasure::CentreDistance)
         return r.ordinal > 0 ? pick_rank(std::vector<float>(values.begin(), values.end()),
                                          int(values.size()) + 1 - r.ordinal)
                              : prefer_high(values, in.params.far_tau);

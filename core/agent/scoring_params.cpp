@@ -1,12 +1,13 @@
 #include "agent/scoring_params.h"
 
+#include "agent/relation_scorers.h"
 #include "util/error.h"
 
 namespace sg {
 
 ScoringParams::ScoringParams() {
-    for (const RelationSpec& spec : relation_specs())
-        weights[spec.kind] = spec.weight;
+    for (const auto& scorer : relation_detail::relation_scorers())
+        weights[scorer.kind] = scorer.weight;
 }
 
 float ScoringParams::weight(RelationKind kind) const {

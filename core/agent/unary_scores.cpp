@@ -1,6 +1,6 @@
 // Relations that compare the candidates with each other (leftmost, largest, in the middle) or with
 // the room (in the corner, against the wall, in the centre of the room).
-#include "agent/relation_scores.h"
+#include "agent/relation_scorers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,6 @@
 namespace sg::relation_detail {
 
 namespace {
-using K = RelationKind;
 
 float wall_distance(const Box& b, const Box& room) {
     const glm::vec3 lo = room.min(), hi = room.max();
@@ -62,89 +61,98 @@ std::vector<float> low_or_rank(const std::vector<float>& v, int ordinal, float t
     return ordinal > 0 ? pick_rank(v, ordinal) : prefer_low(v, tau);
 }
 
+// f(box) for each candidate.
+template <class F> std::vector<float> each(const RelationInput& in, F f) {
+    std::vector<float> v;
+    for (const Object* c : in.candidates)
+        v.push_back(f(c->box));
+    return v;
+}
+
+float log_volume(const Box& b) {
+    return std::log(std::max(b.volume(), 1e-6f));
+}
+
 } // namespace
 
+std::vector<float> leftmost(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal,
+                       in.params.bearing_tau);
+}
+std::vector<float> rightmost(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [&](const Box& b) { return -in.viewer.bearing(b.center); }), r.ordinal,
+                       in.params.bearing_tau);
+}
+std::vector<float> frontmost(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal,
+                       in.params.depth_tau);
+}
+std::vector<float> backmost(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [&](const Box& b) { return -in.viewer.depth(b.center); }), r.ordinal,
+                       in.params.depth_tau);
+}
+std::vector<float> largest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return -log_volume(b); }), r.ordinal, in.params.size_tau);
+}
+std::vector<float> smallest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return log_volume(b); }), r.ordinal, in.params.size_tau);
+}
+std::vector<float> tallest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return -b.size.z; }), r.ordinal, in.params.height_tau);
+}
+std::vector<float> shortest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return b.size.z; }), r.ordinal, in.params.height_tau);
+}
+std::vector<float> longest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return -std::max(b.size.x, b.size.y); }), r.ordinal,
+                       2.0f * in.params.height_tau);
+}
+std::vector<float> highest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return -b.center.z; }), r.ordinal, in.params.level_tau);
+}
+std::vector<float> lowest(const Relation& r, const RelationInput& in) {
+    return low_or_rank(each(in, [](const Box& b) { return b.center.z; }), r.ordinal, in.params.level_tau);
+}
+
+std::vector<float> in_corner(const Relation& r, const RelationInput& in) {
+    if (!r.anchor_selectors.empty()) {
+        const auto corners = named_corners(r.anchor_selectors, in.room, in.viewer);
+        return prefer_low(each(in,
+                               [&](const Box& b) {
+                                   float d = std::numeric_limits<float>::max();
+                                   for (const auto& c : corners)
+                                       d = std::min(d, floor_distance(b.center, c));
+                                   return d;
+                               }),
+                          2.0f * in.params.corner_tau);
+    }
+    return prefer_low(each(in, [&](const Box& b) { return corner_distance(b, in.room); }),
+                      in.params.corner_tau);
+}
+std::vector<float> against_wall(const Relation&, const RelationInput& in) {
+    return prefer_low(each(in, [&](const Box& b) { return wall_distance(b, in.room); }), in.params.wall_tau);
+}
+std::vector<float> in_room_centre(const Relation&, const RelationInput& in) {
+    return prefer_low(each(in, [&](const Box& b) { return floor_distance(b.center, in.room.center); }),
+                      in.params.room_center_tau);
+}
+std::vector<float> in_middle(const Relation&, const RelationInput& in) {
+    glm::vec3 mean(0.0f);
+    for (const Object* c : in.candidates)
+        mean += c->box.center;
+    mean /= float(in.candidates.size());
+    // Among the candidates first; the room centre breaks the tie between two.
+    return prefer_low(each(in,
+                           [&](const Box& b) {
+                               return floor_distance(b.center, mean) +
+                                      0.3f * floor_distance(b.center, in.room.center);
+                           }),
+                      in.params.middle_tau);
+}
+
 std::vector<float> score_unary(const Relation& r, const RelationInput& in) {
-    const ScoringParams& p = in.params;
-    std::vector<float> v;
-    const auto each = [&](auto f) {
-        v.clear();
-        for (const Object* c : in.candidates)
-            v.push_back(f(c->box));
-        return v;
-    };
-    const auto log_volume = [](const Box& b) { return std::log(std::max(b.volume(), 1e-6f)); };
-    switch (r.kind) {
-    case K::Left:
-        return low_or_rank(each([&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal,
-                           p.bearing_tau);
-    case K::Right:
-        return low_or_rank(each([&](const Box& b) { return -in.viewer.bearing(b.center); }), r.ordinal,
-                           p.bearing_tau);
-    case K::Front:
-        return low_or_rank(each([&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal,
-                           p.depth_tau);
-    case K::Behind:
-        return low_or_rank(each([&](const Box& b) { return -in.viewer.depth(b.center); }), r.ordinal,
-                           p.depth_tau);
-    case K::Largest:
-        return low_or_rank(each([&](const Box& b) { return -log_volume(b); }), r.ordinal, p.size_tau);
-    case K::Smallest:
-        return low_or_rank(each([&](const Box& b) { return log_volume(b); }), r.ordinal, p.size_tau);
-    case K::Tallest:
-        return low_or_rank(each([](const Box& b) { return -b.size.z; }), r.ordinal, p.height_tau);
-    case K::Shortest:
-        return low_or_rank(each([](const Box& b) { return b.size.z; }), r.ordinal, p.height_tau);
-    case K::Longest:
-        return low_or_rank(each([](const Box& b) { return -std::max(b.size.x, b.size.y); }), r.ordinal,
-                           2.0f * p.height_tau);
-    case K::Highest:
-        return low_or_rank(each([](const Box& b) { return -b.center.z; }), r.ordinal, p.level_tau);
-    case K::Lowest:
-        return low_or_rank(each([](const Box& b) { return b.center.z; }), r.ordinal, p.level_tau);
-    case K::Corner:
-        if (!r.anchor_selectors.empty()) {
-            const auto corners = named_corners(r.anchor_selectors, in.room, in.viewer);
-            return prefer_low(each([&](const Box& b) {
-                                  float d = std::numeric_limits<float>::max();
-                                  for (const auto& c : corners)
-                                      d = std::min(d, floor_distance(b.center, c));
-                                  return d;
-                              }),
-                              2.0f * p.corner_tau);
-        }
-        return prefer_low(each([&](const Box& b) { return corner_distance(b, in.room); }), p.corner_tau);
-    case K::NearWall:
-        return prefer_low(each([&](const Box& b) { return wall_distance(b, in.room); }), p.wall_tau);
-    case K::RoomCenter:
-        return prefer_low(each([&](const Box& b) { return floor_distance(b.center, in.room.center); }),
-                          p.room_center_tau);
-    case K::Middle: {
-        glm::vec3 mean(0.0f);
-        for (const Object* c : in.candidates)
-            mean += c->box.center;
-        mean /= float(in.candidates.size());
-        // Among the candidates first; the room centre breaks the tie between two.
-        return prefer_low(each([&](const Box& b) {
-                              return floor_distance(b.center, mean) +
-                                     0.3f * floor_distance(b.center, in.room.center);
-                          }),
-                          p.middle_tau);
-    }
-    case K::Near:
-    case K::Closest:
-    case K::Farthest:
-    case K::Opposite:
-    case K::On:
-    case K::Above:
-    case K::Under:
-    case K::Inside:
-    case K::Between:
-    case K::Facing:
-    case K::Along:
-        return {}; // these need an anchor
-    }
-    return {};
+    const Ranking rank = relation_scorer(r.kind).without_anchor;
+    return rank ? rank(r, in) : std::vector<float>{}; // nullptr: the kind needs an anchor
 }
 
 } // namespace sg::relation_detail

@@ -1,6 +1,5 @@
 // One row per relation kind. The phrases are the words people use in Nr3D / ScanRefer style
 // descriptions; the parser prefers the longest phrase that matches ("to the left of" over "left").
-// A weight was tuned on the dev split per kind, never per query.
 #include "language/relation_spec.h"
 
 #include <array>
@@ -244,34 +243,34 @@ constexpr RelationPhrase kAlong[] = {
 
 // RoomCenter and NearWall have no phrase of their own: the binder makes them from room words
 // ("in the middle of the room", "against the wall").
-// kind, name, family, pick, default weight, meaning without an anchor, phrases
+// kind, name, family, pick, meaning without an anchor, phrases
 constexpr std::array<RelationSpec, kRelationKindCount> kSpecs{{
-    {K::Near, "near", F::Distance, P::Never, 1.33f, std::nullopt, kNear},
-    {K::Closest, "closest", F::Distance, P::Always, 1.6f, K::Front, kClosest},
-    {K::Farthest, "farthest", F::Distance, P::Always, 1.2f, K::Behind, kFarthest},
-    {K::Opposite, "opposite", F::Distance, P::Never, 0.6f, std::nullopt, kOpposite},
-    {K::Left, "left", F::View, P::WithoutAnchor, 0.75f, K::Left, kLeft},
-    {K::Right, "right", F::View, P::WithoutAnchor, 0.75f, K::Right, kRight},
-    {K::Front, "front", F::View, P::WithoutAnchor, 0.8f, K::Front, kFront},
-    {K::Behind, "behind", F::View, P::WithoutAnchor, 0.4f, K::Behind, kBehind},
-    {K::On, "on", F::Contact, P::Never, 0.75f, std::nullopt, kOn},
-    {K::Above, "above", F::Contact, P::Never, 1.06f, std::nullopt, kAbove},
-    {K::Under, "under", F::Contact, P::Never, 1.06f, std::nullopt, kUnder},
-    {K::Inside, "inside", F::Contact, P::Never, 0.6f, std::nullopt, kInside},
-    {K::Between, "between", F::Contact, P::Never, 1.0f, std::nullopt, kBetween},
-    {K::Facing, "facing", F::Contact, P::Never, 0.5f, std::nullopt, kFacing},
-    {K::Largest, "largest", F::Superlative, P::Always, 0.7f, K::Largest, kLargest},
-    {K::Smallest, "smallest", F::Superlative, P::Always, 0.7f, K::Smallest, kSmallest},
-    {K::Tallest, "tallest", F::Superlative, P::Always, 0.7f, K::Tallest, kTallest},
-    {K::Shortest, "shortest", F::Superlative, P::Always, 0.7f, K::Shortest, kShortest},
-    {K::Longest, "longest", F::Superlative, P::Always, 0.7f, K::Longest, kLongest},
-    {K::Highest, "highest", F::Superlative, P::Always, 0.6f, K::Highest, kHighest},
-    {K::Lowest, "lowest", F::Superlative, P::Always, 1.2f, K::Lowest, kLowest},
-    {K::Corner, "corner", F::Place, P::Never, 0.93f, K::Corner, kCorner},
-    {K::RoomCenter, "room_center", F::Place, P::Never, 0.45f, K::RoomCenter, {}},
-    {K::Middle, "middle", F::Place, P::WithoutAnchor, 0.7f, K::Middle, kMiddle},
-    {K::NearWall, "near_wall", F::Place, P::Never, 0.5f, K::NearWall, {}},
-    {K::Along, "along", F::Distance, P::Never, 1.33f, std::nullopt, kAlong},
+    {K::Near, "near", F::Distance, P::Never, std::nullopt, kNear},
+    {K::Closest, "closest", F::Distance, P::Always, K::Front, kClosest},
+    {K::Farthest, "farthest", F::Distance, P::Always, K::Behind, kFarthest},
+    {K::Opposite, "opposite", F::Distance, P::Never, std::nullopt, kOpposite},
+    {K::Left, "left", F::View, P::WithoutAnchor, K::Left, kLeft},
+    {K::Right, "right", F::View, P::WithoutAnchor, K::Right, kRight},
+    {K::Front, "front", F::View, P::WithoutAnchor, K::Front, kFront},
+    {K::Behind, "behind", F::View, P::WithoutAnchor, K::Behind, kBehind},
+    {K::On, "on", F::Contact, P::Never, std::nullopt, kOn},
+    {K::Above, "above", F::Contact, P::Never, std::nullopt, kAbove},
+    {K::Under, "under", F::Contact, P::Never, std::nullopt, kUnder},
+    {K::Inside, "inside", F::Contact, P::Never, std::nullopt, kInside},
+    {K::Between, "between", F::Contact, P::Never, std::nullopt, kBetween},
+    {K::Facing, "facing", F::Contact, P::Never, std::nullopt, kFacing},
+    {K::Largest, "largest", F::Superlative, P::Always, K::Largest, kLargest},
+    {K::Smallest, "smallest", F::Superlative, P::Always, K::Smallest, kSmallest},
+    {K::Tallest, "tallest", F::Superlative, P::Always, K::Tallest, kTallest},
+    {K::Shortest, "shortest", F::Superlative, P::Always, K::Shortest, kShortest},
+    {K::Longest, "longest", F::Superlative, P::Always, K::Longest, kLongest},
+    {K::Highest, "highest", F::Superlative, P::Always, K::Highest, kHighest},
+    {K::Lowest, "lowest", F::Superlative, P::Always, K::Lowest, kLowest},
+    {K::Corner, "corner", F::Place, P::Never, K::Corner, kCorner},
+    {K::RoomCenter, "room_center", F::Place, P::Never, K::RoomCenter, {}},
+    {K::Middle, "middle", F::Place, P::WithoutAnchor, K::Middle, kMiddle},
+    {K::NearWall, "near_wall", F::Place, P::Never, K::NearWall, {}},
+    {K::Along, "along", F::Distance, P::Never, std::nullopt, kAlong},
 }};
 
 // A kind added to SG_RELATION_KINDS without its row (or with rows out of order) does not compile.

@@ -1,9 +1,10 @@
 #pragma once
-// What defines a relation kind, in one row per kind (relation_spec.cpp): its name in JSON and in the
-// agent's options, its family, whether it picks one candidate or filters them, its default weight,
-// what it means without an anchor, and the phrases that express it. The enum's names, the JSON
-// mapping, the weights, is_pick and the parser's phrase table all come from these rows; the agent's
-// scorers switch over the kind with no default, so a kind without a scorer does not compile.
+// What a relation kind means in words, in one row per kind (relation_spec.cpp): its name in JSON and in
+// the agent's options, its family, whether it picks one candidate or filters them, what it means
+// without an anchor, and the phrases that express it. The enum's names, the JSON mapping, is_pick and
+// the parser's phrase table all come from these rows. How the offline agent measures a kind (its
+// weight, its geometry) is the kind's row in agent/relation_scorers.cpp, since this module knows no
+// boxes; a kind without that row does not compile either.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -55,7 +56,6 @@ struct RelationSpec {
     const char* name;
     RelationFamily family;
     PickRule pick;
-    float weight; // the agent's default weight (ScoringParams::weights, keyed by name)
     // What a phrase of this kind means with no anchor found: "the closest one" is the front one;
     // nullopt drops the relation ("the one next to").
     std::optional<RelationKind> without_anchor;
