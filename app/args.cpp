@@ -1,8 +1,5 @@
 #include "args.h"
 
-#include <climits>
-#include <cmath>
-
 namespace sg::app {
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names) {
@@ -60,12 +57,7 @@ double Args::number_in(const std::string& name, double fallback, const NumberRan
 }
 
 int Args::int_or(const std::string& name, int fallback) const {
-    const double d = number_or(name, fallback);
-    // Range first: int(1e20) is undefined behaviour, not an error.
-    if (!(d >= double(INT_MIN) && d <= double(INT_MAX)))
-        throw Error("--" + name, "expected a whole number that fits 32 bits, got " + number_text(d));
-    if (d != std::floor(d)) throw Error("--" + name, "expected a whole number, got " + number_text(d));
-    return int(d);
+    return checked_int(number_or(name, fallback), "--" + name);
 }
 
 void Args::allow_only(const std::set<std::string>& names) const {

@@ -4,6 +4,7 @@
 #include "util/terminal_text.h"
 
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 
@@ -61,6 +62,13 @@ int64_t check_range(int64_t value, const NumberRange& range, const std::string& 
     if (!(double(value) >= range.lo && double(value) <= range.hi))
         throw Error(field, "expected a whole number " + range_text(range) + ", got " + std::to_string(value));
     return value;
+}
+
+int checked_int(double value, const std::string& field) {
+    if (!(value >= double(INT_MIN) && value <= double(INT_MAX)))
+        throw Error(field, "expected a whole number that fits 32 bits, got " + number_text(value));
+    if (value != std::floor(value)) throw Error(field, "expected a whole number, got " + number_text(value));
+    return int(value);
 }
 
 } // namespace sg

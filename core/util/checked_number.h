@@ -27,6 +27,10 @@ double check_range(double value, const NumberRange& range, const std::string& fi
 // The same for a whole number (the message says "a whole number").
 int64_t check_range(int64_t value, const NumberRange& range, const std::string& field);
 
+// value as an int: sg::Error "<field>: expected a whole number that fits 32 bits, got <value>" (checked
+// before the cast: int(1e20) is undefined behaviour) or "... expected a whole number, got 1.5".
+int checked_int(double value, const std::string& field);
+
 // A number as the message quotes it: "nan", "inf", "1e+39", "0.25".
 std::string number_text(double value);
 
