@@ -15,7 +15,7 @@
 
 namespace sg::app {
 
-// --agent and the VLM's options, declared once: names, switches and --help come from it.
+// --agent and the VLM's options (agent/vlm_settings.h): names, switches and --help come from them.
 const OptionSection& agent_section();
 extern const std::set<std::string> kAgentOptionNames;
 extern const std::string kAgentHelp;

@@ -15,6 +15,7 @@ sg_module(agent
     unary_scores.cpp
     viewer.cpp
     vlm_agent.cpp
+    vlm_settings.cpp
   PUBLIC image language scene view vlm
   PRIVATE util
 )

@@ -1,0 +1,266 @@
+#include "agent/vlm_settings.h"
+
+#include "util/checked_number.h"
+#include "util/error.h"
+#include "util/json_file.h"
+#include "vlm/response_cache.h"
+
+#include <cctype>
+
+namespace sg {
+
+namespace {
+
+using C = VlmAgentConfig;
+using json = nlohmann::json;
+// The rows' lambdas capture nothing, so plain function pointers hold them.
+using SetFromText = void (*)(C&, const std::string& text, const std::string& where);
+using SetFromAll = void (*)(C&, const GivenValues& given, const std::string& where);
+using Record = json (*)(const C&);
+
+VlmSetting head(std::string option, std::string value, std::string help, std::string default_text,
+                std::string key, Record record) {
+    VlmSetting s;
+    s.option = std::move(option);
+    s.value = std::move(value);
+    s.help = std::move(help);
+    s.default_text = std::move(default_text);
+    s.key = std::move(key);
+    s.record = record;
+    return s;
+}
+
+// An option that, given, sets the config from its last value; absent, leaves the config (the defaults or
+// the profile's choice) as it is.
+// key and record: config.json's, for an option that changes answers.
+VlmSetting given(std::string option, std::string value, std::string help, std::string default_text,
+                 SetFromText set, std::string key = {}, Record record = nullptr) {
+    VlmSetting s = head(std::move(option), std::move(value), std::move(help), std::move(default_text),
+                        std::move(key), record);
+    s.apply = [set, where = "--" + s.option](C& c, const GivenValues& v) {
+        if (!v.empty()) set(c, v.back(), where);
+    };
+    return s;
+}
+
+// An option whose row also decides what its absence means.
+VlmSetting always(std::string option, std::string value, std::string help, std::string default_text,
+                  SetFromAll set, std::string key = {}, Record record = nullptr) {
+    VlmSetting s = head(std::move(option), std::move(value), std::move(help), std::move(default_text),
+                        std::move(key), record);
+    s.apply = [set, where = "--" + s.option](C& c, const GivenValues& v) { set(c, v, where); };
+    return s;
+}
+
+// As every whole-number option reads: "1e3" is 1000, "1.5" and "1e20" are refused.
+int whole(const std::string& text, const std::string& where) {
+    return checked_int(parse_number(text, where), where);
+}
+
+json extra_body(const std::string& value) {
+    const bool from_file = !value.empty() && value[0] == '@';
+    const std::string where = from_file ? "--extra-body " + value : std::string("--extra-body");
+    json j;
+    if (from_file) {
+        j = read_json_file(value.substr(1));
+    } else {
+        j = json::parse(value, nullptr, false);
+        if (j.is_discarded())
+            throw Error(where, "not valid JSON (quote it for the shell: '{\"top_p\": 0.9}')");
+    }
+    if (!j.is_object()) throw Error(where, "expected a JSON object, e.g. {\"top_p\": 0.9}");
+    return j;
+}
+
+// What config.json may show of --extra-body: a field named like a credential is not written out.
+json without_secrets(const json& j) {
+    if (!j.is_object()) return j;
+    json out = json::object();
+    for (const auto& [k, v] : j.items()) {
+        std::string low = k;
+        for (char& ch : low)
+            ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        const bool secret = low.find("key") != std::string::npos || low.find("secret") != std::string::npos ||
+                            low.find("password") != std::string::npos ||
+                            low.find("auth") != std::string::npos ||
+                            (low.size() >= 5 && low.compare(low.size() - 5, 5, "token") == 0);
+        out[k] = secret ? json("[redacted]") : without_secrets(v);
+    }
+    return out;
+}
+
+std::vector<VlmSetting> make_settings() {
+    const ChatConfig chat;
+    const VlmAgentConfig vlm;
+    return {
+        always(
+            "vlm-url", "URL",
+            "API base, http or https (vLLM: http://127.0.0.1:8000/v1; Ollama: "
+            "http://127.0.0.1:11434/v1). Give it several times for replicas of one model: each "
+            "request goes to the least busy one, one that refuses connections is rested and "
+            "retried later",
+            chat.base_url,
+            [](C& c, const GivenValues& urls, const std::string&) {
+                if (!urls.empty()) c.chat.base_url = urls.front();
+                c.chat.replica_urls.assign(urls.size() > 1 ? urls.begin() + 1 : urls.end(), urls.end());
+            },
+            "base_url", [](const C& c) { return json(c.chat.base_url); }),
+        given("endpoint-limit", "N", "at most N requests in flight to each endpoint (0: no limit)",
+              std::to_string(chat.endpoint_limit),
+              [](C& c, const std::string& text, const std::string& where) {
+                  const int limit = whole(text, where);
+                  if (limit < 0) throw Error(where, "expected 0 (no limit) or a positive count");
+                  c.chat.endpoint_limit = size_t(limit);
+              }),
+        always(
+            "model", "NAME", "model name as the server knows it (required for vlm)", "",
+            [](C& c, const GivenValues& v, const std::string& where) {
+                c.chat.model = v.empty() ? "" : v.back();
+                if (c.chat.model.empty())
+                    throw Error(where,
+                                "the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
+            },
+            "model", [](const C& c) { return json(c.chat.model); }),
+        given("api-key-env", "VAR",
+              "environment variable holding the key (OPENAI_API_KEY is used for https URLs only, or when "
+              "named here)",
+              chat.api_key_env,
+              [](C& c, const std::string& text, const std::string&) { c.chat.api_key_env = text; }),
+        given("allow-insecure-key", "",
+              "send the key over plain http to a host other than this machine (refused otherwise)", "",
+              [](C& c, const std::string&, const std::string&) { c.chat.allow_insecure_key = true; }),
+        given(
+            "temperature", "T",
+            "sampling temperature (release profile: left out); `none` leaves it out (models that "
+            "accept only their own)",
+            number_text(*chat.temperature),
+            [](C& c, const std::string& text, const std::string& where) {
+                if (text == "none")
+                    c.chat.temperature.reset();
+                else
+                    c.chat.temperature = parse_number(text, where);
+            },
+            "temperature",
+            [](const C& c) { return c.chat.temperature ? json(*c.chat.temperature) : json(); }),
+        given(
+            "max-tokens", "N", "answer budget (release profile: 0); 0 leaves it out (the server decides)",
+            std::to_string(chat.max_tokens),
+            [](C& c, const std::string& text, const std::string& where) {
+                c.chat.max_tokens = whole(text, where);
+                if (c.chat.max_tokens < 0)
+                    throw Error(where, "expected 0 (leave it out) or a positive count");
+            },
+            "max_tokens", [](const C& c) { return json(c.chat.max_tokens); }),
+        always(
+            "max-tokens-retry", "N",
+            "an answer cut off by the budget (finish_reason \"length\", e.g. a reasoning model "
+            "still thinking) is asked again once with N tokens (0: no retry); cut off again, the "
+            "query is an error, never a guess",
+            "4 x --max-tokens",
+            [](C& c, const GivenValues& v, const std::string& where) {
+                c.retry_max_tokens = v.empty() ? 4 * c.chat.max_tokens : whole(v.back(), where);
+                if (c.retry_max_tokens < 0) throw Error(where, "expected 0 (no retry) or a positive count");
+            },
+            "max_tokens_retry", [](const C& c) { return json(c.retry_max_tokens); }),
+        given(
+            "extra-body", "JSON",
+            "an object merged into every request body, or @FILE holding one, e.g. '{\"top_p\": "
+            "0.9}' or vLLM's '{\"chat_template_kwargs\": {\"enable_thinking\": false}}'; recorded "
+            "in config.json",
+            "",
+            [](C& c, const std::string& text, const std::string&) { c.chat.extra_params = extra_body(text); },
+            "extra_body", [](const C& c) { return without_secrets(c.chat.extra_params); }),
+        given(
+            "seed", "N", "sampling seed sent with each request", "",
+            [](C& c, const std::string& text, const std::string& where) { c.chat.seed = whole(text, where); },
+            "seed", [](const C& c) { return c.chat.seed ? json(*c.chat.seed) : json(); }),
+        given("timeout", "S", "per-request timeout in seconds",
+              number_text(double(chat.request_timeout_ms) / 1000.0),
+              [](C& c, const std::string& text, const std::string& where) {
+                  c.chat.request_timeout_ms = long(1000.0 * parse_number(text, where));
+              }),
+        given("retries", "N", "attempts per request", std::to_string(chat.max_attempts),
+              [](C& c, const std::string& text, const std::string& where) {
+                  c.chat.max_attempts = whole(text, where);
+              }),
+        given("max-response-mb", "N", "a larger answer is an error, not a memory hog",
+              std::to_string(chat.max_response_bytes >> 20),
+              [](C& c, const std::string& text, const std::string& where) {
+                  const double mb = parse_number(text, where);
+                  if (!(mb > 0.0 && mb <= 4096.0))
+                      throw Error(where, "expected a size in MB between 0 and 4096");
+                  c.chat.max_response_bytes = size_t(mb * 1024.0 * 1024.0);
+              }),
+        always("cache", "DIR", "response cache", default_cache_dir().string(),
+               [](C& c, const GivenValues& v, const std::string&) {
+                   c.cache_dir = v.empty() ? default_cache_dir() : std::filesystem::path(v.back());
+               }),
+        given("no-cache", "", "no response cache", "",
+              [](C& c, const std::string&, const std::string&) {
+                  c.cache_mode = CacheMode::Off;
+                  c.cache_dir.clear();
+              }),
+        given("replay", "", "answer from the cache only (a miss is an error)", "",
+              [](C& c, const std::string&, const std::string&) {
+                  if (c.cache_mode != CacheMode::Off) c.cache_mode = CacheMode::Replay;
+              }),
+        given(
+            "image-format", "F", "png | jpeg", "png",
+            [](C& c, const std::string& text, const std::string& where) {
+                if (text != "png" && text != "jpeg")
+                    throw Error(where, "expected png or jpeg, got '" + text + "'");
+                c.image.format = text == "png" ? ImageFormat::Png : ImageFormat::Jpeg;
+            },
+            "image_format",
+            [](const C& c) { return json(c.image.format == ImageFormat::Png ? "png" : "jpeg"); }),
+        given(
+            "image-max-side", "N",
+            "downscale the image sent to this many pixels on its longer side (0: as rendered)",
+            std::to_string(vlm.image.max_side),
+            [](C& c, const std::string& text, const std::string& where) {
+                c.image.max_side = whole(text, where);
+            },
+            "image_max_side", [](const C& c) { return json(c.image.max_side); }),
+        // The release profile's templates come from the user's clone: config.json names that file.
+        given(
+            "prompts", "DIR", "folder with parse.txt and choose.txt", "data/prompts",
+            [](C& c, const std::string& text, const std::string&) { c.prompts_dir = text; }, "prompts",
+            [](const C& c) {
+                return json(c.choose_template       ? c.choose_template->origin()
+                            : c.prompts_dir.empty() ? "data/prompts"
+                                                    : c.prompts_dir.string());
+            }),
+        given(
+            "corrective-turns", "N",
+            "follow-ups after an id that is not on the image (release profile: 0, and any id is "
+            "taken)",
+            std::to_string(vlm.corrective_turns),
+            [](C& c, const std::string& text, const std::string& where) {
+                c.corrective_turns = whole(text, where);
+            },
+            "corrective_turns", [](const C& c) { return json(c.corrective_turns); }),
+    };
+}
+
+} // namespace
+
+std::span<const VlmSetting> vlm_settings() {
+    static const std::vector<VlmSetting> table = make_settings();
+    return table;
+}
+
+void apply_vlm_settings(VlmAgentConfig& config, const std::function<GivenValues(const VlmSetting&)>& given) {
+    for (const VlmSetting& s : vlm_settings())
+        s.apply(config, given(s));
+}
+
+nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
+    json j = json::object();
+    for (const VlmSetting& s : vlm_settings())
+        if (!s.key.empty()) j[s.key] = s.record(c);
+    // The profile's choice; no option sets it.
+    j["answer_rule"] = c.answer_rule == AnswerRule::ReleaseAnyId ? "release: any id" : "marked ids";
+    return j;
+}
+
+} // namespace sg
