@@ -76,8 +76,9 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
     if (name == "offline") {
         ScoringParams params;
         if (const auto file = a.get("agent-options")) {
-            params = ScoringParams::from_json(read_json_file(*file));
-            f.config["agent_options"] = read_json_file(*file);
+            const nlohmann::json overrides = read_json_file(*file); // once: what ran is what is recorded
+            params = ScoringParams::from_json(overrides);
+            f.config["agent_options"] = overrides;
         }
         f.name = OfflineAgent(params).name();
         f.make = [params] { return std::make_unique<OfflineAgent>(params); };

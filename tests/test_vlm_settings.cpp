@@ -5,7 +5,6 @@
 #include "error_of.h"
 #include "pipeline/profile.h"
 #include "release_clone_fixture.h"
-#include "scene_test_files.h"
 #include "vlm/response_cache.h"
 
 #include <catch2/catch.hpp>
