@@ -112,6 +112,7 @@ std::vector<VlmSetting> make_settings() {
                   if (limit < 0) throw Error(where, "expected 0 (no limit) or a positive count");
                   c.chat.endpoint_limit = size_t(limit);
               }),
+        // Required: its absence is an error.
         always(
             "model", "NAME", "model name as the server knows it (required for vlm)", "",
             [](C& c, const GivenValues& v, const std::string& where) {
@@ -151,6 +152,7 @@ std::vector<VlmSetting> make_settings() {
                     throw Error(where, "expected 0 (leave it out) or a positive count");
             },
             "max_tokens", [](const C& c) { return json(c.chat.max_tokens); }),
+        // Absent, it follows the budget: the profile's or --max-tokens's (the row above).
         always(
             "max-tokens-retry", "N",
             "an answer cut off by the budget (finish_reason \"length\", e.g. a reasoning model "
@@ -191,6 +193,7 @@ std::vector<VlmSetting> make_settings() {
                       throw Error(where, "expected a size in MB between 0 and 4096");
                   c.chat.max_response_bytes = size_t(mb * 1024.0 * 1024.0);
               }),
+        // Absent, the default folder; --no-cache (below) clears it.
         always("cache", "DIR", "response cache", default_cache_dir().string(),
                [](C& c, const GivenValues& v, const std::string&) {
                    c.cache_dir = v.empty() ? default_cache_dir() : std::filesystem::path(v.back());
@@ -200,6 +203,7 @@ std::vector<VlmSetting> make_settings() {
                   c.cache_mode = CacheMode::Off;
                   c.cache_dir.clear();
               }),
+        // --no-cache wins, whichever comes first on the command line.
         given("replay", "", "answer from the cache only (a miss is an error)", "",
               [](C& c, const std::string&, const std::string&) {
                   if (c.cache_mode != CacheMode::Off) c.cache_mode = CacheMode::Replay;
