@@ -51,6 +51,15 @@ add_custom_command(
 # The render module (core/render) compiles that file: a target there can build it only through this one.
 add_custom_target(sg_embedded_shaders DEPENDS ${SG_EMBEDDED_SHADERS})
 
+# The big headers most files include, parsed once per target instead of once per file: a clean build (CI's)
+# spends about a third of its time otherwise in nlohmann/json.hpp alone, which 311 of 425 files include.
+option(SG_PCH "Precompile the common third-party headers" ON)
+function(sg_precompile target)
+  if(SG_PCH)
+    target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp> <glm/glm.hpp> <string> <vector> ${ARGN})
+  endif()
+endfunction()
+
 add_subdirectory(core)
 
 # The ImGui opengl3 backend is recompiled with our own loader so it runs on an OSMesa context too.
@@ -61,11 +70,14 @@ target_include_directories(seeground_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_link_libraries(seeground_ui PUBLIC seeground_core PkgConfig::IMGUI PRIVATE PkgConfig::GLFW)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/ui/third_party/imgui_impl_opengl3.cpp PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
-  COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/ui/third_party/sg_imgui_gl_loader.h;-w")
+  COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/ui/third_party/sg_imgui_gl_loader.h;-w"
+  SKIP_PRECOMPILE_HEADERS ON)
+sg_precompile(seeground_ui)
 
 file(GLOB SG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(seeground ${SG_APP_SOURCES})
 target_link_libraries(seeground PRIVATE seeground_ui seeground_core)
+sg_precompile(seeground)
 
 if(SG_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
@@ -87,6 +99,7 @@ if(SG_BUILD_TESTS)
     SG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SG_BINARY_DIR="${CMAKE_BINARY_DIR}"
     SG_SEEGROUND_EXE="$<TARGET_FILE:seeground>")
   add_dependencies(seeground_tests seeground)
+  sg_precompile(seeground_tests <catch2/catch.hpp>)
   # A test whose resource is missing prints "SKIPPED: ..." (tests/test_skip.h): ctest reports it skipped.
   catch_discover_tests(seeground_tests EXTRA_ARGS --warn NoTests
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
@@ -180,5 +193,6 @@ if(SG_BUILD_BENCH)
     # The slow server answers as the tests' stand-in servers do (tests/fake_vlm_replies.h).
     target_include_directories(seeground_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     add_dependencies(seeground_bench seeground)
+    sg_precompile(seeground_bench)
   endif()
 endif()

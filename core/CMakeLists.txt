@@ -19,6 +19,7 @@ function(sg_module name)
   # The Python module links these into a shared object.
   set_target_properties(sg_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   set_property(GLOBAL APPEND PROPERTY SG_MODULES sg_${name})
+  sg_precompile(sg_${name})
 endfunction()
 
 # What every module compiles with.
