@@ -1,12 +1,13 @@
 #include "language/lexicon.h"
 
 #include <array>
+#include <initializer_list>
 #include <string_view>
 
 namespace sg {
 
 namespace {
-template <size_t N> bool among(const std::array<std::string_view, N>& words, const std::string& w) {
+bool among(std::initializer_list<std::string_view> words, const std::string& w) {
     for (const auto x : words)
         if (w == x) return true;
     return false;
@@ -14,14 +15,15 @@ template <size_t N> bool among(const std::array<std::string_view, N>& words, con
 } // namespace
 
 bool is_negation_word(const std::string& w) {
-    static constexpr std::array<std::string_view, 7> kWords = {"not",     "no",     "without", "never",
-                                                               "neither", "except", "nor"};
-    return among(kWords, w);
+    return among({"not", "no", "without", "never", "neither", "except", "nor"}, w);
 }
 
 bool is_possessive(const std::string& w) {
-    static constexpr std::array<std::string_view, 6> kWords = {"its", "his", "her", "your", "their", "my"};
-    return among(kWords, w);
+    return among({"its", "his", "her", "your", "their", "my"}, w);
+}
+
+bool is_object_possessive(const std::string& w) {
+    return among({"its", "their"}, w);
 }
 
 int number_value(const std::string& w) {
@@ -39,6 +41,168 @@ int ordinal_value(const std::string& w) {
     for (size_t n = 0; n < kWords.size(); ++n)
         if (w == kWords[n] || w == kShort[n]) return int(n) + 1;
     return w == "last" ? 1 : 0;
+}
+
+int count_value(const std::string& w) {
+    if (among({"no", "zero"}, w)) return 0;
+    if (among({"most", "more"}, w)) return Relation::kMost;
+    if (among({"fewest", "fewer", "least", "less"}, w)) return Relation::kFewest;
+    if (const int n = number_value(w); n > 0) return n;
+    return -1;
+}
+
+bool is_plural_count_word(const std::string& w) {
+    return number_value(w) >= 2 || among({"several", "multiple", "many"}, w);
+}
+
+bool is_side_word(const std::string& w) {
+    return among({"left", "right", "front", "back", "top", "bottom", "upper", "lower"}, w);
+}
+
+bool marks_right_as_side(const std::string& w) {
+    // "my" is not here: "on my right next to" was not read as a side when the rule was tuned.
+    return among({"the", "to", "on", "far", "most", "your", "its", "their", "his", "her"}, w) ||
+           (is_side_word(w) && w != "left" && w != "right");
+}
+
+bool is_side_suffix(const std::string& w) {
+    return among({"hand", "most"}, w);
+}
+
+RelationKind corner_side(RelationKind side) {
+    if (side == RelationKind::Highest) return RelationKind::Behind;
+    if (side == RelationKind::Lowest) return RelationKind::Front;
+    return side;
+}
+
+bool is_end_word(const std::string& w) {
+    return among({"end", "ends", "head", "foot"}, w);
+}
+
+bool is_viewer_part_word(const std::string& w) {
+    return among({"foot", "end", "head"}, w);
+}
+
+bool is_article(const std::string& w) {
+    return among({"the", "a", "an"}, w);
+}
+
+bool is_short_article(const std::string& w) {
+    return among({"the", "a"}, w);
+}
+
+bool is_exclusion_opener(const std::string& w) {
+    return among({"the", "a", "one", "that", "those"}, w);
+}
+
+bool is_viewer_word(const std::string& w) {
+    return among({"you", "me", "us", "viewer"}, w);
+}
+
+bool is_present_copula(const std::string& w) {
+    return among({"is", "are"}, w);
+}
+
+bool is_copula(const std::string& w) {
+    return among({"is", "are", "was", "were"}, w);
+}
+
+bool is_placement_verb(const std::string& w) {
+    return among({"sits", "stands"}, w);
+}
+
+bool is_describing_verb(const std::string& w) {
+    return is_copula(w) || is_placement_verb(w) || among({"has", "have", "looks", "'s"}, w);
+}
+
+bool is_possession_word(const std::string& w) {
+    return among({"with", "has", "have"}, w);
+}
+
+bool is_back_pronoun(const std::string& w) {
+    return among({"it", "them", "itself"}, w);
+}
+
+bool is_distance_preposition(const std::string& w) {
+    return among({"to", "from"}, w);
+}
+
+bool ends_anchored_superlative(const std::string& w) {
+    return is_distance_preposition(w) || w == "of";
+}
+
+bool is_toward_word(const std::string& w) {
+    return among({"to", "towards", "toward"}, w);
+}
+
+bool is_relative_pronoun(const std::string& w) {
+    return among({"that", "which"}, w);
+}
+
+bool is_clitic_s(const std::string& w) {
+    return among({"'s", "s"}, w);
+}
+
+bool is_demonstrative(const std::string& w) {
+    return among({"this", "these"}, w);
+}
+
+bool is_place_preposition(const std::string& w) {
+    return among({"at", "in", "on", "by", "beyond", "across", "along", "against", "from", "near", "between",
+                  "behind", "over", "under", "inside", "to", "of", "with"},
+                 w);
+}
+
+bool is_cue_preposition(const std::string& w) {
+    return among({"of", "at", "in", "by", "from", "on"}, w);
+}
+
+bool is_and_word(const std::string& w) {
+    return among({"and", "&"}, w);
+}
+
+bool is_instruction_verb(const std::string& w) {
+    return among({"pick", "choose", "select", "click", "find", "locate"}, w);
+}
+
+bool marks_the_target(const std::string& w) {
+    return is_instruction_verb(w) || among({"correct", "want", "identify", "target", "selected"}, w);
+}
+
+bool is_click_verb(const std::string& w) {
+    return among({"click", "select", "choose", "pick", "tap", "press"}, w);
+}
+
+bool is_shape_word(const std::string& w) {
+    return among({"round", "circular", "square", "rectangular", "rectangle", "oval", "cylindrical", "l"}, w);
+}
+
+bool is_material_word(const std::string& w) {
+    return among({"wooden", "wood", "metal"}, w);
+}
+
+bool is_shade_word(const std::string& w) {
+    return among({"light", "dark"}, w);
+}
+
+bool is_shaded_word(const std::string& w) {
+    return among({"colored", "coloured", "toned", "wood"}, w);
+}
+
+bool is_turn_verb(const std::string& w) {
+    return among({"facing", "faces", "face", "pointing", "points", "turned"}, w);
+}
+
+bool is_lead_verb(const std::string& w) {
+    return among({"leads", "leading", "goes", "going", "opens", "opening"}, w);
+}
+
+std::vector<std::string> room_fixtures(const std::string& room) {
+    if (among({"bathroom", "restroom", "washroom", "lavatory"}, room)) return {"toilet", "bathtub", "shower"};
+    if (room == "kitchen") return {"stove", "refrigerator", "oven", "microwave"};
+    if (room == "bedroom") return {"bed"};
+    if (room == "livingroom") return {"couch"};
+    return {};
 }
 
 } // namespace sg

@@ -1,5 +1,6 @@
 #include "language/mentions.h"
 
+#include "language/lexicon.h"
 #include "language/stemmer.h"
 #include "language/vocabulary.h"
 
@@ -48,10 +49,8 @@ bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
 // "light brown", "dark grey" are colours, not a light and a mention of grey.
 bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
     const auto& w = tokens[i].text;
-    if ((w != "light" && w != "dark") || i + 1 >= tokens.size()) return false;
-    const auto& next = tokens[i + 1].text;
-    return is_color_word(next) || next == "colored" || next == "coloured" || next == "toned" ||
-           next == "wood";
+    if (!is_shade_word(w) || i + 1 >= tokens.size()) return false;
+    return is_color_word(tokens[i + 1].text) || is_shaded_word(tokens[i + 1].text);
 }
 // "seated", "boxed", "carpeted" stem to object words but describe; a lone word that only matches
 // after losing -ed / -ing is not a mention.

@@ -1,6 +1,7 @@
 #include "language/query_parser.h"
 
 #include "language/label_match.h"
+#include "language/lexicon.h"
 #include "language/mentions.h"
 #include "language/parse_state.h"
 
@@ -46,7 +47,7 @@ void split_side_before_object(ParseState& st) {
         const bool side = (t.kind == RelationKind::Left || t.kind == RelationKind::Right) && n == 3 &&
                           (st.word(t.begin + 1) == "the" || st.word(t.begin + 1) == "your");
         size_t after = t.end;
-        while (st.word(after) == "hand" || st.word(after) == "most")
+        while (is_side_suffix(st.word(after)))
             ++after;
         const int m = side ? st.mention_at(after) : -1;
         if (m < 0 || !st.is_object(st.mentions[size_t(m)])) {
@@ -81,8 +82,7 @@ QueryStructure parse_query(const std::string& utterance, const std::vector<std::
     st.triggers = find_triggers(st.tokens, in_mention);
     // "click on the chair": the "on" belongs to the instruction, not to the chair.
     std::erase_if(st.triggers, [&](const Trigger& t) {
-        static const std::set<std::string> kVerbs = {"click", "select", "choose", "pick", "tap", "press"};
-        return t.begin > 0 && kVerbs.count(st.tokens[t.begin - 1].text) > 0;
+        return t.begin > 0 && is_click_verb(st.tokens[t.begin - 1].text);
     });
     split_side_before_object(st);
     st.sentence_of.assign(st.tokens.size(), 0);

@@ -3,6 +3,7 @@
 // from the left") and counts ("the table with two chairs").
 #include "language/relation_binder.h"
 
+#include "language/lexicon.h"
 #include "language/mentions.h"
 
 #include <algorithm>
@@ -127,8 +128,7 @@ void RelationBinder::add(K kind, std::vector<std::string> anchors, const Trigger
     // "not the one by the door" rules out one object; "not next to the door" is a property.
     if (const int n = negated ? negation_before(t.begin, true) : -1; n >= 0) {
         const std::string& after = st_.word(size_t(n) + 1);
-        r.excludes_one =
-            after == "the" || after == "a" || after == "one" || after == "that" || after == "those";
+        r.excludes_one = is_exclusion_opener(after);
     }
     out_.push_back(std::move(r));
 }
@@ -138,8 +138,8 @@ void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float st
     const std::string& last = st_.word(t.end - 1);
     const std::string& next = st_.word(t.end);
     const std::string& noun = next == "the" ? st_.word(t.end + 1) : next;
-    const bool viewer = noun == "you" || noun == "me" || noun == "us" || noun == "viewer";
-    if ((kind == K::Closest || kind == K::Farthest) && (last == "to" || last == "from") && !viewer) return;
+    if ((kind == K::Closest || kind == K::Farthest) && is_distance_preposition(last) && !is_viewer_word(noun))
+        return;
     // "the closest one": to the viewer; "the one next to": nothing.
     if (const auto k = relation_spec(kind).without_anchor)
         add(*k, {}, t, negated, false, ordinal_before(t.begin), strength);
@@ -154,10 +154,9 @@ int RelationBinder::described_neighbour(const Trigger& t) const {
     };
     const bool opens = t.begin == 0 || !st_.same_sentence(t.begin - 1, t.begin) ||
                        st_.tokens[t.begin - 1].is_punctuation() || st_.word(t.begin - 1) == "and";
-    const bool its = t.begin >= 2 && st_.word(t.begin - 2) == "it" &&
-                     (st_.word(t.begin - 1) == "'s" || st_.word(t.begin - 1) == "s");
+    const bool its = t.begin >= 2 && st_.word(t.begin - 2) == "it" && is_clitic_s(st_.word(t.begin - 1));
     const std::string& verb = st_.word(t.end);
-    if ((opens || its) && (verb == "is" || verb == "are"))
+    if ((opens || its) && is_present_copula(verb))
         if (const int a = anchor_after(st_, t.end + 1, 4); other(a)) return a;
     if (its)
         if (const int a = previous_object(t.begin); other(a)) return a;
@@ -165,7 +164,7 @@ int RelationBinder::described_neighbour(const Trigger& t) const {
         const auto& m = st_.mentions[k];
         if (m.end != t.begin || !other(int(k))) continue;
         for (size_t i = m.begin, n = 0; i > 0 && n < 3; ++n)
-            if (const std::string& w = st_.word(--i); w == "with" || w == "has" || w == "have") return int(k);
+            if (is_possession_word(st_.word(--i))) return int(k);
     }
     return -1;
 }
@@ -173,15 +172,14 @@ int RelationBinder::described_neighbour(const Trigger& t) const {
 int RelationBinder::object_after_pronoun(const Trigger& t) const {
     size_t p = t.end + (st_.word(t.end) == "of" ? 2 : 1);
     const std::string& verb = st_.word(p);
-    if (verb == "is" || verb == "are" || verb == "sits" || verb == "stands") ++p;
+    if (is_present_copula(verb) || is_placement_verb(verb)) ++p;
     const int b = anchor_after(st_, p, 5);
     return b >= 0 && st_.is_object(st_.mentions[size_t(b)]) && !is_target(b) ? b : -1;
 }
 
 bool RelationBinder::points_back(const Trigger& t) const {
     const std::string& next = st_.word(t.end);
-    return next == "it" || next == "them" || next == "itself" ||
-           (next == "of" && st_.word(t.end + 1) == "it");
+    return is_back_pronoun(next) || (next == "of" && st_.word(t.end + 1) == "it");
 }
 
 void RelationBinder::bind(const Trigger& t) {
@@ -198,7 +196,7 @@ void RelationBinder::bind(const Trigger& t) {
         // "the closest chair to the door"; "the furthest keyboard to the right" is the rightmost.
         const size_t after = st_.mentions[size_t(a)].end;
         const std::string& w = st_.word(after);
-        a = (w == "to" || w == "from") ? anchor_after(st_, after + 1) : -1;
+        a = is_distance_preposition(w) ? anchor_after(st_, after + 1) : -1;
         if (a < 0) return bind_without_anchor(t, negated, after);
     }
     // "between two others", "between the other two": the target's own kind on either side.
@@ -226,7 +224,7 @@ void RelationBinder::bind_unary_word(const Trigger& t, bool negated) {
 // "to its right", "with two tables in front": the other object is the subject.
 bool RelationBinder::bind_possessive_side(const Trigger& t, bool negated) {
     const std::string& before = t.begin > 0 ? st_.word(t.begin - 1) : std::string();
-    if (!is_view_kind(t.kind) || (before != "its" && before != "their")) return false;
+    if (!is_view_kind(t.kind) || !is_object_possessive(before)) return false;
     if (const int a = previous_object(t.begin); a >= 0) {
         add(t.kind, {phrase_of(a)}, t, negated_before(st_.mentions[size_t(a)].begin, true), true, 0,
             t.strength);
@@ -309,7 +307,7 @@ bool RelationBinder::names_the_target(const Trigger& t, int a) const {
     if (is_target(a)) return true;
     const std::string& last_word = st_.word(t.end - 1);
     return (t.kind == K::Closest || t.kind == K::Farthest) && st_.mentions[size_t(a)].pronoun &&
-           last_word != "to" && last_word != "from" && last_word != "of";
+           !ends_anchored_superlative(last_word);
 }
 
 // No anchor: "the furthest to the right", "the furthest left picture": the side word says which way;
@@ -322,7 +320,7 @@ void RelationBinder::bind_without_anchor(const Trigger& t, bool negated, size_t 
 void RelationBinder::bind_to_anchor(const Trigger& t, int a, bool negated) {
     const Mention& m = st_.mentions[size_t(a)];
     std::vector<std::string> anchors{phrase_of(a)};
-    if (t.kind == K::Between && (st_.word(m.end) == "and" || st_.word(m.end) == "&")) {
+    if (t.kind == K::Between && is_and_word(st_.word(m.end))) {
         const int b = anchor_after(st_, m.end + 1, 5);
         if (b >= 0 && st_.mentions[size_t(b)].structural &&
             structural_name(st_.mentions[size_t(b)]) == "wall")
@@ -352,7 +350,7 @@ void RelationBinder::bind_conjoined_anchor(const Trigger& t, const Mention& firs
     if (b < 0 || is_target(b) || same_as_target(b)) return;
     const Mention& mb = st_.mentions[size_t(b)];
     const std::string& after = st_.word(mb.end);
-    const bool new_clause = after == "is" || after == "are" || after == "was" || after == "were";
+    const bool new_clause = is_copula(after);
     const bool counted = count_before(mb.begin, first.end + 1) >= 0; // "five chairs and no plant"
     if (st_.is_object(mb) && !mb.structural && !new_clause && !counted && phrase_of(b) != first_phrase)
         add(kind, {phrase_of(b)}, t, negated, false, 0, t.strength);
@@ -375,15 +373,12 @@ bool RelationBinder::side_follows(size_t pos) const {
 }
 
 bool RelationBinder::goes_towards(const Trigger& t) const {
-    const std::string& w = st_.word(t.end);
-    return w == "to" || w == "towards" || w == "toward";
+    return is_toward_word(st_.word(t.end));
 }
 
 bool RelationBinder::names_an_end(size_t begin, size_t end) const {
-    for (size_t i = begin; i < end && i < st_.tokens.size(); ++i) {
-        const std::string& w = st_.word(i);
-        if (w == "end" || w == "ends" || w == "head" || w == "foot") return true;
-    }
+    for (size_t i = begin; i < end && i < st_.tokens.size(); ++i)
+        if (is_end_word(st_.word(i))) return true;
     return false;
 }
 
@@ -391,11 +386,7 @@ bool RelationBinder::names_an_end(size_t begin, size_t end) const {
 int RelationBinder::count_before(size_t mention_begin, size_t lower_bound) const {
     for (size_t i = mention_begin; i > lower_bound && i + 4 > mention_begin;) {
         --i;
-        const std::string& w = st_.word(i);
-        if (w == "no" || w == "zero") return 0;
-        if (w == "most" || w == "more") return Relation::kMost;
-        if (w == "fewest" || w == "fewer" || w == "least" || w == "less") return Relation::kFewest;
-        if (const int n = number_value(w); n > 0) return n;
+        if (const int n = count_value(st_.word(i)); n >= 0) return n;
         if (st_.trigger_at(i) >= 0 && i < mention_begin - 1) break;
     }
     return -1;

@@ -3,6 +3,7 @@
 // or a corner, and "the third chair from the door".
 #include "language/relation_binder.h"
 
+#include "language/lexicon.h"
 #include "language/mentions.h"
 
 #include <algorithm>
@@ -25,8 +26,8 @@ int RelationBinder::modified_object(const Trigger& t) const {
         const int other = st_.trigger_at(i); // "the large tall cabinet"
         const bool adjective = other >= 0 && st_.triggers[size_t(other)].arity == Arity::Unary &&
                                is_selector_kind(st_.triggers[size_t(other)].kind);
-        if (!is_color_word(w) && w != "wooden" && w != "wood" && w != "metal" && w != "dark" &&
-            w != "light" && w != "hand" && w != "most" && !adjective)
+        if (!is_color_word(w) && !is_material_word(w) && !is_shade_word(w) && !is_side_suffix(w) &&
+            !adjective)
             return -1;
     }
     return -1;
@@ -49,18 +50,15 @@ void RelationBinder::collect_selectors() {
             if (side.arity != Arity::Unary || !is_selector_kind(side.kind) ||
                 side.end + 3 < st_.triggers[k].begin || !st_.same_sentence(side.begin, st_.triggers[k].begin))
                 break;
-            corner_sides_[st_.triggers[k].begin].push_back(side.kind == K::Highest  ? K::Behind
-                                                           : side.kind == K::Lowest ? K::Front
-                                                                                    : side.kind);
+            corner_sides_[st_.triggers[k].begin].push_back(corner_side(side.kind));
             // "the top left corner" of a room is the far one; the target is not the highest for
             // it, nor the leftmost: the corner says where it is.
             if (!of_object || side.kind == K::Highest || side.kind == K::Lowest) consumed_.insert(side.begin);
         }
     }
     // "facing left": which way an object faces, not where it is.
-    static const std::set<std::string> kTurned = {"facing", "faces", "face", "pointing", "points", "turned"};
     for (const auto& t : st_.triggers)
-        if ((t.kind == K::Left || t.kind == K::Right) && t.begin > 0 && kTurned.count(st_.word(t.begin - 1)))
+        if ((t.kind == K::Left || t.kind == K::Right) && t.begin > 0 && is_turn_verb(st_.word(t.begin - 1)))
             consumed_.insert(t.begin);
 }
 
@@ -70,18 +68,6 @@ void RelationBinder::add_between_object_and_wall(const Trigger& t, const std::st
 }
 
 // Room words as anchors become place relations.
-namespace {
-// What makes a part of a scan that room; matched against the scene's labels like any anchor.
-std::vector<std::string> room_fixtures(const std::string& room_key) {
-    if (room_key == "bathroom" || room_key == "restroom" || room_key == "washroom" || room_key == "lavatory")
-        return {"toilet", "bathtub", "shower"};
-    if (room_key == "kitchen") return {"stove", "refrigerator", "oven", "microwave"};
-    if (room_key == "bedroom") return {"bed"};
-    if (room_key == "livingroom") return {"couch"};
-    return {};
-}
-} // namespace
-
 void RelationBinder::bind_structural(const Trigger& t, const Mention& m, bool negated) {
     const std::string name = structural_name(m);
     const bool far = t.kind == K::Farthest || t.kind == K::Opposite;
@@ -242,13 +228,12 @@ void RelationBinder::bind_room_of_target() {
     };
     if (target_->begin > 0 && add_room(target_->begin - 1)) return;
     size_t i = target_->end;
-    for (const char* skip : {"that", "which"})
-        if (st_.word(i) == skip) ++i;
-    static const std::set<std::string> kLeads = {"leads", "leading", "goes", "going", "opens", "opening"};
-    if (kLeads.count(st_.word(i))) ++i;
+    while (is_relative_pronoun(st_.word(i))) // "that", "which", and the rare "that which"
+        ++i;
+    if (is_lead_verb(st_.word(i))) ++i;
     if (st_.word(i) != "to") return;
     ++i;
-    if (st_.word(i) == "the" || st_.word(i) == "a") ++i;
+    if (is_short_article(st_.word(i))) ++i;
     add_room(i);
 }
 

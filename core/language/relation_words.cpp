@@ -17,11 +17,8 @@ bool is_intensifying_right(const std::vector<Token>& t, size_t i) {
         "next",   "by",      "beside",  "above", "below", "under",   "in",     "on",         "behind",
         "across", "near",    "against", "at",    "there", "here",    "up",     "underneath", "beneath",
         "over",   "between", "infront", "along", "into",  "outside", "inside", "where"};
-    static const std::set<std::string> kSide = {"the",   "to",    "your",  "its", "their",  "far",
-                                                "most",  "upper", "lower", "top", "bottom", "on",
-                                                "front", "back",  "his",   "her"};
     if (i + 1 >= t.size() || !kFollow.count(t[i + 1].text)) return false;
-    return i == 0 || !kSide.count(t[i - 1].text);
+    return i == 0 || !marks_right_as_side(t[i - 1].text);
 }
 // "the back corner", "in the back": the far side; "its back to the wall", "back to back", "the back of
 // the chair" are about an object's own back and say nothing about where it is.
@@ -38,7 +35,7 @@ bool is_back_of_room(const std::vector<Token>& t, size_t i) {
 bool is_own_back_to(const std::vector<Token>& t, size_t i) {
     if (i == 0) return false;
     const std::string& prev = t[i - 1].text;
-    return prev == "its" || prev == "their" || (prev == "s" && i >= 2 && t[i - 2].text == "it"); // "it 's"
+    return is_object_possessive(prev) || (is_clitic_s(prev) && i >= 2 && t[i - 2].text == "it"); // "it 's"
 }
 
 struct Pattern {

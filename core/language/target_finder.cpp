@@ -1,9 +1,8 @@
 // Which mention is the target. Usually the first object named, but not the one after "facing" /
 // "looking at" (the viewpoint), not one that a relation word introduces ("next to the bed is the
 // nightstand"), and "it is the X" / "choose the X" point at X even when it comes later.
+#include "language/lexicon.h"
 #include "language/parse_state.h"
-
-#include <set>
 
 namespace sg {
 
@@ -17,8 +16,8 @@ bool is_introduced_anchor(const ParseState& st, int m) {
         // "the nearest chair" alone: the chair is still the subject.
         const std::string& last = st.word(t.end - 1);
         const bool superlative_subject =
-            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) && last != "to" &&
-            last != "from" && last != "of";
+            (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) &&
+            !ends_anchored_superlative(last);
         if (!superlative_subject) return true;
     }
     return false;
@@ -29,7 +28,7 @@ bool is_introduced_anchor(const ParseState& st, int m) {
 int demonstrative_mention(const ParseState& st) {
     for (size_t i = 0; i + 1 < st.tokens.size(); ++i) {
         const std::string& w = st.word(i);
-        if ((w != "this" && w != "these") || st.in_viewpoint[i]) continue;
+        if (!is_demonstrative(w) || st.in_viewpoint[i]) continue;
         // Sentence-initial "this desk is ..." is the plain first mention; a later "in front of this
         // table" then names the same object again, by another word.
         const bool opens = i == 0 || st.tokens[i - 1].is_punctuation();
@@ -46,22 +45,19 @@ int demonstrative_mention(const ParseState& st) {
 }
 
 int marked_mention(const ParseState& st) {
-    static const std::set<std::string> kVerbs = {"select",   "choose", "pick",    "click",
-                                                 "find",     "locate", "correct", "want",
-                                                 "identify", "target", "selected"};
     for (size_t i = 0; i < st.tokens.size(); ++i) {
         if (st.in_viewpoint[i]) continue;
         size_t start = 0;
         const std::string& w = st.word(i);
         if ((w == "it" || w == "this") && st.word(i + 1) == "is")
             start = i + 2;
-        else if (w == "its" && (st.word(i + 1) == "the" || st.word(i + 1) == "a")) // "its the"
+        else if (w == "its" && is_short_article(st.word(i + 1))) // "its the"
             start = i + 1;
         else if (w == "object" && st.word(i + 1) == "is") // "the highlighted object is the chair"
             start = i + 2;
         else if (w == "look" && st.word(i + 1) == "for")
             start = i + 2;
-        else if (kVerbs.count(w))
+        else if (marks_the_target(w))
             start = i + 1;
         else
             continue;
@@ -72,23 +68,15 @@ int marked_mention(const ParseState& st) {
             // "it is the farthest end table": adjectives may stand between, relations may not.
             if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary) {
                 const std::string& last = st.word(st.triggers[size_t(t)].end - 1);
-                if (!st.triggers[size_t(t)].superlative || last == "to" || last == "from" || last == "of")
-                    break;
+                if (!st.triggers[size_t(t)].superlative || ends_anchored_superlative(last)) break;
             }
             const std::string& x = st.word(j);
-            if (x == "is" || x == "that" || x == "which") break;
+            if (x == "is" || is_relative_pronoun(x)) break;
             // "it is beyond the table", "it is at the end of the desk": a place, not a name.
-            static const std::set<std::string> kPlaces = {
-                "at",   "in",      "on",     "by",   "beyond", "across", "along", "against", "from",
-                "near", "between", "behind", "over", "under",  "inside", "to",    "of",      "with"};
-            if (kPlaces.count(x)) break;
+            if (is_place_preposition(x)) break;
         }
     }
     return -1;
-}
-
-bool is_count_word(const std::string& w) {
-    return number_value(w) >= 2 || w == "several" || w == "multiple" || w == "many";
 }
 
 // "one" stands for an object named elsewhere: "one of the chairs", the thing faced, or the first object.
@@ -104,7 +92,7 @@ int resolve_pronoun(const ParseState& st, int m, int fallback) {
         if (!st.is_object(prev) || st.is_viewpoint(k)) continue;
         const std::string& w = prev.begin > 0 ? st.word(prev.begin - 1) : std::string();
         const std::string& w2 = prev.begin > 1 ? st.word(prev.begin - 2) : std::string();
-        if (is_count_word(w) || is_count_word(w2)) return k;
+        if (is_plural_count_word(w) || is_plural_count_word(w2)) return k;
     }
     // "there are five pillows, select the one in front": an object named before it, not the one faced.
     if (fallback >= 0 && st.mentions[size_t(fallback)].end <= p.begin) return fallback;
@@ -163,10 +151,10 @@ void choose_target(ParseState& st) {
     if (st.target_mention >= 0 && st.mentions[size_t(st.target_mention)].key == "object") {
         size_t e = st.mentions[size_t(st.target_mention)].end;
         for (size_t k = 0; k < 3 && e < st.tokens.size() && !st.tokens[e].is_punctuation() &&
-                           st.word(e) != "is" && st.word(e) != "are" && st.mention_at(e) < 0;
+                           !is_present_copula(st.word(e)) && st.mention_at(e) < 0;
              ++k)
             ++e;
-        if (st.word(e) == "is" || st.word(e) == "are")
+        if (is_present_copula(st.word(e)))
             if (const int named = anchor_after(st, e + 1, 5);
                 named >= 0 && st.is_object(st.mentions[size_t(named)])) {
                 st.target_mention = named;

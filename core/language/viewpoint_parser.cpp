@@ -1,6 +1,7 @@
 // Finding the speaker's assumed viewpoint: "facing the bed, ...", "if you look at the tv ...",
 // "with your back to the door ...", "when you enter the room ...", "standing on the rug facing the
 // doors ...". The view-dependent relations of the query are judged from there.
+#include "language/lexicon.h"
 #include "language/parse_state.h"
 #include "language/vocabulary.h"
 
@@ -108,11 +109,11 @@ bool starts_sentence(const ParseState& st, size_t i) {
 // "it is facing the table", "that faces the door": the described object faces something; no viewer.
 bool describes_the_target(const ParseState& st, size_t i) {
     static const std::set<std::string> kSubjects = {"it", "its", "they", "that", "which", "who"};
-    static const std::set<std::string> kCopulas = {"is", "are", "'s", "s"};
     const std::string& prev = st.word(i - 1);
     if (kSubjects.count(prev)) return true; // "that faces", "its facing"
     const std::string& subject = i > 1 ? st.word(i - 2) : std::string();
-    return kCopulas.count(prev) && (kSubjects.count(subject) || subject == "this"); // "this is facing"
+    return (is_present_copula(prev) || is_clitic_s(prev)) &&
+           (kSubjects.count(subject) || subject == "this"); // "this is facing"
 }
 
 // A cue opens a viewpoint clause when it starts a sentence or follows "when", "if you are", ...;
@@ -133,10 +134,6 @@ bool is_part_word(const Mention& m) {
     return !m.concepts.empty() && Vocabulary::builtin().concept_at(m.concepts[0]).name == "side";
 }
 
-bool is_instruction_verb(const std::string& w) {
-    return w == "pick" || w == "choose" || w == "select" || w == "click" || w == "find" || w == "locate";
-}
-
 bool matches(const ParseState& st, size_t i, const Cue& c) {
     if (i + c.words.size() > st.tokens.size()) return false;
     for (size_t k = 0; k < c.words.size(); ++k)
@@ -152,11 +149,11 @@ int cue_anchor(const ParseState& st, size_t i, size_t cue_end, bool& part_of, si
     for (size_t j = cue_end; j < st.tokens.size() && j < cue_end + 8 && st.same_sentence(i, j); ++j) {
         const std::string& w = st.word(j);
         // "facing the mural the third chair": a second noun phrase starts; the mural is not in the scene.
-        if (w == "the" || w == "a" || w == "an") {
+        if (is_article(w)) {
             if (determined && st.word(j - 1) != "of") break;
             determined = true;
         }
-        if (w == "foot" || w == "end" || w == "head") part_of = true;
+        if (is_viewer_part_word(w)) part_of = true;
         const int m = st.mention_at(j);
         if (m >= 0 && st.is_object(st.mentions[size_t(m)])) {
             end = st.mentions[size_t(m)].end;
@@ -172,9 +169,8 @@ int cue_anchor(const ParseState& st, size_t i, size_t cue_end, bool& part_of, si
             continue;
         }
         if (st.tokens[j].is_punctuation() || is_anchor_barrier(w) || is_instruction_verb(w)) break;
-        if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary &&
-                                            w != "of" && w != "at" && w != "in" && w != "by" && w != "from" &&
-                                            w != "on")
+        if (const int t = st.trigger_at(j);
+            t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary && !is_cue_preposition(w))
             break;
     }
     return -1;
