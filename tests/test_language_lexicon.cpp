@@ -66,9 +66,9 @@ TEST_CASE("lexicon: side words", "[language][lexicon]") {
                 {"lefts", "rightmost", "behind", "middle", "center", "side", "up", "down", "rear"});
     // "to the right next to", "top right next to": a side; "right next to" alone intensifies.
     check_class(marks_right_as_side,
-                {"the", "to", "on", "far", "most", "your", "its", "their", "his", "her", "upper", "lower",
-                 "top", "bottom", "front", "back"},
-                {"left", "right", "my", "a", "is", "next", "in", "at", "middle"});
+                {"the", "to", "on", "far", "most", "your", "its", "their", "his", "her", "my", "upper",
+                 "lower", "top", "bottom", "front", "back", "left"},
+                {"a", "an", "is", "next", "in", "at", "by", "middle", "very", "it"});
     check_class(is_side_suffix, {"hand", "most"}, {"hands", "handed", "more", "side", "left"});
     CHECK(corner_side(RelationKind::Highest) == RelationKind::Behind); // "the top left corner": the far one
     CHECK(corner_side(RelationKind::Lowest) == RelationKind::Front);
@@ -76,12 +76,10 @@ TEST_CASE("lexicon: side words", "[language][lexicon]") {
         CHECK(corner_side(k) == k);
     check_class(is_end_word, {"end", "ends", "head", "foot"},
                 {"ending", "headboard", "feet", "side", "back"});
-    check_class(is_viewer_part_word, {"end", "head", "foot"}, {"ends", "heads", "feet", "side"});
 }
 
 TEST_CASE("lexicon: articles, pronouns, copulas and prepositions", "[language][lexicon]") {
     check_class(is_article, {"the", "a", "an"}, {"this", "that", "one", "and", "th"});
-    check_class(is_short_article, {"the", "a"}, {"an", "this", "one"});
     check_class(is_exclusion_opener, {"the", "a", "one", "that", "those"},
                 {"an", "this", "ones", "next", "by"});
     check_class(is_viewer_word, {"you", "me", "us", "viewer"}, {"your", "my", "we", "viewers", "it", "door"});
@@ -93,8 +91,8 @@ TEST_CASE("lexicon: articles, pronouns, copulas and prepositions", "[language][l
                 {"with", "by", "near", "look", "s", "next"});
     check_class(is_possession_word, {"with", "has", "have"}, {"had", "having", "within", "without", "is"});
     check_class(is_back_pronoun, {"it", "them", "itself"}, {"its", "they", "themselves", "one", "this"});
-    check_class(is_distance_preposition, {"to", "from"}, {"of", "towards", "at", "too"});
-    check_class(ends_anchored_superlative, {"to", "from", "of"}, {"off", "towards", "the", "closest"});
+    check_class(is_superlative_preposition, {"to", "from", "of"},
+                {"off", "towards", "at", "too", "the", "closest"});
     check_class(is_toward_word, {"to", "towards", "toward"}, {"from", "onto", "into", "forward"});
     check_class(is_relative_pronoun, {"that", "which"}, {"who", "this", "what", "those"});
     check_class(is_and_word, {"and", "&"}, {"or", "an", "plus", ","});

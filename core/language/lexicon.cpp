@@ -60,9 +60,7 @@ bool is_side_word(const std::string& w) {
 }
 
 bool marks_right_as_side(const std::string& w) {
-    // "my" is not here: "on my right next to" was not read as a side when the rule was tuned.
-    return among({"the", "to", "on", "far", "most", "your", "its", "their", "his", "her"}, w) ||
-           (is_side_word(w) && w != "left" && w != "right");
+    return among({"the", "to", "on", "far", "most"}, w) || is_possessive(w) || is_side_word(w);
 }
 
 bool is_side_suffix(const std::string& w) {
@@ -79,16 +77,8 @@ bool is_end_word(const std::string& w) {
     return among({"end", "ends", "head", "foot"}, w);
 }
 
-bool is_viewer_part_word(const std::string& w) {
-    return among({"foot", "end", "head"}, w);
-}
-
 bool is_article(const std::string& w) {
     return among({"the", "a", "an"}, w);
-}
-
-bool is_short_article(const std::string& w) {
-    return among({"the", "a"}, w);
 }
 
 bool is_exclusion_opener(const std::string& w) {
@@ -123,12 +113,8 @@ bool is_back_pronoun(const std::string& w) {
     return among({"it", "them", "itself"}, w);
 }
 
-bool is_distance_preposition(const std::string& w) {
-    return among({"to", "from"}, w);
-}
-
-bool ends_anchored_superlative(const std::string& w) {
-    return is_distance_preposition(w) || w == "of";
+bool is_superlative_preposition(const std::string& w) {
+    return among({"to", "from", "of"}, w);
 }
 
 bool is_toward_word(const std::string& w) {

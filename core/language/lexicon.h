@@ -1,9 +1,8 @@
 #pragma once
 // Word classes the parser's passes share: negations, possessives, numbers and ordinals, side words, and
 // the small closed classes (copulas, articles, pronouns, prepositions, verbs) whose members a pass tests
-// a token against. Where two passes want nearly the same class, each keeps its own named one: they were
-// tuned apart, and the golden parse corpus says which readings depend on the difference. Internal to
-// core/language.
+// a token against. Where two passes used nearly the same list they share one class if the golden parse
+// corpus reads the same with it, and keep two named classes where it does not. Internal to core/language.
 #include "language/query_structure.h"
 
 #include <string>
@@ -30,31 +29,28 @@ bool is_plural_count_word(const std::string& word);
 // A side of an object or of the room: left, right, front, back, top, bottom, upper, lower.
 bool is_side_word(const std::string& word);
 // Before "right", a word that makes it a side ("to the right next to", "its right", "top right")
-// rather than an intensifier ("right next to"): articles, "to" / "on", "far" / "most", the possessives
-// of a thing or a third person, and the side words that combine with right.
+// rather than an intensifier ("right next to"): "the", "to", "on", "far", "most", the possessives and
+// the side words.
 bool marks_right_as_side(const std::string& word);
 // Words that go on a side word without changing it: "the left hand side", "the right most chair".
 bool is_side_suffix(const std::string& word);
 // The side of the room a side word picks for a corner: "the top left corner" is the far one (Behind),
 // "the bottom corner" the near one (Front); left / right / front / behind stay what they are.
 RelationKind corner_side(RelationKind side);
-// The ends of a long object: "at the end of the table", "the head of the bed", "its foot", "both ends".
+// The ends of a long object: "at the end of the table", "the head of the bed", "its foot", "both ends";
+// also the part of an object a viewer stands at ("at the foot of the bed").
 bool is_end_word(const std::string& word);
-// The part of an object a viewer stands at: "at the foot of the bed", "facing the head of the table".
-// The viewpoint pass was tuned without the plural "ends".
-bool is_viewer_part_word(const std::string& word);
 
 // --- function words -----------------------------------------------------------------------------------
 // "the", "a", "an".
 bool is_article(const std::string& word);
-// The articles the binder and the target finder look for after "to" / "its": "the", "a".
-bool is_short_article(const std::string& word);
 // After a negation, words that make it rule out one object ("not the one by the door", "not that
 // one") instead of denying a property ("not next to the door").
 bool is_exclusion_opener(const std::string& word);
 // The viewer as an anchor: "closest to you", "the farthest from me".
 bool is_viewer_word(const std::string& word);
-// "is", "are": the present copula that starts a description ("to the right is a chair").
+// "is", "are": the present copula that starts a description ("to the right is a chair"). Not "was" /
+// "were": with them three ScanRefer dev parses change (a side word would place the next object).
 bool is_present_copula(const std::string& word);
 // "is", "are", "was", "were": a copula after a conjoined anchor starts a new clause.
 bool is_copula(const std::string& word);
@@ -67,10 +63,9 @@ bool is_describing_verb(const std::string& word);
 bool is_possession_word(const std::string& word);
 // Pronouns that point back at an object named before: "next to it", "between them", "by itself".
 bool is_back_pronoun(const std::string& word);
-// The prepositions of a distance superlative's anchor: "closest to", "farthest from".
-bool is_distance_preposition(const std::string& word);
-// A superlative's last word when an anchor follows: "closest to", "farthest from", "furthest of".
-bool ends_anchored_superlative(const std::string& word);
+// After a distance superlative, the preposition of its anchor: "closest to", "farthest from",
+// "furthest of"; without one, "the closest chair" is the chair that is closest (to the viewer).
+bool is_superlative_preposition(const std::string& word);
 // "to", "towards", "toward": a superlative that goes towards its anchor ("farthest to the foot").
 bool is_toward_word(const std::string& word);
 // "that", "which": a relative clause about the word before.
@@ -93,7 +88,8 @@ bool is_instruction_verb(const std::string& word);
 // Words after which the target is named: the instructions and "correct", "want", "identify", "target",
 // "selected" ("the correct chair", "you want the lamp").
 bool marks_the_target(const std::string& word);
-// Verbs whose preposition belongs to the instruction: "click [on] the chair" is no relation "on".
+// Verbs whose preposition belongs to the instruction: "click [on] the chair" is no relation "on". Not
+// "find" / "locate": "it is locate near the dining table" keeps its relation (a ScanRefer dev parse).
 bool is_click_verb(const std::string& word);
 // Shapes of the target: "the round table", "the l shaped couch".
 bool is_shape_word(const std::string& word);

@@ -138,7 +138,8 @@ void RelationBinder::bind_unary(K kind, const Trigger& t, bool negated, float st
     const std::string& last = st_.word(t.end - 1);
     const std::string& next = st_.word(t.end);
     const std::string& noun = next == "the" ? st_.word(t.end + 1) : next;
-    if ((kind == K::Closest || kind == K::Farthest) && is_distance_preposition(last) && !is_viewer_word(noun))
+    if ((kind == K::Closest || kind == K::Farthest) && is_superlative_preposition(last) &&
+        !is_viewer_word(noun))
         return;
     // "the closest one": to the viewer; "the one next to": nothing.
     if (const auto k = relation_spec(kind).without_anchor)
@@ -196,7 +197,7 @@ void RelationBinder::bind(const Trigger& t) {
         // "the closest chair to the door"; "the furthest keyboard to the right" is the rightmost.
         const size_t after = st_.mentions[size_t(a)].end;
         const std::string& w = st_.word(after);
-        a = is_distance_preposition(w) ? anchor_after(st_, after + 1) : -1;
+        a = is_superlative_preposition(w) ? anchor_after(st_, after + 1) : -1;
         if (a < 0) return bind_without_anchor(t, negated, after);
     }
     // "between two others", "between the other two": the target's own kind on either side.
@@ -307,7 +308,7 @@ bool RelationBinder::names_the_target(const Trigger& t, int a) const {
     if (is_target(a)) return true;
     const std::string& last_word = st_.word(t.end - 1);
     return (t.kind == K::Closest || t.kind == K::Farthest) && st_.mentions[size_t(a)].pronoun &&
-           !ends_anchored_superlative(last_word);
+           !is_superlative_preposition(last_word);
 }
 
 // No anchor: "the furthest to the right", "the furthest left picture": the side word says which way;

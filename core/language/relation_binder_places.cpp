@@ -233,7 +233,7 @@ void RelationBinder::bind_room_of_target() {
     if (is_lead_verb(st_.word(i))) ++i;
     if (st_.word(i) != "to") return;
     ++i;
-    if (is_short_article(st_.word(i))) ++i;
+    if (is_article(st_.word(i))) ++i;
     add_room(i);
 }
 

@@ -17,7 +17,7 @@ bool is_introduced_anchor(const ParseState& st, int m) {
         const std::string& last = st.word(t.end - 1);
         const bool superlative_subject =
             (t.kind == RelationKind::Closest || t.kind == RelationKind::Farthest) &&
-            !ends_anchored_superlative(last);
+            !is_superlative_preposition(last);
         if (!superlative_subject) return true;
     }
     return false;
@@ -51,7 +51,7 @@ int marked_mention(const ParseState& st) {
         const std::string& w = st.word(i);
         if ((w == "it" || w == "this") && st.word(i + 1) == "is")
             start = i + 2;
-        else if (w == "its" && is_short_article(st.word(i + 1))) // "its the"
+        else if (w == "its" && is_article(st.word(i + 1))) // "its the"
             start = i + 1;
         else if (w == "object" && st.word(i + 1) == "is") // "the highlighted object is the chair"
             start = i + 2;
@@ -68,7 +68,7 @@ int marked_mention(const ParseState& st) {
             // "it is the farthest end table": adjectives may stand between, relations may not.
             if (const int t = st.trigger_at(j); t >= 0 && st.triggers[size_t(t)].arity == Arity::Binary) {
                 const std::string& last = st.word(st.triggers[size_t(t)].end - 1);
-                if (!st.triggers[size_t(t)].superlative || ends_anchored_superlative(last)) break;
+                if (!st.triggers[size_t(t)].superlative || is_superlative_preposition(last)) break;
             }
             const std::string& x = st.word(j);
             if (x == "is" || is_relative_pronoun(x)) break;

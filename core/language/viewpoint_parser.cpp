@@ -153,7 +153,7 @@ int cue_anchor(const ParseState& st, size_t i, size_t cue_end, bool& part_of, si
             if (determined && st.word(j - 1) != "of") break;
             determined = true;
         }
-        if (is_viewer_part_word(w)) part_of = true;
+        if (is_end_word(w)) part_of = true;
         const int m = st.mention_at(j);
         if (m >= 0 && st.is_object(st.mentions[size_t(m)])) {
             end = st.mentions[size_t(m)].end;
