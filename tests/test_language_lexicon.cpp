@@ -105,7 +105,33 @@ TEST_CASE("lexicon: articles, pronouns, copulas and prepositions", "[language][l
     check_class(is_cue_preposition, {"of", "at", "in", "by", "from", "on"}, {"to", "near", "into", "with"});
 }
 
+TEST_CASE("lexicon: the words that end an anchor search or open a clause", "[language][lexicon]") {
+    check_class(is_anchor_barrier,
+                {"is", "were", "that", "which", "whose", "and", "but", "it", "your", "has", "with", "than",
+                 "not", "they", "these", "can", "will"},
+                {"the", "a", "of", "to", "next", "table", "isnt", "those", "could"});
+    check_class(is_function_word, {"of", "on", "in", "at", "to", "the", "a", "an", "and", "by", "with"},
+                {"night", "stand", "or", "from", "near", "onto", "is"});
+    check_class(is_facing_subject, {"it", "its", "they", "that", "which", "who"},
+                {"this", "you", "i", "we", "them", "chair"});
+    check_class(opens_viewpoint_clause,
+                {"when",     "while",   "if",   "as",   "are",  "you", "and",   "then",
+                 "standing", "sitting", "we",   "i",    "am",   "now", "first", "before",
+                 "after",    "youre",   "once", "from", "just", "be"},
+                {"the", "is", "chair", "sit", "whenever", "it", "that"});
+    check_class(is_intensified_by_right,
+                {"next", "by", "beside", "above", "under", "behind", "near", "there", "here", "underneath",
+                 "infront", "into", "where"},
+                {"the", "of", "side", "corner", "left", "to", "front"});
+    check_class(marks_back_as_room_side, {"the", "in", "at", "towards", "toward", "very", "far"},
+                {"its", "to", "of", "on", "back", "a"});
+}
+
 TEST_CASE("lexicon: verbs and describing words", "[language][lexicon]") {
+    check_class(is_color_word, {"white", "black", "grey", "gray", "golden", "navy", "turquoise", "tan"},
+                {"whites", "blacker", "colored", "light", "dark", "wood", "color"});
+    check_class(is_can_noun_context, {"the", "a", "small", "metal", "trash", "recycling", "another", "blue"},
+                {"you", "i", "we", "it", "can", "will"});
     check_class(is_instruction_verb, {"pick", "choose", "select", "click", "find", "locate"},
                 {"picked", "chosen", "tap", "press", "correct", "look"});
     check_class(marks_the_target,

@@ -2,11 +2,14 @@
 
 #include <array>
 #include <initializer_list>
+#include <set>
 #include <string_view>
 
 namespace sg {
 
 namespace {
+// Small classes are scanned; the large ones, looked up for every word an anchor search passes, are
+// sets built once.
 bool among(std::initializer_list<std::string_view> words, const std::string& w) {
     for (const auto x : words)
         if (w == x) return true;
@@ -61,6 +64,18 @@ bool is_side_word(const std::string& w) {
 
 bool marks_right_as_side(const std::string& w) {
     return among({"the", "to", "on", "far", "most"}, w) || is_possessive(w) || is_side_word(w);
+}
+
+bool is_intensified_by_right(const std::string& w) {
+    static const std::set<std::string> kFollow = {
+        "next",   "by",      "beside",  "above", "below", "under",   "in",     "on",         "behind",
+        "across", "near",    "against", "at",    "there", "here",    "up",     "underneath", "beneath",
+        "over",   "between", "infront", "along", "into",  "outside", "inside", "where"};
+    return kFollow.count(w) > 0;
+}
+
+bool marks_back_as_room_side(const std::string& w) {
+    return among({"the", "in", "at", "towards", "toward", "very", "far"}, w);
 }
 
 bool is_side_suffix(const std::string& w) {
@@ -143,6 +158,31 @@ bool is_cue_preposition(const std::string& w) {
     return among({"of", "at", "in", "by", "from", "on"}, w);
 }
 
+bool is_anchor_barrier(const std::string& w) {
+    static const std::set<std::string> kBarrier = {
+        "is",    "are",   "was",  "were",    "be",   "that",  "which", "who", "whose", "where",
+        "when",  "while", "and",  "but",     "or",   "it",    "its",   "you", "your",  "if",
+        "there", "then",  "so",   "because", "has",  "have",  "with",  "as",  "than",  "not",
+        "she",   "he",    "they", "them",    "this", "these", "also",  "can", "would", "will"};
+    return kBarrier.count(w) > 0;
+}
+
+bool is_function_word(const std::string& w) {
+    return among({"of", "on", "in", "at", "to", "the", "a", "an", "and", "by", "with"}, w);
+}
+
+bool is_facing_subject(const std::string& w) {
+    return among({"it", "its", "they", "that", "which", "who"}, w);
+}
+
+bool opens_viewpoint_clause(const std::string& w) {
+    static const std::set<std::string> kOpeners = {"when",  "while", "if",       "as",    "are",     "you",
+                                                   "and",   "then",  "standing", "stand", "sitting", "we",
+                                                   "i",     "am",    "now",      "again", "first",   "before",
+                                                   "after", "youre", "once",     "from",  "just",    "be"};
+    return kOpeners.count(w) > 0;
+}
+
 bool is_and_word(const std::string& w) {
     return among({"and", "&"}, w);
 }
@@ -157,6 +197,21 @@ bool marks_the_target(const std::string& w) {
 
 bool is_click_verb(const std::string& w) {
     return among({"click", "select", "choose", "pick", "tap", "press"}, w);
+}
+
+bool is_color_word(const std::string& w) {
+    static const std::set<std::string> kColors = {"white", "black", "brown",  "gray",   "grey",     "blue",
+                                                  "red",   "green", "yellow", "orange", "purple",   "pink",
+                                                  "beige", "tan",   "silver", "gold",   "golden",   "maroon",
+                                                  "teal",  "cream", "violet", "navy",   "turquoise"};
+    return kColors.count(w) > 0;
+}
+
+bool is_can_noun_context(const std::string& prev) {
+    static const std::set<std::string> kBefore = {
+        "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
+        "metal", "plastic", "round", "square", "other", "trash", "garbage", "waste",  "recycling", "another"};
+    return kBefore.count(prev) > 0 || is_color_word(prev);
 }
 
 bool is_shape_word(const std::string& w) {

@@ -37,6 +37,12 @@ bool is_side_suffix(const std::string& word);
 // The side of the room a side word picks for a corner: "the top left corner" is the far one (Behind),
 // "the bottom corner" the near one (Front); left / right / front / behind stay what they are.
 RelationKind corner_side(RelationKind side);
+// What "right" may intensify: "right next to", "right above", "right there"; "right" is a side when
+// marks_right_as_side says so of the word before.
+bool is_intensified_by_right(const std::string& word);
+// Before "back", a word that makes it the far side of the room: "the back", "in back", "towards the
+// back", "the very back", "far back".
+bool marks_back_as_room_side(const std::string& word);
 // The ends of a long object: "at the end of the table", "the head of the bed", "its foot", "both ends";
 // also the part of an object a viewer stands at ("at the foot of the bed").
 bool is_end_word(const std::string& word);
@@ -79,6 +85,18 @@ bool is_place_preposition(const std::string& word);
 // Prepositions a viewpoint cue may run through to reach its object: "facing the foot [of] the bed",
 // "standing [in] front of the tv".
 bool is_cue_preposition(const std::string& word);
+// Words that end the search for a relation's anchor: "next to the desk [that] ...", "near the bed
+// [and] ...": verbs, conjunctions, relative and personal pronouns.
+bool is_anchor_barrier(const std::string& word);
+// Function words inside a span of words: the span is then matched word by word against the names
+// ("cart on" is no "carton"), while "night stand" still joins into "nightstand".
+bool is_function_word(const std::string& word);
+// The subject of a facing verb that is the described object's own: "it is facing the table", "that
+// faces the door", "its facing": no viewer stands anywhere.
+bool is_facing_subject(const std::string& word);
+// Words after which a facing / standing cue opens a viewpoint clause: "when facing", "if you are
+// standing", "and looking at", "once sitting on".
+bool opens_viewpoint_clause(const std::string& word);
 // "and", "&": a second anchor follows ("between the bed and the wall", "between the desk & door").
 bool is_and_word(const std::string& word);
 
@@ -91,6 +109,11 @@ bool marks_the_target(const std::string& word);
 // Verbs whose preposition belongs to the instruction: "click [on] the chair" is no relation "on". Not
 // "find" / "locate": "it is locate near the dining table" keeps its relation (a ScanRefer dev parse).
 bool is_click_verb(const std::string& word);
+// Colours: "the white chair", "light brown", "navy".
+bool is_color_word(const std::string& word);
+// Before "can", words that make it the trash can ("the small can", "a metal can"), not the verb ("you
+// can see"): articles, demonstratives, sizes, materials, shapes, "trash" words and colours.
+bool is_can_noun_context(const std::string& previous_word);
 // Shapes of the target: "the round table", "the l shaped couch".
 bool is_shape_word(const std::string& word);
 // What an object is made of, used before its noun: "the wooden chair", "the metal cabinet".

@@ -9,14 +9,6 @@
 
 namespace sg {
 
-bool is_color_word(const std::string& w) {
-    static const std::set<std::string> kColors = {"white", "black", "brown",  "gray",   "grey",     "blue",
-                                                  "red",   "green", "yellow", "orange", "purple",   "pink",
-                                                  "beige", "tan",   "silver", "gold",   "golden",   "maroon",
-                                                  "teal",  "cream", "violet", "navy",   "turquoise"};
-    return kColors.count(w) > 0;
-}
-
 namespace {
 std::string span_key(const std::vector<Token>& tokens, size_t b, size_t e) {
     std::string k;
@@ -33,10 +25,8 @@ std::string spaced_key(const std::vector<Token>& tokens, size_t b, size_t e) {
 }
 
 bool has_function_word(const std::vector<Token>& tokens, size_t b, size_t e) {
-    static const std::set<std::string> kFunction = {"of", "on", "in",  "at", "to",  "the",
-                                                    "a",  "an", "and", "by", "with"};
     for (size_t i = b; i < e; ++i)
-        if (kFunction.count(tokens[i].text)) return true;
+        if (is_function_word(tokens[i].text)) return true;
     return false;
 }
 
@@ -59,13 +49,6 @@ bool is_inflected_verb(const Token& t) {
     const bool ed = w.size() > 4 && w.compare(w.size() - 2, 2, "ed") == 0;
     const bool ing = w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0;
     return (ed || ing) && t.stem != w;
-}
-
-bool is_can_noun_context(const std::string& prev) {
-    static const std::set<std::string> kBefore = {
-        "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
-        "metal", "plastic", "round", "square", "other", "trash", "garbage", "waste",  "recycling", "another"};
-    return kBefore.count(prev) > 0 || is_color_word(prev);
 }
 } // namespace
 

@@ -22,6 +22,4 @@ struct Mention {
 std::vector<Mention> find_mentions(const std::vector<Token>& tokens,
                                    const std::vector<std::string>& scene_labels);
 
-bool is_color_word(const std::string& word);
-
 } // namespace sg

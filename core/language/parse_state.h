@@ -52,8 +52,6 @@ struct ParseState {
     }
 };
 
-// Words that end the search for a relation's anchor: "next to the desk [that] ...".
-bool is_anchor_barrier(const std::string& word);
 // The first mention starting within max_words tokens of pos, unless a barrier, relation word or
 // punctuation comes first; -1 when none.
 int anchor_after(const ParseState& state, size_t pos, size_t max_words = 6);

@@ -5,18 +5,7 @@
 #include "language/mentions.h"
 #include "language/parse_state.h"
 
-#include <set>
-
 namespace sg {
-
-bool is_anchor_barrier(const std::string& w) {
-    static const std::set<std::string> kBarrier = {
-        "is",    "are",   "was",  "were",    "be",   "that",  "which", "who", "whose", "where",
-        "when",  "while", "and",  "but",     "or",   "it",    "its",   "you", "your",  "if",
-        "there", "then",  "so",   "because", "has",  "have",  "with",  "as",  "than",  "not",
-        "she",   "he",    "they", "them",    "this", "these", "also",  "can", "would", "will"};
-    return kBarrier.count(w) > 0;
-}
 
 namespace {
 // "next to a blue and black backpack": the "and" is inside one object's description, not a new clause.

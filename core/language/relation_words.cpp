@@ -4,7 +4,6 @@
 
 #include "language/lexicon.h"
 
-#include <set>
 #include <sstream>
 #include <string>
 
@@ -13,22 +12,17 @@ namespace sg {
 namespace {
 // "right next to", "right above": "right" only intensifies, unless something marks it as a side.
 bool is_intensifying_right(const std::vector<Token>& t, size_t i) {
-    static const std::set<std::string> kFollow = {
-        "next",   "by",      "beside",  "above", "below", "under",   "in",     "on",         "behind",
-        "across", "near",    "against", "at",    "there", "here",    "up",     "underneath", "beneath",
-        "over",   "between", "infront", "along", "into",  "outside", "inside", "where"};
-    if (i + 1 >= t.size() || !kFollow.count(t[i + 1].text)) return false;
+    if (i + 1 >= t.size() || !is_intensified_by_right(t[i + 1].text)) return false;
     return i == 0 || !marks_right_as_side(t[i - 1].text);
 }
 // "the back corner", "in the back": the far side; "its back to the wall", "back to back", "the back of
 // the chair" are about an object's own back and say nothing about where it is.
 bool is_back_of_room(const std::vector<Token>& t, size_t i) {
-    static const std::set<std::string> kBefore = {"the", "in", "at", "towards", "toward", "very", "far"};
     const std::string prev = i > 0 ? t[i - 1].text : "";
     const std::string next = i + 1 < t.size() ? t[i + 1].text : "";
     if (is_possessive(prev) || next == "to" || prev == "to") return false;
     if (next == "of") return i >= 2 && (t[i - 2].text == "in" || t[i - 2].text == "at"); // "at the back of"
-    return kBefore.count(prev) > 0;
+    return marks_back_as_room_side(prev);
 }
 // "with its back to the wall" says where the object stands; "with your back to the door" is where the
 // viewer stands, which the viewpoint parser reads.

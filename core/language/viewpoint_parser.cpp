@@ -5,7 +5,6 @@
 #include "language/parse_state.h"
 #include "language/vocabulary.h"
 
-#include <set>
 #include <sstream>
 
 namespace sg {
@@ -108,23 +107,19 @@ bool starts_sentence(const ParseState& st, size_t i) {
 
 // "it is facing the table", "that faces the door": the described object faces something; no viewer.
 bool describes_the_target(const ParseState& st, size_t i) {
-    static const std::set<std::string> kSubjects = {"it", "its", "they", "that", "which", "who"};
     const std::string& prev = st.word(i - 1);
-    if (kSubjects.count(prev)) return true; // "that faces", "its facing"
+    if (is_facing_subject(prev)) return true; // "that faces", "its facing"
     const std::string& subject = i > 1 ? st.word(i - 2) : std::string();
     return (is_present_copula(prev) || is_clitic_s(prev)) &&
-           (kSubjects.count(subject) || subject == "this"); // "this is facing"
+           (is_facing_subject(subject) || subject == "this"); // "this is facing"
 }
 
 // A cue opens a viewpoint clause when it starts a sentence or follows "when", "if you are", ...;
 // "the chair facing the window" is a relation of the chair instead.
 bool opens_clause(const ParseState& st, size_t i) {
-    static const std::set<std::string> kOpeners = {"when",  "while", "if",       "as",    "are",     "you",
-                                                   "and",   "then",  "standing", "stand", "sitting", "we",
-                                                   "i",     "am",    "now",      "again", "first",   "before",
-                                                   "after", "youre", "once",     "from",  "just",    "be"};
     if (i > 0 && describes_the_target(st, i)) return false;
-    if (starts_sentence(st, i) || kOpeners.count(st.word(i - 1)) || st.in_viewpoint[i - 1]) return true;
+    if (starts_sentence(st, i) || opens_viewpoint_clause(st.word(i - 1)) || st.in_viewpoint[i - 1])
+        return true;
     for (const auto& m : st.mentions)
         if (m.end <= i && st.same_sentence(m.begin, i) && st.is_object(m)) return false;
     return true;
