@@ -95,6 +95,7 @@ TEST_CASE("lexicon: articles, pronouns, copulas and prepositions", "[language][l
                 {"off", "towards", "at", "too", "the", "closest"});
     check_class(is_toward_word, {"to", "towards", "toward"}, {"from", "onto", "into", "forward"});
     check_class(is_relative_pronoun, {"that", "which"}, {"who", "this", "what", "those"});
+    check_class(is_entry_particle, {"in", "into", "through"}, {"at", "on", "inside", "thru", "from"});
     check_class(is_and_word, {"and", "&"}, {"or", "an", "plus", ","});
     check_class(is_clitic_s, {"s", "'s"}, {"is", "its", "ss", "'"});
     check_class(is_demonstrative, {"this", "these"}, {"that", "those", "the", "thus"});

@@ -183,6 +183,10 @@ bool opens_viewpoint_clause(const std::string& w) {
     return kOpeners.count(w) > 0;
 }
 
+bool is_entry_particle(const std::string& w) {
+    return among({"in", "into", "through"}, w);
+}
+
 bool is_and_word(const std::string& w) {
     return among({"and", "&"}, w);
 }

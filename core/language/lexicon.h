@@ -97,6 +97,9 @@ bool is_facing_subject(const std::string& word);
 // Words after which a facing / standing cue opens a viewpoint clause: "when facing", "if you are
 // standing", "and looking at", "once sitting on".
 bool opens_viewpoint_clause(const std::string& word);
+// The particle of a two-word cue that enters the room: "walk in", "coming into", "walk through"; the
+// viewer then stands at the door even when no object is named.
+bool is_entry_particle(const std::string& word);
 // "and", "&": a second anchor follows ("between the bed and the wall", "between the desk & door").
 bool is_and_word(const std::string& word);
 

@@ -191,8 +191,7 @@ void detect_viewpoint(ParseState& st) {
         const std::string& first = best->words[0];
         const std::string& last = best->words.back();
         const bool entering =
-            first.rfind("ent", 0) == 0 ||
-            (best->words.size() == 2 && (last == "in" || last == "into" || last == "through"));
+            first.rfind("ent", 0) == 0 || (best->words.size() == 2 && is_entry_particle(last));
         if (anchor < 0 && !(entering && !facing)) {
             if (facing && end > cue_end) { // faced a wall: no object, but those words are not the target's
                 for (size_t j = i; j < end; ++j)
