@@ -103,7 +103,7 @@ bool is_entry_particle(const std::string& word);
 // "and", "&": a second anchor follows ("between the bed and the wall", "between the desk & door").
 bool is_and_word(const std::string& word);
 
-// --- describing words ---------------------------------------------------------------------------------
+// --- verbs and describing words ---------------------------------------------------------------------
 // Instructions to the reader, which end a viewpoint cue's object: "facing the door, [pick] the chair".
 bool is_instruction_verb(const std::string& word);
 // Words after which the target is named: the instructions and "correct", "want", "identify", "target",
