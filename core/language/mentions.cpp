@@ -1,5 +1,6 @@
 #include "language/mentions.h"
 
+#include "language/lexicon.h"
 #include "language/stemmer.h"
 #include "language/vocabulary.h"
 
@@ -7,14 +8,6 @@
 #include <set>
 
 namespace sg {
-
-bool is_color_word(const std::string& w) {
-    static const std::set<std::string> kColors = {"white", "black", "brown",  "gray",   "grey",     "blue",
-                                                  "red",   "green", "yellow", "orange", "purple",   "pink",
-                                                  "beige", "tan",   "silver", "gold",   "golden",   "maroon",
-                                                  "teal",  "cream", "violet", "navy",   "turquoise"};
-    return kColors.count(w) > 0;
-}
 
 namespace {
 std::string span_key(const std::vector<Token>& tokens, size_t b, size_t e) {
@@ -32,10 +25,8 @@ std::string spaced_key(const std::vector<Token>& tokens, size_t b, size_t e) {
 }
 
 bool has_function_word(const std::vector<Token>& tokens, size_t b, size_t e) {
-    static const std::set<std::string> kFunction = {"of", "on", "in",  "at", "to",  "the",
-                                                    "a",  "an", "and", "by", "with"};
     for (size_t i = b; i < e; ++i)
-        if (kFunction.count(tokens[i].text)) return true;
+        if (is_function_word(tokens[i].text)) return true;
     return false;
 }
 
@@ -48,10 +39,8 @@ bool crosses_punctuation(const std::vector<Token>& tokens, size_t b, size_t e) {
 // "light brown", "dark grey" are colours, not a light and a mention of grey.
 bool is_shade_modifier(const std::vector<Token>& tokens, size_t i) {
     const auto& w = tokens[i].text;
-    if ((w != "light" && w != "dark") || i + 1 >= tokens.size()) return false;
-    const auto& next = tokens[i + 1].text;
-    return is_color_word(next) || next == "colored" || next == "coloured" || next == "toned" ||
-           next == "wood";
+    if (!is_shade_word(w) || i + 1 >= tokens.size()) return false;
+    return is_color_word(tokens[i + 1].text) || is_shaded_word(tokens[i + 1].text);
 }
 // "seated", "boxed", "carpeted" stem to object words but describe; a lone word that only matches
 // after losing -ed / -ing is not a mention.
@@ -60,13 +49,6 @@ bool is_inflected_verb(const Token& t) {
     const bool ed = w.size() > 4 && w.compare(w.size() - 2, 2, "ed") == 0;
     const bool ing = w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0;
     return (ed || ing) && t.stem != w;
-}
-
-bool is_can_noun_context(const std::string& prev) {
-    static const std::set<std::string> kBefore = {
-        "the",   "a",       "this",  "that",   "small", "large", "big",     "little", "tall",      "short",
-        "metal", "plastic", "round", "square", "other", "trash", "garbage", "waste",  "recycling", "another"};
-    return kBefore.count(prev) > 0 || is_color_word(prev);
 }
 } // namespace
 
