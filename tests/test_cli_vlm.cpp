@@ -105,3 +105,36 @@ TEST_CASE("vlm-check shows a server's control characters escaped, never raw", "[
     CHECK(r.output.find('\x1b') == std::string::npos);
     CHECK(r.output.find("\\x1b") != std::string::npos);
 }
+
+// --timeout 0 used to reach libcurl as "no timeout" and a negative one failed every request; --retries 0
+// was quietly taken as 1. Python's VlmConfig refused all three: both now refuse them, before any request.
+TEST_CASE("ground --agent vlm refuses a timeout or retry count that cannot work, naming the option",
+          "[cli][vlm]") {
+    sgtest::TestServer server([](const httplib::Request& req, httplib::Response& res, int) {
+        const bool choose = req.body.find("image_url") != std::string::npos;
+        res.set_content(
+            sgtest::completion(choose ? "Predicted ID: 3" : R"({"Target": "sofa", "Anchor": "window"})"),
+            "application/json");
+    });
+    test::TempDir dir("cli_vlm_bad_timeout");
+    const auto ground = [&](const std::string& options) {
+        return test::run_cli("ground " + shipped_scene().string() +
+                             " \"the sofa near the window\" --agent vlm --vlm-url " + server.base_url() +
+                             " --model m --size 200 --no-cache --out " + (dir / "o").string() + " " +
+                             options);
+    };
+    for (const char* timeout : {"0", "-1"}) {
+        const auto r = ground(std::string("--timeout ") + timeout);
+        INFO(r.output);
+        CHECK(r.exit_code == 1);
+        CHECK_THAT(r.output, Catch::Contains(std::string("--timeout: expected a number from 0.001 to 86400 "
+                                                         "seconds, got ") +
+                                             timeout));
+    }
+    const auto r = ground("--retries 0");
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Catch::Contains("--retries: expected 1 or more attempts"));
+    CHECK(server.received().empty());
+    CHECK(ground("--timeout 0.5 --retries 1").exit_code == 0); // the smallest sensible values still run
+}

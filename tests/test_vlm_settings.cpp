@@ -93,11 +93,54 @@ TEST_CASE("vlm settings: every option row sets its own field of the config", "[v
         const auto it = samples().find(s.option);
         if (it == samples().end()) continue;
         REQUIRE(s.apply);
+        REQUIRE(s.get);
         CHECK_FALSE(it->second.sets(base));
         Given given = kBase;
         given[s.option] = it->second.values;
-        CHECK(it->second.sets(applied(given)));
+        const VlmAgentConfig set = applied(given);
+        CHECK(it->second.sets(set));
+        CHECK(s.get(set) != s.get(base)); // Python's property shows what the row set
     }
+}
+
+TEST_CASE("vlm settings: every row has its own Python keyword, spelt as Python spells names",
+          "[vlm][agent][python]") {
+    std::set<std::string> keywords;
+    for (const VlmSetting& s : vlm_settings()) {
+        INFO("--" << s.option);
+        CHECK_FALSE(s.keyword.empty());
+        CHECK(s.keyword.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos);
+        CHECK(keywords.insert(s.keyword).second);
+    }
+    // Python's own keywords, which no row may take.
+    CHECK_FALSE(keywords.count("transcript"));
+    CHECK_FALSE(keywords.count("cache_mode"));
+}
+
+TEST_CASE("vlm settings: applied by keyword, an error names the keyword with the command line's words",
+          "[vlm][agent][python]") {
+    const auto error = [](NamedBy named, const std::string& option, const std::string& value) {
+        return error_of([&] {
+            VlmAgentConfig c;
+            apply_vlm_settings(
+                c,
+                [&](const VlmSetting& s) {
+                    if (s.option == option) return GivenValues{value};
+                    return s.option == "model" ? GivenValues{"m"} : GivenValues{};
+                },
+                named);
+        });
+    };
+    CHECK(error(NamedBy::Keyword, "timeout", "-1") ==
+          "timeout_s: expected a number from 0.001 to 86400 seconds, got -1");
+    CHECK(error(NamedBy::Option, "timeout", "-1") ==
+          "--timeout: expected a number from 0.001 to 86400 seconds, got -1");
+    CHECK(error(NamedBy::Keyword, "max-tokens-retry", "-1") ==
+          "max_tokens_retry: expected 0 (no retry) or a positive count");
+    CHECK(error(NamedBy::Keyword, "extra-body", "[1]") ==
+          "extra_body: expected a JSON object, e.g. {\"top_p\": 0.9}");
+    CHECK(error(NamedBy::Keyword, "model", "") ==
+          "model: the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
 }
 
 TEST_CASE("vlm settings: what an absent option leaves, and the rows that depend on others",
@@ -132,9 +175,8 @@ TEST_CASE("vlm settings: bad values are refused with the option named, as the co
         return error_of([&] { (void)applied(given); });
     };
     CHECK(error_of([] { (void)applied({}); }) ==
-          "--model: the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
-    CHECK(error("model", "") ==
-          "--model: the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
+          "--model: the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
+    CHECK(error("model", "") == "--model: the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
     CHECK(error("max-tokens", "-1") == "--max-tokens: expected 0 (leave it out) or a positive count");
     CHECK(error("max-tokens", "1.5") == "--max-tokens: expected a whole number, got 1.5");
     CHECK(error("max-tokens", "1e20") ==
@@ -148,7 +190,13 @@ TEST_CASE("vlm settings: bad values are refused with the option named, as the co
           "--extra-body: not valid JSON (quote it for the shell: '{\"top_p\": 0.9}')");
     CHECK(error("seed", "x") == "--seed: expected a number, got 'x'");
     CHECK(error("timeout", "x") == "--timeout: expected a number, got 'x'");
+    // 0 would mean no timeout to libcurl, a negative one an error on every request.
+    CHECK(error("timeout", "0") == "--timeout: expected a number from 0.001 to 86400 seconds, got 0");
+    CHECK(error("timeout", "-5") == "--timeout: expected a number from 0.001 to 86400 seconds, got -5");
+    CHECK(error("timeout", "1e300") ==
+          "--timeout: expected a number from 0.001 to 86400 seconds, got 1e+300");
     CHECK(error("retries", "1.5") == "--retries: expected a whole number, got 1.5");
+    CHECK(error("retries", "0") == "--retries: expected 1 or more attempts");
     CHECK(error("max-response-mb", "0") == "--max-response-mb: expected a size in MB between 0 and 4096");
     CHECK(error("max-response-mb", "5000") == "--max-response-mb: expected a size in MB between 0 and 4096");
     CHECK(error("image-format", "gif") == "--image-format: expected png or jpeg, got 'gif'");

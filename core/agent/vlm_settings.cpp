@@ -6,6 +6,7 @@
 #include "vlm/response_cache.h"
 
 #include <cctype>
+#include <cmath>
 
 namespace sg {
 
@@ -16,39 +17,44 @@ using json = nlohmann::json;
 // The rows' lambdas capture nothing, so plain function pointers hold them.
 using SetFromText = void (*)(C&, const std::string& text, const std::string& where);
 using SetFromAll = void (*)(C&, const GivenValues& given, const std::string& where);
-using Record = json (*)(const C&);
+using Get = json (*)(const C&);
 
-VlmSetting head(std::string option, std::string value, std::string help, std::string default_text,
-                std::string key, Record record) {
+VlmSetting head(std::string option, std::string keyword, std::string value, std::string help,
+                std::string default_text, Get get) {
     VlmSetting s;
     s.option = std::move(option);
+    s.keyword = std::move(keyword);
     s.value = std::move(value);
     s.help = std::move(help);
     s.default_text = std::move(default_text);
-    s.key = std::move(key);
-    s.record = record;
+    s.get = get;
     return s;
 }
 
 // An option that, given, sets the config from its last value; absent, leaves the config (the defaults or
 // the profile's choice) as it is.
-// key and record: config.json's, for an option that changes answers.
-VlmSetting given(std::string option, std::string value, std::string help, std::string default_text,
-                 SetFromText set, std::string key = {}, Record record = nullptr) {
-    VlmSetting s = head(std::move(option), std::move(value), std::move(help), std::move(default_text),
-                        std::move(key), record);
-    s.apply = [set, where = "--" + s.option](C& c, const GivenValues& v) {
+VlmSetting given(std::string option, std::string keyword, std::string value, std::string help,
+                 std::string default_text, SetFromText set, Get get) {
+    VlmSetting s = head(std::move(option), std::move(keyword), std::move(value), std::move(help),
+                        std::move(default_text), get);
+    s.apply = [set](C& c, const GivenValues& v, const std::string& where) {
         if (!v.empty()) set(c, v.back(), where);
     };
     return s;
 }
 
 // An option whose row also decides what its absence means.
-VlmSetting always(std::string option, std::string value, std::string help, std::string default_text,
-                  SetFromAll set, std::string key = {}, Record record = nullptr) {
-    VlmSetting s = head(std::move(option), std::move(value), std::move(help), std::move(default_text),
-                        std::move(key), record);
-    s.apply = [set, where = "--" + s.option](C& c, const GivenValues& v) { set(c, v, where); };
+VlmSetting always(std::string option, std::string keyword, std::string value, std::string help,
+                  std::string default_text, SetFromAll set, Get get) {
+    VlmSetting s = head(std::move(option), std::move(keyword), std::move(value), std::move(help),
+                        std::move(default_text), get);
+    s.apply = set;
+    return s;
+}
+
+// An option that changes answers: config.json records it under its keyword.
+VlmSetting recorded(VlmSetting s) {
+    s.recorded = true;
     return s;
 }
 
@@ -57,9 +63,9 @@ int whole(const std::string& text, const std::string& where) {
     return checked_int(parse_number(text, where), where);
 }
 
-json extra_body(const std::string& value) {
+json extra_body(const std::string& value, const std::string& option) {
     const bool from_file = !value.empty() && value[0] == '@';
-    const std::string where = from_file ? "--extra-body " + value : std::string("--extra-body");
+    const std::string where = from_file ? option + " " + value : option;
     json j;
     if (from_file) {
         j = read_json_file(value.substr(1));
@@ -93,8 +99,8 @@ std::vector<VlmSetting> make_settings() {
     const ChatConfig chat;
     const VlmAgentConfig vlm;
     return {
-        always(
-            "vlm-url", "URL",
+        recorded(always(
+            "vlm-url", "base_url", "URL",
             "API base, http or https (vLLM: http://127.0.0.1:8000/v1; Ollama: "
             "http://127.0.0.1:11434/v1). Give it several times for replicas of one model: each "
             "request goes to the least busy one, one that refuses connections is rested and "
@@ -104,34 +110,40 @@ std::vector<VlmSetting> make_settings() {
                 if (!urls.empty()) c.chat.base_url = urls.front();
                 c.chat.replica_urls.assign(urls.size() > 1 ? urls.begin() + 1 : urls.end(), urls.end());
             },
-            "base_url", [](const C& c) { return json(c.chat.base_url); }),
-        given("endpoint-limit", "N", "at most N requests in flight to each endpoint (0: no limit)",
-              std::to_string(chat.endpoint_limit),
-              [](C& c, const std::string& text, const std::string& where) {
-                  const int limit = whole(text, where);
-                  if (limit < 0) throw Error(where, "expected 0 (no limit) or a positive count");
-                  c.chat.endpoint_limit = size_t(limit);
-              }),
+            [](const C& c) { return json(c.chat.base_url); })),
+        given(
+            "endpoint-limit", "endpoint_limit", "N",
+            "at most N requests in flight to each endpoint (0: no limit)",
+            std::to_string(chat.endpoint_limit),
+            [](C& c, const std::string& text, const std::string& where) {
+                const int limit = whole(text, where);
+                if (limit < 0) throw Error(where, "expected 0 (no limit) or a positive count");
+                c.chat.endpoint_limit = size_t(limit);
+            },
+            [](const C& c) { return json(c.chat.endpoint_limit); }),
         // Required: its absence is an error.
-        always(
-            "model", "NAME", "model name as the server knows it (required for vlm)", "",
+        recorded(always(
+            "model", "model", "NAME", "model name as the server knows it (required for vlm)", "",
             [](C& c, const GivenValues& v, const std::string& where) {
                 c.chat.model = v.empty() ? "" : v.back();
                 if (c.chat.model.empty())
-                    throw Error(where,
-                                "the vlm agent needs a model name (e.g. --model Qwen2-VL-72B-Instruct)");
+                    throw Error(where, "the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
             },
-            "model", [](const C& c) { return json(c.chat.model); }),
-        given("api-key-env", "VAR",
-              "environment variable holding the key (OPENAI_API_KEY is used for https URLs only, or when "
-              "named here)",
-              chat.api_key_env,
-              [](C& c, const std::string& text, const std::string&) { c.chat.api_key_env = text; }),
-        given("allow-insecure-key", "",
-              "send the key over plain http to a host other than this machine (refused otherwise)", "",
-              [](C& c, const std::string&, const std::string&) { c.chat.allow_insecure_key = true; }),
+            [](const C& c) { return json(c.chat.model); })),
         given(
-            "temperature", "T",
+            "api-key-env", "api_key_env", "VAR",
+            "environment variable holding the key (OPENAI_API_KEY is used for https URLs only, or when "
+            "named here)",
+            chat.api_key_env,
+            [](C& c, const std::string& text, const std::string&) { c.chat.api_key_env = text; },
+            [](const C& c) { return json(c.chat.api_key_env); }),
+        given(
+            "allow-insecure-key", "allow_insecure_key", "",
+            "send the key over plain http to a host other than this machine (refused otherwise)", "",
+            [](C& c, const std::string&, const std::string&) { c.chat.allow_insecure_key = true; },
+            [](const C& c) { return json(c.chat.allow_insecure_key); }),
+        recorded(given(
+            "temperature", "temperature", "T",
             "sampling temperature (release profile: left out); `none` leaves it out (models that "
             "accept only their own)",
             number_text(*chat.temperature),
@@ -141,108 +153,124 @@ std::vector<VlmSetting> make_settings() {
                 else
                     c.chat.temperature = parse_number(text, where);
             },
-            "temperature",
-            [](const C& c) { return c.chat.temperature ? json(*c.chat.temperature) : json(); }),
-        given(
-            "max-tokens", "N", "answer budget (release profile: 0); 0 leaves it out (the server decides)",
+            [](const C& c) { return c.chat.temperature ? json(*c.chat.temperature) : json(); })),
+        recorded(given(
+            "max-tokens", "max_tokens", "N",
+            "answer budget (release profile: 0); 0 leaves it out (the server decides)",
             std::to_string(chat.max_tokens),
             [](C& c, const std::string& text, const std::string& where) {
                 c.chat.max_tokens = whole(text, where);
                 if (c.chat.max_tokens < 0)
                     throw Error(where, "expected 0 (leave it out) or a positive count");
             },
-            "max_tokens", [](const C& c) { return json(c.chat.max_tokens); }),
+            [](const C& c) { return json(c.chat.max_tokens); })),
         // Absent, it follows the budget: the profile's or --max-tokens's (the row above).
-        always(
-            "max-tokens-retry", "N",
+        recorded(always(
+            "max-tokens-retry", "max_tokens_retry", "N",
             "an answer cut off by the budget (finish_reason \"length\", e.g. a reasoning model "
             "still thinking) is asked again once with N tokens (0: no retry); cut off again, the "
             "query is an error, never a guess",
-            "4 x --max-tokens",
+            "4 x the answer budget",
             [](C& c, const GivenValues& v, const std::string& where) {
                 c.retry_max_tokens = v.empty() ? 4 * c.chat.max_tokens : whole(v.back(), where);
                 if (c.retry_max_tokens < 0) throw Error(where, "expected 0 (no retry) or a positive count");
             },
-            "max_tokens_retry", [](const C& c) { return json(c.retry_max_tokens); }),
-        given(
-            "extra-body", "JSON",
+            [](const C& c) { return json(c.retry_max_tokens); })),
+        recorded(given(
+            "extra-body", "extra_body", "JSON",
             "an object merged into every request body, or @FILE holding one, e.g. '{\"top_p\": "
             "0.9}' or vLLM's '{\"chat_template_kwargs\": {\"enable_thinking\": false}}'; recorded "
             "in config.json",
             "",
-            [](C& c, const std::string& text, const std::string&) { c.chat.extra_params = extra_body(text); },
-            "extra_body", [](const C& c) { return without_secrets(c.chat.extra_params); }),
-        given(
-            "seed", "N", "sampling seed sent with each request", "",
+            [](C& c, const std::string& text, const std::string& where) {
+                c.chat.extra_params = extra_body(text, where);
+            },
+            [](const C& c) { return without_secrets(c.chat.extra_params); })),
+        recorded(given(
+            "seed", "seed", "N", "sampling seed sent with each request", "",
             [](C& c, const std::string& text, const std::string& where) { c.chat.seed = whole(text, where); },
-            "seed", [](const C& c) { return c.chat.seed ? json(*c.chat.seed) : json(); }),
-        given("timeout", "S", "per-request timeout in seconds",
-              number_text(double(chat.request_timeout_ms) / 1000.0),
-              [](C& c, const std::string& text, const std::string& where) {
-                  c.chat.request_timeout_ms = long(1000.0 * parse_number(text, where));
-              }),
-        given("retries", "N", "attempts per request", std::to_string(chat.max_attempts),
-              [](C& c, const std::string& text, const std::string& where) {
-                  c.chat.max_attempts = whole(text, where);
-              }),
-        given("max-response-mb", "N", "a larger answer is an error, not a memory hog",
-              std::to_string(chat.max_response_bytes >> 20),
-              [](C& c, const std::string& text, const std::string& where) {
-                  const double mb = parse_number(text, where);
-                  if (!(mb > 0.0 && mb <= 4096.0))
-                      throw Error(where, "expected a size in MB between 0 and 4096");
-                  c.chat.max_response_bytes = size_t(mb * 1024.0 * 1024.0);
-              }),
-        // Absent, the default folder; --no-cache (below) clears it.
-        always("cache", "DIR", "response cache", default_cache_dir().string(),
-               [](C& c, const GivenValues& v, const std::string&) {
-                   c.cache_dir = v.empty() ? default_cache_dir() : std::filesystem::path(v.back());
-               }),
-        given("no-cache", "", "no response cache", "",
-              [](C& c, const std::string&, const std::string&) {
-                  c.cache_mode = CacheMode::Off;
-                  c.cache_dir.clear();
-              }),
-        // --no-cache wins, whichever comes first on the command line.
-        given("replay", "", "answer from the cache only (a miss is an error)", "",
-              [](C& c, const std::string&, const std::string&) {
-                  if (c.cache_mode != CacheMode::Off) c.cache_mode = CacheMode::Replay;
-              }),
+            [](const C& c) { return c.chat.seed ? json(*c.chat.seed) : json(); })),
+        // A day at most: long(1000 * 1e300) is undefined, and 0 ms would mean no timeout to libcurl.
         given(
-            "image-format", "F", "png | jpeg", "png",
+            "timeout", "timeout_s", "S", "per-request timeout in seconds",
+            number_text(double(chat.request_timeout_ms) / 1000.0),
+            [](C& c, const std::string& text, const std::string& where) {
+                const double s = check_range(parse_number(text, where), {0.001, 86400.0, "seconds"}, where);
+                c.chat.request_timeout_ms = std::lround(1000.0 * s);
+            },
+            [](const C& c) { return json(double(c.chat.request_timeout_ms) / 1000.0); }),
+        given(
+            "retries", "retries", "N", "attempts per request", std::to_string(chat.max_attempts),
+            [](C& c, const std::string& text, const std::string& where) {
+                c.chat.max_attempts = whole(text, where);
+                if (c.chat.max_attempts < 1) throw Error(where, "expected 1 or more attempts");
+            },
+            [](const C& c) { return json(c.chat.max_attempts); }),
+        given(
+            "max-response-mb", "max_response_mb", "N", "a larger answer is an error, not a memory hog",
+            std::to_string(chat.max_response_bytes >> 20),
+            [](C& c, const std::string& text, const std::string& where) {
+                const double mb = parse_number(text, where);
+                if (!(mb > 0.0 && mb <= 4096.0))
+                    throw Error(where, "expected a size in MB between 0 and 4096");
+                c.chat.max_response_bytes = size_t(mb * 1024.0 * 1024.0);
+            },
+            [](const C& c) { return json(double(c.chat.max_response_bytes) / (1024.0 * 1024.0)); }),
+        // Absent, the default folder; --no-cache (below) clears it.
+        always(
+            "cache", "cache", "DIR", "response cache", default_cache_dir().string(),
+            [](C& c, const GivenValues& v, const std::string&) {
+                c.cache_dir = v.empty() ? default_cache_dir() : std::filesystem::path(v.back());
+            },
+            [](const C& c) { return json(c.cache_dir.string()); }),
+        given(
+            "no-cache", "no_cache", "", "no response cache", "",
+            [](C& c, const std::string&, const std::string&) {
+                c.cache_mode = CacheMode::Off;
+                c.cache_dir.clear();
+            },
+            [](const C& c) { return json(c.cache_mode == CacheMode::Off); }),
+        // --no-cache wins, whichever comes first on the command line.
+        given(
+            "replay", "replay", "", "answer from the cache only (a miss is an error)", "",
+            [](C& c, const std::string&, const std::string&) {
+                if (c.cache_mode != CacheMode::Off) c.cache_mode = CacheMode::Replay;
+            },
+            [](const C& c) { return json(c.cache_mode == CacheMode::Replay); }),
+        recorded(given(
+            "image-format", "image_format", "F", "png | jpeg", "png",
             [](C& c, const std::string& text, const std::string& where) {
                 if (text != "png" && text != "jpeg")
                     throw Error(where, "expected png or jpeg, got '" + text + "'");
                 c.image.format = text == "png" ? ImageFormat::Png : ImageFormat::Jpeg;
             },
-            "image_format",
-            [](const C& c) { return json(c.image.format == ImageFormat::Png ? "png" : "jpeg"); }),
-        given(
-            "image-max-side", "N",
+            [](const C& c) { return json(c.image.format == ImageFormat::Png ? "png" : "jpeg"); })),
+        recorded(given(
+            "image-max-side", "image_max_side", "N",
             "downscale the image sent to this many pixels on its longer side (0: as rendered)",
             std::to_string(vlm.image.max_side),
             [](C& c, const std::string& text, const std::string& where) {
                 c.image.max_side = whole(text, where);
             },
-            "image_max_side", [](const C& c) { return json(c.image.max_side); }),
+            [](const C& c) { return json(c.image.max_side); })),
         // The release profile's templates come from the user's clone: config.json names that file.
-        given(
-            "prompts", "DIR", "folder with parse.txt and choose.txt", "data/prompts",
-            [](C& c, const std::string& text, const std::string&) { c.prompts_dir = text; }, "prompts",
+        recorded(given(
+            "prompts", "prompts", "DIR", "folder with parse.txt and choose.txt", "data/prompts",
+            [](C& c, const std::string& text, const std::string&) { c.prompts_dir = text; },
             [](const C& c) {
                 return json(c.choose_template       ? c.choose_template->origin()
                             : c.prompts_dir.empty() ? "data/prompts"
                                                     : c.prompts_dir.string());
-            }),
-        given(
-            "corrective-turns", "N",
+            })),
+        recorded(given(
+            "corrective-turns", "corrective_turns", "N",
             "follow-ups after an id that is not on the image (release profile: 0, and any id is "
             "taken)",
             std::to_string(vlm.corrective_turns),
             [](C& c, const std::string& text, const std::string& where) {
                 c.corrective_turns = whole(text, where);
             },
-            "corrective_turns", [](const C& c) { return json(c.corrective_turns); }),
+            [](const C& c) { return json(c.corrective_turns); })),
     };
 }
 
@@ -253,15 +281,16 @@ std::span<const VlmSetting> vlm_settings() {
     return table;
 }
 
-void apply_vlm_settings(VlmAgentConfig& config, const std::function<GivenValues(const VlmSetting&)>& given) {
+void apply_vlm_settings(VlmAgentConfig& config, const std::function<GivenValues(const VlmSetting&)>& given,
+                        NamedBy named) {
     for (const VlmSetting& s : vlm_settings())
-        s.apply(config, given(s));
+        s.apply(config, given(s), named == NamedBy::Option ? "--" + s.option : s.keyword);
 }
 
 nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
     json j = json::object();
     for (const VlmSetting& s : vlm_settings())
-        if (!s.key.empty()) j[s.key] = s.record(c);
+        if (s.recorded) j[s.keyword] = s.get(c);
     // The profile's choice; no option sets it.
     j["answer_rule"] = c.answer_rule == AnswerRule::ReleaseAnyId ? "release: any id" : "marked ids";
     return j;
