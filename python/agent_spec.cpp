@@ -25,14 +25,11 @@ AgentMaker agent_maker(py::handle agent, int in_flight) {
     }
     if (py::isinstance<VlmConfig>(agent)) {
         VlmConfig c = agent.cast<VlmConfig>();
-        if (c.agent.chat.model.empty())
-            throw py::value_error(
-                "VlmConfig: the vlm agent needs a model name (e.g. model='Qwen2-VL-72B-Instruct')");
+        // cache='' has always meant the default folder here (on the command line: no cache folder).
         if (c.agent.cache_mode != CacheMode::Off && c.agent.cache_dir.empty())
             c.agent.cache_dir = default_cache_dir();
         VlmAgent check(c.agent); // a broken prompt template fails now, before any query
         auto pool = std::make_shared<RequestPool>(size_t(std::max(1, in_flight)));
-        if (c.endpoint_limit > 0) pool->set_endpoint_limit(c.agent.chat.base_url, size_t(c.endpoint_limit));
         auto client = std::make_shared<ChatClient>(c.agent.chat);
         m.name = check.name();
         m.make = [config = c.agent, pool, client] {

@@ -3,18 +3,12 @@
 // parse() and choose() -> a maker of engine agents (one per evaluation worker).
 #include "agent/vlm_agent.h"
 #include "python_agent.h"
+#include "vlm_config.h"
 
 #include <functional>
 #include <memory>
 
 namespace sg::py_bind {
-
-// VlmAgentConfig with the settings a Python caller gives by name; cache_dir empty: the CLI's default
-// (~/.cache/seeground/vlm).
-struct VlmConfig {
-    VlmAgentConfig agent;
-    int endpoint_limit = 0; // evaluate(): at most this many requests at once to the endpoint (0: no limit)
-};
 
 struct AgentMaker {
     std::string name;
