@@ -4,10 +4,10 @@
 #include "convert.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
-#include "pipeline/grounding_settings.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "options.h"
+#include "pipeline/grounding_settings.h"
 #include "util/atomic_file.h"
 
 #include <atomic>

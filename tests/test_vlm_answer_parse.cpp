@@ -105,5 +105,7 @@ TEST_CASE("answer parsers survive huge and pathological answers", "[vlm][answer]
     CHECK(parse_predicted_id(spaces + "Predicted ID: 5" + spaces).id == 5);
     CHECK(parse_target_anchor("Target:" + spaces + "x").target == "x");
     CHECK(parse_target_anchor(std::string(50000, '{')).target.empty());
-    CHECK(parse_target_anchor("Target: " + std::string(200000, 'a')).target.size() == 200000);
+    std::string long_target = "Target: ";
+    long_target.append(200000, 'a');
+    CHECK(parse_target_anchor(long_target).target.size() == 200000);
 }

@@ -324,8 +324,10 @@ std::string default_text(const Setting& setting) {
     if (v.is_number()) return short_number(v.get<double>());
     std::string out;
     const char* separator = setting.key == "size" ? "x" : ",";
-    for (const auto& x : v)
-        out += (out.empty() ? "" : separator) + short_number(x.get<double>());
+    for (const auto& x : v) {
+        if (!out.empty()) out += separator;
+        out += short_number(x.get<double>());
+    }
     return out;
 }
 
