@@ -89,7 +89,9 @@ class CpuRenderer final : public Renderer {
             const int b = int(i);
             const cpu::Band band = cpu::begin_band(f, b, rgb);
             cpu::Band glass_band;
-            if (glass) { // drawn alone first, composited once the band is drawn
+            // Drawn alone first, composited once the band is drawn; most bands hold no glass at all.
+            const bool glass_here = glass && !glass_.band_empty(b);
+            if (glass_here) {
                 glass_band = cpu::begin_band(glass_frame_, b, glass_rgb);
                 std::fill(glass_band.depth + band.pixel(0, band.y0),
                           glass_band.depth + band.pixel(0, band.y1), 0.0f);
@@ -105,7 +107,7 @@ class CpuRenderer final : public Renderer {
                 }
                 triangles_.draw_band(b, band);
                 if (boxes) lines_.draw_band(b, band);
-                if (glass) composite_band(band, glass_band);
+                if (glass_here) composite_band(band, glass_band);
             }
             cpu::end_band(f, band);
         });

@@ -157,6 +157,12 @@ void TriangleRaster::prepare(const TriangleInput& in, const TriangleParams& p, c
     });
 }
 
+bool TriangleRaster::band_empty(int b) const {
+    for (size_t c = 0; c < chunks_; ++c)
+        if (!bins_[c * bands_ + size_t(b)].empty()) return false;
+    return true;
+}
+
 void TriangleRaster::draw_band(int b, const Band& band) const {
     const Setup f(in_, params_, frame_);
     RasterState st;

@@ -39,6 +39,8 @@ class TriangleRaster {
                  ThreadPool& pool);
     // Draws band `b` of the frame given to prepare().
     void draw_band(int b, const Band& band) const;
+    // Whether no triangle touches band `b`, so drawing it would change nothing.
+    [[nodiscard]] bool band_empty(int b) const;
 
     struct ScreenVertex {
         float x, y;  // pixels, x right, y down; valid when w >= near
