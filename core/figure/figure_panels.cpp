@@ -28,6 +28,17 @@ ImageRgb crop(const ImageRgb& img, int x0, int y0, int x1, int y1) {
 float frustum_depth(const Box& room) {
     return std::max(0.3f, 0.12f * std::max({room.size.x, room.size.y, room.size.z}));
 }
+
+// The answer's outline, and the truth's when the answer missed it.
+void draw_outcome(Canvas& canvas, const FigureCase& c, const Camera& camera, glm::vec2 o, const Metrics& m) {
+    const auto ok = correctness(c);
+    if (c.truth_id && !(ok && *ok))
+        if (const Object* tr = c.scene->find(*c.truth_id))
+            draw_box(canvas, camera, tr->box, o, ink::truth, m.outline);
+    if (c.trace->predicted_id)
+        if (const Object* p = c.scene->find(*c.trace->predicted_id))
+            draw_box(canvas, camera, p->box, o, answer_ink(c), m.outline);
+}
 } // namespace
 
 // The agent's view with the answer's and the truth's outlines, the numbers painted again on top of
@@ -37,13 +48,7 @@ void draw_prompted(Canvas& canvas, const FigureCase& c, const RenderedView& v, i
     canvas.image(v.image, x, y);
     const glm::vec2 o{float(x), float(y)};
     const GroundingTrace& t = *c.trace;
-    const auto ok = correctness(c);
-    if (c.truth_id && !(ok && *ok))
-        if (const Object* tr = c.scene->find(*c.truth_id))
-            draw_box(canvas, v.camera, tr->box, o, ink::truth, m.outline);
-    if (t.predicted_id)
-        if (const Object* p = c.scene->find(*t.predicted_id))
-            draw_box(canvas, v.camera, p->box, o, answer_ink(c), m.outline);
+    draw_outcome(canvas, c, v.camera, o, m);
     for (const Marker& mk : v.markers) {
         const int x0 = int(std::floor(mk.x - float(mk.width) / 2)) - 2,
                   y0 = int(std::floor(mk.y - float(mk.height) / 2)) - 2;
@@ -70,13 +75,7 @@ void draw_overview(Canvas& canvas, const FigureCase& c, const RenderedView& v, i
     const glm::vec2 hi(float(v.camera.width), float(v.camera.height));
     for (Segment2 s : frustum_outline(v.camera, t.camera, frustum_depth(c.scene->bounds())))
         if (clip_to_rect(s, {0.0f, 0.0f}, hi)) canvas.line(o + s.a, o + s.b, ink::camera, m.thin);
-    const auto ok = correctness(c);
-    if (c.truth_id && !(ok && *ok))
-        if (const Object* tr = c.scene->find(*c.truth_id))
-            draw_box(canvas, v.camera, tr->box, o, ink::truth, m.outline);
-    if (t.predicted_id)
-        if (const Object* p = c.scene->find(*t.predicted_id))
-            draw_box(canvas, v.camera, p->box, o, answer_ink(c), m.outline);
+    draw_outcome(canvas, c, v.camera, o, m);
 }
 
 } // namespace sg::figure
