@@ -25,6 +25,10 @@ import tempfile
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
+# The stand-in server's reply is the Python tests' one.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from chat_reply import send_chat_completion  # noqa: E402
+
 SKIP = 77
 QUERIES_PER_DATASET = 20
 
@@ -107,16 +111,7 @@ class Recorder(BaseHTTPRequestHandler):
         user_parts = body["messages"][-1]["content"]
         has_image = any(p.get("type") == "image_url" for p in user_parts)
         text = Recorder.choose_answer if has_image else Recorder.answers.get(user_parts[-1]["text"], "{}")
-        reply = {"id": "x", "object": "chat.completion", "model": body.get("model", ""),
-                 "choices": [{"index": 0, "finish_reason": "stop",
-                              "message": {"role": "assistant", "content": text}}],
-                 "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2}}
-        data = json.dumps(reply).encode()
-        self.send_response(200)
-        self.send_header("Content-Type", "application/json")
-        self.send_header("Content-Length", str(len(data)))
-        self.end_headers()
-        self.wfile.write(data)
+        send_chat_completion(self, text, body.get("model", ""))
 
 
 def png_size(data):

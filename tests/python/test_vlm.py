@@ -8,6 +8,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import pytest
 
+from chat_reply import send_chat_completion
 from conftest import BEDROOM, SCENES_DIR
 
 
@@ -30,15 +31,7 @@ class FakeVlm(BaseHTTPRequestHandler):
         else:
             m = re.search(r"Marked object ids: (\d+)", body)
             text = f"Predicted ID: {m.group(1)}" if m else "no idea"
-        reply = {"id": "x", "object": "chat.completion", "model": "test-vl",
-                 "choices": [{"index": 0, "message": {"role": "assistant", "content": text}, "finish_reason": "stop"}],
-                 "usage": {"prompt_tokens": 11, "completion_tokens": 7, "total_tokens": 18}}
-        data = json.dumps(reply).encode()
-        self.send_response(200)
-        self.send_header("Content-Type", "application/json")
-        self.send_header("Content-Length", str(len(data)))
-        self.end_headers()
-        self.wfile.write(data)
+        send_chat_completion(self, text, "test-vl", prompt_tokens=11, completion_tokens=7)
 
     def log_message(self, *args):
         pass
