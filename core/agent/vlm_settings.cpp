@@ -3,9 +3,9 @@
 #include "util/checked_number.h"
 #include "util/error.h"
 #include "util/json_file.h"
+#include "vlm/credentials.h"
 #include "vlm/response_cache.h"
 
-#include <cctype>
 #include <cmath>
 
 namespace sg {
@@ -58,6 +58,13 @@ VlmSetting recorded(VlmSetting s) {
     return s;
 }
 
+// Recorded in config.json for the record, never compared: where the answers came from.
+VlmSetting deployment(VlmSetting s) {
+    s.recorded = true;
+    s.deployment = true;
+    return s;
+}
+
 // As every whole-number option reads: "1e3" is 1000, "1.5" and "1e20" are refused.
 int whole(const std::string& text, const std::string& where) {
     return checked_int(parse_number(text, where), where);
@@ -78,28 +85,11 @@ json extra_body(const std::string& value, const std::string& option) {
     return j;
 }
 
-// What config.json may show of --extra-body: a field named like a credential is not written out.
-json without_secrets(const json& j) {
-    if (!j.is_object()) return j;
-    json out = json::object();
-    for (const auto& [k, v] : j.items()) {
-        std::string low = k;
-        for (char& ch : low)
-            ch = char(std::tolower(static_cast<unsigned char>(ch)));
-        const bool secret = low.find("key") != std::string::npos || low.find("secret") != std::string::npos ||
-                            low.find("password") != std::string::npos ||
-                            low.find("auth") != std::string::npos ||
-                            (low.size() >= 5 && low.compare(low.size() - 5, 5, "token") == 0);
-        out[k] = secret ? json("[redacted]") : without_secrets(v);
-    }
-    return out;
-}
-
 std::vector<VlmSetting> make_settings() {
     const ChatConfig chat;
     const VlmAgentConfig vlm;
     return {
-        recorded(always(
+        deployment(always(
             "vlm-url", "base_url", "URL",
             "API base, http or https (vLLM: http://127.0.0.1:8000/v1; Ollama: "
             "http://127.0.0.1:11434/v1). Give it several times for replicas of one model: each "
@@ -185,7 +175,7 @@ std::vector<VlmSetting> make_settings() {
             [](C& c, const std::string& text, const std::string& where) {
                 c.chat.extra_params = extra_body(text, where);
             },
-            [](const C& c) { return without_secrets(c.chat.extra_params); })),
+            [](const C& c) { return without_credentials(c.chat.extra_params); })),
         recorded(given(
             "seed", "seed", "N", "sampling seed sent with each request", "",
             [](C& c, const std::string& text, const std::string& where) { c.chat.seed = whole(text, where); },
@@ -294,6 +284,12 @@ nlohmann::json vlm_config_json(const VlmAgentConfig& c) {
     // The profile's choice; no option sets it.
     j["answer_rule"] = c.answer_rule == AnswerRule::ReleaseAnyId ? "release: any id" : "marked ids";
     return j;
+}
+
+bool vlm_deployment_field(const std::string& keyword) {
+    for (const VlmSetting& s : vlm_settings())
+        if (s.keyword == keyword) return s.deployment;
+    return false;
 }
 
 } // namespace sg

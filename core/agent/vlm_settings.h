@@ -32,6 +32,9 @@ struct VlmSetting {
     // config.json records it: it changes answers (where and how requests are sent, the key and the
     // cache do not).
     bool recorded = false;
+    // Recorded, but it says where answers came from, not what was asked (the server's URL): a resume or
+    // a merge does not compare it.
+    bool deployment = false;
     [[nodiscard]] bool is_switch() const { return value.empty(); }
 };
 
@@ -48,5 +51,8 @@ void apply_vlm_settings(VlmAgentConfig& config, const std::function<GivenValues(
 
 // What changes a VLM run's answers (never the key): config.json's "vlm", which --resume compares.
 nlohmann::json vlm_config_json(const VlmAgentConfig& config);
+
+// A key of config.json's "vlm" that --resume and merge leave out of the comparison (deployment rows).
+bool vlm_deployment_field(const std::string& keyword);
 
 } // namespace sg

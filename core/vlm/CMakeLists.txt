@@ -5,6 +5,7 @@ sg_module(vlm
     answer_parse.cpp
     chat_client.cpp
     chat_message.cpp
+    credentials.cpp
     endpoint_set.cpp
     prompt_template.cpp
     python_source.cpp

@@ -3,7 +3,9 @@
 #include "util/stopwatch.h"
 #include "vlm/retry.h"
 
+#include <arpa/inet.h>
 #include <curl/curl.h>
+#include <netinet/in.h>
 
 #include <algorithm>
 #include <cctype>
@@ -102,10 +104,6 @@ UrlParts url_parts(const std::string& url) {
     return out;
 }
 
-bool loopback_host(const std::string& host) {
-    return host == "localhost" || host == "[::1]" || host == "::1" || host.rfind("127.", 0) == 0;
-}
-
 // Transport failures that say the endpoint itself is gone (refused, reset, hung up), as opposed to a
 // slow answer: worth resting the endpoint and trying a replica.
 bool connection_failure(CURLcode code) {
@@ -124,6 +122,20 @@ double unit_random() {
 }
 
 } // namespace
+
+bool loopback_host(const std::string& host) {
+    // From the literal only: a name is whatever a resolver (or an attacker's DNS) says it is, so
+    // "127.0.0.1.attacker.invalid" is a remote host. "localhost" alone is a name that never leaves.
+    if (host == "localhost" || host == "[::1]" || host == "::1") return true;
+    in_addr v4{};
+    if (inet_pton(AF_INET, host.c_str(), &v4) != 1) return false; // dotted quad, nothing else
+    return (ntohl(v4.s_addr) >> 24) == 127;
+}
+
+bool proxy_allowed(const std::string& scheme, const std::string& host, bool sends_key) {
+    if (loopback_host(host)) return false;   // a proxy would carry this machine's traffic off it
+    return !(sends_key && scheme == "http"); // a plain-http proxy reads the Authorization header
+}
 
 std::string chat_endpoint(std::string base) {
     while (!base.empty() && base.back() == '/')
@@ -180,6 +192,9 @@ ChatClient::ChatClient(ChatConfig config) : config_(std::move(config)) {
                                                                                    : config_.api_key_env) +
                                 ") over plain http to another host; use https, unset the key, or pass "
                                 "--allow-insecure-key");
+    for (size_t i = 0; i < urls.size(); ++i)
+        if (!proxy_allowed(parts[i].scheme, parts[i].host, !api_key_.empty()))
+            direct_endpoints_.insert(chat_endpoint(urls[i]));
     if (config_.max_attempts < 1) config_.max_attempts = 1;
     endpoints_ = std::make_unique<EndpointSet>(config_.endpoints(), config_.endpoint_limit, config_.rest_ms,
                                                config_.rest_max_ms);
@@ -258,7 +273,8 @@ ChatClient::Transfer ChatClient::perform(const std::string& url, const std::stri
     headers = curl_slist_append(headers, "Expect:"); // no 100-continue round trip for large images
     if (!api_key_.empty())
         headers = curl_slist_append(headers, ("Authorization: Bearer " + api_key_).c_str());
-    // Local servers never go through a proxy, whatever the environment says about other hosts.
+    // Local servers never go through a proxy, whatever the environment says about other hosts (the
+    // list is for names; direct_endpoints_ below also covers every 127.x literal and a key over http).
     std::string no_proxy = env_value("no_proxy");
     if (no_proxy.empty()) no_proxy = env_value("NO_PROXY");
     no_proxy += (no_proxy.empty() ? "" : ",") + std::string("localhost,127.0.0.1,::1");
@@ -266,6 +282,8 @@ ChatClient::Transfer ChatClient::perform(const std::string& url, const std::stri
     curl_easy_setopt(h, CURLOPT_URL, url.c_str());
     curl_easy_setopt(h, CURLOPT_NOSIGNAL, 1L); // signals and threads do not mix
     curl_easy_setopt(h, CURLOPT_NOPROXY, no_proxy.c_str());
+    if (direct_endpoints_.count(url))
+        curl_easy_setopt(h, CURLOPT_PROXY, ""); // "": no proxy, whatever the env
     curl_easy_setopt(h, CURLOPT_HTTPHEADER, headers);
     curl_easy_setopt(h, CURLOPT_POST, 1L);
     curl_easy_setopt(h, CURLOPT_POSTFIELDS, body.data());
@@ -329,7 +347,11 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
         }
         const std::string& url = endpoints_->url(slot);
         Transfer t = perform(url, body);
-        endpoints_->release(slot, t.code != CURLE_OK && connection_failure(t.code));
+        // A replica that answers 5xx is as unusable as one that hangs up (a crashed worker, a GPU
+        // error): rested, so the retry and the next requests go to the others.
+        const bool server_error = t.code == CURLE_OK && t.status >= 500 && t.status <= 599;
+        const bool endpoint_down = (t.code != CURLE_OK && connection_failure(t.code)) || server_error;
+        endpoints_->release(slot, endpoint_down);
         AttemptRecord record{int(t.status), "", t.latency_ms, wait_ms, url};
         bool retry = false;
         if (t.code == CURLE_ABORTED_BY_CALLBACK && cancelled()) {
@@ -376,9 +398,9 @@ ChatResponse ChatClient::complete(const ChatRequest& request) {
         wait_ms = retry_after ? std::min(*retry_after, double(config_.retry_after_max_ms))
                               : backoff_delay_ms(attempt, config_.backoff_base_ms, config_.backoff_max_ms,
                                                  unit_random());
-        // A replica that is up takes over from one that hung up, without the backoff meant for a
-        // struggling server.
-        if (t.code != CURLE_OK && connection_failure(t.code) && endpoints_->any_awake()) wait_ms = 0.0;
+        // A replica that is up takes over from one that hung up or failed, without the backoff meant
+        // for a struggling server.
+        if (endpoint_down && endpoints_->any_awake()) wait_ms = 0.0;
     }
 }
 

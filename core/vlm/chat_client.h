@@ -14,6 +14,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,13 @@ struct ChatConfig {
 
 // {base}/chat/completions, for a base given with or without a trailing slash or the path itself.
 std::string chat_endpoint(std::string base_url);
+
+// This machine by its literal address: "localhost", [::1] or an IPv4 literal in 127.0.0.0/8 (a URL's
+// host as curl gives it). Only there may a key go over plain http without --allow-insecure-key.
+bool loopback_host(const std::string& host);
+// Whether a request may go through the environment's proxy: never to this machine, and never with the
+// key over plain http (the proxy would read the Authorization header).
+bool proxy_allowed(const std::string& scheme, const std::string& host, bool sends_key);
 
 // Failure after the last attempt; still an sg::Error, carrying what each attempt saw.
 class ChatError : public Error {
@@ -96,6 +104,7 @@ class ChatClient {
     ChatConfig config_;
     std::string api_key_;
     std::unique_ptr<EndpointSet> endpoints_;
+    std::set<std::string> direct_endpoints_; // never through a proxy (see proxy_allowed)
     std::mutex handles_mutex_;
     std::vector<void*> idle_handles_; // reused so keep-alive connections survive between calls
 };

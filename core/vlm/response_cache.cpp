@@ -3,16 +3,40 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/sha256.h"
+#include "vlm/credentials.h"
 
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 namespace sg {
 
 namespace {
 constexpr int kFormat = 1; // bump when the key material or the entry layout changes
+
+// Cache folders that refused a write (full disk, read-only): every agent of the process stops writing
+// there, and the user is told once, not once per worker and query.
+std::mutex g_failed_mutex;
+std::set<std::filesystem::path> g_failed_dirs;
+
+bool writes_failed(const std::filesystem::path& dir) {
+    std::lock_guard lock(g_failed_mutex);
+    return g_failed_dirs.count(dir) > 0;
+}
+
+void note_write_failure(const std::filesystem::path& dir, const std::string& error) {
+    {
+        std::lock_guard lock(g_failed_mutex);
+        if (!g_failed_dirs.insert(dir).second) return;
+    }
+    std::cerr << "warning: " << error
+              << "; going on without storing answers in the response cache (they are kept in the "
+                 "results)\n";
+}
 } // namespace
 
 std::string to_string(CacheMode mode) {
@@ -32,7 +56,7 @@ nlohmann::json cache_key_json(const ChatClient& client, const ChatRequest& reque
             {"endpoint", client.config().endpoint()},
             {"model", client.config().model},
             {"messages", messages_to_json(request.messages, ImageJson::Reference)},
-            {"parameters", client.parameters(request)}};
+            {"parameters", without_credentials(client.parameters(request))}};
 }
 
 // nlohmann::json keeps object keys sorted, so dump() is canonical for the same logical content.
@@ -99,7 +123,12 @@ ChatResponse ResponseCache::complete(ChatClient& client, const ChatRequest& requ
         throw Error("response cache " + dir_.string(),
                     "replay mode: no entry for key " + key + " (" + client.describe() + ")");
     ChatResponse fresh = send();
-    store(key, key_json, fresh);
+    // The answer is received (and paid for): a cache that cannot take it must not lose it.
+    if (!writes_failed(dir_)) try {
+            store(key, key_json, fresh);
+        } catch (const Error& e) {
+            note_write_failure(dir_, e.what());
+        }
     return fresh;
 }
 

@@ -2,6 +2,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "vlm/credentials.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -41,7 +42,7 @@ nlohmann::json transcript_line(const TranscriptEntry& entry) {
                            {"request",
                             {{"endpoint", entry.endpoint},
                              {"model", entry.model},
-                             {"parameters", entry.parameters},
+                             {"parameters", without_credentials(entry.parameters)},
                              {"messages", messages_to_json(entry.request->messages, ImageJson::Reference)}}}};
     if (entry.response) {
         const auto& r = *entry.response;
