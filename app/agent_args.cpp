@@ -87,8 +87,10 @@ AgentFactory make_agent_factory(const Args& a, const std::filesystem::path& out_
         // Both fail now, before any worker starts: a bad URL, a key that must not go out, a broken
         // template. The client's endpoints hold the per-endpoint limits; the pool the overall one.
         auto client = std::make_shared<ChatClient>(c.chat);
-        VlmAgent check(c, nullptr, client);
-        copy_templates(c, out_dir);
+        VlmAgentConfig probe = c;
+        probe.transcript_path.clear(); // the check writes nothing: the run may yet be refused
+        VlmAgent check(probe, nullptr, client);
+        f.write_files = [c, out_dir] { copy_templates(c, out_dir); };
         auto pool = std::make_shared<RequestPool>(size_t(std::max(1, in_flight)));
         f.name = check.name();
         f.config["vlm"] = vlm_config_json(c);

@@ -32,6 +32,9 @@ struct AgentFactory {
     // queries: 7.05 s with C + 2 workers, 6.70 s with 2 C; renderers and frames are shared, so the
     // extra workers cost threads and in-flight traces only).
     int workers_per_request = 1;
+    // Writes what the run's folder keeps of the agent (the templates used); called once the folder is
+    // known to take this run, so a refused run changes nothing there.
+    std::function<void()> write_files = [] {};
 };
 // cancel (Ctrl-C's flag): set, the agents' requests in flight are aborted at once.
 // profile: the choices the agent starts from (null: --profile read from args); its options override them.

@@ -9,11 +9,12 @@
 #include "args.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
-#include "pipeline/grounding_settings.h"
 #include "eval/prompt_ceiling.h"
 #include "eval/report.h"
+#include "eval/run_config.h"
 #include "eval/runner.h"
 #include "options.h"
+#include "pipeline/grounding_settings.h"
 #include "progress.h"
 #include "render/renderer.h"
 #include "util/atomic_file.h"
@@ -54,6 +55,9 @@ const char* kUsage = R"(usage: seeground eval --queries FILE --olt DIR [options]
                      arrays; `seeground merge OUT PART_DIR...` joins the parts' folders into one
   --max-error-rate R failed queries tolerated before the exit status says so: a fraction (0.02) or
                      a percentage (2%); default 0
+  --max-consecutive-failures N
+                     stop the run when N queries in a row failed (nothing answers), keeping the
+                     finished records for --resume; default 20, 0: never stop
   --match id|iou     Nr3D hits by object id (default) or IoU >= 0.5 (ScanRefer always uses IoU)
   --render           render and place markers for the offline agent too (VLM runs always render)
   --agent-options F  offline agent scoring parameters (JSON)
@@ -61,7 +65,8 @@ experiments (each variant in its own folder under --out, plus experiment.md and 
   --ablation         the paper's Table 3 rows a-f       --strategies   Table 4's five view strategies
   --robustness       anchor objects removed from the OLT (incomplete descriptions)
   --gt-vs-pred       the same queries on --gt-olt and on --olt
-exit status: 0 done; 1 an error stopped the run (bad input, a write failed); 3 finished, but more
+exit status: 0 done; 1 an error stopped the run (bad input, a write failed, nothing answered); 3
+  finished, but more
   queries failed than --max-error-rate allows (accuracy counts them as misses; run again with
   --resume to retry them); 130 interrupted (Ctrl-C aborts requests in flight; --resume continues)
 )";
@@ -91,33 +96,26 @@ std::string olt_name(const std::filesystem::path& dir) {
     return (p.parent_path().filename() / p.filename()).string();
 }
 
-// Every key whose value differs, for the refusal message.
-std::vector<std::string> differing_keys(const nlohmann::json& a, const nlohmann::json& b) {
-    std::vector<std::string> out;
-    for (const auto& [k, v] : a.items())
-        if (!b.contains(k) || b[k] != v) out.push_back(k);
-    for (const auto& [k, v] : b.items())
-        if (!a.contains(k)) out.push_back(k);
-    return out;
+// The config as compared and written: valid UTF-8 (a path may hold any bytes), so a resume sees the
+// same text.
+nlohmann::json normalized_config(const nlohmann::json& raw) {
+    return nlohmann::json::parse(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
-void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& raw, bool resume) {
-    // Compared and written as valid UTF-8 (a path may hold any bytes), so a resume sees the same text.
-    const nlohmann::json config =
-        nlohmann::json::parse(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+// Refuses (before anything in dir changes) a resume whose experiment differs from the stored one.
+void check_resumable(const std::filesystem::path& dir, const nlohmann::json& config, bool resume) {
     const auto path = dir / "config.json";
-    if (resume && std::filesystem::exists(path)) {
-        const nlohmann::json old = read_json_file(path);
-        if (const auto diff = differing_keys(old, config); !diff.empty()) {
-            std::string keys;
-            for (const auto& k : diff)
-                keys += (keys.empty() ? "" : ", ") + k;
-            throw Error(path.string(), "this folder holds a run with a different configuration (" + keys +
-                                           "); resume with the same settings or choose another --out");
-        }
-        return;
-    }
-    std::filesystem::create_directories(dir);
+    if (!resume || !std::filesystem::exists(path)) return;
+    if (const auto diff = config_differences(read_json_file(path), config); !diff.empty())
+        throw Error(path.string(), "this folder holds a run with a different configuration (" +
+                                       join_fields(diff) +
+                                       "); resume with the same settings or choose another --out");
+}
+
+// A resumed run keeps the config.json it started with; a new one writes its own.
+void write_config(const std::filesystem::path& dir, const nlohmann::json& config, bool resume) {
+    const auto path = dir / "config.json";
+    if (resume && std::filesystem::exists(path)) return;
     write_file_atomic_shared(path, config.dump(2) + "\n");
 }
 
@@ -137,6 +135,8 @@ struct RunContext {
     bool ranked_olt = false; // applies to --olt only, never to the ground truth
     std::optional<Shard> shard;
     size_t failed = 0, finished = 0; // over every run_one, for the exit status
+    size_t max_consecutive_failures = 20;
+    bool gave_up = false; // a run ended early: nothing answered
     ProfileChoice profile{};
 };
 
@@ -182,9 +182,13 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
         config["layout_reason"] = "no --scenes: every scene is its OLT, boxes only";
     }
     config["variant"] = variant ? variant->name : "";
-    check_or_write_config(dir, config, ctx.resume);
-
+    config = normalized_config(config);
+    // Checked before the log opens (which refuses a folder holding results without --resume) and
+    // written after it: a refused run leaves the folder as it found it.
+    check_resumable(dir, config, ctx.resume);
     ResultsLog log(dir / "results.jsonl", ctx.resume);
+    write_config(dir, config, ctx.resume);
+    agent.write_files();
     std::vector<std::string> problems = ctx.problems;
     for (const auto& p : log.problems())
         problems.push_back(p);
@@ -200,6 +204,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     spec.make_agent = agent.make;
     spec.make_renderer = [] { return make_renderer(); };
     if (variant) spec.transform = variant->transform;
+    spec.max_consecutive_failures = ctx.max_consecutive_failures;
     EvalSceneSource scenes(olt, ctx.scenes, ranked);
     const std::string label = variant ? "eval " + variant->name : "eval";
     ProgressPrinter printer(label);
@@ -238,6 +243,14 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
                     "(--resume runs them again)\n",
                     answered.value("percent_all", 0.0), outcome.records.size(),
                     answered.value("percent_answered", 0.0), answered.value("answered", 0), failed);
+    if (!outcome.gave_up.empty()) {
+        std::fprintf(stderr,
+                     "%s: stopped early: %s; nothing seems to answer. The finished records are kept in "
+                     "%s: fix the server (or raise --max-consecutive-failures) and run again with "
+                     "--resume\n",
+                     label.c_str(), printable(outcome.gave_up).c_str(), log.path().c_str());
+        ctx.gave_up = true;
+    }
     ctx.failed += failed;
     ctx.finished += outcome.records.size();
     return summary;
@@ -256,7 +269,7 @@ int cmd_eval(const Argv& argv) {
         names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames},
               {"queries", "olt", "scenes", "gt-olt", "limit", "out", "match", "resume", "jobs", "workers",
                "agent-options", "render", "ablation", "strategies", "robustness", "gt-vs-pred", "shard",
-               "max-error-rate"});
+               "max-error-rate", "max-consecutive-failures"});
     args.allow_only(allowed);
     if (!args.get("queries") || !args.get("olt")) throw Error("eval", kUsage);
     const std::string match = args.get_or("match", "id");
@@ -288,6 +301,9 @@ int cmd_eval(const Argv& argv) {
         ctx.queries.resize(size_t(limit));
     const double max_error_rate = parse_error_rate(args.get_or("max-error-rate", "0"));
     if (auto s = args.get("shard")) ctx.shard = parse_shard(*s);
+    const int give_up_after = args.int_or("max-consecutive-failures", 20);
+    if (give_up_after < 0) throw Error("--max-consecutive-failures", "expected 0 (never stop) or a count");
+    ctx.max_consecutive_failures = size_t(give_up_after);
     if (!file.problems.empty()) {
         std::fprintf(stderr, "%s: %zu problem(s) in the query file, skipped:\n", args.get("queries")->c_str(),
                      file.problems.size());
@@ -322,7 +338,7 @@ int cmd_eval(const Argv& argv) {
         std::vector<std::string> rows, notes;
         std::vector<nlohmann::json> summaries;
         for (const auto& v : variants) {
-            if (g_stop) break;
+            if (g_stop || ctx.gave_up) break;
             summaries.push_back(run_one(ctx, out / v.name, &v));
             rows.push_back(v.name);
             notes.push_back(v.note);
@@ -338,6 +354,7 @@ int cmd_eval(const Argv& argv) {
                      out.c_str());
         return 130;
     }
+    if (ctx.gave_up) return 1;
     if (ctx.failed > 0 && double(ctx.failed) > max_error_rate * double(ctx.finished)) {
         std::fprintf(stderr,
                      "%zu of %zu queries failed (more than --max-error-rate %g allows); run again with "

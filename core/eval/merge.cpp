@@ -1,15 +1,19 @@
 #include "eval/merge.h"
 
 #include "eval/report.h"
+#include "eval/run_config.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/folder_lock.h"
 #include "util/json_file.h"
 
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
+#include <unistd.h>
 
 namespace sg {
 
@@ -32,6 +36,9 @@ Part read_part(const std::filesystem::path& dir) {
         throw Error(ctx, "no summary.json: that part has not finished; run it again with --resume");
     p.config = read_json_file(dir / "config.json");
     p.summary = read_json_file(dir / "summary.json");
+    // Ctrl-C still writes a summary: of the queries that finished.
+    if (p.summary.is_object() && p.summary.value("stopped", false))
+        throw Error(ctx, "that part was stopped before it finished (Ctrl-C); run it again with --resume");
     p.records = read_result_records(dir / "results.jsonl");
     if (auto it = p.config.find("shard"); it != p.config.end()) {
         const Shard s = parse_shard(it->get<std::string>());
@@ -39,15 +46,6 @@ Part read_part(const std::filesystem::path& dir) {
         p.config.erase("shard");
     }
     return p;
-}
-
-std::string differing_keys(const nlohmann::json& a, const nlohmann::json& b) {
-    std::string out;
-    for (const auto& [k, v] : a.items())
-        if (!b.contains(k) || b[k] != v) out += (out.empty() ? "" : ", ") + k;
-    for (const auto& [k, v] : b.items())
-        if (!a.contains(k)) out += (out.empty() ? "" : ", ") + k;
-    return out;
 }
 
 void check_shards(const std::vector<Part>& parts) {
@@ -110,16 +108,28 @@ std::vector<nlohmann::json> read_result_records(const std::filesystem::path& pat
 
 MergeOutcome merge_runs(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
     if (dirs.empty()) throw Error("merge", "no part folders given");
-    std::vector<Part> parts;
     for (const auto& d : dirs) {
         if (std::filesystem::exists(out) && std::filesystem::exists(d) && std::filesystem::equivalent(d, out))
             throw Error("merge: " + d.string(), "is also the output folder");
-        parts.push_back(read_part(d));
+        if (!std::filesystem::is_directory(d)) throw Error("merge: " + d.string(), "not a folder");
     }
+    // The run lock, as `eval` takes it: no eval may be writing into the folder merged into, nor into a
+    // part being read (a resumed part rewrites its records and summary). A part on a read-only mount
+    // has no eval writing there and no room for a lock file.
+    const FolderLock out_lock(out);
+    std::vector<std::unique_ptr<FolderLock>> part_locks;
+    std::set<std::filesystem::path> locked; // a part given twice is refused below, not here
+    for (const auto& d : dirs)
+        if (::access(d.c_str(), W_OK) == 0 && locked.insert(std::filesystem::canonical(d)).second)
+            part_locks.push_back(std::make_unique<FolderLock>(d));
+    std::vector<Part> parts;
+    for (const auto& d : dirs)
+        parts.push_back(read_part(d));
     for (const auto& p : parts)
-        if (const auto diff = differing_keys(parts.front().config, p.config); !diff.empty())
-            throw Error("merge: " + p.dir.string(),
-                        "its configuration differs from " + parts.front().dir.string() + "'s (" + diff + ")");
+        if (const auto diff = config_differences(parts.front().config, p.config); !diff.empty())
+            throw Error("merge: " + p.dir.string(), "its configuration differs from " +
+                                                        parts.front().dir.string() + "'s (" +
+                                                        join_fields(diff) + ")");
     check_shards(parts);
     std::stable_sort(parts.begin(), parts.end(),
                      [](const Part& a, const Part& b) { return a.shard_index < b.shard_index; });

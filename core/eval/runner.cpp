@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <new>
 #include <thread>
 
 namespace sg {
@@ -234,8 +235,10 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     std::atomic<size_t> next{0}, done{0}, errors{0}, failed{0};
     std::atomic<bool> abort{false};
     std::mutex failure_mutex;
-    std::string worker_failure; // a failure outside any one query (agent construction): ends the run
-    std::string write_failure;  // the results log refused a record (ENOSPC, EIO): ends the run
+    std::string worker_failure;   // a failure outside any one query (agent construction): ends the run
+    std::string write_failure;    // the results log refused a record (ENOSPC, EIO): ends the run
+    size_t failures_in_a_row = 0; // under failure_mutex, with gave_up
+    std::string gave_up;
 
     // Workers share the renderers: a VLM run has more workers than cores (they wait on requests), and
     // a renderer per worker would fault in its frame buffers once per worker.
@@ -271,11 +274,24 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                 p.ms = seconds_since(q0) * 1000.0;
                 record = result_record(q, trace, p, spec.nr3d_match);
                 frame_buffers::recycle(std::move(trace.prompted_image)); // for the next render, warm
+            } catch (const std::bad_alloc&) {
+                // The machine's trouble, not the query's: a failure that --resume runs again.
+                record = error_record(q, "out of memory while grounding this query");
+                record["failed"] = true;
             } catch (const std::exception& e) {
                 record = error_record(q, e.what());
             }
             if (!record["error"].get<std::string>().empty()) ++errors;
             if (record_failed(record)) ++failed;
+            if (spec.max_consecutive_failures > 0) {
+                std::lock_guard lock(failure_mutex);
+                failures_in_a_row = record_failed(record) ? failures_in_a_row + 1 : 0;
+                if (failures_in_a_row >= spec.max_consecutive_failures && gave_up.empty()) {
+                    gave_up = std::to_string(failures_in_a_row) + " queries in a row failed (the last: " +
+                              record["error"].get<std::string>().substr(0, 300) + ")";
+                    abort = true; // the record below is still written: it is finished work
+                }
+            }
             try {
                 log.append(record);
             } catch (const std::exception& e) { // disk full: stop every worker, keep what is written
@@ -318,6 +334,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     out.errors = errors.load();
     out.failed = failed.load();
     out.stopped = out.ran < pending.size();
+    out.gave_up = gave_up;
     for (size_t i = 0; i < spec.queries.size(); ++i) {
         if (!fresh[i].is_null())
             out.records.push_back(std::move(fresh[i]));

@@ -32,6 +32,9 @@ struct EvalSpec {
     std::function<std::unique_ptr<Agent>()> make_agent;
     std::function<std::unique_ptr<Renderer>()> make_renderer; // used when options.render
     SceneTransform transform;                                 // optional
+    // This many failed queries in a row (nothing answers: every endpoint is down or refusing) end the
+    // run early, the finished records kept; 0: never.
+    size_t max_consecutive_failures = 0;
 };
 
 struct EvalProgress {
@@ -45,6 +48,7 @@ struct EvalOutcome {
     size_t ran = 0, resumed = 0, errors = 0;
     size_t failed = 0; // of the records written this time, those that failed (errors counts no-answers too)
     bool stopped = false;
+    std::string gave_up; // set when max_consecutive_failures ended the run: why (stopped is set too)
     double wall_s = 0.0;
     std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
 };
