@@ -1,5 +1,7 @@
 #include "agent/vlm_agent.h"
 
+#include "prompt/spatial_text.h"
+#include "prompt/utterance_text.h"
 #include "util/cpu_gate.h"
 #include "vlm/answer_parse.h"
 #include "vlm/release_answer.h"
@@ -25,9 +27,13 @@ std::string join_ids(const std::vector<int>& ids) {
     return join(s, ", ");
 }
 
-std::string unique_labels(const std::vector<std::string>& labels) {
+// raw: as the release lists them; otherwise each as the object table shows it (prompt_label).
+std::string unique_labels(const std::vector<std::string>& labels, bool raw) {
     const std::set<std::string> unique(labels.begin(), labels.end());
-    return join(std::vector<std::string>(unique.begin(), unique.end()), ", ");
+    std::vector<std::string> shown;
+    for (const auto& l : unique)
+        shown.push_back(raw ? l : prompt_label(l));
+    return join(shown, ", ");
 }
 
 nlohmann::json attempts_json(const std::vector<AttemptRecord>& attempts) {
@@ -160,8 +166,10 @@ ChatResponse VlmAgent::ask_whole(const std::string& stage, const std::string& qu
 
 ParsedQuery VlmAgent::parse(const QueryText& query, const std::vector<std::string>& scene_labels,
                             std::vector<Exchange>& log) {
-    const ChatRequest request =
-        prompt(*parse_prompt_, {{"query", query.utterance}, {"labels", unique_labels(scene_labels)}});
+    const bool raw = config_.raw_prompt_values;
+    const auto prompt_value = [raw](const std::string& v) { return raw ? v : prompt_utterance(v); };
+    const ChatRequest request = prompt(*parse_prompt_, {{"query", prompt_value(query.utterance)},
+                                                        {"labels", unique_labels(scene_labels, raw)}});
     const ChatResponse r = ask_whole("parse", query.id, 0, request, log);
     const TargetAnchor answer = parse_target_anchor(answer_without_thinking(r.text));
     ParsedQuery parsed;
@@ -184,12 +192,17 @@ Choice VlmAgent::choose(const ChoiceContext& context, std::vector<Exchange>& log
     std::vector<std::string> labels;
     for (const auto& o : context.scene.objects)
         labels.push_back(o.label);
-    std::map<std::string, std::string> values = {{"query", context.query.utterance},
-                                                 {"labels", unique_labels(labels)},
+    const bool raw = config_.raw_prompt_values;
+    const auto prompt_value = [raw](const std::string& v) { return raw ? v : prompt_utterance(v); };
+    std::vector<std::string> anchors;
+    for (const auto& a : context.parse.anchors)
+        anchors.push_back(prompt_value(a)); // the model's own words from the parse: data as well
+    std::map<std::string, std::string> values = {{"query", prompt_value(context.query.utterance)},
+                                                 {"labels", unique_labels(labels, raw)},
                                                  {"spatial_text", context.spatial_text},
                                                  {"marker_ids", join_ids(valid)},
-                                                 {"target", context.parse.target},
-                                                 {"anchors", join(context.parse.anchors, ", ")},
+                                                 {"target", prompt_value(context.parse.target)},
+                                                 {"anchors", join(anchors, ", ")},
                                                  {"problem", ""}};
     ChatRequest request = prompt(*choose_prompt_, values);
     if (context.image) {

@@ -33,6 +33,9 @@ struct VlmAgentConfig {
     // the user's clone of the release). Same checks as the files get.
     std::optional<PromptTemplate> parse_template, choose_template;
     AnswerRule answer_rule = AnswerRule::MarkedIds;
+    // The release profile sends what the release sends: labels and utterance byte for byte. Otherwise
+    // they enter the prompt as data (prompt_label, prompt_utterance), never as lines of their own.
+    bool raw_prompt_values = false;
     int corrective_turns = 1; // follow-ups after an unusable id before giving up
     // An answer cut off by the token budget (finish_reason "length") is asked again once with this
     // budget when it is larger than the first; otherwise, or cut off again, the exchange is an error.

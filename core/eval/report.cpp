@@ -4,6 +4,7 @@
 #include "eval/prompt_ceiling.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
+#include "util/terminal_text.h"
 
 #include <cstdio>
 #include <map>
@@ -219,7 +220,7 @@ std::string endpoints_markdown(const nlohmann::json& s) {
     std::string md =
         "## Endpoints\n\n| Endpoint | Attempts | Errors | ms per attempt |\n|---|---:|---:|---:|\n";
     for (const auto& [url, o] : e.items())
-        md += "| " + url + " | " + std::to_string(o.value("attempts", 0)) + " | " +
+        md += "| " + printable(url) + " | " + std::to_string(o.value("attempts", 0)) + " | " +
               std::to_string(o.value("errors", 0)) + " | " + fixed(o.value("latency_ms_mean", 0.0)) + " |\n";
     return md + "\n";
 }
@@ -238,8 +239,8 @@ double headline_percent(const nlohmann::json& s) {
 std::string summary_markdown(const nlohmann::json& s, const std::string& title) {
     const auto& a = at_path(s, {"accuracy"});
     const auto& q = at_path(s, {"queries"});
-    const std::string method = at_path(s, {"config"}).value("agent", std::string("agent")) + " (" +
-                               at_path(s, {"config"}).value("olt_name", std::string("OLT")) + ")";
+    const std::string method = printable(at_path(s, {"config"}).value("agent", std::string("agent")) + " (" +
+                                         at_path(s, {"config"}).value("olt_name", std::string("OLT")) + ")");
     std::string md = "# " + title + "\n\n";
     md += "Profile: `" + at_path(s, {"config"}).value("profile", std::string("project")) +
           "` (what the model is sent and how its answer is read; the README's profile table).\n\n";
@@ -260,7 +261,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     }
     if (s.contains("notices"))
         for (const auto& n : s["notices"])
-            if (n.is_string()) md += "> **Note.** " + n.get<std::string>() + "\n\n";
+            if (n.is_string()) md += "> **Note.** " + printable(n.get<std::string>()) + "\n\n";
     if (a.contains("scanrefer")) {
         auto c = [&](const char* acc, const char* split) {
             return pct(at_path(a, {"scanrefer", acc, split}));
@@ -312,14 +313,14 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
     if (!labels.empty()) {
         md += "## Most frequent target labels\n\n| Label | Queries | Accuracy |\n|---|---:|---:|\n";
         for (size_t i = 0; i < labels.size() && i < 15; ++i)
-            md += "| " + labels[i].second + " | " + std::to_string(labels[i].first) + " | " +
+            md += "| " + printable(labels[i].second) + " | " + std::to_string(labels[i].first) + " | " +
                   pct(at_path(s, {"by_label"})[labels[i].second]) + " |\n";
         md += "\nEvery label and every scene: `summary.json` (`by_label`, `by_scene`).\n\n";
     }
     if (!at_path(s, {"errors"}).empty()) {
         md += "## Errors\n\n";
         for (const auto& [k, v] : at_path(s, {"errors"}).items())
-            md += "- " + std::to_string(v.get<int>()) + " × " + k + "\n";
+            md += "- " + std::to_string(v.get<int>()) + " × " + printable(k) + "\n";
         md += "\n";
     }
     if (s.contains("problems") && !s["problems"].empty()) {
@@ -327,7 +328,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
         size_t shown = 0;
         for (const auto& p : s["problems"]) {
             if (++shown > 20) break;
-            md += "- " + p.get<std::string>() + "\n";
+            md += "- " + printable(p.get<std::string>()) + "\n";
         }
         if (s["problems"].size() > 20)
             md += "- … " + std::to_string(s["problems"].size() - 20) + " more in summary.json\n";
@@ -341,7 +342,9 @@ std::vector<std::filesystem::path> write_report(const nlohmann::json& s, const s
                                                 const std::string& title) {
     write_file_atomic_shared(dir / "summary.json",
                              s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-    write_file_atomic_shared(dir / "summary.md", summary_markdown(s, title));
+    // Each piece from outside is escaped where it is put in; this catches any piece missed (`cat
+    // summary.md` must not drive the terminal), keeping the report's own line breaks.
+    write_file_atomic_shared(dir / "summary.md", printable_lines(summary_markdown(s, title)));
     std::vector<std::filesystem::path> charts;
     const auto& a = at_path(s, {"accuracy"});
     std::filesystem::create_directories(dir / "charts");

@@ -108,6 +108,7 @@ void apply_profile(const Profile& p, const std::shared_ptr<const ReleaseTexts>& 
     c.chat.max_tokens = p.sampling ? defaults.chat.max_tokens : 0;
     c.retry_max_tokens = 4 * c.chat.max_tokens;
     c.answer_rule = p.answer;
+    c.raw_prompt_values = p.release_texts;
     c.corrective_turns = p.corrective_turns;
     c.image.url_media_type = p.image_url_type;
 }

@@ -6,6 +6,7 @@ sg_module(prompt
     markers.cpp
     spatial_text.cpp
     table_format.cpp
+    utterance_text.cpp
     visibility.cpp
   PUBLIC image scene view
   PRIVATE render util

@@ -1,6 +1,6 @@
 #include "prompt/spatial_text.h"
 
-#include "util/terminal_text.h"
+#include "prompt/utterance_text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,14 +17,15 @@ bool plain_label_char(unsigned char c) {
 
 std::string prompt_label(const std::string& label) {
     if (!label.empty() && std::all_of(label.begin(), label.end(), [](char c) { return plain_label_char(c); }))
-        return printable(label); // printable: a valid-looking byte >= 0x80 may still be a C1 control
+        return prompt_utterance(
+            label); // escaped anyway: a valid-looking byte >= 0x80 may still be a C1 control
     std::string escaped;
     for (const char c : label) {
         if (c == '"' || c == '\\') escaped += '\\';
         escaped += c;
     }
     std::string quoted = "\""; // appended piecewise: GCC 12's -Wrestrict misfires on "x" + s + "x"
-    quoted += printable(escaped);
+    quoted += prompt_utterance(escaped);
     quoted += '"';
     return quoted;
 }
