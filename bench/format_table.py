@@ -26,6 +26,7 @@ TARGETS = {
     "peak_memory/render_ply/200000": ("peak_mb", "<=", "limit_mb"),
     "peak_memory/render_ply/1000000": ("peak_mb", "<=", "limit_mb"),
     "gui_fps/200000": ("fps", ">=", 60.0),
+    "markers/10000": ("time", "<=", 300.0),
 }
 UNITS = {"time": "ms", "time_s": "s", "qps": "queries/s", "peak_mb": "MiB", "fps": "frames/s"}
 # Per-stage counters printed under a benchmark (ms per query).

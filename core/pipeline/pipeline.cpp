@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <set>
+#include <unordered_set>
 
 namespace sg {
 
@@ -37,10 +38,6 @@ glm::vec3 mean_centre(const Scene& scene, const std::vector<int>& ids) {
             ++n;
         }
     return n ? sum / float(n) : scene.bounds().center;
-}
-
-bool contains(const std::vector<int>& v, int id) {
-    return std::find(v.begin(), v.end(), id) != v.end();
 }
 
 // Steps 1-2: parse through the agent, match phrases to labels, candidates and anchors.
@@ -117,9 +114,12 @@ std::vector<Camera> frame_views(const Scene& scene, const GroundingOptions& o, c
 void finish_view(std::vector<Marker> markers, const GroundingOptions& o, const GroundingTrace& t,
                  PromptView& v) {
     v.markers = std::move(markers);
+    // Sets: with no target matched every object is a candidate, and a scan has thousands.
+    const std::unordered_set<int> candidates(t.candidate_ids.begin(), t.candidate_ids.end());
+    const std::unordered_set<int> anchors(t.anchor_ids.begin(), t.anchor_ids.end());
     for (auto& m : v.markers) {
-        m.is_candidate = contains(t.candidate_ids, m.id);
-        m.is_anchor = contains(t.anchor_ids, m.id);
+        m.is_candidate = candidates.count(m.id) > 0;
+        m.is_anchor = anchors.count(m.id) > 0;
     }
     if (o.keep_frames) {
         v.prompted_image = v.raw_image;
@@ -172,9 +172,10 @@ void render_and_mark(const Scene& scene, const GroundingOptions& o, Renderer& re
     if (o.layout) ro.mode = RenderMode::Boxes;
     ro.texture = ro.texture && o.texture;
     std::vector<int> scope;
+    std::unordered_set<int> marked_ids(t.candidate_ids.begin(), t.candidate_ids.end());
+    marked_ids.insert(t.anchor_ids.begin(), t.anchor_ids.end());
     for (const auto& obj : scene.objects)
-        if (o.markers == Scope::All || contains(t.candidate_ids, obj.id) || contains(t.anchor_ids, obj.id))
-            scope.push_back(obj.id);
+        if (o.markers == Scope::All || marked_ids.count(obj.id)) scope.push_back(obj.id);
 
     const std::vector<Camera> cameras = frame_views(scene, o, ro, renderer, t);
     std::set<int> marked;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
 
 namespace sg {
 
@@ -17,10 +18,15 @@ std::vector<Marker> box_top_markers(const Scene& scene, const Camera& camera, co
     };
     const Font& font = Font::default_font();
     const float px = style.font_px > 0.0f ? style.font_px : std::max(11.0f, 26.0f * h / 1000.0f);
+    std::unordered_map<int, const Object*> by_id; // find() per id is quadratic over a scan's objects
+    by_id.reserve(scene.objects.size());
+    for (const auto& o : scene.objects)
+        by_id.emplace(o.id, &o); // the first of a repeated id, as find() gives
     std::vector<Marker> out;
     for (int id : ids) {
-        const Object* o = scene.find(id);
-        if (!o) continue;
+        const auto it = by_id.find(id);
+        if (it == by_id.end()) continue;
+        const Object* o = it->second;
         const glm::vec3 lo = o->box.min(), hi = o->box.max();
         bool any_inside = false, top_in_front = true;
         glm::vec2 top(0.0f);

@@ -28,6 +28,77 @@ void draw_line(ImageRgb& img, glm::vec2 a, glm::vec2 b, const uint8_t c[3]) {
             }
     }
 }
+// Markers by the cell of their centre. Two markers overlap only when their centres are closer than
+// the widest marker plus the margins in x (the tallest in y), so with cells that large every marker a
+// box can overlap sits in the 3 x 3 cells around its centre: overlap checks cost what the neighbourhood
+// holds, not what the whole image does (10,000 markers took 27 s to place when each was checked against
+// every other). Which markers overlap is exactly what checking all of them gives.
+class MarkerGrid {
+  public:
+    MarkerGrid(const std::vector<Marker>& markers, int margin, float x0, float y0, float x1, float y1) {
+        int wide = 1, tall = 1;
+        for (const auto& m : markers)
+            wide = std::max(wide, m.width), tall = std::max(tall, m.height);
+        cell_w_ = float(wide + 2 * margin + 1);
+        cell_h_ = float(tall + 2 * margin + 1);
+        x0_ = x0, y0_ = y0;
+        // A cap on the cell count: clamped indices keep every neighbour within one cell, so a huge
+        // extent only makes the border cells fuller.
+        nx_ = std::clamp(int((x1 - x0) / cell_w_) + 1, 1, 4096);
+        ny_ = std::clamp(int((y1 - y0) / cell_h_) + 1, 1, 4096);
+        cells_.resize(size_t(nx_) * size_t(ny_));
+    }
+
+    // A copy of the marker is kept in its cell: the checks read neighbours from one place in memory.
+    void insert(uint32_t index, const Marker& m) { cells_[cell(ix(m.x), iy(m.y))].push_back({m, index}); }
+
+    // True when hit(marker, index) holds for a marker in the cells around (x, y). The cell of (x, y)
+    // comes first: in a crowd, what covers a position is most likely there.
+    template <class Hit> bool any_near(float x, float y, Hit hit) const {
+        const int cx = ix(x), cy = iy(y);
+        for (const Entry& e : cells_[cell(cx, cy)])
+            if (hit(e.marker, e.index)) return true;
+        for (int gy = std::max(0, cy - 1); gy <= std::min(ny_ - 1, cy + 1); ++gy)
+            for (int gx = std::max(0, cx - 1); gx <= std::min(nx_ - 1, cx + 1); ++gx)
+                if (gx != cx || gy != cy)
+                    for (const Entry& e : cells_[cell(gx, gy)])
+                        if (hit(e.marker, e.index)) return true;
+        return false;
+    }
+
+  private:
+    static int index_of(float v, float origin, float size, int n) {
+        const float k = std::floor((v - origin) / size);
+        if (!(k >= 0.0f)) return 0; // NaN included
+        return k >= float(n - 1) ? n - 1 : int(k);
+    }
+    int ix(float x) const { return index_of(x, x0_, cell_w_, nx_); }
+    int iy(float y) const { return index_of(y, y0_, cell_h_, ny_); }
+    size_t cell(int gx, int gy) const { return size_t(gy) * size_t(nx_) + size_t(gx); }
+
+    struct Entry {
+        Marker marker;
+        uint32_t index;
+    };
+    float cell_w_ = 1.0f, cell_h_ = 1.0f, x0_ = 0.0f, y0_ = 0.0f;
+    int nx_ = 1, ny_ = 1;
+    std::vector<std::vector<Entry>> cells_;
+};
+
+// The grid over the markers' own extent.
+MarkerGrid grid_around(const std::vector<Marker>& markers, int margin) {
+    float x0 = 0.0f, y0 = 0.0f, x1 = 0.0f, y1 = 0.0f;
+    bool first = true;
+    for (const auto& m : markers) {
+        if (!std::isfinite(m.x) || !std::isfinite(m.y)) continue;
+        if (first) x0 = x1 = m.x, y0 = y1 = m.y, first = false;
+        x0 = std::min(x0, m.x), x1 = std::max(x1, m.x), y0 = std::min(y0, m.y), y1 = std::max(y1, m.y);
+    }
+    MarkerGrid grid(markers, margin, x0, y0, x1, y1);
+    for (size_t i = 0; i < markers.size(); ++i)
+        grid.insert(uint32_t(i), markers[i]);
+    return grid;
+}
 } // namespace
 
 float marker_font_px(const MarkerStyle& s, int image_height) {
@@ -61,37 +132,52 @@ std::vector<Marker> place_markers(const std::vector<ObjectVisibility>& visibilit
     std::stable_sort(wanted.begin(), wanted.end(),
                      [](const Marker& a, const Marker& b) { return a.visible_pixels < b.visible_pixels; });
     std::vector<Marker> placed;
+    placed.reserve(wanted.size());
+    MarkerGrid grid(wanted, 2, 0.0f, 0.0f, float(w), float(h)); // 2: overlaps()'s default margin
+    // The search order, the same for every marker: rings of growing radius, each from angle 0. Worked
+    // out once (a crowded view tries every position for thousands of markers), as the same floats.
+    struct Offset {
+        float dx, dy;
+    };
+    std::vector<Offset> spiral;
     const float step = px * 0.3f, max_radius = px * 8.0f;
+    for (float r = 0.0f; r <= max_radius; r += step) {
+        const int n = r == 0.0f ? 1 : std::max(8, int(2.0f * std::numbers::pi_v<float> * r / step));
+        for (int i = 0; i < n; ++i) {
+            const float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(n);
+            spiral.push_back({r * std::cos(a), r * std::sin(a)});
+        }
+    }
+    constexpr uint32_t kNone = UINT32_MAX;
     for (Marker m : wanted) {
-        auto fits = [&](float x, float y) {
-            Marker t = m;
-            t.x = x;
-            t.y = y;
-            if (x - float(t.width) / 2 < 0 || y - float(t.height) / 2 < 0 ||
-                x + float(t.width) / 2 > float(w) || y + float(t.height) / 2 > float(h))
-                return false;
-            return std::none_of(placed.begin(), placed.end(), [&](const Marker& p) { return t.overlaps(p); });
-        };
+        Marker t = m;
+        // Neighbouring positions are a few pixels apart: the marker that blocked the last one most
+        // likely blocks this one too, so it is asked first.
+        uint32_t blocker = kNone;
         bool done = false;
-        for (float r = 0.0f; r <= max_radius && !done; r += step) {
-            const int n = r == 0.0f ? 1 : std::max(8, int(2.0f * std::numbers::pi_v<float> * r / step));
-            for (int i = 0; i < n && !done; ++i) {
-                const float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(n);
-                const float x = std::clamp(m.anchor_x + r * std::cos(a), float(m.width) / 2,
-                                           float(w) - float(m.width) / 2);
-                const float y = std::clamp(m.anchor_y - r * std::sin(a), float(m.height) / 2,
-                                           float(h) - float(m.height) / 2);
-                if (fits(x, y)) {
-                    m.x = x;
-                    m.y = y;
-                    done = true;
-                }
-            }
+        for (const Offset& o : spiral) {
+            t.x = std::clamp(m.anchor_x + o.dx, float(m.width) / 2, float(w) - float(m.width) / 2);
+            t.y = std::clamp(m.anchor_y - o.dy, float(m.height) / 2, float(h) - float(m.height) / 2);
+            if (t.x - float(t.width) / 2 < 0 || t.y - float(t.height) / 2 < 0 ||
+                t.x + float(t.width) / 2 > float(w) || t.y + float(t.height) / 2 > float(h))
+                continue;
+            if (blocker != kNone && t.overlaps(placed[blocker])) continue;
+            const bool blocked = grid.any_near(t.x, t.y, [&](const Marker& p, uint32_t i) {
+                if (!t.overlaps(p)) return false;
+                blocker = i;
+                return true;
+            });
+            if (blocked) continue;
+            m.x = t.x;
+            m.y = t.y;
+            done = true;
+            break;
         }
         if (!done) { // crowded: keep it on its object rather than drop it
             m.x = std::clamp(m.anchor_x, float(m.width) / 2, float(w) - float(m.width) / 2);
             m.y = std::clamp(m.anchor_y, float(m.height) / 2, float(h) - float(m.height) / 2);
         }
+        grid.insert(uint32_t(placed.size()), m);
         placed.push_back(m);
     }
     return placed;
@@ -122,25 +208,25 @@ void draw_markers(ImageRgb& image, const std::vector<Marker>& markers, const Mar
 
 std::vector<bool> legible_markers(const std::vector<Marker>& markers, int w, int h) {
     std::vector<bool> legible(markers.size(), true);
+    const MarkerGrid grid = grid_around(markers, 0);
     for (size_t i = 0; i < markers.size(); ++i) {
         const Marker& m = markers[i];
         if (m.x - float(m.width) / 2 < 0 || m.y - float(m.height) / 2 < 0 ||
             m.x + float(m.width) / 2 > float(w) || m.y + float(m.height) / 2 > float(h))
             legible[i] = false;
-        for (size_t j = i + 1; j < markers.size() && legible[i]; ++j)
-            if (m.overlaps(markers[j], 0)) legible[i] = false;
+        else if (grid.any_near(m.x, m.y,
+                               [&](const Marker& o, uint32_t j) { return j > i && m.overlaps(o, 0); }))
+            legible[i] = false;
     }
     return legible;
 }
 
 int overlapping_markers(const std::vector<Marker>& markers) {
     int n = 0;
+    const MarkerGrid grid = grid_around(markers, 0);
     for (size_t i = 0; i < markers.size(); ++i)
-        for (size_t j = 0; j < markers.size(); ++j)
-            if (i != j && markers[i].overlaps(markers[j], 0)) {
-                ++n;
-                break;
-            }
+        n += grid.any_near(markers[i].x, markers[i].y,
+                           [&](const Marker& o, uint32_t j) { return j != i && markers[i].overlaps(o, 0); });
     return n;
 }
 
