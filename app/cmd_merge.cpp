@@ -14,7 +14,9 @@ const char* kUsage = R"(usage: seeground merge OUT_DIR PART_DIR...
 Joins the --out folders of `seeground eval --shard K/N` runs (every K of one N, same settings) into
 OUT_DIR: config.json, results.jsonl (the parts' records in shard order), transcripts, images and a
 summary computed from all records (the same as one unsplit run's, apart from timings). Refused when the parts' settings
-differ, a shard is missing or repeated, a query is in two parts, or a part has not finished.
+differ (the fields are named; the server's URL may differ), a shard is missing or repeated, a query is in
+two parts, a part has not finished or was stopped early (Ctrl-C, --max-consecutive-failures), or an eval
+is running in OUT_DIR or a part (the run lock).
 )";
 } // namespace
 
