@@ -93,8 +93,8 @@ std::vector<VlmSetting> make_settings() {
             "vlm-url", "base_url", "URL",
             "API base, http or https (vLLM: http://127.0.0.1:8000/v1; Ollama: "
             "http://127.0.0.1:11434/v1). Give it several times for replicas of one model: each "
-            "request goes to the least busy one, one that refuses connections is rested and "
-            "retried later",
+            "request goes to the least busy one, one that refuses connections or answers 5xx is "
+            "rested and retried later",
             chat.base_url,
             [](C& c, const GivenValues& urls, const std::string&) {
                 if (!urls.empty()) c.chat.base_url = urls.front();

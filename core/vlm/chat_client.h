@@ -25,7 +25,7 @@ struct ChatConfig {
     std::string base_url = "http://127.0.0.1:8000/v1";
     std::vector<std::string> replica_urls;    // more base URLs serving the same model (cache keys: base_url)
     size_t endpoint_limit = 0;                // requests in flight per endpoint; 0: no limit
-    long rest_ms = 2000, rest_max_ms = 30000; // an endpoint whose connections fail is skipped this long
+    long rest_ms = 2000, rest_max_ms = 30000; // an endpoint that fails or answers 5xx is skipped this long
     std::string model;
     // Variable holding the key. OPENAI_API_KEY is tried when it is unset, but only for https URLs (or
     // when named here). No key: no Authorization header.

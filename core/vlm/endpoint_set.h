@@ -1,7 +1,7 @@
 #pragma once
 // Replicas of one model behind several base URLs: each request goes to the least busy endpoint that
-// has room under its own in-flight limit, and an endpoint whose connections fail is rested (skipped)
-// for a while, so the others carry the run until it comes back.
+// has room under its own in-flight limit, and an endpoint whose connections fail (or that answers 5xx)
+// is rested (skipped) for a while, so the others carry the run until it comes back.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -23,7 +23,7 @@ class EndpointSet {
     // every endpoint rests (then the one whose rest ends first: the request is the probe). Returns
     // size() when cancel is set while waiting.
     size_t acquire(const std::atomic<bool>* cancel);
-    // connection_failed: rest the endpoint; otherwise it answered (whatever it said) and any rest ends.
+    // connection_failed (or a 5xx answer): rest the endpoint; otherwise it answered and any rest ends.
     void release(size_t index, bool connection_failed);
 
     [[nodiscard]] size_t size() const { return urls_.size(); }
