@@ -286,7 +286,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
             if (spec.max_consecutive_failures > 0) {
                 std::lock_guard lock(failure_mutex);
                 failures_in_a_row = record_failed(record) ? failures_in_a_row + 1 : 0;
-                if (failures_in_a_row >= spec.max_consecutive_failures && gave_up.empty()) {
+                if (failures_in_a_row >= spec.max_consecutive_failures && gave_up.empty() && !stop.load()) {
                     gave_up = std::to_string(failures_in_a_row) + " queries in a row failed (the last: " +
                               record["error"].get<std::string>().substr(0, 300) + ")";
                     abort = true; // the record below is still written: it is finished work
