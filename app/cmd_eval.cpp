@@ -218,6 +218,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     in.nr3d_match = ctx.match;
     in.config = config;
     in.problems = problems;
+    in.problems.insert(in.problems.end(), outcome.problems.begin(), outcome.problems.end());
     in.total_queries = ctx.queries.size();
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;

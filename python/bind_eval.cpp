@@ -5,6 +5,7 @@
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
 #include "eval/report.h"
+#include "eval/results_log.h"
 #include "eval/runner.h"
 #include "options.h"
 #include "pipeline/grounding_settings.h"
@@ -41,39 +42,22 @@ struct ScratchDir {
     }
 };
 
-// Lines of a results.jsonl, one record each; a partial last line (a killed run) is skipped, as a resumed
-// run drops it.
+// The final records of a results.jsonl (one per query, as every reader of a run sees them), one dict
+// each; read in full on creation, so a bad line raises before the first record.
 class ResultsReader {
   public:
-    explicit ResultsReader(const std::filesystem::path& path) : path_(path), in_(path, std::ios::binary) {
-        if (!in_) throw Error(path.string(), "cannot open the results file");
+    explicit ResultsReader(const std::filesystem::path& path) {
+        py::gil_scoped_release release;
+        records_ = read_final_records(path);
     }
     py::object next() {
-        std::string line;
-        while (true) {
-            bool have = false;
-            {
-                py::gil_scoped_release release;
-                have = bool(std::getline(in_, line));
-            }
-            if (!have) throw py::stop_iteration();
-            ++line_number_;
-            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-            const bool last = in_.peek() == std::char_traits<char>::eof();
-            nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-            if (j.is_discarded() || !j.is_object()) {
-                if (last && in_.eof())
-                    throw py::stop_iteration(); // no newline: the partial tail of a killed run
-                throw Error(path_.string() + ":" + std::to_string(line_number_), "not a JSON record");
-            }
-            return json_to_python(j);
-        }
+        if (next_ >= records_.size()) throw py::stop_iteration();
+        return json_to_python(records_[next_++]);
     }
 
   private:
-    std::filesystem::path path_;
-    std::ifstream in_;
-    size_t line_number_ = 0;
+    std::vector<nlohmann::json> records_;
+    size_t next_ = 0;
 };
 
 std::filesystem::path results_file(const std::filesystem::path& p) {
@@ -191,6 +175,7 @@ EvalResult evaluate(const std::string& queries_path, const std::string& olt,
                  {"olt", std::filesystem::absolute(olt).lexically_normal().string()},
                  {"options", grounding_options_json(options)}};
     in.problems = problems;
+    in.problems.insert(in.problems.end(), outcome.problems.begin(), outcome.problems.end());
     in.total_queries = total;
     in.wall_s = outcome.wall_s;
     in.stopped = outcome.stopped;
@@ -248,8 +233,10 @@ void bind_eval(py::module_& m) {
         py::arg("path"),
         R"(Iterate over the records of an evaluation: path is its folder (results.jsonl inside) or the file.
 
-Each record is a dict (query, truth, prediction, correct flags, parse, candidates, times, error). A partial
-last line, left by a killed run, is skipped; any other line that is not a record raises seeground.Error.)");
+Each record is a dict (query, truth, prediction, correct flags, parse, candidates, times, error), one per
+query: a query that ran again (a failed request answered by a resume) gives its last record only, its
+earlier ones are in attempts.jsonl. A partial last line, left by a killed run, is skipped; any other line
+that is not a record raises seeground.Error.)");
 }
 
 } // namespace sg::py_bind

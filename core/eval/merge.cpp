@@ -1,6 +1,7 @@
 #include "eval/merge.h"
 
 #include "eval/report.h"
+#include "eval/results_log.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -32,7 +33,7 @@ Part read_part(const std::filesystem::path& dir) {
         throw Error(ctx, "no summary.json: that part has not finished; run it again with --resume");
     p.config = read_json_file(dir / "config.json");
     p.summary = read_json_file(dir / "summary.json");
-    p.records = read_result_records(dir / "results.jsonl");
+    p.records = read_final_records(dir / "results.jsonl");
     if (auto it = p.config.find("shard"); it != p.config.end()) {
         const Shard s = parse_shard(it->get<std::string>());
         p.shard_index = s.index, p.shard_count = s.count;
@@ -87,27 +88,6 @@ void copy_tree(const std::filesystem::path& from, const std::filesystem::path& t
 }
 } // namespace
 
-std::vector<nlohmann::json> read_result_records(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw Error(path.string(), "cannot read");
-    std::vector<nlohmann::json> records;
-    std::map<std::string, size_t> slot;
-    std::string line;
-    for (size_t n = 1; std::getline(f, line); ++n) {
-        if (line.empty()) continue;
-        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-        if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j["id"].is_string())
-            throw Error(path.string() + ":" + std::to_string(n),
-                        "not a result record; resume that part (--resume) to repair it");
-        const std::string id = j["id"].get<std::string>();
-        if (auto it = slot.find(id); it != slot.end())
-            records[it->second] = std::move(j);
-        else
-            slot[id] = records.size(), records.push_back(std::move(j));
-    }
-    return records;
-}
-
 MergeOutcome merge_runs(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
     if (dirs.empty()) throw Error("merge", "no part folders given");
     std::vector<Part> parts;
@@ -139,6 +119,7 @@ MergeOutcome merge_runs(const std::vector<std::filesystem::path>& dirs, const st
         throw Error(results.string(), "already holds results; merge into an empty folder");
     std::filesystem::create_directories(out);
     std::filesystem::remove(out / "transcript.jsonl", ec);
+    std::filesystem::remove(attempts_path(results), ec);
 
     ReportInput in;
     const nlohmann::json& config = parts.front().config;
@@ -159,6 +140,7 @@ MergeOutcome merge_runs(const std::vector<std::filesystem::path>& dirs, const st
         in.wall_s = std::max(in.wall_s, p.summary.value("wall_s", 0.0)); // the parts ran side by side
         in.stopped = in.stopped || p.summary.value("stopped", false);
         append_file(p.dir / "transcript.jsonl", out / "transcript.jsonl");
+        append_file(attempts_path(p.dir / "results.jsonl"), attempts_path(results));
         copy_tree(p.dir / "images", out / "images");
         copy_tree(p.dir / "prompts", out / "prompts");
     }

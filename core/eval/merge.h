@@ -1,8 +1,8 @@
 #pragma once
 // Joining the folders of a split evaluation (`eval --shard K/N`, one job of an array each) into one
-// results folder: config.json without the shard, the parts' results.jsonl in shard order, transcripts and
-// images, and a summary computed from the joined records, which therefore equals that of an unsplit
-// run apart from timings.
+// results folder: config.json without the shard, the parts' final records in shard order (their earlier
+// attempts in attempts.jsonl), transcripts and images, and a summary computed from the joined records,
+// which therefore equals that of an unsplit run apart from timings.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -20,9 +20,5 @@ struct MergeOutcome {
 // with gaps or repeats, an id in two parts, a part without summary.json (it has not finished), and an
 // out folder that already holds results.
 MergeOutcome merge_runs(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out);
-
-// A results.jsonl's records, the last one of each id (a resumed failure is superseded by its rerun),
-// in the order each id first appeared.
-std::vector<nlohmann::json> read_result_records(const std::filesystem::path& path);
 
 } // namespace sg

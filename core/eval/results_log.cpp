@@ -1,5 +1,6 @@
 #include "eval/results_log.h"
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 #include <cerrno>
@@ -15,11 +16,76 @@ namespace sg {
 namespace {
 std::string read_all(const std::filesystem::path& path) {
     std::ifstream f(path, std::ios::binary);
+    if (!f) throw Error(path.string(), "cannot read");
     std::ostringstream s;
     s << f.rdbuf();
     return s.str();
 }
+
+std::string record_line(const nlohmann::json& record) {
+    return record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+bool blank(const std::string& line) {
+    return line.find_first_not_of(" \t\r") == std::string::npos;
+}
 } // namespace
+
+std::string result_id(const nlohmann::json& record) {
+    const auto& id = record.at("id");
+    return id.is_string() ? id.get<std::string>() : id.dump();
+}
+
+std::filesystem::path attempts_path(const std::filesystem::path& results) {
+    return results.parent_path() / "attempts.jsonl";
+}
+
+ResultsFile read_results_file(const std::filesystem::path& path, BadResultLine bad) {
+    const std::string text = read_all(path);
+    ResultsFile out;
+    std::map<std::string, size_t> slot;
+    size_t begin = 0;
+    for (size_t n = 1; begin < text.size(); ++n) {
+        const size_t newline = text.find('\n', begin);
+        const bool terminated = newline != std::string::npos;
+        const std::string line = text.substr(begin, terminated ? newline - begin : std::string::npos);
+        begin = terminated ? newline + 1 : text.size();
+        if (blank(line)) continue;
+        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        std::string why;
+        if (j.is_discarded())
+            why = "not valid JSON";
+        else if (!j.is_object() || !j.contains("id") || j["id"].is_null())
+            why = "no \"id\"";
+        if (!why.empty()) {
+            if (!terminated) { // the last write of a killed run
+                out.partial_tail = true;
+                break;
+            }
+            const std::string where = path.string() + ":" + std::to_string(n);
+            if (bad == BadResultLine::Throw)
+                throw Error(where, "not a result record (line " + std::to_string(n) + ": " + why +
+                                       "); resume that run (--resume) to repair the file");
+            out.problems.push_back(where + ": not a result record (" + why + ")");
+            continue;
+        }
+        const std::string id = result_id(j);
+        if (auto it = slot.find(id); it != slot.end()) {
+            out.superseded.push_back(std::move(out.records[it->second]));
+            out.records[it->second] = std::move(j);
+            out.lines[it->second] = n;
+        } else {
+            slot[id] = out.records.size();
+            out.records.push_back(std::move(j));
+            out.lines.push_back(n);
+        }
+    }
+    return out;
+}
+
+std::vector<nlohmann::json> read_final_records(const std::filesystem::path& path) {
+    return read_results_file(path).records;
+}
 
 ResultsLog::ResultsLog(std::filesystem::path path, bool resume) : path_(std::move(path)) {
     const std::string ctx = path_.string();
@@ -37,31 +103,38 @@ ResultsLog::ResultsLog(std::filesystem::path path, bool resume) : path_(std::mov
                 throw Error(ctx, std::string("cannot cut the partial last line: ") + std::strerror(errno));
             repaired_tail_ = true;
         }
-        std::istringstream lines(text.substr(0, end));
-        std::string line;
-        for (size_t n = 1; std::getline(lines, line); ++n) {
-            if (line.empty()) continue;
-            try {
-                auto j = nlohmann::json::parse(line);
-                const std::string id = j.at("id").get<std::string>(); // before the move below
-                previous_[id] = std::move(j);
-            } catch (const std::exception& e) {
-                problems_.push_back(ctx + ":" + std::to_string(n) + ": not a result record (" + e.what() +
-                                    "); its query runs again");
-            }
+        const ResultsFile file = read_results_file(path_, BadResultLine::Skip);
+        for (const auto& p : file.problems)
+            problems_.push_back(p + "; its query runs again");
+        for (const auto& r : file.records) {
+            const std::string id = result_id(r);
+            ids_.insert(id);
+            previous_[id] = r;
         }
+        repeated_ = !file.superseded.empty() || !file.problems.empty();
     }
     if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), ec);
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (resume ? 0 : O_TRUNC), 0644);
-    if (fd_ < 0) throw Error(ctx, std::string("cannot write: ") + std::strerror(errno));
+    open_for_append(!resume);
+    if (repeated_) try {
+            compact();
+        } catch (const Error& e) { // the file still reads right: its readers take each id's last line
+            problems_.push_back(std::string(e.what()) + " (not compacted to one line per query yet)");
+        }
 }
 
 ResultsLog::~ResultsLog() {
     if (fd_ >= 0) ::close(fd_);
 }
 
+void ResultsLog::open_for_append(bool truncate) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644);
+    if (fd_ < 0) throw Error(path_.string(), std::string("cannot write: ") + std::strerror(errno));
+}
+
 void ResultsLog::append(const nlohmann::json& record) {
-    const std::string line = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    const std::string line = record_line(record);
+    const std::string id = result_id(record);
     std::lock_guard lock(mutex_);
     if (!failure_.empty()) throw Error(path_.string(), failure_);
     struct stat before {};
@@ -79,12 +152,50 @@ void ResultsLog::append(const nlohmann::json& record) {
         }
         done += size_t(n);
     }
-    ++appended_;
+    if (!ids_.insert(id).second) repeated_ = true;
 }
 
 size_t ResultsLog::kept() const {
     std::lock_guard lock(mutex_);
-    return previous_.size() + appended_;
+    return ids_.size();
+}
+
+void ResultsLog::compact(const std::vector<std::string>& order) {
+    std::lock_guard lock(mutex_);
+    if (!repeated_) return;
+    const ResultsFile file = read_results_file(path_, BadResultLine::Skip);
+    if (!file.superseded.empty()) {
+        // Attempts first: a kill between the two writes leaves the superseded lines in both files, and
+        // the next compaction adds none of them twice.
+        const auto attempts = attempts_path(path_);
+        std::string kept_text;
+        std::set<std::string> known;
+        if (std::filesystem::exists(attempts)) {
+            kept_text = read_all(attempts);
+            if (!kept_text.empty() && kept_text.back() != '\n') kept_text.resize(kept_text.rfind('\n') + 1);
+            std::istringstream lines(kept_text);
+            for (std::string l; std::getline(lines, l);)
+                known.insert(l + "\n");
+        }
+        for (const auto& r : file.superseded)
+            if (std::string l = record_line(r); known.insert(l).second) kept_text += l;
+        write_file_atomic_shared(attempts, kept_text);
+    }
+    std::map<std::string, size_t> index;
+    for (size_t i = 0; i < file.records.size(); ++i)
+        index[result_id(file.records[i])] = i;
+    std::vector<bool> written(file.records.size(), false);
+    std::string text;
+    for (const auto& id : order)
+        if (auto it = index.find(id); it != index.end() && !written[it->second]) {
+            text += record_line(file.records[it->second]);
+            written[it->second] = true;
+        }
+    for (size_t i = 0; i < file.records.size(); ++i)
+        if (!written[i]) text += record_line(file.records[i]);
+    write_file_atomic_shared(path_, text);
+    open_for_append(false); // the rename left the old descriptor on the replaced file
+    repeated_ = false;
 }
 
 } // namespace sg

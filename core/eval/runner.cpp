@@ -306,6 +306,18 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
     }
     for (auto& t : threads)
         t.join();
+    // One line per query from here on, however the run ended; a failure leaves the appended file, whose
+    // readers keep the last record of each id.
+    std::vector<std::string> order;
+    order.reserve(spec.queries.size());
+    for (const auto& q : spec.queries)
+        order.push_back(q.text.id);
+    try {
+        log.compact(order);
+    } catch (const std::exception& e) {
+        out.problems.push_back(std::string(e.what()) + " (results.jsonl was not compacted to one line per "
+                                                       "query; every reader still takes the last record)");
+    }
     if (!worker_failure.empty()) throw Error("evaluation", worker_failure);
     if (!write_failure.empty())
         throw Error("evaluation stopped", write_failure + "; " + std::to_string(log.kept()) + " of " +

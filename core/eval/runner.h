@@ -47,6 +47,7 @@ struct EvalOutcome {
     bool stopped = false;
     double wall_s = 0.0;
     std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
+    std::vector<std::string> problems;   // the results log could not be compacted (it still reads right)
 };
 
 // progress is called about every progress_interval_s from the calling thread, and once at the end.

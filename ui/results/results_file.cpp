@@ -1,5 +1,6 @@
 #include "results/results_file.h"
 
+#include "eval/results_log.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -62,7 +63,8 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     if (const auto c = j.find("ceiling"); c != j.end() && c->is_object()) {
         r.target_marked = flag(*c, "target_marked");
-        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer()) r.markers = m->get<int>();
+        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer())
+            r.markers = m->get<int>();
     }
     return r;
 }
@@ -119,27 +121,18 @@ size_t fill_from_queries(std::vector<ResultRow>& rows, const std::vector<Labeled
 }
 
 std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw Error(path.string(), "cannot open the results file");
-    std::vector<std::string> lines;
-    for (std::string s; std::getline(in, s);)
-        lines.push_back(s);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path.string(), "cannot open the results file");
+    const ResultsFile file = read_results_file(path); // final records only, as the run's summary counts
     std::vector<ResultRow> rows;
-    for (size_t i = 0; i < lines.size(); ++i) {
-        if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
-        nlohmann::json j;
+    rows.reserve(file.records.size());
+    for (size_t i = 0; i < file.records.size(); ++i)
         try {
-            j = nlohmann::json::parse(lines[i]);
-        } catch (const nlohmann::json::parse_error&) {
-            if (i + 1 == lines.size() && !rows.empty()) break; // killed mid-write: keep what is complete
-            throw Error(path.string(), "line " + std::to_string(i + 1) + ": not valid JSON");
-        }
-        try {
-            rows.push_back(parse_result_row(j, int(i + 1)));
+            rows.push_back(parse_result_row(file.records[i], int(file.lines[i])));
         } catch (const Error& e) {
             throw e.within(path.string());
         }
-    }
     return rows;
 }
 

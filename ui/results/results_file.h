@@ -21,8 +21,8 @@ struct ResultRow {
     std::optional<int> predicted_id;
     bool correct = false;
     std::optional<bool> easy, view_dep, unique;
-    std::string split;                                     // free-form "split" field, when the file has one
-    nlohmann::json parse = nullptr;                        // {"target": ..., "anchors": [...]} when recorded
+    std::string split;              // free-form "split" field, when the file has one
+    nlohmann::json parse = nullptr; // {"target": ..., "anchors": [...]} when recorded
     // The prompt's ceiling, when the run rendered: did the target get a legible marker, and how many
     // markers the image had (results.jsonl's "ceiling").
     std::optional<bool> target_marked;
@@ -31,7 +31,9 @@ struct ResultRow {
 };
 
 // Throws sg::Error naming the file, the line and the field. Blank lines are skipped; a half-written
-// last line (a run killed mid-write) is skipped too, since the records before it are still good.
+// last line (a run killed mid-write) is skipped too, since the records before it are still good. One row
+// per query: an id that repeats (a failed query that a resume answered) gives its last record only, the
+// one the run's summary counts (core's read_results_file).
 std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path);
 ResultRow parse_result_row(const nlohmann::json& record, int line);
 
