@@ -29,6 +29,7 @@ const Command kCommands[] = {
      "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
     {"merge", sg::app::cmd_merge,
      "OUT_DIR PART_DIR...         join the folders of `eval --shard K/N` runs into one"},
+    {"diff", sg::app::cmd_diff, "RUN_A RUN_B                 which queries flipped between two eval runs"},
     {"import-release", sg::app::cmd_import_release,
      "PRED_DIR --gt-olt DIR [...] the SeeGround release's own answers as a results folder"},
     {"synth", sg::app::cmd_synth,

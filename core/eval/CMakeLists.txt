@@ -11,6 +11,7 @@ sg_module(eval
     release_import.cpp
     report.cpp
     results_log.cpp
+    run_diff.cpp
     runner.cpp
     scene_source.cpp
   PUBLIC agent image language pipeline scene

@@ -10,7 +10,6 @@
 
 namespace sg {
 
-namespace {
 GroundTruth truth_from_record(const nlohmann::json& r) {
     GroundTruth t;
     t.dataset = r.value("dataset", std::string());
@@ -27,6 +26,11 @@ GroundTruth truth_from_record(const nlohmann::json& r) {
     return t;
 }
 
+bool record_hit(const nlohmann::json& r, Nr3dMatch nr3d_match) {
+    return primary_hit(truth_from_record(r), prediction_from_record(r), nr3d_match);
+}
+
+namespace {
 std::string pct(const nlohmann::json& split) {
     char b[32];
     std::snprintf(b, sizeof b, "%.1f", split.value("percent", 0.0));

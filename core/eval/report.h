@@ -28,6 +28,9 @@ struct ReportInput {
 };
 
 nlohmann::json summarize(const ReportInput& input);
+// A record's truth (dataset, target, split flags) and its headline hit as summarize counts it.
+GroundTruth truth_from_record(const nlohmann::json& record);
+bool record_hit(const nlohmann::json& record, Nr3dMatch nr3d_match);
 // The title of an evaluation's summary.md; variant: an experiment's row, or empty.
 std::string eval_report_title(const std::string& variant);
 std::string summary_markdown(const nlohmann::json& summary, const std::string& title);
