@@ -2,6 +2,7 @@
 #include "agent_args.h"
 #include "commands.h"
 #include "eval/experiments.h"
+#include "eval/run_diff.h"
 #include "figure/figure.h"
 #include "jobs/replay_agent.h"
 #include "options.h"
@@ -30,6 +31,7 @@ namespace {
 const char* kUsage = R"(usage: seeground figure SCENE "query" [options]
        seeground figure --results DIR (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
        seeground figure --queries FILE (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
+       seeground figure --results RUN_A --against RUN_B --flipped N [options]
 
 A figure for a paper: per case the view the agent was shown, with its markers and the outlines of the
 answer's box (green when right, red when wrong) and of the truth's (purple, when it was missed), and
@@ -40,8 +42,8 @@ Every view is rendered again at the size it has in the figure.
   --width W             7in (default), 180mm or 2400px: the PNG is exactly that many pixels wide, a
                         PDF / SVG page exactly that wide
   --dpi N               pixels per inch of the views and of a width in in / mm (default 300)
-  --cols N              cases per row (default 3; --strategies: 5); a last row with fewer cases spans
-                        the whole width, so no cell is empty
+  --cols N              cases per row (default 3; --strategies: 5; --against: 2); a last row with
+                        fewer cases spans the whole width, so no cell is empty
   --font-pt P           caption size in points (default 7); --title-pt P for the titles (default 8)
   --raw                 the raw view (no markers) beside the prompted one
   --overview            a 3D overview of the room beside it: candidates, anchors, the answer, the
@@ -58,6 +60,9 @@ each grounded by the agent asked for:
   --ids A,B,...         these query ids, in this order
   --wrong N, --right N  the first N wrong / right cases by id (both: the wrong ones first)
   --scene S             only cases of scene S
+  --against RUN_B --flipped N  the first N cases right in one run and wrong in the other (as
+                        `seeground diff` lists them), each drawn twice side by side: its answer in
+                        the --results run ("ID A"), then in RUN_B ("ID B")
   --scenes DIR          where the scenes are (default: the run's config.json, beside the results or
                         the queries, the shipped scenes)
 )";
@@ -205,6 +210,32 @@ CaseList results_list(const Args& a) {
     return list;
 }
 
+// The flipped cases between --results and --against, each as two rows: the case in A, then in B.
+CaseList flipped_list(const Args& a) {
+    CaseList list = results_list(a);
+    const int want = a.int_or("flipped", 0);
+    if (want < 1) throw Error("--flipped", "must be at least 1");
+    const RunFolder run_a = read_run_folder(*a.get("results")), run_b = read_run_folder(*a.get("against"));
+    const RunDiff d = diff_runs(run_a, run_b);
+    if (d.flipped.empty())
+        throw Error("--flipped", "no case is right in one of " + run_a.dir.string() + " and " +
+                                     run_b.dir.string() + " and wrong in the other");
+    std::map<std::string, ListedCase> in_a, in_b;
+    for (auto& r : list.rows)
+        in_a[r.id] = r;
+    for (const auto& r : ui::read_results_jsonl(run_b.results))
+        in_b[r.id] = {r.id,     r.scene_id, r.utterance, r.target_id, recorded_answer(r, run_b.results),
+                      r.correct};
+    list.rows.clear();
+    for (size_t i = 0; i < d.flipped.size() && int(i) < want; ++i)
+        for (auto [rows, tag] : {std::pair{&in_a, " A"}, std::pair{&in_b, " B"}}) {
+            ListedCase c = rows->at(d.flipped[i].id);
+            c.id += tag; // the caption's title; "ID A" sorts before "ID B"
+            list.rows.push_back(std::move(c));
+        }
+    return list;
+}
+
 CaseList queries_list(const Args& a) {
     CaseList list;
     list.file = *a.get("queries");
@@ -255,7 +286,7 @@ Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& option
         return n;
     };
     const int want_wrong = count("wrong"), want_right = count("right");
-    const bool by_outcome = !a.get("ids");
+    const bool by_outcome = !a.get("ids") && !a.get("flipped");
     if (by_outcome && want_wrong + want_right == 0)
         throw Error("figure", "--results / --queries need --ids, --wrong N or --right N");
 
@@ -320,7 +351,7 @@ FigureOptions figure_options(const Args& a, bool strategies) {
     FigureOptions o;
     o.width = parse_figure_width(a.get_or("width", "7in"));
     o.dpi = check_dpi(a.number_or("dpi", 300.0));
-    o.cols = a.int_or("cols", strategies ? 5 : 3);
+    o.cols = a.int_or("cols", strategies ? 5 : a.get("against") ? 2 : 3); // --against: a pair a row
     if (o.cols < 1 || o.cols > 32) throw Error("--cols", std::to_string(o.cols) + " is outside 1-32");
     o.caption_pt = a.number_in("font-pt", 7.0, {0.5, 72.0});
     o.title_pt = a.number_in("title-pt", 8.0, {0.5, 72.0});
@@ -343,7 +374,7 @@ int cmd_figure(const Argv& argv) {
     std::set<std::string> allowed =
         names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
               {"o", "out", "width", "dpi", "cols", "font-pt", "title-pt", "target", "results", "queries",
-               "ids", "wrong", "right", "scene", "scenes"});
+               "ids", "wrong", "right", "scene", "scenes", "against", "flipped"});
     allowed.insert(kFigureFlags.begin(), kFigureFlags.end());
     a.allow_only(allowed);
     const fs::path out = a.get("o") ? *a.get("o") : a.get_or("out", "out/figure/figure.png");
@@ -358,6 +389,11 @@ int cmd_figure(const Argv& argv) {
     for (const char* o : {"ids", "wrong", "right", "scene", "scenes"})
         if (a.get(o) && !a.get("results") && !a.get("queries"))
             throw Error(std::string("--") + o, "needs --results DIR or --queries FILE");
+    if (bool(a.get("against")) != bool(a.get("flipped")) || (a.get("against") && !a.get("results")))
+        throw Error("--against", "goes with --results RUN_A and --flipped N");
+    for (const char* o : {"ids", "wrong", "right"})
+        if (a.get(o) && a.get("against"))
+            throw Error(std::string("--") + o, "not with --against: --flipped N picks");
 
     auto renderer = make_renderer();
     const bool listed = a.get("results") || a.get("queries");
@@ -365,7 +401,10 @@ int cmd_figure(const Argv& argv) {
     if (listed && !a.positional().empty())
         throw Error("figure", "--results / --queries take no SCENE or query");
     const Cases cases = !listed ? cases_from_query(a, options, *renderer, out)
-                                : ground_listed(a, a.get("results") ? results_list(a) : queries_list(a),
+                                : ground_listed(a,
+                                                a.get("against")   ? flipped_list(a)
+                                                : a.get("results") ? results_list(a)
+                                                                   : queries_list(a),
                                                 options, *renderer, out);
     const FigureInfo info = write_figure(out, cases.cases, fo, *renderer);
     for (const auto& c : cases.cases) {
