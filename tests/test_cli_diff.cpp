@@ -17,10 +17,12 @@ using Catch::Matchers::Contains;
 namespace {
 nlohmann::json diff_json(const std::filesystem::path& a, const std::filesystem::path& b,
                          const std::string& extra = "") {
-    const auto r = test::run_cli("diff " + quoted(a) + " " + quoted(b) + " --json" + extra + " 2>/dev/null");
+    const auto r = test::run_cli("diff " + quoted(a) + " " + quoted(b) + " --json" + extra);
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
-    return nlohmann::json::parse(r.output);
+    // stderr comes along: a warning line may precede the object, the only line that starts with '{'
+    const size_t start = r.output.front() == '{' ? 0 : r.output.find("\n{") + 1;
+    return nlohmann::json::parse(r.output.substr(start));
 }
 
 // The summary's split {total, hits} at a path of its "accuracy".

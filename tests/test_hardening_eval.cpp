@@ -94,7 +94,7 @@ TEST_CASE("ResultsLog: a failed write is cut off, and every later append fails t
     test::TempDir dir("hard_log");
     const auto path = dir / "results.jsonl";
     ResultsLog log(path, false);
-    const nlohmann::json record = {{"id", "x"}, {"pad", std::string(1000, 'p')}};
+    nlohmann::json record = {{"id", "x"}, {"pad", std::string(1000, 'p')}};
     // This process's files may not grow past 10 KB while the limit is on: the tenth record is cut short.
     rlimit old{};
     REQUIRE(::getrlimit(RLIMIT_FSIZE, &old) == 0);
@@ -106,6 +106,7 @@ TEST_CASE("ResultsLog: a failed write is cut off, and every later append fails t
     size_t appended = 0;
     for (; appended < 20 && error.empty(); ++appended)
         try {
+            record["id"] = "x" + std::to_string(appended); // kept() counts queries, one id each
             log.append(record);
         } catch (const Error& e) {
             error = e.what();
