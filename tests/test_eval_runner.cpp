@@ -181,6 +181,41 @@ TEST_CASE("eval runner: a stopped run resumes to the records of an uninterrupted
     CHECK(line_count(dir.path() / "part.jsonl") == whole.size());
 }
 
+TEST_CASE("eval runner: a resume stopped halfway still leaves one line per query", "[eval][records]") {
+    sgtest::TempDir dir("resume_stopped");
+    write_olts(dir.path() / "olt");
+    const auto path = dir.path() / "results.jsonl";
+    std::atomic<bool> never{false};
+    std::vector<nlohmann::json> records;
+    {
+        EvalSceneSource scenes(dir.path() / "olt", std::nullopt);
+        ResultsLog log(path, false);
+        records = run_evaluation(offline_spec(1), scenes, log, never, nullptr).records;
+    }
+    // a1 and b1 failed (say their requests did): the resume runs them again, and stops after a1.
+    std::string text;
+    for (auto r : records) {
+        if (r["id"] == "a1" || r["id"] == "b1") r["failed"] = true, r["predicted_id"] = nullptr;
+        text += r.dump() + "\n";
+    }
+    std::ofstream(path, std::ios::trunc) << text;
+    std::atomic<bool> stop{false};
+    std::atomic<int> count{0};
+    EvalSpec resume = offline_spec(1);
+    resume.make_agent = [&] { return std::make_unique<StoppingAgent>(stop, count, 1); };
+    EvalSceneSource scenes(dir.path() / "olt", std::nullopt);
+    ResultsLog log(path, true);
+    const EvalOutcome out = run_evaluation(resume, scenes, log, stop, nullptr);
+    CHECK(out.stopped);
+    CHECK(out.ran == 1);
+    CHECK(line_count(path) == records.size());
+    const auto final_records = by_id(read_final_records(path));
+    CHECK(final_records.at("a1")["failed"] == false);
+    CHECK(final_records.at("b1")["failed"] == true); // not reached: still its one failed record
+    CHECK(line_count(dir.path() / "attempts.jsonl") == 1);
+    CHECK(by_id(read_final_records(dir.path() / "attempts.jsonl")).count("a1") == 1);
+}
+
 TEST_CASE("results log: refuses to overwrite finished work unless resuming", "[eval]") {
     sgtest::TempDir dir("log");
     {

@@ -58,6 +58,14 @@ def test_read_results_skips_a_partial_tail_and_reports_a_bad_line(sg, tmp_path):
         sg.read_results(str(tmp_path / "nope.jsonl"))
 
 
+def test_read_results_gives_one_record_per_query(sg, tmp_path):
+    # an uncompacted file (a killed resume): a failed try, then the rerun that answered it
+    (tmp_path / "results.jsonl").write_text(
+        '{"id": "a", "failed": true}\n{"id": "b", "failed": false}\n{"id": "a", "failed": false}\n')
+    records = list(sg.read_results(str(tmp_path)))
+    assert [(r["id"], r["failed"]) for r in records] == [("a", False), ("b", False)]
+
+
 def test_evaluate_reports_missing_inputs(sg, tmp_path):
     with pytest.raises(sg.Error, match="nope.jsonl"):
         sg.evaluate(str(tmp_path / "nope.jsonl"), SCENES_DIR)
