@@ -12,6 +12,7 @@ sg_module(eval
     report.cpp
     results_log.cpp
     run_config.cpp
+    run_diff.cpp
     runner.cpp
     scene_source.cpp
   PUBLIC agent image language pipeline scene

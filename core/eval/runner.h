@@ -51,6 +51,7 @@ struct EvalOutcome {
     std::string gave_up; // set when max_consecutive_failures ended the run: why (stopped is set too)
     double wall_s = 0.0;
     std::vector<nlohmann::json> records; // every record of the run, resumed ones included, in query order
+    std::vector<std::string> problems;   // the results log could not be compacted (it still reads right)
 };
 
 // progress is called about every progress_interval_s from the calling thread, and once at the end.
