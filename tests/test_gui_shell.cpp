@@ -164,3 +164,61 @@ TEST_CASE("a run with a field out of range is refused with the CLI's message, no
     CHECK(app.job);
     cancel_job(app);
 }
+
+TEST_CASE("keys typed right after a chord wait for the next frame, without its modifier") {
+    ImGuiIO io;
+    KeyTaps taps;
+    // Ctrl+A, then "th" typed at once, all between two frames (a quick typist, a slow frame).
+    auto key = [&](int k, int action) {
+        taps.on_key(k, action);
+        io.KeysDown[k] = action == GLFW_PRESS; // as ImGui's backend records it after us
+    };
+    auto type = [&](int k, char c) {
+        key(k, GLFW_PRESS);
+        taps.on_char(unsigned(c));
+        io.InputQueueCharacters.push_back(ImWchar(c)); // the backend's char callback
+        key(k, GLFW_RELEASE);
+    };
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
+    key(GLFW_KEY_A, GLFW_PRESS);
+    key(GLFW_KEY_A, GLFW_RELEASE);
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
+    type(GLFW_KEY_T, 't');
+    type(GLFW_KEY_H, 'h');
+    taps.before_frame(io, 1.0);
+    CHECK(io.KeyCtrl); // the chord, complete
+    CHECK(io.KeysDown[GLFW_KEY_A]);
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_T]); // not Ctrl+T
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_H]);
+    CHECK(io.InputQueueCharacters.Size == 0); // ImGui drops characters typed with Ctrl down
+    CHECK(taps.deferred());
+    taps.after_frame(io);
+    io.InputQueueCharacters.resize(0);
+    taps.before_frame(io, 1.1); // the next frame: the letters, Ctrl up
+    CHECK_FALSE(io.KeyCtrl);
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_A]);
+    CHECK(io.KeysDown[GLFW_KEY_T]);
+    CHECK(io.KeysDown[GLFW_KEY_H]);
+    REQUIRE(io.InputQueueCharacters.Size == 2);
+    CHECK(io.InputQueueCharacters[0] == 't');
+    CHECK(io.InputQueueCharacters[1] == 'h');
+    CHECK_FALSE(taps.deferred());
+    taps.after_frame(io);
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_T]);
+    // Ctrl pressed again after the split and let go before the next frame is no stuck Ctrl.
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
+    key(GLFW_KEY_A, GLFW_PRESS);
+    key(GLFW_KEY_A, GLFW_RELEASE);
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
+    type(GLFW_KEY_X, 'x');
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS); // still down when the frame starts
+    taps.before_frame(io, 1.2);
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_X]);
+    taps.after_frame(io);
+    key(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
+    taps.before_frame(io, 1.3);
+    CHECK(io.KeysDown[GLFW_KEY_X]);
+    taps.after_frame(io);
+    CHECK_FALSE(io.KeyCtrl);
+    CHECK_FALSE(io.KeysDown[GLFW_KEY_LEFT_CONTROL]);
+}

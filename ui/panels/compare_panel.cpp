@@ -66,7 +66,9 @@ void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<
                                 t->extra_views.size() + 1);
         ImGui::PopTextWrapPos();
     } else {
-        ImGui::TextDisabled(app.job ? "running..." : "not run");
+        ImGui::TextDisabled(app.job                 ? "running..."
+                            : app.compare_cancelled ? "not run (cancelled)"
+                                                    : "not run");
     }
     ImGui::PopID();
     ImGui::EndGroup();

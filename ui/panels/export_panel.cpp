@@ -176,6 +176,7 @@ void export_panel(AppState& app) {
             set_status(app, st.last);
         } catch (const std::exception& e) {
             st.error = e.what();
+            st.last.clear(); // an earlier "saved ..." above the error read as if this export had worked
         }
     }
     if (!st.last.empty()) ImGui::TextWrapped("%s", st.last.c_str());

@@ -196,6 +196,24 @@ void image_view(AppState& app, GroundingPanelState& st, const GroundingTrace& t)
     }
     dl->PopClipRect();
 }
+// Why there is no image: a run that failed before its render (a VLM request that failed at the
+// parse) is a failure to see, not a run made with rendering off.
+void no_image_note(const AppState& app, const GroundingTrace& t) {
+    const nlohmann::json& settings = app.trace_settings;
+    const bool render_on =
+        !settings.is_object() || !settings.contains("options") || settings["options"].value("render", true);
+    if (render_on && !t.error.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(to_vec4(colors::wrong), "The run failed before its image was rendered: %s",
+                           t.error.c_str());
+        ImGui::PopTextWrapPos();
+    } else if (app.image_mode == ImageMode::Depth) {
+        ImGui::TextDisabled("no depth image for this run");
+    } else {
+        ImGui::TextDisabled("rendering was off for this run: no image");
+    }
+}
+
 GroundingPanelState& state() {
     static GroundingPanelState st;
     return st;
@@ -232,7 +250,7 @@ void grounding_panel(AppState& app) {
         st.uploaded_view = st.view;
     }
     if (st.texture.empty()) {
-        ImGui::TextDisabled("rendering was off for this run: no image");
+        no_image_note(app, *t);
         return ImGui::End();
     }
     image_view(app, st, *t);

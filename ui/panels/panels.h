@@ -30,6 +30,10 @@ void toggle_view3d_cutaway();
 // Turns the 3D view as a left drag of (dx, dy) pixels would; it redraws in the next frame.
 void orbit_view3d(float dx_px, float dy_px);
 void toggle_view3d_ceiling_cut();
+struct View3dToggles {
+    bool ceiling_cut, cutaway;
+};
+View3dToggles view3d_toggles(); // for the state file
 // Shows Compare's tile i large, as a click on it does; -1 closes it.
 void enlarge_compare_tile(int index);
 // The 3D view's current camera at another size (Export's overview is the view on screen).
@@ -37,6 +41,7 @@ Camera view3d_camera(AppState& app, int width, int height);
 // Visible result rows after the Results panel's filters, for stepping with the keyboard.
 const std::vector<size_t>& visible_result_rows();
 void toggle_wrong_only();
+[[nodiscard]] bool wrong_only();
 
 // GL objects held by panels are freed while the window's context still exists.
 void release_view3d_gpu();

@@ -5,6 +5,7 @@
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/probe.h"
+#include "shell/shortcuts.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -15,6 +16,19 @@ namespace sg::ui {
 
 namespace {
 const char* const kAgents[] = {"offline", "vlm", "replay"};
+
+// Always shown, so whether settings changes re-run by themselves is never a surprise.
+void auto_rerun_toggle(AppState& app) {
+    ImGui::Checkbox("auto re-run", &app.auto_rerun);
+    probe_item(app, "query.auto_rerun");
+    help_marker("Re-runs the shown result by itself once a changed setting has rested for a moment. A new "
+                "query text still waits for Enter. With the VLM agent each re-run is a request (answers "
+                "are cached unless the cache is off), so choosing that agent turns this off.");
+    if (app.auto_rerun && app.form.agent.name == "vlm") {
+        ImGui::SameLine();
+        ImGui::TextColored(to_vec4(colors::candidate), "each change sends VLM requests");
+    }
+}
 
 void query_line(AppState& app) {
     if (app.focus_query) {
@@ -29,7 +43,13 @@ void query_line(AppState& app) {
     probe_item(app, "query.text");
     if (text != app.form.text) set_query_text(app, text);
     const bool running = app.job != nullptr;
-    if (enter) run_query(app);
+    if (enter) {
+        // Ctrl+Shift+Enter is Compare (shell/shortcuts.cpp), which already started: a run here would
+        // replace the comparison.
+        const ImGuiIO& io = ImGui::GetIO();
+        if (!(io.KeyCtrl && io.KeyShift)) run_query(app);
+        keep_focus_after_enter(app); // what is typed next is text, not shortcuts
+    }
     ImGui::BeginDisabled(running || !app.scene.scene);
     if (ImGui::Button("Run")) run_query(app);
     probe_item(app, "query.run");
@@ -50,8 +70,9 @@ void query_line(AppState& app) {
         ImGui::TextColored(to_vec4(colors::anchor), "%c running %zu/%zu  %.1f s",
                            spinner[int(app.now * 8) % 4], done, total, elapsed);
     }
-    if (app.form.truth_id && app.scene.scene)
-        ImGui::TextDisabled("truth: %s (from %s)", object_label(*app.scene.scene, *app.form.truth_id).c_str(),
+    auto_rerun_toggle(app);
+    if (const auto truth = truth_of_open_scene(app))
+        ImGui::TextDisabled("truth: %s (from %s)", object_label(*app.scene.scene, *truth).c_str(),
                             app.form.truth_source.c_str());
     else
         ImGui::TextDisabled("truth unknown (typed query)");
@@ -84,7 +105,7 @@ void agent_settings(AppState& app) {
     probe_item(app, "query.agent");
     if (agents) {
         for (const char* name : kAgents) {
-            if (ImGui::Selectable(name, a.name == name)) a.name = name;
+            if (ImGui::Selectable(name, a.name == name)) set_agent(app, name);
             probe_item(app, std::string("query.agent.") + name);
         }
         ImGui::EndCombo();

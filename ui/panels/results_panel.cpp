@@ -7,6 +7,7 @@
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/probe.h"
+#include "shell/shortcuts.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -221,8 +222,10 @@ void current_case(AppState& app, ResultsPanelState& st) {
     }
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Export tags CSV").x - 3 * ImGui::GetStyle().ItemSpacing.x);
     if (ImGui::InputTextWithHint("##note", "note on this case (Enter saves)", &st.note,
-                                 ImGuiInputTextFlags_EnterReturnsTrue))
+                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
         set_note(app, st.note);
+        keep_focus_after_enter(app); // a J typed next is part of the note, not a step
+    }
     if (ImGui::IsItemDeactivatedAfterEdit()) set_note(app, st.note);
     st.note_editing = ImGui::IsItemActive();
     if (!st.note_editing) st.note_loaded = rs.tags.note(r.id);
@@ -242,6 +245,10 @@ const std::vector<size_t>& visible_result_rows() {
 
 void toggle_wrong_only() {
     state().filter.wrong_only = !state().filter.wrong_only;
+}
+
+bool wrong_only() {
+    return state().filter.wrong_only;
 }
 
 void results_panel(AppState& app) {

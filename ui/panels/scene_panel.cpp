@@ -58,8 +58,10 @@ void open_controls(AppState& app, ScenePanelState& st) {
     if (ImGui::Button("Browse...")) open_file_browser(app, BrowseFor::Scene);
     probe_item(app, "scene.browse");
     if (ImGui::Button("Default scene")) open_scene(app, default_scene_path(app.options.data_dir));
+    probe_item(app, "scene.default");
     ImGui::SameLine();
     if (ImGui::Button("Procedural room")) open_scene(app, kProceduralPath);
+    probe_item(app, "scene.procedural");
     ImGui::SameLine();
     ImGui::TextDisabled("or drop a file");
     if (app.scene_loading.valid())

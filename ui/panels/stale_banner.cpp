@@ -1,6 +1,6 @@
 // The stale banner: the form's settings differ from those the shown result was made with (another view
-// strategy, an ablation, the agent, the query text). Says what changed, re-runs on a click, and offers
-// auto re-run, which the inspector then does whenever the settings rest (shell/actions.cpp).
+// strategy, an ablation, the agent, the query text). Says what changed and re-runs on a click; the
+// Query panel's "auto re-run" toggle makes the inspector do it whenever the settings rest.
 #include "panels/common.h"
 #include "panels/panels.h"
 #include "shell/actions.h"
@@ -24,12 +24,6 @@ void stale_banner(AppState& app, const char* id) {
         compared ? compare_strategies(app) : run_query(app);
     ImGui::EndDisabled();
     probe_item(app, std::string(id) + ".rerun");
-    ImGui::SameLine();
-    ImGui::Checkbox("auto re-run", &app.auto_rerun);
-    probe_item(app, std::string(id) + ".auto_rerun");
-    help_marker("Re-runs by itself once the settings have not changed for a moment. A new query text still "
-                "waits for Enter. With a VLM agent each re-run is a request (answers are cached unless the "
-                "cache is off).");
     ImGui::PopID();
 }
 

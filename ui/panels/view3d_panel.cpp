@@ -211,6 +211,10 @@ void toggle_view3d_ceiling_cut() {
     state().dirty = true;
 }
 
+View3dToggles view3d_toggles() {
+    return {state().ceiling_cut, state().cutaway};
+}
+
 namespace {
 // The window's background, drawn around the image only: under the image it would be a full-size
 // blended fill that the image covers anyway (on llvmpipe a few ms a frame at this size).

@@ -4,6 +4,7 @@
 #include "results/results_view.h"
 #include "shell/layout.h"
 #include "shell/run_settings.h"
+#include "shell/theme.h"
 
 #include "util/error.h"
 
@@ -70,6 +71,7 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
         return set_status(app, std::string("not run: ") + e.what());
     }
     retire_job(app);
+    app.case_run_at.reset(); // this run is the one the waiting case would have started
     JobRequest r;
     r.kind = kind;
     r.scene = app.scene.scene;
@@ -82,14 +84,26 @@ void start_job(AppState& app, const std::string& kind, std::vector<ViewStrategy>
         if (wakeup) wakeup->wake();
     };
     app.job_error.clear();
-    app.job_truth = app.form.truth_id;
+    app.job_truth = truth_of_open_scene(app);
     app.job_settings = run_settings(app.form, kind == "compare");
     app.job = std::make_unique<GroundingJob>(std::move(r));
     if (kind == "compare") {
         app.compare.clear();
         app.compare_utterance = app.form.text;
-        app.compare_truth = app.form.truth_id;
+        app.compare_truth = app.job_truth;
+        app.compare_cancelled = false;
     }
+}
+
+// Why the job's runs gave no answer ("agent failed to parse the query: ... connection refused"), empty
+// when one of them answered.
+std::string failure_of(const TraceList& traces) {
+    std::string why;
+    for (const auto& t : traces) {
+        if (t->predicted_id) return {};
+        if (why.empty()) why = t->error.empty() ? "the agent named no object" : t->error;
+    }
+    return why;
 }
 
 void finish_job(AppState& app) {
@@ -112,10 +126,13 @@ void finish_job(AppState& app) {
     app.trace_truth = app.job_truth;
     app.trace_settings = app.job_settings;
     ++app.trace_serial;
+    const std::string ms = std::to_string(int(job.elapsed_s() * 1000)) + " ms";
     if (!app.job_error.empty())
         set_status(app, "grounding failed: " + app.job_error);
+    else if (const std::string failed = failure_of(traces); !failed.empty())
+        set_status(app, "failed after " + ms + ": " + failed); // a VLM request that failed is no answer
     else if (app.trace)
-        set_status(app, "grounded in " + std::to_string(int(job.elapsed_s() * 1000)) + " ms");
+        set_status(app, "grounded in " + ms);
     app.job.reset();
 }
 
@@ -139,6 +156,19 @@ void update_stale(AppState& app) {
         compared ? compare_strategies(app) : run_query(app);
 }
 
+// The truth, its source and the replayed answer belong to one scene's query: another scene drops them
+// (the typed text stays, as a query to try on the new scene).
+void clear_case_state(AppState& app) {
+    QueryForm& f = app.form;
+    f.truth_id.reset();
+    f.truth_source.clear();
+    f.truth_scene.clear();
+    f.query_id = "gui";
+    f.replay = RecordedAnswer{};
+    app.case_run_at.reset();
+    app.run_after_load = false;
+}
+
 void install_scene(AppState& app, LoadedScene loaded) {
     const bool same = app.scene.scene && loaded.path == app.scene.path;
     app.scene = std::move(loaded);
@@ -148,8 +178,16 @@ void install_scene(AppState& app, LoadedScene loaded) {
         retire_job(app); // its answer would be about the scene that was open when it started
         app.trace.reset();
         app.compare.clear();
+        app.trace_truth.reset();
+        app.compare_truth.reset();
         ++app.trace_serial;
     }
+    // A results case's own load (run_after_load: no other open came after it) is its scene whatever
+    // name the loader gave it; any other scene is not the truth's.
+    if (app.run_after_load)
+        app.form.truth_scene = app.scene.scene->name;
+    else if (app.form.truth_scene != app.scene.scene->name)
+        clear_case_state(app);
     app.recent = push_recent(app.recent, app.scene.path);
     if (!app.options.config_dir.empty()) write_recent(app.options.config_dir / "recent.txt", app.recent);
     set_status(app, "opened " + app.scene.scene->name + " (" +
@@ -158,6 +196,13 @@ void install_scene(AppState& app, LoadedScene loaded) {
 }
 } // namespace
 
+// The truth the form holds, when it belongs to the scene open now (any other scene's truth would grade
+// this scene's answer against an id that means another object).
+std::optional<int> truth_of_open_scene(const AppState& app) {
+    if (!app.scene.scene || app.form.truth_scene != app.scene.scene->name) return std::nullopt;
+    return app.form.truth_id;
+}
+
 void set_status(AppState& app, const std::string& message) {
     app.status = message;
     app.status_time = app.now;
@@ -165,6 +210,13 @@ void set_status(AppState& app, const std::string& message) {
 
 void open_scene(AppState& app, const std::string& path) {
     if (path.empty()) return;
+    // The user opened another scene: a results case waiting for its own scene must not run on this one.
+    app.run_after_load = false;
+    app.case_run_at.reset();
+    load_scene(app, path);
+}
+
+void load_scene(AppState& app, const std::string& path) {
     app.loading_path = path;
     app.scene_error.clear();
     // Overwriting a std::async future would block until its load ends: park it instead.
@@ -186,6 +238,8 @@ void use_scene_query(AppState& app, size_t index) {
     app.form.query_id = q.text.id;
     app.form.truth_id = q.truth.target_id;
     app.form.truth_source = "queries.jsonl";
+    app.form.truth_scene = app.scene.scene ? app.scene.scene->name : "";
+    app.case_run_at.reset();
 }
 
 void set_query_text(AppState& app, const std::string& text) {
@@ -193,6 +247,8 @@ void set_query_text(AppState& app, const std::string& text) {
     app.form.query_id = "gui";
     app.form.truth_id.reset();
     app.form.truth_source.clear();
+    app.form.truth_scene.clear();
+    app.case_run_at.reset(); // a typed query replaces the case that was waiting to run
 }
 
 void run_query(AppState& app) {
@@ -205,16 +261,32 @@ void compare_strategies(AppState& app) {
 }
 
 void cancel_job(AppState& app) {
+    if (!app.job && app.case_run_at) {
+        app.case_run_at.reset();
+        return set_status(app, "not run: the case waits for Enter or Run");
+    }
     if (!app.job) return;
     ++app.cancelled_jobs;
-    set_status(app, app.job->finished() ? "cancelled"
-                                        : "cancelled: no further request is sent; one in flight finishes "
-                                          "in the background");
+    std::string kept;
+    // The strategies that finished before the cancel cost their requests: their tiles stay.
+    if (app.job->request().kind == "compare" && app.job->request().scene == app.scene.scene) {
+        if (TraceList done = app.job->traces(); !done.empty()) {
+            kept = ", " + std::to_string(done.size()) + " of " + std::to_string(app.job->total()) +
+                   " strategies kept";
+            app.compare = std::move(done);
+            app.compare_settings = app.job_settings;
+            app.compare_cancelled = true;
+        }
+    }
+    set_status(app, app.job->finished() ? "cancelled" + kept
+                                        : "cancelled" + kept +
+                                              ": no further request is sent; one in flight finishes "
+                                              "in the background");
     retire_job(app);
 }
 
 bool busy(const AppState& app) {
-    return app.job || app.scene_loading.valid();
+    return app.job || app.scene_loading.valid() || app.case_run_at;
 }
 
 bool open_results(AppState& app, const std::filesystem::path& given) {
@@ -251,7 +323,7 @@ bool open_results(AppState& app, const std::filesystem::path& given) {
     return true;
 }
 
-void select_case(AppState& app, int row) {
+void select_case(AppState& app, int row, double run_delay_s) {
     ResultsSession& rs = app.results;
     if (row < 0 || row >= int(rs.rows.size())) return;
     rs.current = row;
@@ -261,6 +333,7 @@ void select_case(AppState& app, int row) {
     app.form.query_id = r.id;
     app.form.truth_id = r.target_id;
     app.form.truth_source = rs.path.filename().string();
+    app.form.truth_scene = r.scene_id;
     RecordedAnswer& a = app.form.replay;
     a = RecordedAnswer{};
     a.chosen_id = r.predicted_id;
@@ -272,14 +345,20 @@ void select_case(AppState& app, int row) {
             for (const auto& s : r.parse["anchors"])
                 if (s.is_string()) a.anchors.push_back(s.get<std::string>());
     }
-    if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
+    app.case_run_at.reset();
+    if (run_delay_s > 0.0) {
+        retire_job(app); // about the case stepped away from
+        app.case_run_at = app.now + run_delay_s;
+    }
+    if (app.scene.scene && app.scene.scene->name == r.scene_id)
+        return run_delay_s > 0.0 ? void() : run_query(app);
     const auto found = find_scene(r.scene_id, scene_roots(app, rs));
     if (!found)
         return set_status(app, "scene " + r.scene_id +
                                    " not found under the run's config.json or beside the " +
                                    "results: type its folder in Results (Enter reloads)");
     app.run_after_load = true;
-    open_scene(app, *found);
+    load_scene(app, *found);
 }
 
 void step_case(AppState& app, int delta, const std::vector<size_t>& visible) {
@@ -290,7 +369,8 @@ void step_case(AppState& app, int delta, const std::vector<size_t>& visible) {
                         : std::find(visible.begin(), visible.end(), size_t(app.results.current));
     long pos = it == visible.end() ? (delta > 0 ? -1 : long(visible.size())) : long(it - visible.begin());
     pos = std::clamp(pos + delta, 0L, long(visible.size()) - 1);
-    select_case(app, int(visible[size_t(pos)]));
+    // A VLM agent's run costs a request: the case runs once it has stayed selected for a moment.
+    select_case(app, int(visible[size_t(pos)]), app.form.agent.name == "vlm" ? kStepRunDelay_s : 0.0);
 }
 
 namespace {
@@ -333,6 +413,18 @@ void export_tags_csv(AppState& app) {
     }
 }
 
+void toggle_theme(AppState& app) {
+    app.light_theme = !app.light_theme;
+    apply_theme(app.light_theme);
+}
+
+void set_agent(AppState& app, const std::string& name) {
+    if (name == app.form.agent.name) return;
+    app.form.agent.name = name;
+    // Each re-run of a VLM agent is a request: auto re-run never carries over to one.
+    if (name == "vlm") app.auto_rerun = false;
+}
+
 void set_workspace(AppState& app, Workspace w) {
     app.workspace = w;
     apply_workspace_visibility(app);
@@ -344,13 +436,18 @@ void poll(AppState& app) {
         app.scene_loading.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         try {
             install_scene(app, app.scene_loading.get());
-            if (app.run_after_load) run_query(app);
+            if (app.run_after_load && !app.case_run_at) run_query(app);
         } catch (const std::exception& e) {
             app.scene_loading = {};
             app.scene_error = e.what();
             set_status(app, e.what());
         }
         app.run_after_load = false;
+    }
+    if (app.case_run_at && app.now >= *app.case_run_at && !app.scene_loading.valid()) {
+        app.case_run_at.reset();
+        // Its scene did not open (not found, a load error): nothing to run it on.
+        if (app.scene.scene && app.scene.scene->name == app.form.truth_scene) run_query(app);
     }
     if (app.job && app.job->finished()) finish_job(app);
     update_stale(app);

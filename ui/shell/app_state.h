@@ -33,6 +33,9 @@ struct QueryForm {
     std::string query_id = "gui";
     std::optional<int> truth_id; // known when the query came from queries.jsonl or a results row
     std::string truth_source;
+    // The scene the truth and the replayed answer belong to: opening any other scene clears them, so a
+    // new scene's answer is never graded against another scene's truth.
+    std::string truth_scene;
     AgentSettings agent;
     GroundingOptions options;
     RecordedAnswer replay;        // what the "replay" agent answers
@@ -70,6 +73,9 @@ struct AppState {
     int frame_scene_serial = 0;  // bumped to ask the 3D view for its home view of the room
     int frame_answer_serial = 0; // bumped to ask the 3D view to frame the answer and the truth
     bool run_after_load = false; // a results case waits for its scene before it runs
+    // A case stepped to with J / K and a VLM agent runs at this time (kStepRunDelay after the last step),
+    // so stepping through ten cases sends no request for the nine passed over.
+    std::optional<double> case_run_at;
 
     QueryForm form;
     std::shared_ptr<const GroundingTrace> trace; // what Grounding view and Transcript show
@@ -77,6 +83,7 @@ struct AppState {
     std::vector<std::shared_ptr<const GroundingTrace>> compare;
     std::string compare_utterance;
     std::optional<int> compare_truth;
+    bool compare_cancelled = false; // the comparison shown stopped early: its missing tiles never ran
     std::unique_ptr<GroundingJob> job;
     std::vector<std::unique_ptr<GroundingJob>> retired; // cancelled; their threads still finishing
     int cancelled_jobs = 0;                             // since start, for the status and the state file
@@ -100,6 +107,7 @@ struct AppState {
     std::optional<int> forced_hover; // scripts show a marker's tooltip as if the mouse were on it
     bool light_theme = false, show_help = false, show_export = false;
     bool focus_query = false;
+    int refocus_frame = -10; // the frame a text field let go of the keyboard on Enter and asked it back
     bool show_browser = false, focus_browser = false; // File > Open
     Fonts fonts;
     GetProcAddress get_proc;           // the window's GL loader, for the 3D view's renderer

@@ -1,28 +1,21 @@
 #include "shell/chrome.h"
 
-#include <GLFW/glfw3.h>
-
 #include "panels/common.h"
 #include "panels/panels.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/probe.h"
+#include "shell/shortcuts.h"
 #include "shell/theme.h"
 #include "sources/file_listing.h"
 
 #include <cstdio>
-#include <iterator>
 
 namespace sg::ui {
 
 namespace {
 const char* const kWindows[] = {kSceneWindow,      kQueryWindow,   kView3dWindow, kGroundingWindow,
                                 kTranscriptWindow, kCompareWindow, kResultsWindow};
-
-void toggle_theme(AppState& app) {
-    app.light_theme = !app.light_theme;
-    apply_theme(app.light_theme);
-}
 } // namespace
 
 void menu_bar(AppState& app) {
@@ -97,6 +90,8 @@ void status_bar(AppState& app) {
         if (app.job)
             ImGui::TextColored(to_vec4(colors::anchor), "grounding %zu/%zu ...", app.job->traces().size(),
                                app.job->total());
+        else if (app.case_run_at)
+            ImGui::TextColored(to_vec4(colors::anchor), "case waits %.1f s", *app.case_run_at - app.now);
         else if (app.scene_loading.valid())
             ImGui::TextColored(to_vec4(colors::anchor), "loading %s ...", app.loading_path.c_str());
         else
@@ -128,35 +123,28 @@ void help_overlay(AppState& app) {
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove;
     if (!ImGui::Begin(kHelpWindow, &app.show_help, flags)) return ImGui::End();
     app.log.submitted(kHelpWindow);
-    static const std::pair<const char*, const char*> keys[] = {
-        {"Enter (in Query)", "ground the query with the chosen agent and view"},
-        {"Ctrl+Shift+Enter", "compare all five view strategies"},
-        {"Esc", "cancel the running job (from anywhere) / close this help"},
-        {"Ctrl+L", "type a new query"},
-        {"Ctrl+O / Ctrl+Shift+O", "open a scene / a results file or folder (file browser)"},
-        {"Ctrl+1 / 2 / 3", "workspace: Inspect / Compare / Results"},
-        {"J / K", "next / previous result case (Results)"},
-        {"1 2 3 4 5 / 0", "toggle the tag Rel / Cls / View / Loc / Attr / clear tags and note"},
-        {"W", "wrong answers only (Results)"},
-        {"F / Home", "frame the answer and the truth / home view of the room (3D view)"},
-        {"C / X", "ceiling cut / cutaway of the walls facing the camera (3D view)"},
-        {"P / R / D", "grounding image: prompted / raw / depth"},
-        {"Ctrl+E", "export a figure"},
-        {"Ctrl+T", "dark / light theme"},
-        {"F1", "this help"},
-        {"Ctrl+Q", "quit"},
-    };
-    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-        for (const auto& [k, what] : keys) {
+    // The shortcut table itself (shell/shortcuts.h), two shortcuts to a row; a row without a text
+    // is the same action on another key (keypad Enter).
+    std::vector<const Shortcut*> rows;
+    for (const Shortcut& s : shortcuts())
+        if (s.what) rows.push_back(&s);
+    const ImVec4 key_colour = app.light_theme ? ImVec4(0.55f, 0.35f, 0.0f, 1.0f) : to_vec4(colors::selected);
+    if (ImGui::BeginTable("keys", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        const size_t half = (rows.size() + 1) / 2;
+        for (size_t i = 0; i < half; ++i) {
             ImGui::TableNextRow();
-            ImGui::TableSetColumnIndex(0);
-            ImGui::TextColored(app.light_theme ? ImVec4(0.55f, 0.35f, 0.0f, 1.0f) : to_vec4(colors::selected),
-                               "%s", k);
-            ImGui::TableSetColumnIndex(1);
-            ImGui::TextUnformatted(what);
+            for (size_t j : {i, i + half}) {
+                if (j >= rows.size()) break;
+                ImGui::TableNextColumn();
+                ImGui::TextColored(key_colour, "%s", rows[j]->keys);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(rows[j]->what);
+            }
         }
         ImGui::EndTable();
     }
+    ImGui::TextDisabled("Single keys act only while no text field has the keyboard (click outside it, "
+                        "or Esc).");
     ImGui::Separator();
     ImGui::TextDisabled("colours in every view");
     const std::pair<ImU32, const char*> legend[] = {
@@ -175,53 +163,6 @@ void help_overlay(AppState& app) {
     ImGui::TextDisabled("Mouse in the 3D view: left drag orbit, right drag pan, wheel zoom, click select.");
     ImGui::TextDisabled("The inspector shows ground()'s trace; it computes nothing the CLI does not.");
     ImGui::End();
-}
-
-void handle_shortcuts(AppState& app) {
-    const ImGuiIO& io = ImGui::GetIO();
-    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-    if (pressed(GLFW_KEY_F1)) app.show_help = !app.show_help;
-    // Esc cancels from any focus (a text field being edited included: ImGui reverts the edit too); with
-    // nothing running it closes the help, then the file browser.
-    if (pressed(GLFW_KEY_ESCAPE)) {
-        if (app.job)
-            cancel_job(app);
-        else if (app.show_help)
-            app.show_help = false;
-        else
-            app.show_browser = false;
-    }
-    if (io.KeyCtrl) {
-        if (pressed(GLFW_KEY_1)) set_workspace(app, Workspace::Inspect);
-        if (pressed(GLFW_KEY_2)) set_workspace(app, Workspace::Compare);
-        if (pressed(GLFW_KEY_3)) set_workspace(app, Workspace::Results);
-        if (pressed(GLFW_KEY_E)) app.show_export = !app.show_export;
-        if (pressed(GLFW_KEY_T)) toggle_theme(app);
-        if (pressed(GLFW_KEY_Q)) app.quit = true;
-        if (pressed(GLFW_KEY_O)) open_file_browser(app, io.KeyShift ? BrowseFor::Results : BrowseFor::Scene);
-        if (pressed(GLFW_KEY_L)) app.focus_query = true;
-        if (io.KeyShift && (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) && !app.job)
-            compare_strategies(app);
-        return;
-    }
-    if (io.WantTextInput) return;   // letters belong to the text field being edited
-    if (app.open[kResultsWindow]) { // a stray digit elsewhere must not retag the last case
-        if (pressed(GLFW_KEY_W)) toggle_wrong_only();
-        if (pressed(GLFW_KEY_J)) step_case(app, +1, visible_result_rows());
-        if (pressed(GLFW_KEY_K)) step_case(app, -1, visible_result_rows());
-        const int tag_keys[] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4, GLFW_KEY_5};
-        static_assert(std::size(tag_keys) == kAllTags.size());
-        for (size_t i = 0; i < kAllTags.size(); ++i)
-            if (pressed(tag_keys[i])) toggle_tag(app, kAllTags[i]);
-        if (pressed(GLFW_KEY_0)) clear_tags(app);
-    }
-    if (pressed(GLFW_KEY_F)) app.trace ? frame_answer_view3d(app) : void(++app.fly_serial);
-    if (pressed(GLFW_KEY_X)) toggle_view3d_cutaway();
-    if (pressed(GLFW_KEY_HOME)) reset_view3d(app);
-    if (pressed(GLFW_KEY_C)) toggle_view3d_ceiling_cut();
-    if (pressed(GLFW_KEY_P)) app.image_mode = ImageMode::Prompted;
-    if (pressed(GLFW_KEY_R)) app.image_mode = ImageMode::Raw;
-    if (pressed(GLFW_KEY_D)) app.image_mode = ImageMode::Depth;
 }
 
 } // namespace sg::ui

@@ -1,5 +1,6 @@
 #pragma once
-// The window's frame around the panels: menu bar, status bar, help overlay (F1) and shortcuts.
+// The window's frame around the panels: menu bar, status bar and help overlay (F1); the keys are in
+// shell/shortcuts.h.
 #include "shell/app_state.h"
 
 namespace sg::ui {
@@ -7,6 +8,5 @@ namespace sg::ui {
 void menu_bar(AppState& app);
 void status_bar(AppState& app);
 void help_overlay(AppState& app);
-void handle_shortcuts(AppState& app);
 
 } // namespace sg::ui

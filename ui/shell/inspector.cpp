@@ -9,6 +9,7 @@
 #include "shell/chrome.h"
 #include "shell/layout.h"
 #include "shell/script.h"
+#include "shell/shortcuts.h"
 #include "shell/state_file.h"
 #include "shell/theme.h"
 #include "third_party/imgui_impl_opengl3.h"
@@ -91,7 +92,10 @@ void install_input_callbacks(GLFWwindow* window) {
         static_cast<AppState*>(glfwGetWindowUserPointer(w))->key_taps.on_key(key, action);
         count_input(w);
     });
-    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { count_input(w); });
+    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned c) {
+        static_cast<AppState*>(glfwGetWindowUserPointer(w))->key_taps.on_char(c);
+        count_input(w);
+    });
     glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { count_input(w); });
     glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int) { count_input(w); });
     glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { count_input(w); });
@@ -211,6 +215,8 @@ int run(const InspectorOptions& options, GLFWwindow* window, bool& jobs_left_run
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         app.key_taps.before_frame(io, ImGui::GetTime() + double(io.DeltaTime));
+        if (app.key_taps.deferred())
+            app.redraw_frames = std::max(app.redraw_frames, 1); // the rest, next frame
         if (script) { // the X server's idle pointer must not hover anything into a screenshot
             io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
             for (bool& down : io.MouseDown)

@@ -1,6 +1,7 @@
 #include "shell/layout.h"
 
 #include "shell/probe.h"
+#include "shell/shortcuts.h"
 
 #include <cmath>
 
@@ -80,6 +81,9 @@ bool panel_shown(AppState& app, const char* name) {
 
 bool begin_panel(AppState& app, const char* name, ImGuiWindowFlags flags) {
     place_window(app, name);
+    // A panel that appears while a text field has the keyboard (Ctrl+Shift+Enter in the query field
+    // opens Compare) leaves it there: the next keys typed are still text.
+    if (typing(app)) flags |= ImGuiWindowFlags_NoFocusOnAppearing;
     const bool visible = ImGui::Begin(name, &app.open[name], flags | ImGuiWindowFlags_NoCollapse);
     if (visible) {
         app.log.submitted(name);

@@ -115,10 +115,11 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         if (a.contains("truth") && app.form.truth_source.empty()) {
             app.form.truth_id = a["truth"].get<int>();
             app.form.truth_source = "script";
+            app.form.truth_scene = app.scene.scene ? app.scene.scene->name : "";
         }
     } else if (op == "agent") {
         AgentSettings& g = app.form.agent;
-        g.name = a.value("name", g.name);
+        set_agent(app, a.value("name", g.name));
         g.endpoint = a.value("endpoint", g.endpoint);
         g.model = a.value("model", g.model);
         g.api_key_env = a.value("api_key_env", g.api_key_env);

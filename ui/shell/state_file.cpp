@@ -1,6 +1,8 @@
 #include "shell/state_file.h"
 
+#include "panels/panels.h"
 #include "shell/layout.h"
+#include "shell/shortcuts.h"
 #include "util/error.h"
 
 #include <fstream>
@@ -51,7 +53,12 @@ nlohmann::json describe_state(const AppState& app) {
                   {"loading", app.scene_loading.valid()},
                   {"error", app.scene_error}};
     j["query"] = {{"text", app.form.text},
+                  {"id", app.form.query_id},
                   {"truth_id", optional_int(app.form.truth_id)},
+                  {"truth_source", app.form.truth_source},
+                  {"truth_scene", app.form.truth_scene},
+                  {"replay_id", optional_int(app.form.replay.chosen_id)},
+                  {"replay_source", app.form.replay.source},
                   {"agent", app.form.agent.name},
                   {"view", to_string(app.form.options.view)}};
     j["job"] = app.job ? nlohmann::json{{"kind", app.job->request().kind},
@@ -70,12 +77,21 @@ nlohmann::json describe_state(const AppState& app) {
     else
         j["trace"] = nullptr;
     j["compare"] = app.compare.size();
+    j["compare_cancelled"] = app.compare_cancelled;
+    j["case_waits"] = app.case_run_at.has_value();
+    const View3dToggles v = view3d_toggles();
+    j["view3d"] = {{"ceiling_cut", v.ceiling_cut}, {"cutaway", v.cutaway}};
+    j["image_mode"] = app.image_mode == ImageMode::Raw     ? "raw"
+                      : app.image_mode == ImageMode::Depth ? "depth"
+                                                           : "prompted";
+    j["wrong_only"] = wrong_only();
     j["stale"] = app.stale;
     j["auto_rerun"] = app.auto_rerun;
     j["results"] = results_state(app);
     j["status"] = app.status;
     j["help"] = app.show_help;
-    j["typing"] = ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput; // a text field has the keys
+    j["typing"] = ImGui::GetCurrentContext() && typing(app); // a text field has the keys
+    j["shortcuts"] = shortcuts_json();                       // the table the key handler and the help read
     nlohmann::json items = nlohmann::json::object();
     for (const auto& [name, r] : app.probes)
         items[name] = {r[0], r[1], r[2], r[3]};

@@ -1,0 +1,140 @@
+#include "shell/shortcuts.h"
+
+#include <GLFW/glfw3.h>
+
+#include "panels/panels.h"
+#include "shell/actions.h"
+#include "shell/layout.h"
+
+namespace sg::ui {
+
+namespace {
+// Esc: cancels from any focus (a text field being edited included: ImGui reverts the edit too); with
+// nothing running it closes the topmost floating window: help, then Export, then the file browser.
+void escape(AppState& app) {
+    if (app.job || app.case_run_at)
+        cancel_job(app);
+    else if (app.show_help)
+        app.show_help = false;
+    else if (app.show_export)
+        app.show_export = false;
+    else
+        app.show_browser = false;
+}
+
+void compare_unless_busy(AppState& app) {
+    if (!app.job) compare_strategies(app);
+}
+
+void frame_answer(AppState& app) {
+    app.trace ? frame_answer_view3d(app) : void(++app.fly_serial);
+}
+
+template <ErrorTag tag> void tag_case(AppState& app) {
+    toggle_tag(app, tag);
+}
+
+using F = KeyFocus;
+} // namespace
+
+const std::vector<Shortcut>& shortcuts() {
+    static const std::vector<Shortcut> table = {
+        {"Enter (in Query)", "ground the query; the field keeps the keyboard", F::InTheField},
+        {"Ctrl+Shift+Enter", "compare all five view strategies (also from the query field)", F::Anywhere,
+         GLFW_KEY_ENTER, true, true, false, compare_unless_busy},
+        {"Ctrl+Shift+Enter", nullptr, F::Anywhere, GLFW_KEY_KP_ENTER, true, true, false, compare_unless_busy},
+        {"Esc", "cancel the running job / close help, Export, the file browser", F::Anywhere, GLFW_KEY_ESCAPE,
+         false, false, false, escape},
+        {"Ctrl+L", "type a new query (focus the query field)", F::Anywhere, GLFW_KEY_L, true, false, false,
+         [](AppState& a) { a.focus_query = true; }},
+        {"Ctrl+O", "open a scene (file browser)", F::Anywhere, GLFW_KEY_O, true, false, false,
+         [](AppState& a) { open_file_browser(a, BrowseFor::Scene); }},
+        {"Ctrl+Shift+O", "open a results file or folder (file browser)", F::Anywhere, GLFW_KEY_O, true, true,
+         false, [](AppState& a) { open_file_browser(a, BrowseFor::Results); }},
+        {"Ctrl+1", "Inspect workspace", F::Anywhere, GLFW_KEY_1, true, false, false,
+         [](AppState& a) { set_workspace(a, Workspace::Inspect); }},
+        {"Ctrl+2", "Compare workspace", F::Anywhere, GLFW_KEY_2, true, false, false,
+         [](AppState& a) { set_workspace(a, Workspace::Compare); }},
+        {"Ctrl+3", "Results workspace", F::Anywhere, GLFW_KEY_3, true, false, false,
+         [](AppState& a) { set_workspace(a, Workspace::Results); }},
+        {"Ctrl+E", "export a figure", F::Anywhere, GLFW_KEY_E, true, false, false,
+         [](AppState& a) { a.show_export = !a.show_export; }},
+        {"Ctrl+T", "dark / light theme", F::Anywhere, GLFW_KEY_T, true, false, false, toggle_theme},
+        {"F1", "this help", F::Anywhere, GLFW_KEY_F1, false, false, false,
+         [](AppState& a) { a.show_help = !a.show_help; }},
+        {"Ctrl+Q", "quit", F::Anywhere, GLFW_KEY_Q, true, false, false, [](AppState& a) { a.quit = true; }},
+        {"J", "next result case (Results)", F::NotTyping, GLFW_KEY_J, false, false, true,
+         [](AppState& a) { step_case(a, +1, visible_result_rows()); }},
+        {"K", "previous result case (Results)", F::NotTyping, GLFW_KEY_K, false, false, true,
+         [](AppState& a) { step_case(a, -1, visible_result_rows()); }},
+        {"W", "wrong answers only (Results)", F::NotTyping, GLFW_KEY_W, false, false, true,
+         [](AppState&) { toggle_wrong_only(); }},
+        {"1", "toggle the tag Rel (Results)", F::NotTyping, GLFW_KEY_1, false, false, true,
+         tag_case<ErrorTag::Rel>},
+        {"2", "toggle the tag Cls (Results)", F::NotTyping, GLFW_KEY_2, false, false, true,
+         tag_case<ErrorTag::Cls>},
+        {"3", "toggle the tag View (Results)", F::NotTyping, GLFW_KEY_3, false, false, true,
+         tag_case<ErrorTag::View>},
+        {"4", "toggle the tag Loc (Results)", F::NotTyping, GLFW_KEY_4, false, false, true,
+         tag_case<ErrorTag::Loc>},
+        {"5", "toggle the tag Attr (Results)", F::NotTyping, GLFW_KEY_5, false, false, true,
+         tag_case<ErrorTag::Attr>},
+        {"0", "clear the case's tags and note (Results)", F::NotTyping, GLFW_KEY_0, false, false, true,
+         clear_tags},
+        {"F", "frame the answer and the truth (3D view)", F::NotTyping, GLFW_KEY_F, false, false, false,
+         frame_answer},
+        {"Home", "home view of the room (3D view)", F::NotTyping, GLFW_KEY_HOME, false, false, false,
+         reset_view3d},
+        {"C", "ceiling cut on / off (3D view)", F::NotTyping, GLFW_KEY_C, false, false, false,
+         [](AppState&) { toggle_view3d_ceiling_cut(); }},
+        {"X", "cutaway of the walls facing the camera (3D view)", F::NotTyping, GLFW_KEY_X, false, false,
+         false, [](AppState&) { toggle_view3d_cutaway(); }},
+        {"P", "grounding image: prompted", F::NotTyping, GLFW_KEY_P, false, false, false,
+         [](AppState& a) { a.image_mode = ImageMode::Prompted; }},
+        {"R", "grounding image: raw", F::NotTyping, GLFW_KEY_R, false, false, false,
+         [](AppState& a) { a.image_mode = ImageMode::Raw; }},
+        {"D", "grounding image: depth", F::NotTyping, GLFW_KEY_D, false, false, false,
+         [](AppState& a) { a.image_mode = ImageMode::Depth; }},
+    };
+    return table;
+}
+
+bool typing(const AppState& app) {
+    return ImGui::GetIO().WantTextInput || app.frame <= app.refocus_frame + 1;
+}
+
+void handle_shortcuts(AppState& app) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool text_field = typing(app);
+    for (const Shortcut& s : shortcuts()) {
+        if (!s.act || s.focus == KeyFocus::InTheField) continue;
+        if (s.focus == KeyFocus::NotTyping && text_field) continue; // letters belong to the field
+        if (s.results_only && !app.open[kResultsWindow]) continue;
+        if (s.ctrl != io.KeyCtrl || (s.ctrl && s.shift != io.KeyShift)) continue;
+        if (!ImGui::IsKeyPressed(s.key, false)) continue;
+        s.act(app);
+        if (app.quit) return;
+    }
+}
+
+void keep_focus_after_enter(AppState& app) {
+    ImGui::SetKeyboardFocusHere(-1);
+    app.refocus_frame = app.frame;
+}
+
+nlohmann::json shortcuts_json() {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const Shortcut& s : shortcuts())
+        rows.push_back({{"keys", s.keys},
+                        {"what", s.what ? s.what : ""},
+                        {"focus", s.focus == KeyFocus::Anywhere    ? "anywhere"
+                                  : s.focus == KeyFocus::NotTyping ? "not typing"
+                                                                   : "in the field"},
+                        {"key", s.key},
+                        {"ctrl", s.ctrl},
+                        {"shift", s.shift},
+                        {"results_only", s.results_only}});
+    return rows;
+}
+
+} // namespace sg::ui
