@@ -3,7 +3,7 @@
 # open, the query field is clicked, "the black chair" typed, Enter, then "the jacket 2" and every other
 # single-key shortcut of the inspector's table (read from the state file): the field keeps the keyboard
 # and no tag, case, filter, image mode or 3D toggle changes. Ctrl+Shift+Enter from the field runs
-# Compare (all five tiles), not a single run. Esc closes the Export window. Opening the procedural room
+# Compare (all five tiles), not a single run. Esc closes an enlarged Compare tile and the Export window. Opening the procedural room
 # clears the case's truth and recorded answer.
 #
 #   keyboard_focus_test.sh SEEGROUND SOURCE_DIR WORK_DIR
@@ -70,7 +70,11 @@ wait_for '.job == null and .compare == 5' 60
 check '.typing == true and .query.text == "the bed" and .compare_cancelled == false'
 screenshot 02-compare-from-field
 
-step="Esc closes Export"
+step="Esc closes an enlarged Compare tile, then Export"
+click compare.tile.2
+wait_for '.windows | index("Compare tile") != null' 5
+key Escape
+wait_for '(.windows | index("Compare tile")) == null' 5
 key ctrl+e
 wait_for '.windows | index("Export") != null'
 key Escape

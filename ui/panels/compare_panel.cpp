@@ -116,6 +116,10 @@ void enlarge_compare_tile(int index) {
     state().enlarged = index;
 }
 
+bool compare_tile_enlarged() {
+    return state().enlarged >= 0;
+}
+
 void release_compare_gpu() {
     for (auto& t : state().textures)
         t.release();

@@ -36,6 +36,7 @@ struct View3dToggles {
 View3dToggles view3d_toggles(); // for the state file
 // Shows Compare's tile i large, as a click on it does; -1 closes it.
 void enlarge_compare_tile(int index);
+[[nodiscard]] bool compare_tile_enlarged();
 // The 3D view's current camera at another size (Export's overview is the view on screen).
 Camera view3d_camera(AppState& app, int width, int height);
 // Visible result rows after the Results panel's filters, for stepping with the keyboard.

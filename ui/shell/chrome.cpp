@@ -96,17 +96,24 @@ void status_bar(AppState& app) {
             ImGui::TextColored(to_vec4(colors::anchor), "loading %s ...", app.loading_path.c_str());
         else
             ImGui::TextDisabled("ready");
+        // What a frame costs to build and draw (the 3D view's render included), not the idle wait.
+        char frame[48];
+        std::snprintf(frame, sizeof frame, "frame %.1f ms", app.frame_ms);
+        const float frame_x = ImGui::GetWindowWidth() - ImGui::CalcTextSize(frame).x - 12;
         ImGui::SameLine(ImGui::GetFontSize() * 11.0f);
+        // A long message (a failed request's reason) ends before the frame time instead of under it;
+        // hovering shows all of it.
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        ImGui::PushClipRect(at, ImVec2(ImGui::GetWindowPos().x + frame_x - 8, at.y + h), true);
         ImGui::TextUnformatted(app.status.c_str());
+        ImGui::PopClipRect();
+        if (ImGui::IsItemHovered() && !app.status.empty()) ImGui::SetTooltip("%s", app.status.c_str());
         if (!app.retired.empty()) {
             ImGui::SameLine();
             ImGui::TextDisabled("(%zu cancelled job%s finishing)", app.retired.size(),
                                 app.retired.size() > 1 ? "s" : "");
         }
-        // What a frame costs to build and draw (the 3D view's render included), not the idle wait.
-        char frame[48];
-        std::snprintf(frame, sizeof frame, "frame %.1f ms", app.frame_ms);
-        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(frame).x - 12);
+        ImGui::SameLine(frame_x);
         ImGui::TextDisabled("%s", frame);
     }
     ImGui::End();

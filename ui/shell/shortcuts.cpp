@@ -10,12 +10,15 @@ namespace sg::ui {
 
 namespace {
 // Esc: cancels from any focus (a text field being edited included: ImGui reverts the edit too); with
-// nothing running it closes the topmost floating window: help, then Export, then the file browser.
+// nothing running it closes the topmost floating window: help, the enlarged Compare tile, Export, then
+// the file browser.
 void escape(AppState& app) {
     if (app.job || app.case_run_at)
         cancel_job(app);
     else if (app.show_help)
         app.show_help = false;
+    else if (compare_tile_enlarged())
+        enlarge_compare_tile(-1);
     else if (app.show_export)
         app.show_export = false;
     else
@@ -43,8 +46,8 @@ const std::vector<Shortcut>& shortcuts() {
         {"Ctrl+Shift+Enter", "compare all five view strategies (also from the query field)", F::Anywhere,
          GLFW_KEY_ENTER, true, true, false, compare_unless_busy},
         {"Ctrl+Shift+Enter", nullptr, F::Anywhere, GLFW_KEY_KP_ENTER, true, true, false, compare_unless_busy},
-        {"Esc", "cancel the running job / close help, Export, the file browser", F::Anywhere, GLFW_KEY_ESCAPE,
-         false, false, false, escape},
+        {"Esc", "cancel the running job / close help, a large Compare tile, Export, the browser", F::Anywhere,
+         GLFW_KEY_ESCAPE, false, false, false, escape},
         {"Ctrl+L", "type a new query (focus the query field)", F::Anywhere, GLFW_KEY_L, true, false, false,
          [](AppState& a) { a.focus_query = true; }},
         {"Ctrl+O", "open a scene (file browser)", F::Anywhere, GLFW_KEY_O, true, false, false,
