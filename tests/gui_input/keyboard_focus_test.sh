@@ -45,6 +45,7 @@ key ctrl+a
 type_text "the black chair"
 key Return
 wait_for '.query.text == "the black chair" and .job == null and .trace != null' 20
+wait_for '.typing == true' 5 # the field took the keyboard back after Enter
 # The issue's words, then every other single key of the shortcut table (Home moves the cursor, so not it).
 letters=$(jq -r '[.shortcuts[] | select(.focus == "not typing" and .key >= 48 and .key <= 90)
   | .key] | implode | ascii_downcase' "$state")
