@@ -22,7 +22,7 @@ const std::vector<std::string> kOps = {
     "open_scene", "select",       "workspace",    "query",        "agent",        "run",
     "compare",    "pick_compare", "image_mode",   "hover_marker", "open_results", "select_case",
     "tag",        "reset_view",   "theme",        "help",         "export",       "screenshot",
-    "wait",       "measure_fps",  "enlarge_tile", "views"};
+    "wait",       "measure_fps",  "enlarge_tile", "views",        "cancel"};
 
 std::optional<RecordedAnswer> fallback_from(const nlohmann::json& args) {
     if (!args.contains("replay_if_unavailable")) return std::nullopt;
@@ -132,6 +132,8 @@ void ScriptRunner::start(AppState& app, const Step& st) {
             run_query(app);
         else
             compare_strategies(app);
+    } else if (op == "cancel") { // Esc: after a "run" or "compare" with "wait": false
+        cancel_job(app);
     } else if (op == "pick_compare") {
         const size_t i = a.value("index", 4);
         if (i >= app.compare.size()) return fail(app, "no compare tile " + std::to_string(i));

@@ -8,7 +8,7 @@
 // {"do": "measure_fps", "frames": 120, "orbit_px": 2, "file": "fps.json"} turns the 3D view a little
 // each frame and writes the frame times beside the screenshots (bench/bench_gui.cpp reads them).
 // {"do": "enlarge_tile", "index": 4} shows Compare's tile as a click does (-1 closes it); "tag" toggles
-// a tag and may set the case's "note".
+// a tag and may set the case's "note"; {"do": "cancel"} is Esc, after a step with "wait": false.
 #include "shell/app_state.h"
 #include "shell/frame_timer.h"
 

@@ -46,7 +46,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Ctrl+Shift+Enter", "compare all five view strategies (also from the query field)", F::Anywhere,
          GLFW_KEY_ENTER, true, true, false, compare_unless_busy},
         {"Ctrl+Shift+Enter", nullptr, F::Anywhere, GLFW_KEY_KP_ENTER, true, true, false, compare_unless_busy},
-        {"Esc", "cancel the running job / close help, a large Compare tile, Export, the browser", F::Anywhere,
+        {"Esc", "cancel the job / close help, a large Compare tile, Export, the browser", F::Anywhere,
          GLFW_KEY_ESCAPE, false, false, false, escape},
         {"Ctrl+L", "type a new query (focus the query field)", F::Anywhere, GLFW_KEY_L, true, false, false,
          [](AppState& a) { a.focus_query = true; }},
