@@ -250,6 +250,7 @@ TEST_CASE("a cancelled Compare keeps the tiles that finished and sends nothing m
     CHECK(app.compare[0]->view == all_view_strategies()[0]);
     CHECK(app.compare[1]->view == all_view_strategies()[1]);
     CHECK(app.compare_cancelled);
+    CHECK(app.trace == app.compare.back()); // the Grounding view and the Transcript show what was paid for
     CHECK(app.compare_truth == app.scene.queries[0].truth.target_id);
     CHECK_THAT(app.status, Catch::Contains("2 of 5 strategies kept"));
     CHECK(server.count() == 5);

@@ -61,8 +61,8 @@ void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<
                            answer_text(*t, app.scene.scene.get(), app.compare_truth).c_str());
         ImGui::TextDisabled("%zu markers, %zu hidden, %.0f ms", t->markers.size(), t->hidden_ids.size(),
                             t->times.total_ms);
-        if (!t->extra_views.empty()) // the tile shows view 1; a click opens all of them in the Grounding view
-            ImGui::TextDisabled("view 1 of %zu: click for all in the Grounding view",
+        if (!t->extra_views.empty()) // the tile shows view 1; the Grounding view (Inspect) has all of them
+            ImGui::TextDisabled("view 1 of %zu: all in the Grounding view (Ctrl+1)",
                                 t->extra_views.size() + 1);
         ImGui::PopTextWrapPos();
     } else {

@@ -274,8 +274,12 @@ void cancel_job(AppState& app) {
             kept = ", " + std::to_string(done.size()) + " of " + std::to_string(app.job->total()) +
                    " strategies kept";
             app.compare = std::move(done);
-            app.compare_settings = app.job_settings;
+            app.compare_settings = app.trace_settings = app.job_settings;
             app.compare_cancelled = true;
+            // Its requests were paid for: the detail panels show the last one that finished.
+            app.trace = app.compare.back();
+            app.trace_truth = app.compare_truth;
+            ++app.trace_serial;
         }
     }
     set_status(app, app.job->finished() ? "cancelled" + kept
