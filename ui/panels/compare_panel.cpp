@@ -61,12 +61,14 @@ void tile(AppState& app, ComparePanelState& st, size_t i, const std::shared_ptr<
                            answer_text(*t, app.scene.scene.get(), app.compare_truth).c_str());
         ImGui::TextDisabled("%zu markers, %zu hidden, %.0f ms", t->markers.size(), t->hidden_ids.size(),
                             t->times.total_ms);
-        if (!t->extra_views.empty()) // the tile shows view 1; a click opens all of them in the Grounding view
-            ImGui::TextDisabled("view 1 of %zu: click for all in the Grounding view",
+        if (!t->extra_views.empty()) // the tile shows view 1; the Grounding view (Inspect) has all of them
+            ImGui::TextDisabled("view 1 of %zu: all in the Grounding view (Ctrl+1)",
                                 t->extra_views.size() + 1);
         ImGui::PopTextWrapPos();
     } else {
-        ImGui::TextDisabled(app.job ? "running..." : "not run");
+        ImGui::TextDisabled(app.job                 ? "running..."
+                            : app.compare_cancelled ? "not run (cancelled)"
+                                                    : "not run");
     }
     ImGui::PopID();
     ImGui::EndGroup();
@@ -112,6 +114,10 @@ void enlarged_tile(AppState& app, ComparePanelState& st,
 
 void enlarge_compare_tile(int index) {
     state().enlarged = index;
+}
+
+bool compare_tile_enlarged() {
+    return state().enlarged >= 0;
 }
 
 void release_compare_gpu() {
