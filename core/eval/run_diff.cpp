@@ -2,10 +2,12 @@
 
 #include "eval/report.h"
 #include "eval/results_log.h"
+#include "eval/run_config.h"
 #include "eval/runner.h"
 #include "util/error.h"
 #include "util/json_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -26,13 +28,18 @@ std::optional<int> predicted_of(const nlohmann::json& r) {
     return it != r.end() && it->is_number_integer() ? std::optional<int>(it->get<int>()) : std::nullopt;
 }
 
-void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::string, nlohmann::json>& out) {
-    if (j.is_object() && !j.empty()) {
-        for (const auto& [k, v] : j.items())
-            flatten(v, prefix.empty() ? k : prefix + "." + k, out);
-        return;
+// The value at a dotted path of config_differences ("options.views"); null where a run lacks it.
+nlohmann::json value_at(const nlohmann::json& config, const std::string& path) {
+    const nlohmann::json* at = &config;
+    for (size_t start = 0; start <= path.size();) {
+        const size_t dot = std::min(path.find('.', start), path.size());
+        if (!at->is_object()) return nullptr;
+        const auto it = at->find(path.substr(start, dot - start));
+        if (it == at->end()) return nullptr;
+        at = &*it;
+        start = dot + 1;
     }
-    out[prefix] = j;
+    return *at;
 }
 
 bool covered(const std::string& field, const std::vector<std::string>& expected) {
@@ -163,15 +170,10 @@ RunDiff diff_runs(const RunFolder& a, const RunFolder& b, const std::vector<std:
     d.only_b = b.records.size() - d.common;
     d.splits = split_deltas(table_a, table_b);
     if (a.has_config && b.has_config) {
-        std::map<std::string, nlohmann::json> fa, fb;
-        flatten(a.config, "", fa);
-        flatten(b.config, "", fb);
-        for (const auto& [k, v] : fa)
-            if (const auto it = fb.find(k); it == fb.end() || it->second != v)
-                d.config.push_back(
-                    {k, v, it == fb.end() ? nlohmann::json() : it->second, covered(k, expected)});
-        for (const auto& [k, v] : fb)
-            if (!fa.count(k)) d.config.push_back({k, nullptr, v, covered(k, expected)});
+        // The fields that make two runs different experiments, as --resume and merge judge them
+        // (the server's URL and key are deployment, not a difference).
+        for (const std::string& k : config_differences(a.config, b.config))
+            d.config.push_back({k, value_at(a.config, k), value_at(b.config, k), covered(k, expected)});
     }
     return d;
 }
