@@ -4,10 +4,12 @@ sg_module(eval
     chart.cpp
     dataset_readers.cpp
     experiments.cpp
+    failure_stage.cpp
     merge.cpp
     metrics.cpp
     prompt_ceiling.cpp
     query.cpp
+    record_splits.cpp
     release_import.cpp
     report.cpp
     results_log.cpp

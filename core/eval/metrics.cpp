@@ -55,6 +55,25 @@ bool primary_hit(const GroundTruth& t, const Prediction& p, Nr3dMatch m) {
     return p.id_match;
 }
 
+std::vector<TargetMatch> target_matches(const std::vector<Object>& objects, const GroundTruth& truth,
+                                        Nr3dMatch m) {
+    std::vector<TargetMatch> out;
+    const QueryText no_query;
+    for (const auto& o : objects) {
+        // Scored exactly as an answer naming this object would be.
+        const Prediction p = score_prediction(no_query, truth, o.id, o.box);
+        if (primary_hit(truth, p, m)) out.push_back({o.id, o.label, p.iou});
+    }
+    return out;
+}
+
+std::string match_rule(const GroundTruth& t, Nr3dMatch m) {
+    const bool by_box =
+        t.dataset == "scanrefer" || ((t.dataset == "nr3d" || t.dataset == "sr3d") && m != Nr3dMatch::ById);
+    if (!by_box) return "id";
+    return t.dataset != "scanrefer" && m == Nr3dMatch::ByIou ? "iou >= 0.5" : "iou >= 0.25";
+}
+
 void AccuracyTable::add(const GroundTruth& t, const Prediction& p) {
     if (t.dataset == "scanrefer") {
         const bool unique = t.unique.value_or(false);

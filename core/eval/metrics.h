@@ -5,6 +5,7 @@
 // Acc@0.5 by axis-aligned IoU against gt_box, overall / unique / multiple.
 #include "eval/query.h"
 #include "scene/box.h"
+#include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,19 @@ enum class Nr3dMatch { ById, ByIou, ByIou25 };
 // The headline hit of one query: ScanRefer Acc@0.25, Nr3D by the table's match, otherwise (the shipped
 // synthetic scenes) the id.
 bool primary_hit(const GroundTruth& truth, const Prediction& prediction, Nr3dMatch nr3d_match);
+
+// An object of the run's table that a pick would be scored right on: the target's own id under an id
+// rule, or a box overlapping the truth's by the IoU rule (a detector's boxes, ScanRefer's gt_box).
+struct TargetMatch {
+    int id = -1;
+    std::string label;
+    float iou = 0.0f;
+};
+// Every object of objects that primary_hit would score as the target, in the objects' order.
+std::vector<TargetMatch> target_matches(const std::vector<Object>& objects, const GroundTruth& truth,
+                                        Nr3dMatch nr3d_match);
+// The rule primary_hit applies to truth, for records and reports: "iou >= 0.25", "iou >= 0.5" or "id".
+std::string match_rule(const GroundTruth& truth, Nr3dMatch nr3d_match);
 
 struct SplitCount {
     int total = 0;

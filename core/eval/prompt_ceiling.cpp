@@ -1,5 +1,7 @@
 #include "eval/prompt_ceiling.h"
 
+#include "eval/record_splits.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -66,23 +68,6 @@ std::string fixed(double v, const char* fmt = "%.1f") {
     return b;
 }
 
-// The splits a record belongs to beyond "overall", named as in the accuracy tables.
-std::vector<std::string> splits_of(const nlohmann::json& r) {
-    std::vector<std::string> s;
-    const std::string dataset = r.value("dataset", std::string());
-    auto flag = [&](const char* key) -> std::optional<bool> {
-        auto it = r.find(key);
-        if (it == r.end() || !it->is_boolean()) return std::nullopt;
-        return it->get<bool>();
-    };
-    if (dataset == "nr3d") {
-        if (auto e = flag("easy")) s.push_back(*e ? "nr3d easy" : "nr3d hard");
-        if (auto v = flag("view_dep")) s.push_back(*v ? "nr3d view-dep" : "nr3d view-indep");
-    } else if (dataset == "scanrefer") {
-        if (auto u = flag("unique")) s.push_back(*u ? "scanrefer unique" : "scanrefer multiple");
-    }
-    return s;
-}
 } // namespace
 
 nlohmann::json QueryCeiling::to_json() const {
@@ -98,12 +83,16 @@ nlohmann::json QueryCeiling::to_json() const {
             {"views", views}};
 }
 
-std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t, std::optional<int> target_id) {
+std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t,
+                                          const std::optional<std::vector<int>>& target_ids) {
     const auto views = rendered_views(t);
     if (views.empty()) return std::nullopt;
     QueryCeiling c;
     c.views = int(views.size());
+    std::vector<int> targets = target_ids.value_or(std::vector<int>());
+    std::sort(targets.begin(), targets.end());
     std::set<int> marked;
+    bool target_marked = false;
     for (const auto& v : views) {
         const auto legible = legible_markers(*v.markers, v.width, v.height);
         c.markers += int(v.markers->size());
@@ -112,12 +101,14 @@ std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t, std::optional
             const Marker& m = (*v.markers)[i];
             if (!legible[i]) continue;
             marked.insert(m.id);
-            if (target_id && m.id == *target_id)
+            if (contains(targets, m.id)) {
+                target_marked = true;
                 c.target_visible_pixels = std::max(c.target_visible_pixels, m.visible_pixels);
+            }
         }
     }
     c.marked_ids.assign(marked.begin(), marked.end());
-    if (target_id) c.target_marked = contains(c.marked_ids, *target_id);
+    if (target_ids) c.target_marked = target_marked;
     c.candidates = int(t.candidate_ids.size());
     for (int id : t.candidate_ids)
         c.candidates_marked += contains(c.marked_ids, id);
@@ -127,6 +118,10 @@ std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t, std::optional
     return c;
 }
 
+std::optional<QueryCeiling> query_ceiling(const GroundingTrace& t, std::optional<int> target_id) {
+    return query_ceiling(t, target_id ? std::optional(std::vector<int>{*target_id}) : std::nullopt);
+}
+
 nlohmann::json summarize_ceiling(const std::vector<nlohmann::json>& records) {
     CeilingCount overall;
     std::map<std::string, CeilingCount> splits;
@@ -134,7 +129,7 @@ nlohmann::json summarize_ceiling(const std::vector<nlohmann::json>& records) {
         const auto it = r.find("ceiling");
         if (it == r.end() || !it->is_object()) continue;
         overall.add(*it);
-        for (const auto& s : splits_of(r))
+        for (const auto& s : record_splits(r))
             splits[s].add(*it);
     }
     if (!overall.queries) return nlohmann::json::object();

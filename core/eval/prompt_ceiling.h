@@ -3,7 +3,9 @@
 // whose target got none is lost before the model is asked. Measured per query from the trace (which ids
 // are marked, whether the target, every candidate and an anchor are among them) and summed per split.
 // "Marked" counts only what the model can use: a marker drawn on depth-tested pixels of the object,
-// inside the image, and not covered by a marker drawn after it.
+// inside the image, and not covered by a marker drawn after it. "The target" is every object a pick would
+// be scored right on (metrics.h target_matches): with a detector's boxes, any box overlapping the truth by
+// the run's match rule, so the figures do not depend on how the table numbers its boxes.
 #include "pipeline/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -16,7 +18,7 @@ namespace sg {
 struct QueryCeiling {
     std::vector<int> marked_ids;       // legible markers, over every view of the query, sorted
     std::optional<bool> target_marked; // none when the target is not known
-    int target_visible_pixels = 0;     // largest over the views
+    int target_visible_pixels = 0;     // largest over the views and the target's objects
     int candidates = 0, candidates_marked = 0;
     std::optional<bool> anchor_marked; // none when the query has no anchor object
     int markers = 0;                   // drawn, over every view
@@ -27,7 +29,11 @@ struct QueryCeiling {
     [[nodiscard]] bool all_candidates_marked() const { return candidates_marked == candidates; }
 };
 
-// Nothing when the trace has no rendered view (render off).
+// Nothing when the trace has no rendered view (render off). target_ids: the objects that count as the
+// target (none: the target is not known).
+std::optional<QueryCeiling> query_ceiling(const GroundingTrace& trace,
+                                          const std::optional<std::vector<int>>& target_ids);
+// The target is the object with this id only (tables that keep the ground truth's ids).
 std::optional<QueryCeiling> query_ceiling(const GroundingTrace& trace, std::optional<int> target_id);
 
 // The ceiling table of a run, from its records' "ceiling" fields: overall and by split, as

@@ -1,6 +1,7 @@
 #include "eval/report.h"
 
 #include "eval/chart.h"
+#include "eval/failure_stage.h"
 #include "eval/prompt_ceiling.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
@@ -64,11 +65,13 @@ nlohmann::json summarize(const ReportInput& in) {
     int requests = 0, attempts = 0, cache_hits = 0, failed = 0;
     double latency = 0.0, engine_ms = 0.0;
     std::map<std::string, double> stage_ms;
+    std::vector<nlohmann::json> wrong; // for the failure stages, wrong by the accuracy table's rule
     for (const auto& r : in.records) {
         const GroundTruth t = truth_from_record(r);
         const Prediction p = prediction_from_record(r);
         table.add(t, p);
         const bool hit = primary_hit(t, p, in.nr3d_match);
+        if (!hit) wrong.push_back(r);
         auto& l = by_label[t.target_label.empty() ? "(unknown)" : t.target_label];
         auto& s = by_scene[r.value("scene_id", std::string())];
         ++l.total, ++s.total;
@@ -108,6 +111,7 @@ nlohmann::json summarize(const ReportInput& in) {
         j["by_scene"][k] = v.to_json();
     j["errors"] = errors;
     j["prompt_ceiling"] = summarize_ceiling(in.records);
+    j["failures"] = summarize_failures(wrong);
     j["usage"] = {{"requests", requests},
                   {"attempts", attempts},
                   {"cache_hits", cache_hits},
@@ -293,6 +297,7 @@ std::string summary_markdown(const nlohmann::json& s, const std::string& title) 
         md += "## Accuracy by id\n\n" + pct(at_path(a, {"other", "overall"})) + " % of " +
               std::to_string(at_path(a, {"other", "overall"}).value("total", 0)) + " queries\n\n";
     md += ceiling_markdown(at_path(s, {"prompt_ceiling"}));
+    md += failures_markdown(at_path(s, {"failures"}));
     md += answered_markdown(s);
     const auto& u = at_path(s, {"usage"});
     if (u.value("requests", 0) > 0)

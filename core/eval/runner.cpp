@@ -1,5 +1,6 @@
 #include "eval/runner.h"
 
+#include "eval/failure_stage.h"
 #include "eval/prompt_ceiling.h"
 #include "render/frame_buffers.h"
 #include "util/error.h"
@@ -88,7 +89,7 @@ nlohmann::json truth_fields(const LabeledQuery& q) {
 } // namespace
 
 nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p,
-                             Nr3dMatch match) {
+                             Nr3dMatch match, const Scene* scene) {
     nlohmann::json j = truth_fields(q);
     j.update(p.to_json()); // predicted id and box, IoU, id match, ms
     j["acc25"] = p.iou >= 0.25f;
@@ -104,7 +105,18 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
     j["marked"] = t.markers.size();
     j["hidden_ids"] = t.hidden_ids;
     j["render_mode"] = t.prompted_image.empty() ? "none" : to_string(t.render_mode);
-    if (const auto c = query_ceiling(t, q.truth.target_id)) j["ceiling"] = c->to_json();
+    std::optional<std::vector<int>> target_ids = std::vector<int>{q.truth.target_id};
+    if (scene) {
+        const auto matches = target_matches(scene->objects, q.truth, match);
+        j["target_rule"] = match_rule(q.truth, match);
+        j["target_objects"] = nlohmann::json::array();
+        target_ids->clear();
+        for (const auto& m : matches) {
+            j["target_objects"].push_back({{"id", m.id}, {"label", m.label}, {"iou", m.iou}});
+            target_ids->push_back(m.id);
+        }
+    }
+    if (const auto c = query_ceiling(t, target_ids)) j["ceiling"] = c->to_json();
     if (!t.notes.empty()) j["notes"] = t.notes;
     for (const auto& e : t.exchanges)
         if (e.stage == "choose") j["choose"] = e.meta;
@@ -112,6 +124,7 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
     j["times_ms"] = t.to_json()["times_ms"];
     j["error"] = t.error;
     j["failed"] = any_request_failed(t.exchanges);
+    if (!j["correct"].get<bool>()) j["failure"] = to_string(classify_failure(j));
     return j;
 }
 
@@ -127,6 +140,7 @@ nlohmann::json error_record(const LabeledQuery& q, const std::string& error) {
     j["usage"] = usage_json({});
     j["error"] = error;
     j["failed"] = false; // an input problem (no scene): a scored miss that a rerun would repeat
+    j["failure"] = to_string(FailureStage::Error);
     return j;
 }
 
@@ -269,7 +283,7 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                 GroundingTrace trace = ground(*scene, q.text, *agent, options, renderer.get());
                 Prediction p = score_prediction(q.text, q.truth, trace.predicted_id, trace.predicted_box);
                 p.ms = seconds_since(q0) * 1000.0;
-                record = result_record(q, trace, p, spec.nr3d_match);
+                record = result_record(q, trace, p, spec.nr3d_match, scene.get());
                 frame_buffers::recycle(std::move(trace.prompted_image)); // for the next render, warm
             } catch (const std::exception& e) {
                 record = error_record(q, e.what());

@@ -56,9 +56,12 @@ EvalOutcome run_evaluation(const EvalSpec& spec, EvalSceneSource& scenes, Result
                            double progress_interval_s = 0.5);
 
 // One results line: the query and its truth (for the browser and the scorer), the prediction, the
-// correct flags, the parse, candidates and anchors, stage times, tokens and latency, and the error.
+// correct flags, the parse, candidates and anchors, stage times, tokens and latency, the error, and for a
+// wrong answer its failure stage (failure_stage.h). scene: the one grounded; its objects that a pick would
+// be scored right on ("target_objects", by the match rule "target_rule") decide the ceiling's "target
+// marked"; null: the target's id alone does.
 nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, const Prediction& p,
-                             Nr3dMatch match);
+                             Nr3dMatch match, const Scene* scene = nullptr);
 // A record for a query that did not get as far as the engine (its scene is missing, say).
 nlohmann::json error_record(const LabeledQuery& q, const std::string& error);
 

@@ -1,0 +1,157 @@
+#include "eval/failure_stage.h"
+
+#include "eval/record_splits.h"
+
+#include <algorithm>
+#include <map>
+
+namespace sg {
+
+namespace {
+bool flag(const nlohmann::json& r, const char* key) {
+    const auto it = r.find(key);
+    return it != r.end() && it->is_boolean() && it->get<bool>();
+}
+
+// The labels a right parse may match: the truth's own label (its class) and the labels of the objects
+// that count as the target (a detector's boxes carry the detector's labels).
+std::vector<std::string> target_class_labels(const nlohmann::json& r) {
+    std::vector<std::string> labels;
+    if (const auto it = r.find("target_label");
+        it != r.end() && it->is_string() && !it->get_ref<const std::string&>().empty())
+        labels.push_back(it->get<std::string>());
+    if (const auto it = r.find("target_objects"); it != r.end() && it->is_array())
+        for (const auto& o : *it)
+            if (o.is_object() && o.contains("label") && o["label"].is_string())
+                labels.push_back(o["label"].get<std::string>());
+    return labels;
+}
+
+bool parse_missed_target(const nlohmann::json& r) {
+    const auto matched = r.find("target_labels");
+    if (matched == r.end() || !matched->is_array()) return false; // not recorded (an imported run)
+    const auto labels = target_class_labels(r);
+    if (labels.empty()) return false; // the truth's label is unknown: nothing to compare with
+    return std::none_of(matched->begin(), matched->end(), [&](const nlohmann::json& m) {
+        return m.is_string() && std::find(labels.begin(), labels.end(), m.get<std::string>()) != labels.end();
+    });
+}
+
+bool target_not_marked(const nlohmann::json& r) {
+    const auto c = r.find("ceiling");
+    if (c == r.end() || !c->is_object()) return false; // not rendered: nothing to say about markers
+    const auto t = c->find("target_marked");
+    return t != c->end() && t->is_boolean() && !t->get<bool>();
+}
+
+struct StageCount {
+    int wrong = 0;
+    std::array<int, kFailureStages.size()> by_stage{};
+
+    void add(FailureStage s) {
+        ++wrong;
+        ++by_stage[size_t(s)];
+    }
+    [[nodiscard]] nlohmann::json to_json() const {
+        nlohmann::json j = {{"wrong", wrong}};
+        for (FailureStage s : kFailureStages)
+            j[to_string(s)] = by_stage[size_t(s)];
+        return j;
+    }
+};
+} // namespace
+
+const char* to_string(FailureStage s) {
+    switch (s) {
+    case FailureStage::Error:
+        return "error";
+    case FailureStage::Detector:
+        return "detector";
+    case FailureStage::Parse:
+        return "parse";
+    case FailureStage::NotMarked:
+        return "not_marked";
+    case FailureStage::Choice:
+        return "choice";
+    }
+    return "choice";
+}
+
+std::optional<FailureStage> parse_failure_stage(std::string_view name) {
+    for (FailureStage s : kFailureStages)
+        if (name == to_string(s)) return s;
+    return std::nullopt;
+}
+
+std::string failure_stage_names() {
+    std::string out;
+    for (FailureStage s : kFailureStages)
+        out.append(out.empty() ? "" : ", ").append(to_string(s));
+    return out;
+}
+
+FailureStage classify_failure(const nlohmann::json& r) {
+    const auto pid = r.find("predicted_id");
+    if (flag(r, "failed") || pid == r.end() || !pid->is_number_integer()) return FailureStage::Error;
+    if (const auto t = r.find("target_objects"); t != r.end() && t->is_array() && t->empty())
+        return FailureStage::Detector;
+    if (parse_missed_target(r)) return FailureStage::Parse;
+    if (target_not_marked(r)) return FailureStage::NotMarked;
+    return FailureStage::Choice;
+}
+
+FailureStage failure_of(const nlohmann::json& r) {
+    if (const auto it = r.find("failure"); it != r.end() && it->is_string())
+        if (const auto s = parse_failure_stage(it->get<std::string>())) return *s;
+    return classify_failure(r);
+}
+
+nlohmann::json summarize_failures(const std::vector<nlohmann::json>& wrong) {
+    if (wrong.empty()) return nlohmann::json::object();
+    StageCount overall;
+    std::map<std::string, StageCount> splits;
+    bool rendered = false;
+    for (const auto& r : wrong) {
+        const FailureStage s = failure_of(r);
+        overall.add(s);
+        for (const auto& name : record_splits(r))
+            splits[name].add(s);
+        rendered = rendered || (r.contains("ceiling") && r["ceiling"].is_object());
+    }
+    nlohmann::json j = {{"overall", overall.to_json()},
+                        {"splits", nlohmann::json::object()},
+                        {"not_marked_computed", rendered}};
+    for (const auto& [name, count] : splits)
+        j["splits"][name] = count.to_json();
+    return j;
+}
+
+std::string failures_markdown(const nlohmann::json& f) {
+    if (!f.is_object() || !f.contains("overall")) return {};
+    std::string md = "## Why answers were wrong (failure stages)\n\n"
+                     "Each wrong answer counted once, at the first stage that lost the target: error (no "
+                     "answer), detector (no box of the table overlaps the truth), parse (the target's label "
+                     "not matched), not_marked (no legible marker on the target), choice (the rest).";
+    if (!f.value("not_marked_computed", false))
+        md +=
+            " The run did not render (`--render`): not_marked is not computed, those cases count as choice.";
+    md += "\n\n| Split | Wrong |";
+    for (FailureStage s : kFailureStages)
+        md += std::string(" ") + to_string(s) + " |";
+    md += "\n|---|---:|";
+    for (size_t i = 0; i < kFailureStages.size(); ++i)
+        md += "---:|";
+    md += "\n";
+    auto row = [&](const std::string& name, const nlohmann::json& c) {
+        md.append("| ").append(name).append(" | ").append(std::to_string(c.value("wrong", 0))).append(" |");
+        for (FailureStage s : kFailureStages)
+            md.append(" ").append(std::to_string(c.value(to_string(s), 0))).append(" |");
+        md.append("\n");
+    };
+    row("overall", f["overall"]);
+    for (const auto& [name, c] : f["splits"].items())
+        row(name, c);
+    return md + "\n";
+}
+
+} // namespace sg
