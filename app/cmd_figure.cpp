@@ -2,6 +2,7 @@
 #include "agent_args.h"
 #include "commands.h"
 #include "eval/experiments.h"
+#include "eval/failure_stage.h"
 #include "figure/figure.h"
 #include "jobs/replay_agent.h"
 #include "options.h"
@@ -28,7 +29,8 @@ namespace fs = std::filesystem;
 
 namespace {
 const char* kUsage = R"(usage: seeground figure SCENE "query" [options]
-       seeground figure --results DIR (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
+       seeground figure --results DIR (--ids A,B,... | --wrong N | --right N | --failure STAGE)
+                        [--scene S] [options]
        seeground figure --queries FILE (--ids A,B,... | --wrong N | --right N) [--scene S] [options]
 
 A figure for a paper: per case the view the agent was shown, with its markers and the outlines of the
@@ -57,6 +59,9 @@ recorded answer, or from labelled queries (`--queries FILE`, e.g. a shipped scen
 each grounded by the agent asked for:
   --ids A,B,...         these query ids, in this order
   --wrong N, --right N  the first N wrong / right cases by id (both: the wrong ones first)
+  --failure STAGE       results: only wrong cases lost at STAGE (error, detector, parse, not_marked,
+                        choice; the records' "failure", computed for older runs), the first
+                        --wrong N of them (default 6)
   --scene S             only cases of scene S
   --scenes DIR          where the scenes are (default: the run's config.json, beside the results or
                         the queries, the shipped scenes)
@@ -137,6 +142,7 @@ struct ListedCase {
     int target_id = -1;
     std::optional<ui::RecordedAnswer> recorded; // results: the recorded answer
     std::optional<bool> correct;                // results: as recorded; queries: once grounded
+    std::string failure;                        // results: a wrong answer's failure stage
 };
 
 struct CaseList {
@@ -196,8 +202,8 @@ CaseList results_list(const Args& a) {
         throw Error("--results",
                     given.string() + " holds no results.jsonl (the folder of `seeground eval --out`)");
     for (const auto& r : ui::read_results_jsonl(list.file))
-        list.rows.push_back(
-            {r.id, r.scene_id, r.utterance, r.target_id, recorded_answer(r, list.file), r.correct});
+        list.rows.push_back({r.id, r.scene_id, r.utterance, r.target_id, recorded_answer(r, list.file),
+                             r.correct, r.failure});
     const ui::RecordedRoots recorded = ui::recorded_scene_roots(list.file);
     list.scene_roots = recorded.roots;
     for (const fs::path& p : {list.file.parent_path(), list.file.parent_path() / "scenes"})
@@ -211,8 +217,8 @@ CaseList queries_list(const Args& a) {
     std::error_code ec;
     if (!fs::exists(list.file, ec)) throw Error("--queries", list.file.string() + " does not exist");
     for (const auto& q : read_queries_jsonl(list.file))
-        list.rows.push_back(
-            {q.text.id, q.text.scene_id, q.text.utterance, q.truth.target_id, std::nullopt, std::nullopt});
+        list.rows.push_back({q.text.id, q.text.scene_id, q.text.utterance, q.truth.target_id, std::nullopt,
+                             std::nullopt, ""});
     // A scene's own queries.jsonl sits in the scene's folder; a dataset's beside the scene folders.
     list.scene_roots = {list.file.parent_path(), list.file.parent_path().parent_path()};
     return list;
@@ -229,6 +235,12 @@ Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& option
         std::erase_if(rows, [&](const ListedCase& r) { return r.scene_id != *scene; });
         if (rows.empty())
             throw Error("--scene", "no case of scene '" + *scene + "' in " + list.file.string());
+    }
+    if (const auto stage = a.get("failure")) {
+        if (!parse_failure_stage(*stage))
+            throw Error("--failure " + *stage, "expected one of " + failure_stage_names());
+        std::erase_if(rows, [&](const ListedCase& r) { return r.failure != *stage; });
+        if (rows.empty()) throw Error("--failure", "no case lost at " + *stage + " in " + list.file.string());
     }
     std::vector<const ListedCase*> wanted;
     if (const auto ids = a.get("ids")) {
@@ -254,7 +266,9 @@ Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& option
         if (n < 1) throw Error(std::string("--") + option, "must be at least 1");
         return n;
     };
-    const int want_wrong = count("wrong"), want_right = count("right");
+    // --failure picks wrong cases only: six unless --wrong says how many.
+    const int want_wrong = a.get("failure") && !a.get("wrong") && !a.get("ids") ? 6 : count("wrong");
+    const int want_right = count("right");
     const bool by_outcome = !a.get("ids");
     if (by_outcome && want_wrong + want_right == 0)
         throw Error("figure", "--results / --queries need --ids, --wrong N or --right N");
@@ -343,7 +357,7 @@ int cmd_figure(const Argv& argv) {
     std::set<std::string> allowed =
         names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
               {"o", "out", "width", "dpi", "cols", "font-pt", "title-pt", "target", "results", "queries",
-               "ids", "wrong", "right", "scene", "scenes"});
+               "ids", "wrong", "right", "scene", "scenes", "failure"});
     allowed.insert(kFigureFlags.begin(), kFigureFlags.end());
     a.allow_only(allowed);
     const fs::path out = a.get("o") ? *a.get("o") : a.get_or("out", "out/figure/figure.png");
@@ -358,6 +372,8 @@ int cmd_figure(const Argv& argv) {
     for (const char* o : {"ids", "wrong", "right", "scene", "scenes"})
         if (a.get(o) && !a.get("results") && !a.get("queries"))
             throw Error(std::string("--") + o, "needs --results DIR or --queries FILE");
+    if (a.get("failure") && !a.get("results")) throw Error("--failure", "needs --results DIR");
+    if (a.get("failure") && a.get("right")) throw Error("--failure", "picks wrong cases: not with --right");
 
     auto renderer = make_renderer();
     const bool listed = a.get("results") || a.get("queries");

@@ -106,7 +106,7 @@ TEST_CASE("summary: the stage table sums to the wrong answers of every split", "
     std::vector<json> records;
     // Nr3D by id: right, and wrong at three stages, over easy/hard and view-dep/indep.
     for (int i = 0; i < 12; ++i) {
-        json r = {{"id", "n" + std::to_string(i)},
+        json r = {{"id", std::to_string(i) + "n"},
                   {"dataset", "nr3d"},
                   {"easy", i % 2 == 0},
                   {"view_dep", i % 3 == 0},
@@ -123,7 +123,7 @@ TEST_CASE("summary: the stage table sums to the wrong answers of every split", "
     // ScanRefer: IoU decides; one query's truth has no box of the table over it.
     for (int i = 0; i < 6; ++i) {
         json r = {
-            {"id", "s" + std::to_string(i)},
+            {"id", std::to_string(i) + "s"},
             {"dataset", "scanrefer"},
             {"unique", i < 2},
             {"target_id", 2},

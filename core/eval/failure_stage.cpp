@@ -149,8 +149,11 @@ std::string failures_markdown(const nlohmann::json& f) {
         md.append("\n");
     };
     row("overall", f["overall"]);
-    for (const auto& [name, c] : f["splits"].items())
-        row(name, c);
+    // In the order of the accuracy tables (JSON objects sort their keys: "multiple" before "unique").
+    const auto& splits = f["splits"];
+    for (const char* name : {"nr3d easy", "nr3d hard", "nr3d view-dep", "nr3d view-indep", "scanrefer unique",
+                             "scanrefer multiple"})
+        if (splits.contains(name)) row(name, splits[name]);
     return md + "\n";
 }
 

@@ -109,6 +109,12 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     for (ErrorTag t : kAllTags)
         tag_names.emplace_back(to_string(t));
     combo("tag", st.filter.tag, tag_names, "any tag");
+    // Why a wrong case was wrong (core/eval/failure_stage.h): only the stages the run has.
+    if (const auto stages = distinct_failures(rs.rows); !stages.empty()) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+        combo("stage", st.filter.failure, stages, "any stage");
+    }
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
     combo("scene", st.filter.scene, distinct_scenes(rs.rows), "all scenes");
     ImGui::SameLine();
@@ -117,23 +123,46 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     st.visible = filter_rows(rs.rows, rs.tags, st.filter);
 }
 
+// The key a header sorts by; the columns that show no ceiling figure keep the file's order.
+ResultSortKey sort_key(ImGuiID column) {
+    return column <= ImGuiID(ResultSortKey::Failure) ? ResultSortKey(column) : ResultSortKey::File;
+}
+
 void table(AppState& app, ResultsPanelState& st, float height) {
     ResultsSession& rs = app.results;
     // One scene for every row (a per-scene results file): the column would only repeat it.
     const bool scenes = distinct_scenes(rs.rows).size() > 1;
+    // The ceiling columns when the run rendered; the stage when a case was wrong.
+    const bool ceiling = ceiling_share(rs.rows).rendered > 0;
+    const bool stages = !distinct_failures(rs.rows).empty();
     const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                   ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable |
-                                  ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("rows", scenes ? 6 : 5, flags, ImVec2(0, height))) return;
+                                  ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Sortable |
+                                  ImGuiTableFlags_SortTristate;
+    const int columns = 5 + int(scenes) + 3 * int(ceiling) + int(stages);
+    if (!ImGui::BeginTable("rows", columns, flags, ImVec2(0, height))) return;
     const float em = ImGui::GetFontSize();
+    const ImGuiTableColumnFlags fixed = ImGuiTableColumnFlags_WidthFixed,
+                                no_sort = ImGuiTableColumnFlags_NoSort;
+    const ImGuiID other = ImGuiID(ResultSortKey::Failure) + 1; // columns that do not sort
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, em * 1.0f);
-    if (scenes) ImGui::TableSetupColumn("scene", ImGuiTableColumnFlags_WidthFixed, em * 7.0f);
-    ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch);
-    ImGui::TableSetupColumn("truth", ImGuiTableColumnFlags_WidthFixed, em * 6.0f);
-    ImGui::TableSetupColumn("pred", ImGuiTableColumnFlags_WidthFixed, em * 2.4f);
-    ImGui::TableSetupColumn("tags", ImGuiTableColumnFlags_WidthFixed, em * 4.5f);
+    ImGui::TableSetupColumn("", fixed, em * 1.0f, ImGuiID(ResultSortKey::File));
+    if (scenes) ImGui::TableSetupColumn("scene", fixed | no_sort, em * 7.0f, other);
+    ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch | no_sort, 0.0f, other);
+    ImGui::TableSetupColumn("truth", fixed | no_sort, em * 6.0f, other);
+    ImGui::TableSetupColumn("pred", fixed | no_sort, em * 2.4f, other);
+    if (ceiling) {
+        ImGui::TableSetupColumn("marked", fixed, em * 3.0f, ImGuiID(ResultSortKey::TargetMarked));
+        ImGui::TableSetupColumn("px", fixed, em * 3.0f, ImGuiID(ResultSortKey::VisiblePixels));
+        ImGui::TableSetupColumn("markers", fixed, em * 3.4f, ImGuiID(ResultSortKey::Markers));
+    }
+    if (stages) ImGui::TableSetupColumn("stage", fixed, em * 5.0f, ImGuiID(ResultSortKey::Failure));
+    ImGui::TableSetupColumn("tags", fixed | no_sort, em * 4.5f, other);
     ImGui::TableHeadersRow();
+    // Sorted every frame: the filter rebuilds the visible rows every frame, in the file's order.
+    if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0)
+        sort_rows(st.visible, rs.rows, sort_key(specs->Specs[0].ColumnUserID),
+                  specs->Specs[0].SortDirection == ImGuiSortDirection_Descending);
     ImGuiListClipper clipper;
     clipper.Begin(int(st.visible.size()));
     if (st.scroll_to_current) {
@@ -169,6 +198,22 @@ void table(AppState& app, ResultsPanelState& st, float height) {
                 ImGui::Text("%d", *r.predicted_id);
             else
                 ImGui::TextDisabled("none");
+            if (ceiling) {
+                ImGui::TableNextColumn();
+                if (r.target_marked)
+                    ImGui::TextColored(to_vec4(*r.target_marked ? colors::predicted : colors::wrong), "%s",
+                                       *r.target_marked ? "yes" : "no");
+                else
+                    ImGui::TextDisabled("-");
+                ImGui::TableNextColumn();
+                if (r.target_marked) ImGui::Text("%d", r.target_visible_pixels);
+                ImGui::TableNextColumn();
+                if (r.target_marked) ImGui::Text("%d", r.markers);
+            }
+            if (stages) {
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(r.failure.c_str());
+            }
             ImGui::TableNextColumn();
             std::string tags;
             for (ErrorTag t : rs.tags.tags(r.id))
@@ -198,6 +243,10 @@ void current_case(AppState& app, ResultsPanelState& st) {
     ImGui::Text("recorded: predicted %s, truth %d (%s)",
                 r.predicted_id ? std::to_string(*r.predicted_id).c_str() : "none", r.target_id,
                 r.target_label.c_str());
+    if (!r.failure.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("lost at: %s", r.failure.c_str());
+    }
     ImGui::Text("tags:");
     int key = 1;
     for (ErrorTag t : kAllTags) {

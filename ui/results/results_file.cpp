@@ -1,5 +1,6 @@
 #include "results/results_file.h"
 
+#include "eval/failure_stage.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -62,8 +63,12 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     if (const auto c = j.find("ceiling"); c != j.end() && c->is_object()) {
         r.target_marked = flag(*c, "target_marked");
-        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer()) r.markers = m->get<int>();
+        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer())
+            r.markers = m->get<int>();
+        if (const auto px = c->find("target_visible_pixels"); px != c->end() && px->is_number_integer())
+            r.target_visible_pixels = px->get<int>();
     }
+    if (!r.correct) r.failure = to_string(failure_of(j)); // older runs lack the field: the same rule
     return r;
 }
 

@@ -21,12 +21,14 @@ struct ResultRow {
     std::optional<int> predicted_id;
     bool correct = false;
     std::optional<bool> easy, view_dep, unique;
-    std::string split;                                     // free-form "split" field, when the file has one
-    nlohmann::json parse = nullptr;                        // {"target": ..., "anchors": [...]} when recorded
+    std::string split;              // free-form "split" field, when the file has one
+    nlohmann::json parse = nullptr; // {"target": ..., "anchors": [...]} when recorded
     // The prompt's ceiling, when the run rendered: did the target get a legible marker, and how many
     // markers the image had (results.jsonl's "ceiling").
     std::optional<bool> target_marked;
+    int target_visible_pixels = 0; // the target's largest legible marker's visible pixels
     int markers = 0;
+    std::string failure; // a wrong answer's failure stage (core/eval/failure_stage.h); empty when right
     [[nodiscard]] std::vector<std::string> splits() const; // e.g. {"nr3d", "hard", "view-dep"}
 };
 

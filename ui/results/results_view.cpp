@@ -1,5 +1,6 @@
 #include "results/results_view.h"
 
+#include "eval/failure_stage.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -45,6 +46,7 @@ std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagSto
         if (f.wrong_only && r.correct) continue;
         if (f.target_not_marked && r.target_marked.value_or(true)) continue;
         if (!f.scene.empty() && r.scene_id != f.scene) continue;
+        if (!f.failure.empty() && r.failure != f.failure) continue;
         if (!f.split.empty()) {
             const auto s = r.splits();
             if (std::find(s.begin(), s.end(), f.split) == s.end()) continue;
@@ -58,6 +60,49 @@ std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagSto
         }
         out.push_back(i);
     }
+    return out;
+}
+
+void sort_rows(std::vector<size_t>& visible, const std::vector<ResultRow>& rows, ResultSortKey key,
+               bool descending) {
+    if (key == ResultSortKey::File) {
+        std::sort(visible.begin(), visible.end());
+        if (descending) std::reverse(visible.begin(), visible.end());
+        return;
+    }
+    // (has a value, value): a row without one is never above a row with one.
+    auto value = [&](const ResultRow& r) -> std::pair<bool, int> {
+        switch (key) {
+        case ResultSortKey::TargetMarked:
+            return {r.target_marked.has_value(), r.target_marked.value_or(false) ? 1 : 0};
+        case ResultSortKey::VisiblePixels:
+            return {r.target_marked.has_value(), r.target_visible_pixels};
+        case ResultSortKey::Markers:
+            return {r.target_marked.has_value(), r.markers};
+        case ResultSortKey::Failure: {
+            const auto s = parse_failure_stage(r.failure);
+            return {s.has_value(), s ? int(*s) : 0};
+        }
+        case ResultSortKey::File:
+            break;
+        }
+        return {false, 0};
+    };
+    std::sort(visible.begin(), visible.end()); // ties in the file's order, whatever the last sort was
+    std::stable_sort(visible.begin(), visible.end(), [&](size_t a, size_t b) {
+        const auto va = value(rows[a]), vb = value(rows[b]);
+        if (va.first != vb.first) return va.first;
+        if (!va.first) return false;
+        return descending ? va.second > vb.second : va.second < vb.second;
+    });
+}
+
+std::vector<std::string> distinct_failures(const std::vector<ResultRow>& rows) {
+    std::vector<std::string> out;
+    for (FailureStage s : kFailureStages)
+        if (std::any_of(rows.begin(), rows.end(),
+                        [&](const ResultRow& r) { return r.failure == to_string(s); }))
+            out.emplace_back(to_string(s));
     return out;
 }
 

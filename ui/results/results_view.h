@@ -13,14 +13,24 @@ namespace sg::ui {
 struct ResultFilter {
     bool wrong_only = false;
     bool target_not_marked = false; // only cases whose image gave the target no legible marker
-    std::string split; // "" = all, else one of ResultRow::splits()
-    std::string label; // substring of the target label or the utterance, case-insensitive
-    std::string scene; // "" = all scenes
-    std::string tag;   // "" = any, "untagged", or a tag name
+    std::string split;              // "" = all, else one of ResultRow::splits()
+    std::string label;              // substring of the target label or the utterance, case-insensitive
+    std::string scene;              // "" = all scenes
+    std::string tag;                // "" = any, "untagged", or a tag name
+    std::string failure;            // "" = any, else a failure stage: only the wrong cases lost at that stage
 };
 
 std::vector<size_t> filter_rows(const std::vector<ResultRow>& rows, const TagStore& tags,
                                 const ResultFilter& filter);
+
+// The table's sortable columns. File keeps the results' order; rows without a ceiling (not rendered)
+// sort below every rendered one on the ceiling columns, either way; ties keep the file's order.
+enum class ResultSortKey { File, TargetMarked, VisiblePixels, Markers, Failure };
+void sort_rows(std::vector<size_t>& visible, const std::vector<ResultRow>& rows, ResultSortKey key,
+               bool descending);
+
+// The failure stages present among the rows, in the stages' order (for the filter's choices).
+std::vector<std::string> distinct_failures(const std::vector<ResultRow>& rows);
 
 struct SplitAccuracy {
     std::string split;
