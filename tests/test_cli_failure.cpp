@@ -1,7 +1,7 @@
 // The ceiling and the failure stages of real runs through `seeground eval` (skipped without
 // ../shared/datasets): on Mask3D's boxes a correct answer always had its target marked, the ceiling does
 // not move when the detector's boxes are numbered otherwise, and the stages sum to the wrong answers of
-// every split.
+// every split; figure --failure picks cases by stage.
 #include "cli_runner.h"
 #include "eval/failure_stage.h"
 #include "scene_test_files.h"
@@ -121,4 +121,43 @@ TEST_CASE("ScanRefer on Mask3D boxes: correct answers had their target marked, t
     }
     CHECK(sg::read_json_file(dir / "renumbered" / "summary.json")["prompt_ceiling"] ==
           summary["prompt_ceiling"]);
+}
+
+TEST_CASE("figure --results --failure STAGE draws the wrong cases lost at that stage, by id",
+          "[cli][figure][failure]") {
+    sg::test::TempDir dir("cli_figure_failure");
+    // q003 lost at parse (stored), q000 at not_marked (computed: an older record), q001 right.
+    sg::test::write_file(
+        dir / "run" / "results.jsonl",
+        R"({"id":"synth_living_01_q003","scene_id":"synth_living_01","utterance":"the green plant","predicted_id":13,"target_id":6,"correct":false,"failure":"parse"}
+{"id":"synth_living_01_q000","scene_id":"synth_living_01","utterance":"the window above the radiator","predicted_id":2,"target_id":1,"correct":false,"ceiling":{"target_marked":false}}
+{"id":"synth_living_01_q001","scene_id":"synth_living_01","utterance":"the window between the shelf and the bookshelf","predicted_id":2,"target_id":2,"correct":true}
+)");
+    const auto png = dir / "cases.png";
+    const std::string common = " --mode boxes --width 300px -o " + png.string();
+    const auto r =
+        sg::test::run_cli("figure --results " + (dir / "run").string() + " --failure not_marked" + common);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("synth_living_01_q000"));
+    CHECK(r.output.find("synth_living_01_q003") == std::string::npos);
+    CHECK(r.output.find("synth_living_01_q001") == std::string::npos);
+
+    const auto parse =
+        sg::test::run_cli("figure --results " + (dir / "run").string() + " --failure parse" + common);
+    CHECK(parse.exit_code == 0);
+    CHECK_THAT(parse.output, Catch::Contains("synth_living_01_q003"));
+
+    const auto none =
+        sg::test::run_cli("figure --results " + (dir / "run").string() + " --failure detector" + common);
+    CHECK(none.exit_code == 1);
+    CHECK_THAT(none.output, Catch::Contains("no case lost at detector"));
+    const auto bad =
+        sg::test::run_cli("figure --results " + (dir / "run").string() + " --failure model" + common);
+    CHECK(bad.exit_code == 1);
+    CHECK_THAT(bad.output, Catch::Contains("expected one of error, detector, parse, not_marked, choice"));
+    const auto right = sg::test::run_cli("figure --results " + (dir / "run").string() +
+                                         " --failure choice --right 1" + common);
+    CHECK(right.exit_code == 1);
+    CHECK_THAT(right.output, Catch::Contains("--failure: picks wrong cases"));
 }

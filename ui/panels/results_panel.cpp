@@ -1,6 +1,7 @@
 // Results: an evaluation results file as a browsable list. Filter (wrong only, split, scene, label,
-// tag), step through cases (each loads its scene and re-runs the trace with the chosen agent, or
-// replays the recorded answer), tag error types, and see accuracy per split and the tag distribution.
+// tag, failure stage), sort by the ceiling columns, step through cases (each loads its scene and re-runs the
+// trace with the chosen agent, or replays the recorded answer), tag error types, and see accuracy per split
+// and the tag distribution.
 #include "panels/common.h"
 #include "panels/panels.h"
 #include "results/results_view.h"
@@ -111,9 +112,9 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     combo("tag", st.filter.tag, tag_names, "any tag");
     // Why a wrong case was wrong (core/eval/failure_stage.h): only the stages the run has.
     if (const auto stages = distinct_failures(rs.rows); !stages.empty()) {
-        ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
         combo("stage", st.filter.failure, stages, "any stage");
+        ImGui::SameLine();
     }
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
     combo("scene", st.filter.scene, distinct_scenes(rs.rows), "all scenes");
@@ -152,9 +153,9 @@ void table(AppState& app, ResultsPanelState& st, float height) {
     ImGui::TableSetupColumn("truth", fixed | no_sort, em * 6.0f, other);
     ImGui::TableSetupColumn("pred", fixed | no_sort, em * 2.4f, other);
     if (ceiling) {
-        ImGui::TableSetupColumn("marked", fixed, em * 3.0f, ImGuiID(ResultSortKey::TargetMarked));
+        ImGui::TableSetupColumn("marked", fixed, em * 4.2f, ImGuiID(ResultSortKey::TargetMarked));
         ImGui::TableSetupColumn("px", fixed, em * 3.0f, ImGuiID(ResultSortKey::VisiblePixels));
-        ImGui::TableSetupColumn("markers", fixed, em * 3.4f, ImGuiID(ResultSortKey::Markers));
+        ImGui::TableSetupColumn("markers", fixed, em * 4.6f, ImGuiID(ResultSortKey::Markers));
     }
     if (stages) ImGui::TableSetupColumn("stage", fixed, em * 5.0f, ImGuiID(ResultSortKey::Failure));
     ImGui::TableSetupColumn("tags", fixed | no_sort, em * 4.5f, other);
