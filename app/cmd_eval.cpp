@@ -9,6 +9,7 @@
 #include "args.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
+#include "eval/failure_stage.h"
 #include "pipeline/grounding_settings.h"
 #include "eval/prompt_ceiling.h"
 #include "eval/report.h"
@@ -229,6 +230,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     std::printf("%s", summary.value("table_text", std::string()).c_str());
     if (const std::string c = ceiling_line(summary["prompt_ceiling"]); !c.empty())
         std::printf("%s\n", c.c_str());
+    if (const std::string f = failures_line(summary["failures"]); !f.empty()) std::printf("%s\n", f.c_str());
     const auto& answered = summary["answered"];
     const size_t failed = answered.value("failed", size_t(0));
     std::printf("%zu queries run, %zu resumed, %zu errors, %zu failed, %.2f s -> %s\n", outcome.ran,

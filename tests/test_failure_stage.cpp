@@ -172,6 +172,9 @@ TEST_CASE("summary: the stage table sums to the wrong answers of every split", "
     const std::string md = summary_markdown(s, "t");
     CHECK(md.find("## Why answers were wrong") != std::string::npos);
     CHECK(md.find("| scanrefer multiple | 4 |") != std::string::npos);
+    CHECK(failures_line(f).find("of the " + std::to_string(all_wrong) +
+                                " wrong answers: error 1 detector 1") != std::string::npos);
+    CHECK(failures_line(json::object()).empty());
 }
 
 TEST_CASE("target_matches: the objects a pick would be scored right on, by the run's rule",

@@ -157,4 +157,14 @@ std::string failures_markdown(const nlohmann::json& f) {
     return md + "\n";
 }
 
+std::string failures_line(const nlohmann::json& f) {
+    if (!f.is_object() || !f.contains("overall")) return {};
+    const auto& o = f["overall"];
+    std::string line = "failure stages of the " + std::to_string(o.value("wrong", 0)) + " wrong answers:";
+    for (FailureStage s : kFailureStages)
+        line.append(" ").append(to_string(s)).append(" ").append(std::to_string(o.value(to_string(s), 0)));
+    if (!f.value("not_marked_computed", false)) line += " (no --render: not_marked not computed)";
+    return line;
+}
+
 } // namespace sg

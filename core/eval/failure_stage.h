@@ -40,7 +40,8 @@ FailureStage failure_of(const nlohmann::json& wrong_record);
 // {"nr3d easy": {...}, ...}, "not_marked_computed": whether any record rendered}; each row's stages sum
 // to its "wrong". Empty object when there is no wrong record.
 nlohmann::json summarize_failures(const std::vector<nlohmann::json>& wrong_records);
-// The table as a markdown section (empty when there is none).
+// The table as a markdown section, and its overall row as one console line (both empty when there is none).
 std::string failures_markdown(const nlohmann::json& failures);
+std::string failures_line(const nlohmann::json& failures);
 
 } // namespace sg
