@@ -15,6 +15,20 @@
 namespace sg::ui {
 
 namespace {
+// The last sort of the table: its key and direction, the file and rows it sorted, their sorted order.
+struct SortMemo {
+    ResultSortKey key = ResultSortKey::File;
+    bool descending = false;
+    std::filesystem::path file;
+    const ResultRow* rows = nullptr; // another file read, or the same one again, sorts again
+    std::vector<size_t> from, sorted;
+
+    [[nodiscard]] bool same_input(const SortMemo& o) const {
+        return key == o.key && descending == o.descending && file == o.file && rows == o.rows &&
+               from == o.from;
+    }
+};
+
 struct ResultsPanelState {
     std::string path;
     ResultFilter filter;
@@ -24,6 +38,7 @@ struct ResultsPanelState {
     std::string note, note_case; // the note being edited and the case it belongs to
     std::string note_loaded;     // the stored note the field last showed
     bool note_editing = false;
+    SortMemo sort;
 };
 
 ResultsPanelState& state() {
@@ -160,10 +175,22 @@ void table(AppState& app, ResultsPanelState& st, float height) {
     if (stages) ImGui::TableSetupColumn("stage", fixed, em * 5.0f, ImGuiID(ResultSortKey::Failure));
     ImGui::TableSetupColumn("tags", fixed | no_sort, em * 4.5f, other);
     ImGui::TableHeadersRow();
-    // Sorted every frame: the filter rebuilds the visible rows every frame, in the file's order.
-    if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0)
-        sort_rows(st.visible, rs.rows, sort_key(specs->Specs[0].ColumnUserID),
-                  specs->Specs[0].SortDirection == ImGuiSortDirection_Descending);
+    // The filter rebuilds the visible rows every frame in the file's order; the sort is redone only when
+    // they or the header's choice changed.
+    if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0) {
+        const SortMemo wanted{sort_key(specs->Specs[0].ColumnUserID),
+                              specs->Specs[0].SortDirection == ImGuiSortDirection_Descending,
+                              rs.path,
+                              rs.rows.data(),
+                              st.visible,
+                              {}};
+        if (!wanted.same_input(st.sort)) {
+            st.sort = wanted;
+            st.sort.sorted = st.visible;
+            sort_rows(st.sort.sorted, rs.rows, st.sort.key, st.sort.descending);
+        }
+        st.visible = st.sort.sorted;
+    }
     ImGuiListClipper clipper;
     clipper.Begin(int(st.visible.size()));
     if (st.scroll_to_current) {
