@@ -1,6 +1,7 @@
 // Results: an evaluation results file as a browsable list. Filter (wrong only, split, scene, label,
-// tag), step through cases (each loads its scene and re-runs the trace with the chosen agent, or
-// replays the recorded answer), tag error types, and see accuracy per split and the tag distribution.
+// tag, failure stage), sort by the ceiling columns, step through cases (each loads its scene and re-runs the
+// trace with the chosen agent, or replays the recorded answer), tag error types, and see accuracy per split
+// and the tag distribution.
 #include "panels/common.h"
 #include "panels/panels.h"
 #include "results/results_view.h"
@@ -15,6 +16,20 @@
 namespace sg::ui {
 
 namespace {
+// The last sort of the table: its key and direction, the file and rows it sorted, their sorted order.
+struct SortMemo {
+    ResultSortKey key = ResultSortKey::File;
+    bool descending = false;
+    std::filesystem::path file;
+    const ResultRow* rows = nullptr; // another file read, or the same one again, sorts again
+    std::vector<size_t> from, sorted;
+
+    [[nodiscard]] bool same_input(const SortMemo& o) const {
+        return key == o.key && descending == o.descending && file == o.file && rows == o.rows &&
+               from == o.from;
+    }
+};
+
 struct ResultsPanelState {
     std::string path;
     ResultFilter filter;
@@ -24,6 +39,7 @@ struct ResultsPanelState {
     std::string note, note_case; // the note being edited and the case it belongs to
     std::string note_loaded;     // the stored note the field last showed
     bool note_editing = false;
+    SortMemo sort;
 };
 
 ResultsPanelState& state() {
@@ -110,6 +126,12 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     for (ErrorTag t : kAllTags)
         tag_names.emplace_back(to_string(t));
     combo("tag", st.filter.tag, tag_names, "any tag");
+    // Why a wrong case was wrong (core/eval/failure_stage.h): only the stages the run has.
+    if (const auto stages = distinct_failures(rs.rows); !stages.empty()) {
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+        combo("stage", st.filter.failure, stages, "any stage");
+        ImGui::SameLine();
+    }
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
     combo("scene", st.filter.scene, distinct_scenes(rs.rows), "all scenes");
     ImGui::SameLine();
@@ -118,23 +140,58 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     st.visible = filter_rows(rs.rows, rs.tags, st.filter);
 }
 
+// The key a header sorts by; the columns that show no ceiling figure keep the file's order.
+ResultSortKey sort_key(ImGuiID column) {
+    return column <= ImGuiID(ResultSortKey::Failure) ? ResultSortKey(column) : ResultSortKey::File;
+}
+
 void table(AppState& app, ResultsPanelState& st, float height) {
     ResultsSession& rs = app.results;
     // One scene for every row (a per-scene results file): the column would only repeat it.
     const bool scenes = distinct_scenes(rs.rows).size() > 1;
+    // The ceiling columns when the run rendered; the stage when a case was wrong.
+    const bool ceiling = ceiling_share(rs.rows).rendered > 0;
+    const bool stages = !distinct_failures(rs.rows).empty();
     const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                   ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable |
-                                  ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("rows", scenes ? 6 : 5, flags, ImVec2(0, height))) return;
+                                  ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Sortable |
+                                  ImGuiTableFlags_SortTristate;
+    const int columns = 5 + int(scenes) + 3 * int(ceiling) + int(stages);
+    if (!ImGui::BeginTable("rows", columns, flags, ImVec2(0, height))) return;
     const float em = ImGui::GetFontSize();
+    const ImGuiTableColumnFlags fixed = ImGuiTableColumnFlags_WidthFixed,
+                                no_sort = ImGuiTableColumnFlags_NoSort;
+    const ImGuiID other = ImGuiID(ResultSortKey::Failure) + 1; // columns that do not sort
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, em * 1.0f);
-    if (scenes) ImGui::TableSetupColumn("scene", ImGuiTableColumnFlags_WidthFixed, em * 7.0f);
-    ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch);
-    ImGui::TableSetupColumn("truth", ImGuiTableColumnFlags_WidthFixed, em * 6.0f);
-    ImGui::TableSetupColumn("pred", ImGuiTableColumnFlags_WidthFixed, em * 2.4f);
-    ImGui::TableSetupColumn("tags", ImGuiTableColumnFlags_WidthFixed, em * 4.5f);
+    ImGui::TableSetupColumn("", fixed, em * 1.0f, ImGuiID(ResultSortKey::File));
+    if (scenes) ImGui::TableSetupColumn("scene", fixed | no_sort, em * 7.0f, other);
+    ImGui::TableSetupColumn("utterance", ImGuiTableColumnFlags_WidthStretch | no_sort, 0.0f, other);
+    ImGui::TableSetupColumn("truth", fixed | no_sort, em * 6.0f, other);
+    ImGui::TableSetupColumn("pred", fixed | no_sort, em * 2.4f, other);
+    if (ceiling) {
+        ImGui::TableSetupColumn("marked", fixed, em * 4.2f, ImGuiID(ResultSortKey::TargetMarked));
+        ImGui::TableSetupColumn("px", fixed, em * 3.0f, ImGuiID(ResultSortKey::VisiblePixels));
+        ImGui::TableSetupColumn("markers", fixed, em * 4.6f, ImGuiID(ResultSortKey::Markers));
+    }
+    if (stages) ImGui::TableSetupColumn("stage", fixed, em * 5.0f, ImGuiID(ResultSortKey::Failure));
+    ImGui::TableSetupColumn("tags", fixed | no_sort, em * 4.5f, other);
     ImGui::TableHeadersRow();
+    // The filter rebuilds the visible rows every frame in the file's order; the sort is redone only when
+    // they or the header's choice changed.
+    if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0) {
+        const SortMemo wanted{sort_key(specs->Specs[0].ColumnUserID),
+                              specs->Specs[0].SortDirection == ImGuiSortDirection_Descending,
+                              rs.path,
+                              rs.rows.data(),
+                              st.visible,
+                              {}};
+        if (!wanted.same_input(st.sort)) {
+            st.sort = wanted;
+            st.sort.sorted = st.visible;
+            sort_rows(st.sort.sorted, rs.rows, st.sort.key, st.sort.descending);
+        }
+        st.visible = st.sort.sorted;
+    }
     ImGuiListClipper clipper;
     clipper.Begin(int(st.visible.size()));
     if (st.scroll_to_current) {
@@ -170,6 +227,22 @@ void table(AppState& app, ResultsPanelState& st, float height) {
                 ImGui::Text("%d", *r.predicted_id);
             else
                 ImGui::TextDisabled("none");
+            if (ceiling) {
+                ImGui::TableNextColumn();
+                if (r.target_marked)
+                    ImGui::TextColored(to_vec4(*r.target_marked ? colors::predicted : colors::wrong), "%s",
+                                       *r.target_marked ? "yes" : "no");
+                else
+                    ImGui::TextDisabled("-");
+                ImGui::TableNextColumn();
+                if (r.target_marked) ImGui::Text("%d", r.target_visible_pixels);
+                ImGui::TableNextColumn();
+                if (r.target_marked) ImGui::Text("%d", r.markers);
+            }
+            if (stages) {
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(r.failure.c_str());
+            }
             ImGui::TableNextColumn();
             std::string tags;
             for (ErrorTag t : rs.tags.tags(r.id))
@@ -199,6 +272,10 @@ void current_case(AppState& app, ResultsPanelState& st) {
     ImGui::Text("recorded: predicted %s, truth %d (%s)",
                 r.predicted_id ? std::to_string(*r.predicted_id).c_str() : "none", r.target_id,
                 r.target_label.c_str());
+    if (!r.failure.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("lost at: %s", r.failure.c_str());
+    }
     ImGui::Text("tags:");
     int key = 1;
     for (ErrorTag t : kAllTags) {

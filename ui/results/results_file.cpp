@@ -1,5 +1,6 @@
 #include "results/results_file.h"
 
+#include "eval/failure_stage.h"
 #include "eval/results_log.h"
 #include "util/error.h"
 
@@ -65,7 +66,10 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
         r.target_marked = flag(*c, "target_marked");
         if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer())
             r.markers = m->get<int>();
+        if (const auto px = c->find("target_visible_pixels"); px != c->end() && px->is_number_integer())
+            r.target_visible_pixels = px->get<int>();
     }
+    if (!r.correct) r.failure = to_string(failure_of(j)); // older runs lack the field: the same rule
     return r;
 }
 
