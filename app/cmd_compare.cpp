@@ -18,14 +18,16 @@ int cmd_compare(const Argv& argv) {
                     "Grounds the query once per view strategy (Center2Corner, Edge2Center, Corner2Center, "
                     "bird's-eye,\n"
                     "query-aligned) and writes compare.png; with --target ID each tile is framed green when "
-                    "right.\n\n%s\n%s\n%s\n%s",
-                    kProfileHelp.c_str(), kGroundingHelp.c_str(), kAgentHelp.c_str(), kRenderHelp.c_str());
+                    "right.\n\n%s\n%s\n%s\n%s\n%s",
+                    kProfileHelp.c_str(), kGroundingHelp.c_str(), kAgentHelp.c_str(), kRenderHelp.c_str(),
+                    kSnapshotHelp.c_str());
         return 0;
     }
     a.allow_only(names({kRenderOptionNames, kGroundingOptionNames, kAgentOptionNames, kSnapshotOptionNames},
                        {"out", "target"}));
     if (a.positional().size() != 2) throw Error("compare", "expected SCENE and a quoted query");
     const std::filesystem::path out = a.get_or("out", "out/compare");
+    check_snapshot_request(a, out / "compare.png");
     const ProfileChoice profile = profile_from_args(a);
     GroundingOptions options = grounding_options(a, &profile);
     const Scene scene = load_scene_for(a, a.positional()[0]);

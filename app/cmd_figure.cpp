@@ -350,6 +350,7 @@ int cmd_figure(const Argv& argv) {
     // A wrong extension is an error before any work.
     if (figure_format(out) != FigureFormat::Png && a.get("reference"))
         throw Error("--reference", "compares PNG figures: write the figure as .png");
+    check_snapshot_request(a, out);
     const FigureOptions fo = figure_options(a, a.flag("strategies"));
     GroundingOptions options = grounding_options(a);
     if (!options.render) throw Error("figure", "--no-render leaves nothing to draw");

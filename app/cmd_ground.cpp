@@ -39,6 +39,7 @@ int cmd_ground(const Argv& argv) {
     // Before the scene loads, and as an error and exit code rather than an answer-less trace.
     check_utterance_size({"cli", "", query_text});
     const std::filesystem::path out = a.get_or("out", "out/ground");
+    check_snapshot_request(a, out / "prompted.png");
 
     const ProfileChoice profile = profile_from_args(a);
     const GroundingOptions options = grounding_options(a, &profile);

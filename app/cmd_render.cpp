@@ -34,6 +34,7 @@ int cmd_render(const Argv& argv) {
     if (a.positional().size() != 1) throw Error("render", "expected one SCENE path (see --help)");
     const auto out = a.get("o") ? a.get("o") : a.get("out");
     if (!out) throw Error("render", "missing -o out.png");
+    check_snapshot_request(a, *out);
 
     // Options first: a typo should be reported before a large scene is loaded.
     ViewOptions view;

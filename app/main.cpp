@@ -48,6 +48,13 @@ void print_usage() {
     std::puts("\n`seeground <command> --help` describes a command's options.");
 }
 
+// A snapshot check's errors exit 2, so CI can tell "the image differs" (1) from "the check is broken".
+int error_exit_code(const sg::app::Argv& args) {
+    for (const std::string& a : args)
+        if (a == "--reference" || a.rfind("--reference=", 0) == 0) return 2;
+    return 1;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -67,11 +74,11 @@ int main(int argc, char** argv) {
         } catch (const sg::Error& e) {
             // Messages quote labels, file names and server replies: escaped for the terminal.
             std::fprintf(stderr, "seeground %s: error: %s\n", c.name, sg::printable_lines(e.what()).c_str());
-            return 1;
+            return error_exit_code(args);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "seeground %s: unexpected error: %s\n", c.name,
                          sg::printable_lines(e.what()).c_str());
-            return 1;
+            return error_exit_code(args);
         }
     }
     std::fprintf(stderr, "seeground: unknown command '%s'\n\n", name.c_str());

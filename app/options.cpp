@@ -9,6 +9,7 @@
 #include "util/terminal_text.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace sg::app {
 
@@ -26,13 +27,24 @@ OptionSection grounding_section() {
 const OptionSection kRenderSection{"rendering", setting_options(SettingGroup::Render)};
 const OptionSection kGroundingSection = grounding_section();
 const OptionSection kSnapshotSection{
-    "snapshot checks (for your CI)",
+    "snapshot checks (for your CI): exit 0 match, 1 mismatch, 2 error",
     {{"reference", "PNG",
-      "compare the image with PNG: exit 1 on mismatch and write <name>.diff.png beside the output; a "
-      "missing reference is written and reported",
+      "compare the image with PNG: exit 0 when it matches (stale <name>.actual.png and <name>.diff.png "
+      "are removed), 1 when it differs (both are written beside the output), 2 on any error: a missing PNG "
+      "(unless --update-reference), or an output that is PNG itself",
       ""},
      {"threshold", "T", "share of pixels allowed to differ by more than 8 levels",
-      number_text(SnapshotMetric{}.threshold)}}};
+      number_text(SnapshotMetric{}.threshold)},
+     {"update-reference", "",
+      "write the image to --reference when it is missing or differs (exit 0); its folder must exist. "
+      "Refused when the environment sets CI or with --require-reference",
+      ""},
+     {"require-reference", "",
+      "refuse --update-reference: a missing reference is always exit 2 (as under CI)", ""},
+     {"junit", "FILE",
+      "also write a JUnit XML report of the check: one testcase, a mismatch a <failure> with the share of "
+      "pixels off, an error an <error>",
+      ""}}};
 
 // Switches that belong to single commands (their usage texts describe them).
 const std::set<std::string> kCommandSwitches = {"help", "json", "require-alignment"};
@@ -88,13 +100,75 @@ GroundingOptions grounding_options(const Args& a, const ProfileChoice* profile) 
     return o;
 }
 
-int snapshot_check(const Args& a, const ImageRgb& image, const std::filesystem::path& output) {
-    const auto ref = a.get("reference");
-    if (!ref) return 0;
+namespace {
+namespace fs = std::filesystem;
+
+// CI systems (GitHub Actions, GitLab, Travis, CircleCI, ...) set CI; an empty value counts as unset.
+bool running_in_ci() {
+    const char* ci = std::getenv("CI");
+    return ci && *ci;
+}
+
+bool same_file(const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec)) return true; // links included
+    return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+}
+
+SnapshotMetric snapshot_metric(const Args& a) {
     SnapshotMetric m;
     m.threshold = a.number_in("threshold", m.threshold, {0, 1, "(a share of pixels)"});
-    const auto dir = output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
-    const SnapshotResult r = check_snapshot(image, *ref, dir, m);
+    return m;
+}
+
+void check_reference_request(const Args& a, const fs::path& reference, const fs::path& output) {
+    const bool update = a.flag("update-reference");
+    const bool required = a.flag("require-reference") || running_in_ci();
+    if (update && a.flag("require-reference"))
+        throw Error("--update-reference", "contradicts --require-reference");
+    if (update && running_in_ci())
+        throw Error("--update-reference",
+                    "refused because the environment sets CI: references are updated on a developer's "
+                    "machine and committed, never written by the job that checks them");
+    snapshot_metric(a);
+    if (same_file(output, reference))
+        throw Error("--reference", reference.string() + " is the output itself: the check would overwrite "
+                                                        "the reference with the image it checks; write the "
+                                                        "output elsewhere");
+    if (!fs::exists(reference) && !update)
+        throw Error("--reference",
+                    reference.string() + " does not exist" +
+                        (required ? std::string(" (a reference is required: ") +
+                                        (running_in_ci() ? "CI is set)" : "--require-reference)")
+                                  : "; pass --update-reference to write it from this run, then commit it"));
+}
+} // namespace
+
+void check_snapshot_request(const Args& a, const fs::path& output) {
+    const auto ref = a.get("reference");
+    if (!ref) {
+        for (const char* o : {"update-reference", "require-reference", "junit"})
+            if (a.flag(o) || a.get(o)) throw Error(std::string("--") + o, "needs --reference PNG");
+        return;
+    }
+    try {
+        check_reference_request(a, *ref, output);
+    } catch (const Error& e) {
+        if (const auto junit = a.get("junit")) write_junit_report(*junit, *ref, nullptr, e.what());
+        throw;
+    }
+}
+
+int snapshot_check(const Args& a, const ImageRgb& image, const fs::path& output) {
+    const auto ref = a.get("reference");
+    if (!ref) return 0;
+    const auto dir = output.has_parent_path() ? output.parent_path() : fs::path(".");
+    const SnapshotResult r =
+        check_snapshot(image, *ref, dir, snapshot_metric(a),
+                       a.flag("update-reference") ? ReferenceWrite::Update : ReferenceWrite::Never);
+    if (const auto junit = a.get("junit")) write_junit_report(*junit, *ref, &r);
+    // Gone since check_snapshot_request looked: an error, not a pass.
+    if (r.status == SnapshotStatus::ReferenceMissing) throw Error("--reference", r.message);
     std::printf("snapshot: %s\n", r.message.c_str());
     return r.status == SnapshotStatus::Mismatch ? 1 : 0;
 }

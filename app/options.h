@@ -16,7 +16,7 @@ namespace sg::app {
 
 extern const std::set<std::string> kRenderOptionNames;    // --size --fov --mode --point-px ...
 extern const std::set<std::string> kGroundingOptionNames; // --view --agent ablations ...
-extern const std::set<std::string> kSnapshotOptionNames;  // --reference --threshold
+extern const std::set<std::string> kSnapshotOptionNames;  // --reference --threshold --junit ...
 extern const std::set<std::string> kFlagNames;            // every switch without a value
 extern const std::string kRenderHelp;
 extern const std::string kGroundingHelp;
@@ -31,7 +31,11 @@ GroundingOptions grounding_options(const Args& args, const ProfileChoice* profil
 // load_scene, then --ranked-olt.
 Scene load_scene_for(const Args& args, const std::filesystem::path& path);
 
-// Runs the --reference check when asked; returns the exit code contribution (0 ok, 1 mismatch).
+// Before any output is written: refuses (sg::Error) an --output that is the --reference, a missing reference
+// without --update-reference, --update-reference under CI, and writes the --junit report of that error.
+void check_snapshot_request(const Args& args, const std::filesystem::path& output);
+// Runs the --reference check when asked; returns the exit code contribution (0 ok, 1 mismatch). Every
+// error of a run with --reference exits 2 (main.cpp), so CI can tell a failed check from a broken one.
 int snapshot_check(const Args& args, const ImageRgb& image, const std::filesystem::path& output);
 
 } // namespace sg::app

@@ -26,7 +26,7 @@ inline void require_matches_golden(const ImageRgb& actual, const std::string& na
         WARN("rewrote golden " << golden);
         return;
     }
-    const SnapshotResult r = check_snapshot(actual, golden, artifacts_dir());
+    const SnapshotResult r = check_snapshot(actual, golden, artifacts_dir(), {}, ReferenceWrite::WhenMissing);
     INFO(r.message);
     if (r.status == SnapshotStatus::ReferenceWritten)
         FAIL("golden was missing and has been written: " << golden);

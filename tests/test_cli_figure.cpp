@@ -76,7 +76,7 @@ TEST_CASE("seeground figure --reference: your CI's snapshot check, as for render
           "[cli][figure]") {
     test::TempDir dir("cli_figure_reference");
     const std::string args = "--mode boxes --width 300px --reference " + (dir / "ref.png").string() + " -o ";
-    auto r = test::run_cli(figure_cmd(args + (dir / "a.png").string()));
+    auto r = test::run_cli_env("CI=", figure_cmd("--update-reference " + args + (dir / "a.png").string()));
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("no reference image: wrote"));
     r = test::run_cli(figure_cmd(args + (dir / "b.png").string()));
@@ -88,7 +88,7 @@ TEST_CASE("seeground figure --reference: your CI's snapshot check, as for render
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.output, Catch::Contains("differs from"));
     r = test::run_cli(figure_cmd("--reference x.png -o " + (dir / "d.pdf").string()));
-    CHECK(r.exit_code == 1);
+    CHECK(r.exit_code == 2); // a snapshot check's error, not a mismatch
     CHECK_THAT(r.output, Catch::Contains("--reference: compares PNG figures"));
 }
 

@@ -42,7 +42,7 @@ TEST_CASE("seeground render writes a non-blank image and a depth image", "[cli][
     CHECK(std::filesystem::exists(dir / "depth.png"));
 }
 
-TEST_CASE("render --reference: written when missing, matches itself, fails with a diff on change",
+TEST_CASE("render --reference: written with --update-reference, matches itself, fails with a diff on change",
           "[cli][render][snapshot]") {
     test::TempDir dir("cli_snapshot");
     const auto scene = write_room(dir);
@@ -50,7 +50,8 @@ TEST_CASE("render --reference: written when missing, matches itself, fails with 
     const std::string base =
         "render " + scene.string() + " --size 200 --view bev --reference " + ref.string();
 
-    auto r = test::run_cli(base + " -o " + (dir / "a.png").string());
+    // Outside CI (CI= whatever the suite runs under): CI refuses --update-reference.
+    auto r = test::run_cli_env("CI=", base + " --update-reference -o " + (dir / "a.png").string());
     INFO(r.output);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("no reference image: wrote"));

@@ -32,16 +32,16 @@ std::string command_line(const std::string& command, const std::string& scene, c
 }
 
 // The outcome every bad number must have: exit 1 (not a signal, not an uncaught exception) and a message
-// that names what was wrong.
-void check_refused(const test::CliResult& r, const std::string& names) {
-    CHECK(r.exit_code == 1);
+// that names what was wrong. With --reference an error is exit 2 (1 is a mismatch).
+void check_refused(const test::CliResult& r, const std::string& names, int error_code = 1) {
+    CHECK(r.exit_code == error_code);
     CHECK_THAT(r.output, Catch::Contains(names));
     CHECK_THAT(r.output, !Catch::Contains("unexpected error"));
 }
 
-void check_zero(const test::CliResult& r, const std::string& names) {
-    CHECK((r.exit_code == 0 || r.exit_code == 1));
-    if (r.exit_code == 1) CHECK_THAT(r.output, Catch::Contains(names));
+void check_zero(const test::CliResult& r, const std::string& names, int error_code = 1) {
+    CHECK((r.exit_code == 0 || r.exit_code == error_code));
+    if (r.exit_code == error_code) CHECK_THAT(r.output, Catch::Contains(names));
     CHECK_THAT(r.output, !Catch::Contains("unexpected error"));
 }
 } // namespace
@@ -87,15 +87,19 @@ TEST_CASE("every numeric option of ground, compare and render refuses NaN, infin
                 if (option == "eye") value += ",0,1", extra = " --at=3,1,0.5";
                 if (option == "at") value += ",1,0.5", extra = " --eye=0,-3,1.5";
                 if (option == "background") value = "255," + value + ",255";
-                // A fresh reference each time: it is written and reported, so only the threshold decides.
-                if (option == "threshold")
-                    extra = " --reference=" +
+                // A fresh reference each time, written by --update-reference (outside CI, whatever the
+                // suite runs under), so only the threshold decides.
+                const bool snapshot = option == "threshold";
+                if (snapshot)
+                    extra = " --update-reference --reference=" +
                             (dir / ("ref_" + c.name + "_" + std::to_string(++references) + ".png")).string();
                 const std::string args =
                     command_line(c.name, scene.string(), dir) + " '--" + option + "=" + value + "'" + extra;
-                const auto r = test::run_cli(args);
+                const auto r = test::run_cli_env(snapshot ? "CI=" : "", args);
                 INFO(args << "\n" << r.output);
-                v.zero ? check_zero(r, "--" + option) : check_refused(r, "--" + option);
+                const int error_code = snapshot ? 2 : 1;
+                v.zero ? check_zero(r, "--" + option, error_code)
+                       : check_refused(r, "--" + option, error_code);
             }
 }
 

@@ -23,7 +23,15 @@ struct ImageDifference {
 
 ImageDifference compare_images(const ImageRgb& actual, const ImageRgb& reference, int level = 8);
 
-enum class SnapshotStatus { Match, Mismatch, ReferenceWritten };
+enum class SnapshotStatus { Match, Mismatch, ReferenceWritten, ReferenceMissing };
+
+// When check_snapshot may write the reference. Never is the default: a golden that was never committed, or
+// a typo in its path, must fail a check rather than pass it by writing itself.
+enum class ReferenceWrite {
+    Never,       // a missing reference is ReferenceMissing
+    WhenMissing, // the test suite's goldens: written, and the test fails so the new one gets looked at
+    Update,      // --update-reference: written when missing or different
+};
 
 struct SnapshotResult {
     SnapshotStatus status = SnapshotStatus::Mismatch;
@@ -32,9 +40,18 @@ struct SnapshotResult {
     std::string message;                          // one line for the user
 };
 
-// Compares with the PNG at `reference`; when it does not exist, writes `actual` there. On mismatch writes
-// `<stem>.actual.png` and `<stem>.diff.png` into `artifacts_dir`.
+// Compares with the PNG at `reference`. On mismatch writes `<stem>.actual.png` and `<stem>.diff.png` into
+// `artifacts_dir`; on a match (or an update) removes stale ones there and beside the reference, so no earlier
+// failure's images are taken for this run's. A reference is never written into a folder that does not exist
+// (an Error: its path is likely a typo).
 SnapshotResult check_snapshot(const ImageRgb& actual, const std::filesystem::path& reference,
-                              const std::filesystem::path& artifacts_dir, const SnapshotMetric& metric = {});
+                              const std::filesystem::path& artifacts_dir, const SnapshotMetric& metric = {},
+                              ReferenceWrite write = ReferenceWrite::Never);
+
+// A JUnit XML report of one check (a testsuite with one testcase, `name`), for CI systems that collect test
+// reports: a Mismatch is a <failure> whose message has the share of pixels off, a missing reference or an
+// `error` (non-empty: the check could not run) an <error>.
+void write_junit_report(const std::filesystem::path& file, const std::string& name,
+                        const SnapshotResult* result, const std::string& error = {});
 
 } // namespace sg
