@@ -65,7 +65,7 @@ int cmd_ground(const Argv& argv) {
     }
     if (!t.prompted_image.empty()) std::printf("image:  %s\n", (out / "prompted.png").c_str());
     std::printf("trace:  %s (%.1f ms)\n", (out / "result.json").c_str(), t.times.total_ms);
-    int rc = t.prompted_image.empty() ? 0 : snapshot_check(a, t.prompted_image, out / "prompted.png");
+    int rc = snapshot_check(a, t.prompted_image, out / "prompted.png"); // an error when there is no image
     if (!t.predicted_id) {
         // Scripts must not take an answer-less run for a result.
         std::fprintf(stderr, "seeground ground: error: no answer: %s\n", printable(t.error).c_str());

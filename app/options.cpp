@@ -162,6 +162,8 @@ void check_snapshot_request(const Args& a, const fs::path& output) {
 int snapshot_check(const Args& a, const ImageRgb& image, const fs::path& output) {
     const auto ref = a.get("reference");
     if (!ref) return 0;
+    // --no-render: nothing was checked, which must not read as a pass.
+    if (image.pixels.empty()) throw Error("--reference", "this run made no image to compare (--no-render?)");
     const auto dir = output.has_parent_path() ? output.parent_path() : fs::path(".");
     const SnapshotResult r =
         check_snapshot(image, *ref, dir, snapshot_metric(a),

@@ -145,6 +145,10 @@ TEST_CASE("snapshot: exit 0 match, 1 mismatch, 2 error, as --help says", "[cli][
     r = test::run_cli_env(kInCi, render_cmd(scene, "bev", dir / "c.png") + " --reference=" + ref.string() +
                                      " --sise 3");
     CHECK(r.exit_code == 2);
+    r = test::run_cli_env(kInCi, "ground " + scene.string() + " 'the chair' --no-render --out " +
+                                     (dir / "g").string() + with_ref); // no image: nothing was checked
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("no image to compare"));
     r = test::run_cli_env(kInCi, render_cmd(dir / "no_scene", "bev", dir / "c.png")); // no check: as before
     CHECK(r.exit_code == 1);
 
