@@ -39,6 +39,7 @@ int cmd_ground(const Argv& argv) {
     // Before the scene loads, and as an error and exit code rather than an answer-less trace.
     check_utterance_size({"cli", "", query_text});
     const std::filesystem::path out = a.get_or("out", "out/ground");
+    check_snapshot_request(a, out / "prompted.png");
 
     const ProfileChoice profile = profile_from_args(a);
     const GroundingOptions options = grounding_options(a, &profile);
@@ -64,7 +65,7 @@ int cmd_ground(const Argv& argv) {
     }
     if (!t.prompted_image.empty()) std::printf("image:  %s\n", (out / "prompted.png").c_str());
     std::printf("trace:  %s (%.1f ms)\n", (out / "result.json").c_str(), t.times.total_ms);
-    int rc = t.prompted_image.empty() ? 0 : snapshot_check(a, t.prompted_image, out / "prompted.png");
+    int rc = snapshot_check(a, t.prompted_image, out / "prompted.png"); // an error when there is no image
     if (!t.predicted_id) {
         // Scripts must not take an answer-less run for a result.
         std::fprintf(stderr, "seeground ground: error: no answer: %s\n", printable(t.error).c_str());
