@@ -12,6 +12,7 @@ sg_module(agent
     offline_agent.cpp
     relation_scorers.cpp
     relation_scores.cpp
+    replay_agent.cpp
     scoring_params.cpp
     unary_scores.cpp
     viewer.cpp

@@ -9,9 +9,11 @@ sg_module(eval
     prompt_ceiling.cpp
     query.cpp
     release_import.cpp
+    result_rows.cpp
     report.cpp
     results_log.cpp
     runner.cpp
+    scene_lookup.cpp
     scene_source.cpp
   PUBLIC agent image language pipeline scene
   PRIVATE render util

@@ -1,4 +1,5 @@
 #include "view/strategy.h"
+#include "view/strategy_name.h"
 
 #include "util/error.h"
 
@@ -144,6 +145,17 @@ Camera static_camera(ViewStrategy s, const Box& bounds, const ViewOptions& o) {
     }
     cam.up = {0.0f, 0.0f, 1.0f};
     return with_direction(cam);
+}
+
+std::string strategy_name(ViewStrategy s) {
+    switch (s) {
+    case ViewStrategy::QueryAligned:
+        return "query-aligned (PAM)";
+    case ViewStrategy::BirdsEye:
+        return "bird's-eye (bev)";
+    default:
+        return to_string(s); // center2corner, edge2center, corner2center: the command line's words
+    }
 }
 
 } // namespace sg

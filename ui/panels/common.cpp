@@ -35,17 +35,6 @@ ImU32 answer_color(const GroundingTrace& t, std::optional<int> truth) {
     return ok && !*ok ? colors::wrong : colors::predicted;
 }
 
-std::string strategy_name(ViewStrategy s) {
-    switch (s) {
-    case ViewStrategy::QueryAligned:
-        return "query-aligned (PAM)";
-    case ViewStrategy::BirdsEye:
-        return "bird's-eye (bev)";
-    default:
-        return to_string(s); // center2corner, edge2center, corner2center: the command line's words
-    }
-}
-
 std::string object_label(const Scene& scene, int id) {
     const Object* o = scene.find(id);
     return "id " + std::to_string(id) + (o ? " " + o->label : std::string());

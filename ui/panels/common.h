@@ -2,6 +2,7 @@
 // Small pieces several panels draw the same way: how an object is described, what role it plays in
 // the current trace, and the colour of an answer.
 #include "pipeline/pipeline.h"
+#include "view/strategy_name.h"
 
 #include <imgui.h>
 
@@ -21,9 +22,7 @@ ImU32 answer_color(const GroundingTrace& trace, std::optional<int> truth);
 // "id 3 (chair) - correct" / "no answer: the agent named no object"
 std::string answer_text(const GroundingTrace& trace, const Scene* scene, std::optional<int> truth);
 
-// The one name each view strategy has in the inspector (menus, Compare tiles, the Grounding view, the
-// exported grid): "query-aligned (PAM)", "bird's-eye (bev)", and core's to_string for the others.
-std::string strategy_name(ViewStrategy s);
+using sg::strategy_name; // view/strategy_name.h: the one name each strategy has
 
 std::string object_label(const Scene& scene, int id); // "id 3 chair" or "id 3" when unknown
 std::string box_text(const Box& box);                 // "centre (x, y, z)  size (w, l, h)"

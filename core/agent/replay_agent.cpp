@@ -1,6 +1,6 @@
-#include "jobs/replay_agent.h"
+#include "agent/replay_agent.h"
 
-namespace sg::ui {
+namespace sg {
 
 ParsedQuery ReplayAgent::parse(const QueryText& query, const std::vector<std::string>&,
                                std::vector<Exchange>& log) {
@@ -32,4 +32,4 @@ Choice ReplayAgent::choose(const ChoiceContext&, std::vector<Exchange>& log) {
     return {answer_.chosen_id, "recorded answer from " + answer_.source};
 }
 
-} // namespace sg::ui
+} // namespace sg

@@ -1,4 +1,4 @@
-#include "results/results_file.h"
+#include "eval/result_rows.h"
 
 #include "util/error.h"
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <map>
 
-namespace sg::ui {
+namespace sg {
 
 namespace {
 std::optional<bool> flag(const nlohmann::json& j, const char* name) {
@@ -62,7 +62,8 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     if (const auto c = j.find("ceiling"); c != j.end() && c->is_object()) {
         r.target_marked = flag(*c, "target_marked");
-        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer()) r.markers = m->get<int>();
+        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer())
+            r.markers = m->get<int>();
     }
     return r;
 }
@@ -143,4 +144,4 @@ std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {
     return rows;
 }
 
-} // namespace sg::ui
+} // namespace sg
