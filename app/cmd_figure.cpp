@@ -2,17 +2,17 @@
 #include "agent_args.h"
 #include "commands.h"
 #include "eval/experiments.h"
+#include "eval/replay.h"
+#include "eval/result_rows.h"
+#include "eval/scene_lookup.h"
 #include "figure/figure.h"
-#include "jobs/replay_agent.h"
 #include "options.h"
-#include "panels/common.h"
 #include "render/renderer.h"
-#include "results/results_file.h"
 #include "run_output.h"
 #include "scene/io.h"
-#include "sources/scene_source.h"
 #include "util/json_file.h"
 #include "util/terminal_text.h"
+#include "view/strategy_name.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -53,13 +53,15 @@ one query:
                         queries.jsonl when it holds the same utterance)
   --strategies          every view strategy of the query, one row
 from a results folder (`seeground eval --out DIR`, or a results .jsonl), each case replaying its
-recorded answer, or from labelled queries (`--queries FILE`, e.g. a shipped scene's queries.jsonl),
-each grounded by the agent asked for:
+recorded answer as the run grounded it (its config.json's settings, --olt and --scenes, as `seeground
+replay` does; a results file without eval's config.json: the options given here), or from labelled
+queries (`--queries FILE`, e.g. a shipped scene's queries.jsonl), each grounded by the agent asked for:
   --ids A,B,...         these query ids, in this order
   --wrong N, --right N  the first N wrong / right cases by id (both: the wrong ones first)
   --scene S             only cases of scene S
-  --scenes DIR          where the scenes are (default: the run's config.json, beside the results or
-                        the queries, the shipped scenes)
+  --scenes DIR          where the scenes are (a run: its OLT over these folders instead of its
+                        --scenes; default: the run's config.json, beside the results or the
+                        queries, the shipped scenes)
 )";
 
 const std::set<std::string> kFigureFlags = {"raw", "overview", "dark-overview", "no-legend", "strategies"};
@@ -107,7 +109,7 @@ Cases cases_from_query(const Args& a, GroundingOptions options, Renderer& render
     const std::string text = a.positional()[1];
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("figure", "the query is empty");
     check_utterance_size({"cli", "", text});
-    ui::LoadedScene loaded = ui::load_scene_source(a.positional()[0], a.flag("ranked-olt"));
+    LoadedScene loaded = load_scene_source(a.positional()[0], a.flag("ranked-olt"));
     std::optional<int> truth;
     if (a.get("target")) {
         truth = a.int_or("target", -1);
@@ -125,68 +127,28 @@ Cases cases_from_query(const Args& a, GroundingOptions options, Renderer& render
     for (const ViewStrategy s : strategies) {
         options.view = s;
         GroundingTrace t = ground(*loaded.scene, query, *agent, options, &renderer);
-        add_case(out, loaded.scene, std::move(t), truth, a.flag("strategies") ? ui::strategy_name(s) : "",
+        add_case(out, loaded.scene, std::move(t), truth, a.flag("strategies") ? strategy_name(s) : "",
                  options);
     }
     return out;
 }
 
-// One case of a list: a results record (its answer replayed) or a labelled query (grounded here).
+// One case of a list: a results record (replayed as the run grounded it) or a labelled query (grounded
+// here).
 struct ListedCase {
     std::string id, scene_id, utterance;
     int target_id = -1;
-    std::optional<ui::RecordedAnswer> recorded; // results: the recorded answer
-    std::optional<bool> correct;                // results: as recorded; queries: once grounded
+    std::optional<bool> correct; // results: as recorded; queries: once grounded
 };
 
 struct CaseList {
     fs::path file;
     std::vector<ListedCase> rows;
     std::vector<fs::path> scene_roots;
+    std::optional<RecordedRun> run; // results: the run, read back (eval/replay.h)
 };
 
-ui::RecordedAnswer recorded_answer(const ui::ResultRow& r, const fs::path& file) {
-    ui::RecordedAnswer answer;
-    answer.chosen_id = r.predicted_id;
-    answer.source = file.filename().string() + ":" + std::to_string(r.line);
-    if (r.parse.is_object()) {
-        answer.has_parse = true;
-        answer.target = r.parse.value("target", "");
-        if (r.parse.contains("anchors") && r.parse["anchors"].is_array())
-            for (const auto& s : r.parse["anchors"])
-                if (s.is_string()) answer.anchors.push_back(s.get<std::string>());
-    }
-    return answer;
-}
-
-// The figure grounds each case again with the options given here; a run made with others (another
-// --view, say) showed its agent other views. Says which recorded options differ.
-void note_other_options(const fs::path& results_file, const GroundingOptions& options) {
-    const fs::path config = results_file.parent_path() / "config.json";
-    std::error_code ec;
-    if (!fs::exists(config, ec)) return;
-    nlohmann::json recorded;
-    try {
-        recorded = read_json_file(config).value("options", nlohmann::json::object());
-    } catch (const Error&) {
-        return; // the figure does not need it
-    }
-    const nlohmann::json now = grounding_options_json(options);
-    std::string differ;
-    for (const auto& [key, value] : recorded.items())
-        if (key != "render" && now.contains(key) && now[key] != value) {
-            if (!differ.empty()) differ += ", ";
-            differ += key + " " + value.dump() + " (here " + now[key].dump() + ")";
-        }
-    if (!differ.empty())
-        std::fprintf(
-            stderr,
-            "seeground figure: note: %s was run with %s; give the same options to show the views its "
-            "agent saw\n",
-            config.c_str(), printable(differ).c_str());
-}
-
-CaseList results_list(const Args& a) {
+CaseList results_list(const Args& a, const GroundingOptions& options) {
     const fs::path given = *a.get("results");
     std::error_code ec;
     if (!fs::exists(given, ec)) throw Error("--results", given.string() + " does not exist");
@@ -195,13 +157,19 @@ CaseList results_list(const Args& a) {
     if (!fs::exists(list.file, ec))
         throw Error("--results",
                     given.string() + " holds no results.jsonl (the folder of `seeground eval --out`)");
-    for (const auto& r : ui::read_results_jsonl(list.file))
-        list.rows.push_back(
-            {r.id, r.scene_id, r.utterance, r.target_id, recorded_answer(r, list.file), r.correct});
-    const ui::RecordedRoots recorded = ui::recorded_scene_roots(list.file);
-    list.scene_roots = recorded.roots;
-    for (const fs::path& p : {list.file.parent_path(), list.file.parent_path() / "scenes"})
-        list.scene_roots.push_back(p);
+    for (const auto& r : read_results_jsonl(list.file))
+        list.rows.push_back({r.id, r.scene_id, r.utterance, r.target_id, r.correct});
+    // A results file without eval's config.json (hand-made, imported) is drawn with the options given
+    // here and its scenes found by name.
+    RunFallback fallback{options, {}, a.flag("ranked-olt")};
+    if (const auto s = a.get("scenes")) fallback.scene_roots.push_back(*s);
+    fallback.scene_roots.push_back(data_dir() / "scenes");
+    list.run = load_run(list.file, &fallback);
+    if (const auto s = a.get("scenes"); s && list.run->complete) { // the run's OLT over other scene folders
+        auto source = std::make_shared<EvalSceneSource>(list.run->olt, fs::path(*s), list.run->ranked);
+        list.run->scene = [source](const std::string& id) { return source->get(id); };
+    }
+    list.run->options.render = true; // a run without --render is drawn all the same
     return list;
 }
 
@@ -211,8 +179,7 @@ CaseList queries_list(const Args& a) {
     std::error_code ec;
     if (!fs::exists(list.file, ec)) throw Error("--queries", list.file.string() + " does not exist");
     for (const auto& q : read_queries_jsonl(list.file))
-        list.rows.push_back(
-            {q.text.id, q.text.scene_id, q.text.utterance, q.truth.target_id, std::nullopt, std::nullopt});
+        list.rows.push_back({q.text.id, q.text.scene_id, q.text.utterance, q.truth.target_id, std::nullopt});
     // A scene's own queries.jsonl sits in the scene's folder; a dataset's beside the scene folders.
     list.scene_roots = {list.file.parent_path(), list.file.parent_path().parent_path()};
     return list;
@@ -222,7 +189,6 @@ CaseList queries_list(const Args& a) {
 Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& options, Renderer& renderer,
                     const fs::path& out_file) {
     auto& rows = list.rows;
-    if (a.get("results")) note_other_options(list.file, options);
     // By id, so that a run's worker order (results.jsonl is written as queries finish) picks nothing.
     std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
     if (const auto scene = a.get("scene")) {
@@ -277,22 +243,25 @@ Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& option
         if (by_outcome && r->correct &&
             (*r->correct ? int(right.size()) >= want_right : int(wrong.size()) >= want_wrong))
             continue;
-        auto& scene = scenes[r->scene_id];
-        if (!scene) {
-            const auto path = ui::find_scene(r->scene_id, roots);
-            if (!path)
-                throw Error("figure", "scene " + r->scene_id + " of case " + r->id + " not found beside " +
-                                          list.file.string() + " or in data/scenes: give --scenes DIR");
-            scene = ui::load_scene_source(*path, a.flag("ranked-olt")).scene;
-        }
-        const QueryText query{r->id, r->scene_id, r->utterance};
         GroundingTrace t;
-        if (r->recorded) { // the recorded answer, replayed: every other step runs again, as in Results
-            ui::ReplayAgent replay(*r->recorded);
-            t = ground(*scene, query, replay, options, &renderer);
+        std::shared_ptr<const Scene> scene;
+        if (list.run) { // the recorded answer, replayed as the run grounded it: as `replay` and Results do
+            ReplayedCase c = replay_case(*list.run, r->id, {ReplayAnswer::Recorded, {}, {}}, &renderer);
+            t = std::move(c.trace);
+            scene = c.scene;
         } else {
+            auto& loaded = scenes[r->scene_id];
+            if (!loaded) {
+                const auto path = find_scene(r->scene_id, roots);
+                if (!path)
+                    throw Error("figure", "scene " + r->scene_id + " of case " + r->id +
+                                              " not found beside " + list.file.string() +
+                                              " or in data/scenes: give --scenes DIR");
+                loaded = load_scene_source(*path, a.flag("ranked-olt")).scene;
+            }
+            scene = loaded;
             if (!agent) agent = make_agent_from_args(a, out_file.parent_path());
-            t = ground(*scene, query, *agent, options, &renderer);
+            t = ground(*scene, {r->id, r->scene_id, r->utterance}, *agent, options, &renderer);
         }
         const bool correct = r->correct ? *r->correct : t.predicted_id && *t.predicted_id == r->target_id;
         auto& bucket = !by_outcome ? listed : correct ? right : wrong;
@@ -312,7 +281,8 @@ Cases ground_listed(const Args& a, CaseList list, const GroundingOptions& option
     Cases out;
     for (auto* bucket : {&listed, &wrong, &right})
         for (auto& g : *bucket)
-            add_case(out, g.scene, std::move(g.trace), g.row->target_id, g.row->id, options);
+            add_case(out, g.scene, std::move(g.trace), g.row->target_id, g.row->id,
+                     list.run ? list.run->options : options);
     return out;
 }
 
@@ -364,9 +334,10 @@ int cmd_figure(const Argv& argv) {
     if (a.get("results") && a.get("queries")) throw Error("figure", "--results or --queries, not both");
     if (listed && !a.positional().empty())
         throw Error("figure", "--results / --queries take no SCENE or query");
-    const Cases cases = !listed ? cases_from_query(a, options, *renderer, out)
-                                : ground_listed(a, a.get("results") ? results_list(a) : queries_list(a),
-                                                options, *renderer, out);
+    const Cases cases = !listed
+                            ? cases_from_query(a, options, *renderer, out)
+                            : ground_listed(a, a.get("results") ? results_list(a, options) : queries_list(a),
+                                            options, *renderer, out);
     const FigureInfo info = write_figure(out, cases.cases, fo, *renderer);
     for (const auto& c : cases.cases) {
         const auto& t = *c.trace;

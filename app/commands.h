@@ -20,6 +20,7 @@ int cmd_gui(const Argv& args);
 int cmd_demo(const Argv& args);
 int cmd_sheet(const Argv& args);
 int cmd_merge(const Argv& args);
+int cmd_replay(const Argv& args);
 int cmd_import_release(const Argv& args);
 
 } // namespace sg::app

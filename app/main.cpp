@@ -27,6 +27,8 @@ const Command kCommands[] = {
      "SCENE \"query\" | --results DIR  a paper figure (PNG, PDF, SVG) of one or more cases"},
     {"eval", sg::app::cmd_eval,
      "--queries FILE --olt DIR [...] evaluate on ScanRefer / Nr3D / shipped queries"},
+    {"replay", sg::app::cmd_replay,
+     "RUN_DIR --id ID [--out DIR]  one case of a run again, as it ran; does it equal the record?"},
     {"merge", sg::app::cmd_merge,
      "OUT_DIR PART_DIR...         join the folders of `eval --shard K/N` runs into one"},
     {"import-release", sg::app::cmd_import_release,

@@ -189,12 +189,18 @@ TEST_CASE("seeground figure --results: --wrong / --right pick by id whatever the
     CHECK_THAT(r.output, Catch::Contains("rows of 2+1"));
     CHECK(read_png(png).width == 500);
 
-    // A run made with other options: the figure says so (it grounds with the options given to it).
+    // A run made with other options: the figure draws the case as the run grounded it, whatever the
+    // options given here say.
+    const auto before = test::run_cli("figure --results " + (dir / "run").string() +
+                                      " --right 1 --mode boxes --width 300px -o " + png.string());
+    REQUIRE(before.exit_code == 0);
+    const ImageRgb query_view = read_png(png);
     test::write_file(dir / "run" / "config.json", R"({"options": {"view": "bev"}})");
-    const auto noted = test::run_cli("figure --results " + (dir / "run").string() +
-                                     " --right 1 --mode boxes --width 300px -o " + png.string());
-    CHECK(noted.exit_code == 0);
-    CHECK_THAT(noted.output, Catch::Contains("was run with view \"bev\" (here \"query\")"));
+    const auto bev = test::run_cli("figure --results " + (dir / "run").string() +
+                                   " --right 1 --mode boxes --width 300px --view query -o " + png.string());
+    INFO(bev.output);
+    CHECK(bev.exit_code == 0);
+    CHECK(read_png(png).pixels != query_view.pixels);
 
     const auto ids = test::run_cli("figure --results " + (dir / "run").string() +
                                    " --ids synth_living_01_q011,nope,q9 -o " + png.string());

@@ -9,6 +9,7 @@ sg_module(eval
     prompt_ceiling.cpp
     query.cpp
     release_import.cpp
+    replay.cpp
     result_rows.cpp
     report.cpp
     results_log.cpp

@@ -109,7 +109,10 @@ nlohmann::json result_record(const LabeledQuery& q, const GroundingTrace& t, con
     for (const auto& e : t.exchanges)
         if (e.stage == "choose") j["choose"] = e.meta;
     j["usage"] = usage_json(t.exchanges);
-    j["times_ms"] = t.to_json()["times_ms"];
+    const nlohmann::json trace = t.to_json();
+    // The view the agent was shown, so `seeground replay` can say whether a replay shows the same one.
+    if (!t.prompted_image.empty()) j["camera"] = trace["camera"];
+    j["times_ms"] = trace["times_ms"];
     j["error"] = t.error;
     j["failed"] = any_request_failed(t.exchanges);
     return j;
