@@ -16,19 +16,28 @@ GroundingJob::~GroundingJob() {
 
 void GroundingJob::work() {
     try {
-        auto made = request_.make_agent();
-        CancellableAgent agent(*made, cancelled_);
         std::unique_ptr<Renderer> renderer;
-        if (request_.options.render && !cancelled_)
+        const bool renders = request_.replay ? request_.replay_renders : request_.options.render;
+        if (renders && !cancelled_)
             renderer = request_.make_renderer ? request_.make_renderer() : make_renderer();
-        for (const ViewStrategy s : request_.strategies) {
-            if (cancelled_) break;
-            GroundingOptions o = request_.options;
-            o.view = s;
-            auto t = std::make_shared<GroundingTrace>(
-                ground(*request_.scene, request_.query, agent, o, renderer.get()));
-            const std::lock_guard lock(mutex_);
-            traces_.push_back(std::move(t));
+        if (request_.replay) { // strategies holds the one view the run used: the replay is its trace
+            if (!cancelled_) {
+                auto t = std::make_shared<GroundingTrace>(request_.replay(renderer.get()));
+                const std::lock_guard lock(mutex_);
+                traces_.push_back(std::move(t));
+            }
+        } else {
+            auto made = request_.make_agent();
+            CancellableAgent agent(*made, cancelled_);
+            for (const ViewStrategy s : request_.strategies) {
+                if (cancelled_) break;
+                GroundingOptions o = request_.options;
+                o.view = s;
+                auto t = std::make_shared<GroundingTrace>(
+                    ground(*request_.scene, request_.query, agent, o, renderer.get()));
+                const std::lock_guard lock(mutex_);
+                traces_.push_back(std::move(t));
+            }
         }
     } catch (const JobCancelled&) {
         // nothing to record: the inspector has already let go of this job

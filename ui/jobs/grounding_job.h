@@ -30,6 +30,10 @@ struct JobRequest {
     std::function<std::unique_ptr<Agent>()> make_agent;       // called on the worker thread
     std::function<std::unique_ptr<Renderer>()> make_renderer; // default: make_renderer() (OSMesa)
     std::function<void()> on_finished; // on the worker, after finished() turns true: wakes the UI loop
+    // Set: a recorded case replayed as its run grounded it (eval/replay.h) instead of ground() with the
+    // fields above; one trace. Called on the worker with its renderer (null when the run did not render).
+    std::function<GroundingTrace(Renderer*)> replay;
+    bool replay_renders = false;
 };
 
 class GroundingJob {

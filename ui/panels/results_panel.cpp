@@ -3,10 +3,12 @@
 // replays the recorded answer), tag error types, and see accuracy per split and the tag distribution.
 #include "panels/common.h"
 #include "panels/panels.h"
+#include "pipeline/grounding_settings.h"
 #include "results/results_view.h"
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/probe.h"
+#include "shell/run_settings.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -181,6 +183,43 @@ void table(AppState& app, ResultsPanelState& st, float height) {
     ImGui::EndTable();
 }
 
+// A case of a run is replayed with the run's settings; once the user changes one (or runs another
+// agent), what is shown is no longer what ran: say so, with the recorded answer beside the new one.
+void run_comparison(AppState& app, const ResultRow& r) {
+    const ResultsSession& rs = app.results;
+    if (!rs.run) return;
+    std::vector<std::string> differ = settings_differing_from_run(app.form.options, *rs.run);
+    const bool shown = app.trace && app.trace->query.id == r.id;
+    if (shown && app.trace_settings.is_object()) {
+        GroundingOptions made = rs.run->options; // the shown trace's, as run_settings recorded them
+        for (const auto& [key, value] : app.trace_settings.value("options", nlohmann::json::object()).items())
+            if (const Setting* s = find_setting_by_key(key); s && s->key != "view") try {
+                    s->set(made, value, key);
+                } catch (const Error&) {
+                }
+        for (const auto& k : settings_differing_from_run(made, *rs.run))
+            if (std::find(differ.begin(), differ.end(), k) == differ.end()) differ.push_back(k);
+    }
+    const bool other_agent = shown && app.trace->agent != "replay" && app.trace->agent != rs.run->agent;
+    if (differ.empty() && !other_agent) {
+        ImGui::TextDisabled("replayed with the run's settings (%s)", rs.run->config_path.filename().c_str());
+        return;
+    }
+    std::string names;
+    for (const auto& k : differ)
+        names.append(names.empty() ? "" : ", ").append(k);
+    if (other_agent) names.append(names.empty() ? "" : ", ").append("agent " + app.trace->agent);
+    ImGui::TextColored(to_vec4(colors::wrong), "settings differ from the run: %s", names.c_str());
+    probe_item(app, "results.settings_differ");
+    if (!shown) return;
+    const Scene* scene = app.scene.scene.get();
+    const auto label = [&](std::optional<int> id) {
+        return !id ? std::string("none") : scene ? object_label(*scene, *id) : "id " + std::to_string(*id);
+    };
+    ImGui::Text("recorded answer: %s   this answer: %s", label(r.predicted_id).c_str(),
+                label(app.trace->predicted_id).c_str());
+}
+
 void current_case(AppState& app, ResultsPanelState& st) {
     ResultsSession& rs = app.results;
     if (ImGui::Button("< Prev (K)")) step_case(app, -1, st.visible);
@@ -198,6 +237,7 @@ void current_case(AppState& app, ResultsPanelState& st) {
     ImGui::Text("recorded: predicted %s, truth %d (%s)",
                 r.predicted_id ? std::to_string(*r.predicted_id).c_str() : "none", r.target_id,
                 r.target_label.c_str());
+    run_comparison(app, r);
     ImGui::Text("tags:");
     int key = 1;
     for (ErrorTag t : kAllTags) {

@@ -139,6 +139,52 @@ void update_stale(AppState& app) {
         compared ? compare_strategies(app) : run_query(app);
 }
 
+// A run's scene is its OLT's objects over its scene folder: no path load_scene_source reads names it.
+std::string run_scene_path(const RecordedRun& run, const std::string& scene_id) {
+    return "run:" + run.results.string() + "#" + scene_id;
+}
+
+void open_run_scene(AppState& app, std::shared_ptr<const RecordedRun> run, const std::string& scene_id) {
+    const std::string path = run_scene_path(*run, scene_id);
+    app.loading_path = path;
+    app.scene_error.clear();
+    if (app.scene_loading.valid()) app.abandoned_loads.push_back(std::move(app.scene_loading));
+    app.scene_loading = std::async(std::launch::async, [run, scene_id, path] {
+        LoadedScene loaded;
+        loaded.scene = run->scene(scene_id);
+        loaded.path = path;
+        loaded.bounds = loaded.scene->bounds();
+        return loaded;
+    });
+}
+
+// The current case as its run grounded it, with its recorded answer: the same replay_case as
+// `seeground replay` and `figure --results`, so the image is the one the run's agent saw.
+void replay_current_case(AppState& app) {
+    ResultsSession& rs = app.results;
+    if (!rs.run || rs.current < 0 || rs.current >= int(rs.rows.size()) || !app.scene.scene) return;
+    const ResultRow& row = rs.rows[size_t(rs.current)];
+    retire_job(app);
+    JobRequest r;
+    r.kind = "run";
+    r.scene = app.scene.scene;
+    r.query = QueryText{row.id, row.scene_id, row.utterance};
+    r.options = rs.run->options;
+    r.strategies = {rs.run->options.view};
+    r.replay = [run = rs.run, id = row.id](Renderer* renderer) {
+        return replay_case(*run, id, {ReplayAnswer::Recorded, {}, {}}, renderer).trace;
+    };
+    r.replay_renders = rs.run->options.render;
+    r.make_renderer = [backend = app.form.backend] { return make_renderer(backend); };
+    r.on_finished = [wakeup = app.wakeup] {
+        if (wakeup) wakeup->wake();
+    };
+    app.job_error.clear();
+    app.job_truth = app.form.truth_id;
+    app.job_settings = run_settings(app.form, false);
+    app.job = std::make_unique<GroundingJob>(std::move(r));
+}
+
 void install_scene(AppState& app, LoadedScene loaded) {
     const bool same = app.scene.scene && loaded.path == app.scene.path;
     app.scene = std::move(loaded);
@@ -150,8 +196,10 @@ void install_scene(AppState& app, LoadedScene loaded) {
         app.compare.clear();
         ++app.trace_serial;
     }
-    app.recent = push_recent(app.recent, app.scene.path);
-    if (!app.options.config_dir.empty()) write_recent(app.options.config_dir / "recent.txt", app.recent);
+    if (app.scene.path.rfind("run:", 0) != 0) { // a run's scene reopens from its results, not a path
+        app.recent = push_recent(app.recent, app.scene.path);
+        if (!app.options.config_dir.empty()) write_recent(app.options.config_dir / "recent.txt", app.recent);
+    }
     set_status(app, "opened " + app.scene.scene->name + " (" +
                         std::to_string(app.scene.scene->objects.size()) + " objects)");
     if (!app.scene.queries_error.empty()) set_status(app, app.scene.queries_error);
@@ -165,6 +213,7 @@ void set_status(AppState& app, const std::string& message) {
 
 void open_scene(AppState& app, const std::string& path) {
     if (path.empty()) return;
+    app.results.replay_on_load = false; // a scene the user opens is not the case's
     app.loading_path = path;
     app.scene_error.clear();
     // Overwriting a std::async future would block until its load ends: park it instead.
@@ -235,6 +284,14 @@ bool open_results(AppState& app, const std::filesystem::path& given) {
     RecordedRoots recorded = recorded_scene_roots(path);
     s.recorded_roots = std::move(recorded.roots);
     s.error = recorded.error; // the results still open; stepping then needs a typed scene folder
+    // A run of `seeground eval` (its config.json names its OLT): each case is replayed as it ran.
+    try {
+        const RunFallback fallback{app.form.options, {}, app.options.ranked_olt};
+        RecordedRun run = load_run(path, &fallback);
+        if (run.complete) s.run = std::make_shared<const RecordedRun>(std::move(run));
+    } catch (const Error& e) {
+        s.error = e.what(); // the cases then run with the Query panel's settings
+    }
     // Split flags the results lack come from the queries.jsonl of the scenes they name.
     for (const auto& id : distinct_scenes(s.rows)) {
         const auto scene = find_scene(id, scene_roots(app, s));
@@ -271,6 +328,13 @@ void select_case(AppState& app, int row) {
         if (r.parse.contains("anchors") && r.parse["anchors"].is_array())
             for (const auto& s : r.parse["anchors"])
                 if (s.is_string()) a.anchors.push_back(s.get<std::string>());
+    }
+    if (rs.run) { // the run's settings and its scene: the case as it ran
+        app.form.options = rs.run->options;
+        if (app.scene.scene && app.scene.path == run_scene_path(*rs.run, r.scene_id))
+            return replay_current_case(app);
+        rs.replay_on_load = app.run_after_load = true;
+        return open_run_scene(app, rs.run, r.scene_id);
     }
     if (app.scene.scene && app.scene.scene->name == r.scene_id) return run_query(app);
     const auto found = find_scene(r.scene_id, scene_roots(app, rs));
@@ -344,13 +408,13 @@ void poll(AppState& app) {
         app.scene_loading.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         try {
             install_scene(app, app.scene_loading.get());
-            if (app.run_after_load) run_query(app);
+            if (app.run_after_load) app.results.replay_on_load ? replay_current_case(app) : run_query(app);
         } catch (const std::exception& e) {
             app.scene_loading = {};
             app.scene_error = e.what();
             set_status(app, e.what());
         }
-        app.run_after_load = false;
+        app.run_after_load = app.results.replay_on_load = false;
     }
     if (app.job && app.job->finished()) finish_job(app);
     update_stale(app);

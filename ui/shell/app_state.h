@@ -1,6 +1,7 @@
 #pragma once
 // What the panels share: the open scene, the query form, the traces ground() returned, the results
 // session and the presentation switches. State that only one panel needs stays in that panel's file.
+#include "eval/replay.h"
 #include "inspector.h"
 #include "jobs/grounding_job.h"
 #include "jobs/replay_agent.h"
@@ -50,6 +51,10 @@ struct ResultsSession {
     std::vector<std::filesystem::path> recorded_roots; // from the run's config.json (results_file.h)
     std::filesystem::path exported_csv;                // the last tags CSV written
     std::string error;
+    // The run the results came from (`seeground eval --out`), read back: a case is replayed with its
+    // settings, OLT and scenes (eval/replay.h). Null for a results file without eval's config.json.
+    std::shared_ptr<const RecordedRun> run;
+    bool replay_on_load = false; // the case waits for the run's scene, then is replayed
 };
 
 struct Fonts {

@@ -29,4 +29,13 @@ std::vector<std::string> changed_settings(const nlohmann::json& shown, const nlo
     return out;
 }
 
+std::vector<std::string> settings_differing_from_run(const GroundingOptions& options,
+                                                     const RecordedRun& run) {
+    const nlohmann::json now = grounding_options_json(options), ran = grounding_options_json(run.options);
+    std::vector<std::string> out;
+    for (const auto& [key, value] : ran.items())
+        if (!now.contains(key) || now[key] != value) out.push_back(key);
+    return out;
+}
+
 } // namespace sg::ui

@@ -17,5 +17,9 @@ namespace sg::ui {
 // Top-level names whose values differ ("query", "agent", "options.fam", ...), in a stable order.
 [[nodiscard]] std::vector<std::string> changed_settings(const nlohmann::json& shown,
                                                         const nlohmann::json& now);
+// The grounding settings (config.json's option keys) in which `options` differ from a run's: a replayed
+// case the user changed is no longer what ran.
+[[nodiscard]] std::vector<std::string> settings_differing_from_run(const GroundingOptions& options,
+                                                                   const RecordedRun& run);
 
 } // namespace sg::ui
