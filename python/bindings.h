@@ -11,5 +11,6 @@ void bind_trace(pybind11::module_& m);  // QueryText, ParsedQuery, Choice, Excha
 void bind_agent(pybind11::module_& m);  // VlmConfig, ChoiceContext (what a Python agent is given)
 void bind_ground(pybind11::module_& m); // ground
 void bind_eval(pybind11::module_& m);   // evaluate, EvalResult, read_results
+void bind_replay(pybind11::module_& m); // replay
 
 } // namespace sg::py_bind

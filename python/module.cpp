@@ -22,4 +22,5 @@ Python object with parse(query, labels) and choose(context). Errors of the engin
     sg::py_bind::bind_agent(m);
     sg::py_bind::bind_ground(m);
     sg::py_bind::bind_eval(m);
+    sg::py_bind::bind_replay(m);
 }

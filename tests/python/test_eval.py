@@ -63,3 +63,21 @@ def test_evaluate_reports_missing_inputs(sg, tmp_path):
         sg.evaluate(str(tmp_path / "nope.jsonl"), SCENES_DIR)
     with pytest.raises(sg.Error, match="not a folder"):
         sg.evaluate(QUERIES, str(tmp_path / "no_olt"))
+
+
+def test_replay_is_the_cli_replay_and_follows_the_run_config(sg, tmp_path):
+    out = tmp_path / "run"
+    run_cli("eval", "--queries", QUERIES, "--olt", SCENES_DIR, "--scenes", SCENES_DIR, "--placement", "paper",
+            "--size", "160", "--render", "--limit", "2", "--out", str(out))
+    rec = next(iter(sg.read_results(str(out))))
+    trace, comparison = sg.replay(str(out), rec["id"])
+    assert comparison["equal"], comparison
+    assert {f["name"] for f in comparison["fields"]} >= {"camera", "marked ids", "answer"}
+    assert trace.predicted_id == rec["predicted_id"]
+    assert trace.camera.width == 160
+    _, recorded = sg.replay(str(out), rec["id"], answer="recorded")
+    assert recorded["answer_source"].startswith("recorded answer")
+    with pytest.raises(sg.Error, match="no record with id 'nope'"):
+        sg.replay(str(out), "nope")
+    with pytest.raises(ValueError):
+        sg.replay(str(out), rec["id"], answer="maybe")
