@@ -192,7 +192,8 @@ void run_comparison(AppState& app, const ResultRow& r) {
     const bool shown = app.trace && app.trace->query.id == r.id;
     if (shown && app.trace_settings.is_object()) {
         GroundingOptions made = rs.run->options; // the shown trace's, as run_settings recorded them
-        for (const auto& [key, value] : app.trace_settings.value("options", nlohmann::json::object()).items())
+        const nlohmann::json options = app.trace_settings.value("options", nlohmann::json::object());
+        for (const auto& [key, value] : options.items())
             if (const Setting* s = find_setting_by_key(key); s && s->key != "view") try {
                     s->set(made, value, key);
                 } catch (const Error&) {
