@@ -25,7 +25,8 @@ and replay.json: the comparison) and prints, field by field, whether the replay 
   --id ID       the query id (results.jsonl's "id")
   --out DIR     where the artifacts go (default out/replay/<ID>)
   --live        a VLM run's agent asks its server again; without it the answer comes from the response
-                cache only, never a request (a miss falls back to the recorded answer and says so)
+                cache only, never a request (a miss: from the run's transcript.jsonl, else the
+                recorded answer, and the output says which)
   --cache DIR   the VLM response cache the run used (default: the default cache folder)
   --recorded    replay the recorded answer instead of running the run's agent (as figure and the
                 inspector's Results do)

@@ -202,12 +202,20 @@ TEST_CASE("replay: a VLM run replays from its response cache without a request; 
     CHECK_THAT(cached.output, Contains("response cache") && Contains("replay equals the record"));
     CHECK(server.count() == sent); // not one request
 
-    // A cache without the run's answers: the recorded answer, said so, still no request.
+    // A cache without the run's answers: the run's transcript answers, still no request ...
     const auto empty = test::run_cli("replay " + q(run) + " --id " + id + " --cache " + q(dir / "empty") +
                                      " --out " + q(dir / "b"));
     INFO(empty.output);
     CHECK(empty.exit_code == 0);
-    CHECK_THAT(empty.output, Contains("the cache had no answer"));
+    CHECK_THAT(empty.output, Contains("answer from: transcript") && Contains("replay equals the record"));
+    CHECK(server.count() == sent);
+    // ... and without a transcript either, the recorded answer, said so.
+    fs::rename(run / "transcript.jsonl", dir / "transcript.jsonl");
+    const auto none = test::run_cli("replay " + q(run) + " --id " + id + " --cache " + q(dir / "empty") +
+                                    " --out " + q(dir / "b2"));
+    INFO(none.output);
+    CHECK(none.exit_code == 0);
+    CHECK_THAT(none.output, Contains("the cache had no answer"));
     CHECK(server.count() == sent);
 
     const auto live = test::run_cli("replay " + q(run) + " --id " + id + " --live --out " + q(dir / "c"));

@@ -9,11 +9,13 @@
 #include "pipeline/profile.h"
 #include "util/error.h"
 #include "util/json_file.h"
+#include "vlm/cache_key.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <random>
 
 namespace sg {
 
@@ -161,6 +163,36 @@ std::function<std::shared_ptr<const Scene>(const std::string&)> scenes_by_name(c
         return scene;
     };
 }
+// A cache of the run's transcript exchanges for one query, so that the run's own agent answers from
+// them (a run made with --no-cache, or its cache cleared since). Returns how many it holds.
+size_t cache_from_transcript(const fs::path& transcript, const std::string& id, const fs::path& dir) {
+    std::ifstream in(transcript);
+    size_t stored = 0;
+    const ResponseCache cache(dir, CacheMode::Normal);
+    for (std::string line; std::getline(in, line);) {
+        if (line.find(id) == std::string::npos) continue;
+        const json j = json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.is_object() || j.value("query_id", std::string()) != id) continue;
+        const json response = j.value("response", json());
+        const json request = j.value("request", json());
+        if (!response.is_object() || !request.is_object()) continue;
+        const json key_json = cache_key_json(
+            request.value("endpoint", std::string()), request.value("model", std::string()),
+            request.value("messages", json::array()), request.value("parameters", json::object()));
+        ChatResponse r;
+        r.text = response.value("text", std::string());
+        r.reasoning = response.value("reasoning", std::string());
+        r.finish_reason = response.value("finish_reason", std::string());
+        r.model = response.value("model", std::string());
+        const json tokens = j.value("tokens", json::object());
+        r.usage = {tokens.value("prompt", int64_t(0)), tokens.value("completion", int64_t(0)),
+                   tokens.value("total", int64_t(0))};
+        cache.store(cache_key(key_json), key_json, r);
+        ++stored;
+    }
+    return stored;
+}
+
 } // namespace
 
 RecordedRun load_run(const fs::path& given, const RunFallback* fallback) {
@@ -324,14 +356,34 @@ ReplayedCase replay_case(const RecordedRun& run, const std::string& id, const Re
         c.cache_dir = settings.cache_dir.empty() ? default_cache_dir() : settings.cache_dir;
         c.cache_mode = live ? CacheMode::Off : CacheMode::Replay; // Replay: a miss never reaches a server
         if (live) c.transcript_path = settings.transcript_path;
-        VlmAgent agent(c);
-        out.trace = ground(*out.scene, out.query, agent, run.options, renderer);
+        {
+            VlmAgent agent(c);
+            out.trace = ground(*out.scene, out.query, agent, run.options, renderer);
+        }
         out.answer_source =
             live ? "a new request to " + c.chat.base_url : "response cache " + c.cache_dir.string();
-        // The cache lacks an exchange (cleared, another machine, or the replay's request differs from
+        const bool missed = !live && !out.trace.error.empty() && r.value("error", std::string()).empty();
+        const fs::path transcript = run.dir / "transcript.jsonl";
+        std::error_code ec;
+        bool from_transcript = false;
+        if (missed && fs::exists(transcript, ec)) { // the run's own exchanges, as a cache of this query
+            std::random_device random;
+            const fs::path dir = fs::temp_directory_path() / ("sg_replay_" + std::to_string(random()));
+            if (cache_from_transcript(transcript, id, dir) > 0) {
+                c.cache_dir = dir;
+                VlmAgent agent(c);
+                GroundingTrace t = ground(*out.scene, out.query, agent, run.options, renderer);
+                if (t.error.empty()) {
+                    out.trace = std::move(t);
+                    out.answer_source = "transcript " + transcript.string();
+                    from_transcript = true;
+                }
+            }
+            fs::remove_all(dir, ec);
+        }
+        // Neither holds the exchange (cleared, another machine, or the replay's request differs from
         // the run's): the recorded answer, and the reason, rather than a request nobody asked for.
-        if (!live && !out.trace.error.empty() && r.value("error", std::string()).empty())
-            replay_recorded(" - the cache had no answer: " + out.trace.error);
+        if (missed && !from_transcript) replay_recorded(" - the cache had no answer: " + out.trace.error);
     }
     out.fields = compare_with_record(r, out.trace);
     return out;

@@ -61,8 +61,8 @@ RecordedAnswer recorded_answer(const nlohmann::json& record, const std::string& 
 // Where the replay's answer comes from.
 enum class ReplayAnswer {
     Recorded, // the record's parse and id (ReplayAgent): no agent runs, every other step does
-    Agent,    // the run's agent again: the offline agent, or a VLM answered from its response cache only
-              // (no request is sent; a miss falls back to the recorded answer and says so)
+    Agent,    // the run's agent again: the offline agent, or a VLM answered from its response cache only,
+              // else from the run's transcript (no request is sent; neither: the recorded answer, said so)
     Live,     // the run's agent again, a VLM asked anew
 };
 

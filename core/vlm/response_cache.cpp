@@ -1,4 +1,5 @@
 #include "vlm/response_cache.h"
+#include "vlm/cache_key.h"
 
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -27,12 +28,19 @@ std::string to_string(CacheMode mode) {
     return "normal";
 }
 
-nlohmann::json cache_key_json(const ChatClient& client, const ChatRequest& request) {
+nlohmann::json cache_key_json(const std::string& endpoint, const std::string& model,
+                              const nlohmann::json& messages, const nlohmann::json& parameters) {
     return {{"format", kFormat},
-            {"endpoint", client.config().endpoint()},
-            {"model", client.config().model},
-            {"messages", messages_to_json(request.messages, ImageJson::Reference)},
-            {"parameters", client.parameters(request)}};
+            {"endpoint", endpoint},
+            {"model", model},
+            {"messages", messages},
+            {"parameters", parameters}};
+}
+
+nlohmann::json cache_key_json(const ChatClient& client, const ChatRequest& request) {
+    return cache_key_json(client.config().endpoint(), client.config().model,
+                          messages_to_json(request.messages, ImageJson::Reference),
+                          client.parameters(request));
 }
 
 // nlohmann::json keeps object keys sorted, so dump() is canonical for the same logical content.
