@@ -267,3 +267,42 @@ TEST_CASE("inspector: a Results case of a run is replayed with the run's setting
     CHECK(ui::settings_differing_from_run(app.form.options, *app.results.run) ==
           std::vector<std::string>{"placement"});
 }
+
+TEST_CASE("inspector (a real window under xvfb): a run's case shows the recorded view; a changed setting "
+          "differs from the run",
+          "[gui][replay][xvfb]") {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+        SG_SKIP_TEST("xvfb-run is not installed (apt-get install xvfb xauth)");
+    test::TempDir dir("replay_gui_window");
+    const fs::path run = shipped_run(dir, 2);
+    const auto record = sgtest::eval_cli::read_records(run / "results.jsonl")[0];
+    const nlohmann::json script = {
+        {"steps",
+         {{{"do", "workspace"}, {"name", "results"}},
+          {{"do", "open_results"}, {"path", (run / "results.jsonl").string()}, {"work_copy", false}},
+          {{"do", "select_case"}, {"index", 0}},
+          {{"do", "wait"}, {"frames", 3}},
+          {{"do", "views"}, {"n", 2}},
+          {{"do", "wait"}, {"frames", 3}}}}};
+    test::write_file(dir / "script.json", script.dump());
+    const fs::path state = dir / "state.json";
+    const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' " + q(SG_SEEGROUND_EXE) +
+                            " gui --timeout 100 --script " + q(dir / "script.json") + " --state-file " +
+                            q(state) + " > " + q(dir / "out.txt") + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    INFO(sgtest::slurp(dir / "out.txt"));
+    REQUIRE(rc == 0);
+    const nlohmann::json s = read_json_file(state);
+    INFO(s.dump(2));
+    CHECK(s["results"]["case_id"] == record["id"]);
+    CHECK_THAT(s["results"]["run"].get<std::string>(), Contains("config.json"));
+    CHECK(s["trace"]["agent"] == "replay");
+    CHECK(s["trace"]["predicted_id"] == record["predicted_id"]);
+    CHECK(s["trace"]["markers"] == record["marked"]);
+    for (const char* key : {"eye", "target"})
+        for (int i = 0; i < 3; ++i)
+            CHECK(s["trace"]["camera"][key][i].get<double>() ==
+                  Approx(record["camera"][key][i].get<double>()).margin(1e-4));
+    CHECK(s["trace"]["camera"]["width"] == record["camera"]["width"]);
+    CHECK(s["results"]["settings_differ_from_run"] == nlohmann::json::array({"views"}));
+}

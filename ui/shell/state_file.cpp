@@ -1,6 +1,7 @@
 #include "shell/state_file.h"
 
 #include "shell/layout.h"
+#include "shell/run_settings.h"
 #include "util/error.h"
 
 #include <fstream>
@@ -30,6 +31,10 @@ nlohmann::json results_state(const AppState& app) {
         j["tags"] = tags;
         j["note"] = rs.tags.note(r.id);
     }
+    // A run's case is replayed with the run's settings (eval/replay.h): which of them the form changed.
+    j["run"] = rs.run ? rs.run->config_path.string() : "";
+    j["settings_differ_from_run"] =
+        rs.run ? settings_differing_from_run(app.form.options, *rs.run) : std::vector<std::string>{};
     j["tagged_cases"] = rs.tags.all().size();
     j["tags_csv"] = rs.exported_csv.string();
     return j;
@@ -65,6 +70,12 @@ nlohmann::json describe_state(const AppState& app) {
         j["trace"] = {{"predicted_id", optional_int(t->predicted_id)},
                       {"view", to_string(t->view)},
                       {"agent", t->agent},
+                      {"camera",
+                       {{"eye", {t->camera.eye.x, t->camera.eye.y, t->camera.eye.z}},
+                        {"target", {t->camera.target.x, t->camera.target.y, t->camera.target.z}},
+                        {"width", t->camera.width},
+                        {"height", t->camera.height}}},
+                      {"markers", t->markers.size()},
                       {"exchanges", t->exchanges.size()},
                       {"error", t->error}};
     else
