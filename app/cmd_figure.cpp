@@ -161,9 +161,8 @@ CaseList results_list(const Args& a, const GroundingOptions& options) {
         list.rows.push_back({r.id, r.scene_id, r.utterance, r.target_id, r.correct});
     // A results file without eval's config.json (hand-made, imported) is drawn with the options given
     // here and its scenes found by name.
-    RunFallback fallback{options, {}, a.flag("ranked-olt")};
+    RunFallback fallback{options, {}, {data_dir() / "scenes"}, a.flag("ranked-olt")};
     if (const auto s = a.get("scenes")) fallback.scene_roots.push_back(*s);
-    fallback.scene_roots.push_back(data_dir() / "scenes");
     list.run = load_run(list.file, &fallback);
     if (const auto s = a.get("scenes"); s && list.run->complete) { // the run's OLT over other scene folders
         auto source = std::make_shared<EvalSceneSource>(list.run->olt, fs::path(*s), list.run->ranked);

@@ -145,10 +145,12 @@ void recorded_options(RecordedRun& run, std::shared_ptr<const ReleaseTexts>& rel
 // A results file without eval's inputs: its scenes by name, beside it or under the roots given.
 std::function<std::shared_ptr<const Scene>(const std::string&)> scenes_by_name(const RecordedRun& run,
                                                                                const RunFallback& fallback) {
-    std::vector<fs::path> roots = recorded_scene_roots(run.results).roots;
+    std::vector<fs::path> roots = fallback.scene_roots;
+    for (const fs::path& p : recorded_scene_roots(run.results).roots)
+        roots.push_back(p);
     for (const fs::path& p : {run.dir, run.dir / "scenes"})
         roots.push_back(p);
-    roots.insert(roots.end(), fallback.scene_roots.begin(), fallback.scene_roots.end());
+    roots.insert(roots.end(), fallback.shipped_scenes.begin(), fallback.shipped_scenes.end());
     auto cache = std::make_shared<std::map<std::string, std::shared_ptr<const Scene>>>();
     const fs::path results = run.results;
     return [roots, cache, results, ranked = fallback.ranked](const std::string& id) {

@@ -42,7 +42,8 @@ struct RecordedRun {
 // What a results file without a complete config.json is replayed with.
 struct RunFallback {
     GroundingOptions options;
-    std::vector<std::filesystem::path> scene_roots; // tried after the run's folder and its scenes/
+    std::vector<std::filesystem::path> scene_roots;    // tried first (a folder the user named)
+    std::vector<std::filesystem::path> shipped_scenes; // tried last, after the run's folder and its scenes/
     bool ranked = false;
 };
 

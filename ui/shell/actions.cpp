@@ -286,7 +286,7 @@ bool open_results(AppState& app, const std::filesystem::path& given) {
     s.error = recorded.error; // the results still open; stepping then needs a typed scene folder
     // A run of `seeground eval` (its config.json names its OLT): each case is replayed as it ran.
     try {
-        const RunFallback fallback{app.form.options, {}, app.options.ranked_olt};
+        const RunFallback fallback{app.form.options, {}, {}, app.options.ranked_olt};
         RecordedRun run = load_run(path, &fallback);
         if (run.complete) s.run = std::make_shared<const RecordedRun>(std::move(run));
     } catch (const Error& e) {
