@@ -21,6 +21,7 @@ int cmd_demo(const Argv& args);
 int cmd_sheet(const Argv& args);
 int cmd_merge(const Argv& args);
 int cmd_diff(const Argv& args);
+int cmd_replay(const Argv& args);
 int cmd_import_release(const Argv& args);
 
 } // namespace sg::app

@@ -11,11 +11,14 @@ sg_module(eval
     query.cpp
     record_splits.cpp
     release_import.cpp
+    replay.cpp
+    result_rows.cpp
     report.cpp
     results_log.cpp
     run_config.cpp
     run_diff.cpp
     runner.cpp
+    scene_lookup.cpp
     scene_source.cpp
   PUBLIC agent image language pipeline scene
   PRIVATE render util

@@ -1,4 +1,4 @@
-#include "results/results_file.h"
+#include "eval/result_rows.h"
 
 #include "eval/failure_stage.h"
 #include "eval/results_log.h"
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <map>
 
-namespace sg::ui {
+namespace sg {
 
 namespace {
 std::optional<bool> flag(const nlohmann::json& j, const char* name) {
@@ -140,4 +140,4 @@ std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {
     return rows;
 }
 
-} // namespace sg::ui
+} // namespace sg
