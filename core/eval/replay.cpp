@@ -311,7 +311,7 @@ std::vector<ReplayField> compare_with_record(const json& record, const Grounding
         record.contains("anchor_ids"));
     {
         const json c = record.value("ceiling", json());
-        const auto now = query_ceiling(t, std::nullopt);
+        const auto now = query_ceiling(t, std::optional<int>()); // marked ids need no target
         const bool known = c.is_object() && c.contains("marked_ids");
         add("marked ids", known ? ids_text(int_list(c["marked_ids"])) : std::string(),
             now ? ids_text(now->marked_ids) : "[]", known);
