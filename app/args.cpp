@@ -60,6 +60,11 @@ int Args::int_or(const std::string& name, int fallback) const {
     return checked_int(number_or(name, fallback), "--" + name);
 }
 
+int Args::int_in(const std::string& name, int fallback, const NumberRange& range) const {
+    const auto v = get(name);
+    return v ? parse_whole_number(*v, range, "--" + name) : fallback;
+}
+
 void Args::allow_only(const std::set<std::string>& names) const {
     for (const auto& [k, v] : options_)
         if (!names.count(k)) throw Error("--" + k, "unknown option");

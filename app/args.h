@@ -27,6 +27,8 @@ class Args {
     // The same, inside range (checked before any cast to float, so 1e39 is named as given).
     [[nodiscard]] double number_in(const std::string& name, double fallback, const NumberRange& range) const;
     [[nodiscard]] int int_or(const std::string& name, int fallback) const;
+    // A whole number inside range (parse_whole_number), or fallback when the option is absent.
+    [[nodiscard]] int int_in(const std::string& name, int fallback, const NumberRange& range) const;
     // Throws when an option was given that the command does not know (typos must not pass silently).
     void allow_only(const std::set<std::string>& names) const;
 

@@ -9,11 +9,11 @@
 #include "args.h"
 #include "eval/dataset_readers.h"
 #include "eval/experiments.h"
-#include "pipeline/grounding_settings.h"
 #include "eval/prompt_ceiling.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "options.h"
+#include "pipeline/grounding_settings.h"
 #include "progress.h"
 #include "render/renderer.h"
 #include "util/atomic_file.h"
@@ -67,16 +67,16 @@ exit status: 0 done; 1 an error stopped the run (bad input, a write failed); 3 f
 )";
 
 constexpr int kExitFailedQueries = 3;
+// --limit 0 is every query; a negative count was taken as "every query" without a word.
+constexpr NumberRange kLimitRange{0, 2147483647, "queries (0: all)"};
 
 double parse_error_rate(const std::string& text) {
     const bool percent = !text.empty() && text.back() == '%';
     const std::string number = percent ? text.substr(0, text.size() - 1) : text;
     double v = -1.0;
     try {
-        size_t used = 0;
-        v = std::stod(number, &used);
-        if (used != number.size()) v = -1.0;
-    } catch (const std::exception&) {
+        v = parse_number(number, "--max-error-rate"); // as every number option: no hex, no junk
+    } catch (const Error&) {
     }
     if (percent) v /= 100.0;
     if (!(v >= 0.0 && v <= 1.0))
@@ -104,7 +104,7 @@ std::vector<std::string> differing_keys(const nlohmann::json& a, const nlohmann:
 void check_or_write_config(const std::filesystem::path& dir, const nlohmann::json& raw, bool resume) {
     // Compared and written as valid UTF-8 (a path may hold any bytes), so a resume sees the same text.
     const nlohmann::json config =
-        nlohmann::json::parse(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+        parse_json_text(raw.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "config");
     const auto path = dir / "config.json";
     if (resume && std::filesystem::exists(path)) {
         const nlohmann::json old = read_json_file(path);
@@ -167,7 +167,7 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
     nlohmann::json config = agent.config;
     config["queries"] = std::filesystem::absolute(*ctx.args.get("queries")).lexically_normal().string();
     config["queries_format"] = ctx.file.format;
-    config["limit"] = ctx.args.int_or("limit", 0);
+    config["limit"] = ctx.args.int_in("limit", 0, kLimitRange);
     if (ctx.shard) config["shard"] = to_string(*ctx.shard); // `merge` joins parts that differ only here
     config["olt"] = std::filesystem::absolute(olt).lexically_normal().string();
     config["olt_name"] = olt_name(olt);
@@ -186,8 +186,10 @@ nlohmann::json run_one(RunContext& ctx, const std::filesystem::path& dir, const 
 
     ResultsLog log(dir / "results.jsonl", ctx.resume);
     std::vector<std::string> problems = ctx.problems;
-    for (const auto& p : log.problems())
+    for (const auto& p : log.problems()) {
+        std::fprintf(stderr, "warning: %s\n", printable(p).c_str()); // a hand-edited line: say which now
         problems.push_back(p);
+    }
     if (log.repaired_tail())
         problems.push_back(log.path().string() +
                            ": a partial last line (a killed run) was cut; its query ran again");
@@ -284,7 +286,8 @@ int cmd_eval(const Argv& argv) {
     ctx.profile = profile_from_args(args, release_dataset(ctx.queries));
     ctx.options = grounding_options(args, &ctx.profile);
     ctx.options.render = args.flag("render");
-    if (const int limit = args.int_or("limit", 0); limit > 0 && size_t(limit) < ctx.queries.size())
+    if (const int limit = args.int_in("limit", 0, kLimitRange);
+        limit > 0 && size_t(limit) < ctx.queries.size())
         ctx.queries.resize(size_t(limit));
     const double max_error_rate = parse_error_rate(args.get_or("max-error-rate", "0"));
     if (auto s = args.get("shard")) ctx.shard = parse_shard(*s);

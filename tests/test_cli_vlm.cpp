@@ -134,7 +134,7 @@ TEST_CASE("ground --agent vlm refuses a timeout or retry count that cannot work,
     const auto r = ground("--retries 0");
     INFO(r.output);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.output, Catch::Contains("--retries: expected 1 or more attempts"));
+    CHECK_THAT(r.output, Catch::Contains("--retries: expected a whole number from 1 to 100 attempts, got 0"));
     CHECK(server.received().empty());
     CHECK(ground("--timeout 0.5 --retries 1").exit_code == 0); // the smallest sensible values still run
 }

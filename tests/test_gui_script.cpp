@@ -35,7 +35,7 @@ TEST_CASE("an unknown step names the script and the step index") {
 
 TEST_CASE("a script that is not JSON, or has no steps, is refused") {
     CHECK_THROWS_WITH(ScriptRunner(script("nojson.json", "{steps:"), "shots"),
-                      Catch::Contains("not valid JSON"));
+                      Catch::Contains("nojson.json") && Catch::Contains("invalid JSON"));
     CHECK_THROWS_WITH(ScriptRunner(script("nosteps.json", "{}"), "shots"), Catch::Contains("steps"));
     CHECK_THROWS_WITH(ScriptRunner("/no/such/script.json", "shots"), Catch::Contains("/no/such/script.json"));
 }

@@ -136,7 +136,7 @@ TEST_CASE("vlm settings: applied by keyword, an error names the keyword with the
     CHECK(error(NamedBy::Option, "timeout", "-1") ==
           "--timeout: expected a number from 0.001 to 86400 seconds, got -1");
     CHECK(error(NamedBy::Keyword, "max-tokens-retry", "-1") ==
-          "max_tokens_retry: expected 0 (no retry) or a positive count");
+          "max_tokens_retry: expected a whole number from 0 to 40000000 tokens (0: no retry), got -1");
     CHECK(error(NamedBy::Keyword, "extra-body", "[1]") ==
           "extra_body: expected a JSON object, e.g. {\"top_p\": 0.9}");
     CHECK(error(NamedBy::Keyword, "model", "") ==
@@ -177,12 +177,16 @@ TEST_CASE("vlm settings: bad values are refused with the option named, as the co
     CHECK(error_of([] { (void)applied({}); }) ==
           "--model: the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
     CHECK(error("model", "") == "--model: the vlm agent needs a model name (e.g. Qwen2-VL-72B-Instruct)");
-    CHECK(error("max-tokens", "-1") == "--max-tokens: expected 0 (leave it out) or a positive count");
+    CHECK(error("max-tokens", "-1") ==
+          "--max-tokens: expected a whole number from 0 to 10000000 tokens (0: the server decides), got -1");
     CHECK(error("max-tokens", "1.5") == "--max-tokens: expected a whole number, got 1.5");
-    CHECK(error("max-tokens", "1e20") ==
-          "--max-tokens: expected a whole number that fits 32 bits, got 1e+20");
-    CHECK(error("max-tokens-retry", "-1") == "--max-tokens-retry: expected 0 (no retry) or a positive count");
-    CHECK(error("endpoint-limit", "-1") == "--endpoint-limit: expected 0 (no limit) or a positive count");
+    CHECK(
+        error("max-tokens", "1e20") ==
+        "--max-tokens: expected a whole number from 0 to 10000000 tokens (0: the server decides), got 1e+20");
+    CHECK(error("max-tokens-retry", "-1") ==
+          "--max-tokens-retry: expected a whole number from 0 to 40000000 tokens (0: no retry), got -1");
+    CHECK(error("endpoint-limit", "-1") ==
+          "--endpoint-limit: expected a whole number from 0 to 100000 requests (0: no limit), got -1");
     CHECK(error("temperature", "hot") == "--temperature: expected a number, got 'hot'");
     CHECK(error("temperature", "nan") == "--temperature: expected a finite number, got 'nan'");
     CHECK(error("extra-body", "[1]") == "--extra-body: expected a JSON object, e.g. {\"top_p\": 0.9}");
@@ -196,7 +200,7 @@ TEST_CASE("vlm settings: bad values are refused with the option named, as the co
     CHECK(error("timeout", "1e300") ==
           "--timeout: expected a number from 0.001 to 86400 seconds, got 1e+300");
     CHECK(error("retries", "1.5") == "--retries: expected a whole number, got 1.5");
-    CHECK(error("retries", "0") == "--retries: expected 1 or more attempts");
+    CHECK(error("retries", "0") == "--retries: expected a whole number from 1 to 100 attempts, got 0");
     CHECK(error("max-response-mb", "0") == "--max-response-mb: expected a size in MB between 0 and 4096");
     CHECK(error("max-response-mb", "5000") == "--max-response-mb: expected a size in MB between 0 and 4096");
     CHECK(error("image-format", "gif") == "--image-format: expected png or jpeg, got 'gif'");

@@ -58,9 +58,20 @@ VlmSetting recorded(VlmSetting s) {
     return s;
 }
 
-// As every whole-number option reads: "1e3" is 1000, "1.5" and "1e20" are refused.
-int whole(const std::string& text, const std::string& where) {
-    return checked_int(parse_number(text, where), where);
+// The sane range of each number option, declared once: -1 retries or 1e308 degrees of temperature
+// were taken without a word. Budgets stay far below int's range so 4 x --max-tokens cannot overflow.
+constexpr NumberRange kEndpointLimit{0, 100000, "requests (0: no limit)"};
+constexpr NumberRange kTemperature{0, 10, ""};
+constexpr NumberRange kMaxTokens{0, 10000000, "tokens (0: the server decides)"};
+constexpr NumberRange kMaxTokensRetry{0, 40000000, "tokens (0: no retry)"};
+constexpr NumberRange kSeed{0, 2147483647, ""};
+constexpr NumberRange kRetries{1, 100, "attempts"};
+constexpr NumberRange kImageMaxSide{0, 8192, "pixels (0: as rendered)"};
+constexpr NumberRange kCorrectiveTurns{0, 10, "follow-ups"};
+
+// As every whole-number option reads: "1e3" is 1000; "1.5", hex and values outside range are refused.
+int whole(const std::string& text, const std::string& where, const NumberRange& range) {
+    return parse_whole_number(text, range, where);
 }
 
 json extra_body(const std::string& value, const std::string& option) {
@@ -70,7 +81,7 @@ json extra_body(const std::string& value, const std::string& option) {
     if (from_file) {
         j = read_json_file(value.substr(1));
     } else {
-        j = json::parse(value, nullptr, false);
+        j = try_parse_json(value);
         if (j.is_discarded())
             throw Error(where, "not valid JSON (quote it for the shell: '{\"top_p\": 0.9}')");
     }
@@ -116,9 +127,7 @@ std::vector<VlmSetting> make_settings() {
             "at most N requests in flight to each endpoint (0: no limit)",
             std::to_string(chat.endpoint_limit),
             [](C& c, const std::string& text, const std::string& where) {
-                const int limit = whole(text, where);
-                if (limit < 0) throw Error(where, "expected 0 (no limit) or a positive count");
-                c.chat.endpoint_limit = size_t(limit);
+                c.chat.endpoint_limit = size_t(whole(text, where, kEndpointLimit));
             },
             [](const C& c) { return json(c.chat.endpoint_limit); }),
         // Required: its absence is an error.
@@ -151,7 +160,7 @@ std::vector<VlmSetting> make_settings() {
                 if (text == "none")
                     c.chat.temperature.reset();
                 else
-                    c.chat.temperature = parse_number(text, where);
+                    c.chat.temperature = check_range(parse_number(text, where), kTemperature, where);
             },
             [](const C& c) { return c.chat.temperature ? json(*c.chat.temperature) : json(); })),
         recorded(given(
@@ -159,9 +168,7 @@ std::vector<VlmSetting> make_settings() {
             "answer budget (release profile: 0); 0 leaves it out (the server decides)",
             std::to_string(chat.max_tokens),
             [](C& c, const std::string& text, const std::string& where) {
-                c.chat.max_tokens = whole(text, where);
-                if (c.chat.max_tokens < 0)
-                    throw Error(where, "expected 0 (leave it out) or a positive count");
+                c.chat.max_tokens = whole(text, where, kMaxTokens);
             },
             [](const C& c) { return json(c.chat.max_tokens); })),
         // Absent, it follows the budget: the profile's or --max-tokens's (the row above).
@@ -172,8 +179,8 @@ std::vector<VlmSetting> make_settings() {
             "query is an error, never a guess",
             "4 x the answer budget",
             [](C& c, const GivenValues& v, const std::string& where) {
-                c.retry_max_tokens = v.empty() ? 4 * c.chat.max_tokens : whole(v.back(), where);
-                if (c.retry_max_tokens < 0) throw Error(where, "expected 0 (no retry) or a positive count");
+                c.retry_max_tokens =
+                    v.empty() ? 4 * c.chat.max_tokens : whole(v.back(), where, kMaxTokensRetry);
             },
             [](const C& c) { return json(c.retry_max_tokens); })),
         recorded(given(
@@ -188,7 +195,9 @@ std::vector<VlmSetting> make_settings() {
             [](const C& c) { return without_secrets(c.chat.extra_params); })),
         recorded(given(
             "seed", "seed", "N", "sampling seed sent with each request", "",
-            [](C& c, const std::string& text, const std::string& where) { c.chat.seed = whole(text, where); },
+            [](C& c, const std::string& text, const std::string& where) {
+                c.chat.seed = whole(text, where, kSeed);
+            },
             [](const C& c) { return c.chat.seed ? json(*c.chat.seed) : json(); })),
         // A day at most: long(1000 * 1e300) is undefined, and 0 ms would mean no timeout to libcurl.
         given(
@@ -202,8 +211,7 @@ std::vector<VlmSetting> make_settings() {
         given(
             "retries", "retries", "N", "attempts per request", std::to_string(chat.max_attempts),
             [](C& c, const std::string& text, const std::string& where) {
-                c.chat.max_attempts = whole(text, where);
-                if (c.chat.max_attempts < 1) throw Error(where, "expected 1 or more attempts");
+                c.chat.max_attempts = whole(text, where, kRetries);
             },
             [](const C& c) { return json(c.chat.max_attempts); }),
         given(
@@ -250,7 +258,7 @@ std::vector<VlmSetting> make_settings() {
             "downscale the image sent to this many pixels on its longer side (0: as rendered)",
             std::to_string(vlm.image.max_side),
             [](C& c, const std::string& text, const std::string& where) {
-                c.image.max_side = whole(text, where);
+                c.image.max_side = whole(text, where, kImageMaxSide);
             },
             [](const C& c) { return json(c.image.max_side); })),
         // The release profile's templates come from the user's clone: config.json names that file.
@@ -268,7 +276,7 @@ std::vector<VlmSetting> make_settings() {
             "taken)",
             std::to_string(vlm.corrective_turns),
             [](C& c, const std::string& text, const std::string& where) {
-                c.corrective_turns = whole(text, where);
+                c.corrective_turns = whole(text, where, kCorrectiveTurns);
             },
             [](const C& c) { return json(c.corrective_turns); })),
     };

@@ -8,6 +8,7 @@ sg_module(eval
     metrics.cpp
     prompt_ceiling.cpp
     query.cpp
+    record_check.cpp
     release_import.cpp
     report.cpp
     results_log.cpp

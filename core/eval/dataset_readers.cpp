@@ -4,6 +4,7 @@
 #include "util/checked_number.h"
 #include "util/error.h"
 #include "util/input_file.h"
+#include "util/json_file.h"
 #include "util/utf8.h"
 
 #include <nlohmann/json.hpp>
@@ -49,11 +50,10 @@ std::string lower(std::string s) {
 // Ids fit int or are refused with the field's name: get<int>() truncated 2^32 + 3 to 3.
 int to_id(const nlohmann::json& v, const std::string& ctx) {
     if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX))
-        throw Error(ctx, "expected an object id, got " + v.dump());
+        throw Error(ctx, "expected an object id, got " + json_excerpt(v));
     if (v.is_number_integer()) return checked_object_id(v.get<int64_t>(), ctx);
     if (v.is_string()) return checked_object_id(parse_integer(v.get_ref<const std::string&>(), ctx), ctx);
-    throw Error(ctx, "expected an integer, got " +
-                         v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    throw Error(ctx, "expected an integer, got " + json_excerpt(v));
 }
 
 int to_int(const std::string& s, const std::string& ctx) {
@@ -63,6 +63,7 @@ int to_int(const std::string& s, const std::string& ctx) {
 
 QueryFile read_queries_jsonl_lenient(const std::filesystem::path& path) {
     auto f = open_or_throw(path);
+    require_size_at_most(path, kMaxJsonLinesFileBytes, "a JSON Lines file");
     QueryFile out;
     out.format = "jsonl";
     std::vector<std::string> where;
@@ -71,13 +72,7 @@ QueryFile read_queries_jsonl_lenient(const std::filesystem::path& path) {
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
         const std::string ctx = path.string() + ":" + std::to_string(n);
         try {
-            nlohmann::json j;
-            try {
-                j = nlohmann::json::parse(line);
-            } catch (const nlohmann::json::exception& e) {
-                throw Error(ctx, std::string("invalid JSON: ") + e.what());
-            }
-            out.queries.push_back(query_from_json(j, ctx));
+            out.queries.push_back(query_from_json(parse_json_text(line, ctx), ctx));
             out.has_boxes = out.has_boxes && out.queries.back().truth.has_gt_box;
             where.push_back(ctx);
         } catch (const Error& e) {
@@ -89,13 +84,7 @@ QueryFile read_queries_jsonl_lenient(const std::filesystem::path& path) {
 }
 
 QueryFile read_scanrefer_json(const std::filesystem::path& path) {
-    auto f = open_or_throw(path);
-    nlohmann::json all;
-    try {
-        all = nlohmann::json::parse(f);
-    } catch (const nlohmann::json::exception& e) {
-        throw Error(path.string(), std::string("invalid JSON: ") + e.what());
-    }
+    const nlohmann::json all = read_json_file(path);
     if (!all.is_array()) throw Error(path.string(), "expected a JSON array of ScanRefer entries");
     QueryFile out;
     out.format = "scanrefer-json";

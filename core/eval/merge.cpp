@@ -1,5 +1,6 @@
 #include "eval/merge.h"
 
+#include "eval/record_check.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "util/atomic_file.h"
@@ -95,10 +96,11 @@ std::vector<nlohmann::json> read_result_records(const std::filesystem::path& pat
     std::string line;
     for (size_t n = 1; std::getline(f, line); ++n) {
         if (line.empty()) continue;
-        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        nlohmann::json j = try_parse_json(line);
         if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j["id"].is_string())
             throw Error(path.string() + ":" + std::to_string(n),
                         "not a result record; resume that part (--resume) to repair it");
+        check_result_record(j, path.string() + ":" + std::to_string(n));
         const std::string id = j["id"].get<std::string>();
         if (auto it = slot.find(id); it != slot.end())
             records[it->second] = std::move(j);

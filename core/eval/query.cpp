@@ -47,18 +47,13 @@ std::vector<LabeledQuery> read_queries_jsonl(const std::filesystem::path& path) 
     require_regular_file(path);
     std::ifstream f(path);
     if (!f) throw Error(path.string(), std::filesystem::exists(path) ? "cannot open" : "no such file");
+    require_size_at_most(path, kMaxJsonLinesFileBytes, "a JSON Lines file");
     std::vector<LabeledQuery> out;
     std::string line;
     for (size_t n = 1; std::getline(f, line); ++n) {
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
         const std::string ctx = path.string() + ":" + std::to_string(n);
-        nlohmann::json j;
-        try {
-            j = nlohmann::json::parse(line);
-        } catch (const nlohmann::json::exception& e) { // parse_error, and out_of_range for 1e999
-            throw Error(ctx, std::string("invalid JSON: ") + e.what());
-        }
-        out.push_back(query_from_json(j, ctx));
+        out.push_back(query_from_json(parse_json_text(line, ctx), ctx));
     }
     return out;
 }

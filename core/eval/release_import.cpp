@@ -2,8 +2,10 @@
 
 #include "eval/metrics.h"
 #include "scene/io.h"
+#include "scene/scene_limits.h"
 #include "util/base64.h"
 #include "util/error.h"
+#include "util/input_file.h"
 #include "util/json_file.h"
 
 #include <algorithm>
@@ -11,8 +13,9 @@
 #include <cmath>
 #include <deque>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace sg {
 
@@ -25,7 +28,7 @@ bool truth_value(const nlohmann::json& answer, const char* field, const std::str
     const auto& v = require_field(answer, field, ctx);
     if (v.is_boolean()) return v.get<bool>();
     if (v.is_number()) return v.get<double>() != 0.0;
-    throw Error(ctx + "." + field, "expected true or false, got " + v.dump());
+    throw Error(ctx + "." + field, "expected true or false, got " + json_excerpt(v));
 }
 
 // [cx, cy, cz, dx, dy, dz]; null only where the release writes null (no box for the answer).
@@ -36,9 +39,16 @@ std::optional<Box> box_field(const nlohmann::json& answer, const char* field, co
     if (!v.is_array() || v.size() != 6 ||
         !std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); }))
         throw Error(ctx + "." + field, std::string("expected [cx, cy, cz, dx, dy, dz]") +
-                                           (nullable ? " or null" : "") + ", got " + v.dump().substr(0, 80));
-    const auto f = [&](int i) { return v[size_t(i)].get<float>(); };
-    return Box{{f(0), f(1), f(2)}, {f(3), f(4), f(5)}};
+                                           (nullable ? " or null" : "") + ", got " + json_excerpt(v));
+    return checked_box_json(v, ctx + "." + field); // 1e300 became inf, written as null
+}
+
+// An integer JSON value as an object id, refused outside int's range: get<int>() kept the low 32 bits
+// of 2^40 without a word.
+int object_id(const nlohmann::json& v, const std::string& field) {
+    if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX))
+        throw Error(field, "expected an object id, got " + json_excerpt(v));
+    return checked_object_id(v.get<int64_t>(), field);
 }
 
 nlohmann::json box_json(const std::optional<Box>& b) {
@@ -136,11 +146,102 @@ class Tables {
 };
 
 std::string read_text(const fs::path& path) {
+    require_size_at_most(path, size_t(256) << 20, "a release room log"); // a real one is ~2 MB
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path.string(), "cannot open the file");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+// The room logs are scanned by hand, not with std::regex: libstdc++'s regex recurses once per character
+// a repetition takes, and a real log's 1 MB base64 image (or a 2 MB label) overflowed the stack.
+
+// A table row as the release's generate_objects_info formats it:
+//   Object ID: <int>, Type: <label>, Dimensions: Width <n>, Length <n>, Height <n>,
+//   Center Coordinates: X <n>, Y <n>, Z <n>
+// fields[1..8]: id, label, width, length, height, x, y, z (numbered as the regex groups were). Inside the
+// Python text of the message list rows are separated by the two characters '\' 'n', so a label ends at the
+// first ", Dimensions" that is followed by a whole row's numbers, and never crosses a line break.
+struct ReleaseRow {
+    size_t begin = 0, end = 0;
+    std::string_view fields[9];
+};
+
+// After `at`: "-?[0-9.]+" for a number, "-?[0-9]+" for the id; npos when absent.
+size_t number_end(std::string_view t, size_t at, bool whole) {
+    size_t i = at;
+    if (i < t.size() && t[i] == '-') ++i;
+    const size_t digits = i;
+    while (i < t.size() && ((t[i] >= '0' && t[i] <= '9') || (!whole && t[i] == '.')))
+        ++i;
+    return i == digits ? std::string_view::npos : i;
+}
+
+// The numbers of a row from `at` (just after "Dimensions: Width "), or false.
+bool read_row_numbers(std::string_view t, size_t at, ReleaseRow& row) {
+    static constexpr std::string_view kAfter[6] = {", Length ", ", Height ", ", Center Coordinates: X ",
+                                                   ", Y ",      ", Z ",      ""};
+    for (int k = 0; k < 6; ++k) {
+        const size_t end = number_end(t, at, false);
+        if (end == std::string_view::npos) return false;
+        row.fields[3 + k] = t.substr(at, end - at);
+        if (t.compare(end, kAfter[k].size(), kAfter[k]) != 0) return false;
+        at = end + kAfter[k].size();
+    }
+    row.end = at;
+    return true;
+}
+
+std::optional<ReleaseRow> next_release_row(std::string_view t, size_t from) {
+    static constexpr std::string_view kId = "Object ID: ", kType = ", Type: ", kDims = ", Dimensions: Width ";
+    for (size_t start = t.find(kId, from); start != std::string_view::npos; start = t.find(kId, start + 1)) {
+        ReleaseRow row;
+        row.begin = start;
+        const size_t id_at = start + kId.size();
+        const size_t id_end = number_end(t, id_at, true);
+        if (id_end == std::string_view::npos || t.compare(id_end, kType.size(), kType) != 0) continue;
+        row.fields[1] = t.substr(id_at, id_end - id_at);
+        const size_t label_at = id_end + kType.size();
+        const size_t line_end = std::min(t.find_first_of("\n\r", label_at), t.size());
+        for (size_t dims = t.find(kDims, label_at); dims != std::string_view::npos && dims < line_end;
+             dims = t.find(kDims, dims + 1)) {
+            row.fields[2] = t.substr(label_at, dims - label_at);
+            if (read_row_numbers(t, dims + kDims.size(), row)) return row;
+        }
+    }
+    return std::nullopt;
+}
+
+// The label as Python's repr() escaped it: \' \" and \\ stand for the character itself.
+std::string release_unescape(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '\\' && i + 1 < s.size() && (s[i + 1] == '\'' || s[i + 1] == '"' || s[i + 1] == '\\'))
+            ++i;
+        out += s[i];
+    }
+    return out;
+}
+
+// The base64 text of the first "data:image...;base64," URL, or nullopt.
+std::optional<std::string_view> first_base64_image(std::string_view t) {
+    static constexpr std::string_view kData = "data:image", kBase64 = ";base64,";
+    for (size_t at = t.find(kData); at != std::string_view::npos; at = t.find(kData, at + 1)) {
+        const size_t semi = t.find_first_of(";,'\"", at + kData.size());
+        if (semi == std::string_view::npos || t.compare(semi, kBase64.size(), kBase64) != 0) continue;
+        const size_t b = semi + kBase64.size();
+        size_t e = b;
+        const auto base64_char = [](char c) {
+            return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
+                   c == '/' || c == '=';
+        };
+        while (e < t.size() && base64_char(t[e]))
+            ++e;
+        if (e > b) return t.substr(b, e - b);
+    }
+    return std::nullopt;
 }
 
 std::string count_of(size_t n, const char* what) {
@@ -151,31 +252,27 @@ std::string count_of(size_t n, const char* what) {
 
 ReleaseRoomLog parse_release_room_log(const std::string& text, const std::string& name) {
     ReleaseRoomLog log;
-    // The table rows as the release's generate_objects_info formats them; inside the Python text of
-    // the message list they are separated by the two characters '\' 'n'.
-    static const std::regex row(R"(Object ID: (-?\d+), Type: (.*?), Dimensions: Width (-?[\d.]+), Length )"
-                                R"((-?[\d.]+), Height (-?[\d.]+), Center Coordinates: X (-?[\d.]+), Y )"
-                                R"((-?[\d.]+), Z (-?[\d.]+))");
     std::map<int, Object> by_id; // the table is in the text once per image-less and image part: keep one
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), row); it != std::sregex_iterator(); ++it) {
-        const auto& m = *it;
+    size_t from = 0;
+    while (const auto row = next_release_row(text, from)) {
         Object o;
         try {
-            o.id = std::stoi(m[1].str());
-            const auto n = [&](int i) { return std::stof(m[size_t(i)].str()); };
+            o.id = std::stoi(std::string(row->fields[1]));
+            const auto n = [&](int i) { return std::stof(std::string(row->fields[size_t(i)])); };
             o.box = Box{{n(6), n(7), n(8)}, {n(3), n(4), n(5)}};
         } catch (const std::exception&) {
-            throw Error(name, "an object row with an unreadable number: " + m[0].str().substr(0, 120));
+            throw Error(name, "an object row with an unreadable number: " +
+                                  text.substr(row->begin, std::min<size_t>(row->end - row->begin, 120)));
         }
-        o.label = std::regex_replace(m[2].str(), std::regex(R"(\\(['"\\]))"), "$1");
+        o.label = release_unescape(row->fields[2]);
         by_id.emplace(o.id, std::move(o));
+        from = row->end;
     }
     for (auto& [id, o] : by_id)
         log.table.push_back(std::move(o));
-    static const std::regex image(R"(data:image[^;,'"]*;base64,([A-Za-z0-9+/=]+))");
-    if (std::smatch m; std::regex_search(text, m, image)) {
+    if (const auto image = first_base64_image(text)) {
         try {
-            log.first_image = base64_decode(m[1].str());
+            log.first_image = base64_decode(std::string(*image));
         } catch (const Error& e) {
             throw e.within(name + ": the image of the first request");
         }
@@ -226,9 +323,9 @@ ReleaseRun read_release_run(const ReleaseImportInput& in) {
             const int target = require_int(a, "gt_id", ctx);
             const auto& pid = require_field(a, "predicted_id", ctx);
             if (!pid.is_null() && !pid.is_number_integer())
-                throw Error(ctx + ".predicted_id", "expected an integer or null, got " + pid.dump());
+                throw Error(ctx + ".predicted_id", "expected an integer or null, got " + json_excerpt(pid));
             const bool answered = !pid.is_null();
-            const int predicted = answered ? pid.get<int>() : -1;
+            const int predicted = answered ? object_id(pid, ctx + ".predicted_id") : -1;
             const Box gt_box = *box_field(a, "gt_bbox", ctx, false);
             const std::optional<Box> pred_box = box_field(a, "pred_bbox", ctx, true);
 

@@ -1,6 +1,9 @@
 #include "eval/results_log.h"
 
+#include "eval/record_check.h"
 #include "util/error.h"
+#include "util/input_file.h"
+#include "util/json_file.h"
 
 #include <cerrno>
 #include <cstring>
@@ -29,6 +32,7 @@ ResultsLog::ResultsLog(std::filesystem::path path, bool resume) : path_(std::mov
         throw Error(ctx,
                     "already holds results; pass --resume to continue that run, or choose another --out");
     if (exists && resume) {
+        require_size_at_most(path_, kMaxJsonLinesFileBytes, "a results file");
         const std::string text = read_all(path_);
         const size_t end = text.empty() || text.back() == '\n' ? text.size() : text.rfind('\n') + 1;
         if (end != text.size()) {
@@ -42,9 +46,13 @@ ResultsLog::ResultsLog(std::filesystem::path path, bool resume) : path_(std::mov
         for (size_t n = 1; std::getline(lines, line); ++n) {
             if (line.empty()) continue;
             try {
-                auto j = nlohmann::json::parse(line);
+                const std::string where = ctx + ":" + std::to_string(n);
+                auto j = parse_json_text(line, where);
+                check_result_record(j, where);
                 const std::string id = j.at("id").get<std::string>(); // before the move below
                 previous_[id] = std::move(j);
+            } catch (const Error& e) { // names the file and line itself
+                problems_.push_back(std::string(e.what()) + "; its query runs again");
             } catch (const std::exception& e) {
                 problems_.push_back(ctx + ":" + std::to_string(n) + ": not a result record (" + e.what() +
                                     "); its query runs again");

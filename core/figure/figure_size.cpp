@@ -1,5 +1,6 @@
 #include "figure/figure_size.h"
 
+#include "util/checked_number.h"
 #include "util/error.h"
 
 #include <cctype>
@@ -42,10 +43,11 @@ FigureWidth parse_figure_width(const std::string& text, const std::string& optio
         throw fail("no unit");
     else
         throw fail("unknown unit '" + unit + "' (in, mm or px)");
-    char* end = nullptr;
-    w.value = number.empty() ? 0.0 : std::strtod(number.c_str(), &end);
-    if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(w.value))
+    try {
+        w.value = parse_number(number, option); // as every number option: no hex ("0x10in")
+    } catch (const Error&) {
         throw fail("not a number");
+    }
     if (w.value <= 0.0) throw fail("the width must be more than zero");
     return w;
 }
@@ -61,12 +63,12 @@ double check_dpi(double dpi, const std::string& option) {
 
 int width_px(const FigureWidth& width, double dpi) {
     const double px = width.unit == LengthUnit::Pixel ? width.value : inches(width, dpi) * dpi;
-    const long n = std::lround(px);
-    if (n < 64 || n > kMaxFigurePx)
-        throw Error("figure width", std::to_string(n) + " px at " + std::to_string(int(dpi)) +
+    // Checked before rounding: lround(1e308) is undefined and printed as -9223372036854775808 px.
+    if (!(px >= 63.5 && px < double(kMaxFigurePx) + 0.5))
+        throw Error("figure width", number_text(px) + " px at " + std::to_string(int(dpi)) +
                                         " dpi: a figure is 64 to " + std::to_string(kMaxFigurePx) +
                                         " px wide");
-    return int(n);
+    return int(std::lround(px));
 }
 
 double width_pt(const FigureWidth& width, double dpi) {

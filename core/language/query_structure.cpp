@@ -1,6 +1,7 @@
 #include "language/query_structure.h"
 
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace sg {
 
@@ -10,7 +11,7 @@ void to_json(nlohmann::json& j, RelationKind kind) {
 
 void from_json(const nlohmann::json& j, RelationKind& kind) {
     const auto k = j.is_string() ? relation_kind_from_string(j.get<std::string>()) : std::nullopt;
-    if (!k) throw Error("query structure", "unknown relation kind " + j.dump());
+    if (!k) throw Error("query structure", "unknown relation kind " + json_excerpt(j));
     kind = *k;
 }
 

@@ -3,6 +3,7 @@
 #include "pipeline/option_limits.h"
 #include "util/checked_number.h"
 #include "util/error.h"
+#include "util/json_file.h"
 #include "util/terminal_text.h"
 
 #include <cmath>
@@ -17,12 +18,12 @@ using json = nlohmann::json;
 template <class T> using Field = T& (*)(G&);
 
 double json_number(const json& j, const std::string& where) {
-    if (!j.is_number()) throw Error(where, "expected a number, got " + printable(j.dump()));
+    if (!j.is_number()) throw Error(where, "expected a number, got " + printable(json_excerpt(j)));
     return j.get<double>();
 }
 
 std::string json_string(const json& j, const std::string& where) {
-    if (!j.is_string()) throw Error(where, "expected a name, got " + printable(j.dump()));
+    if (!j.is_string()) throw Error(where, "expected a name, got " + printable(json_excerpt(j)));
     return printable(j.get<std::string>());
 }
 
@@ -84,7 +85,7 @@ Setting toggle(std::string key, std::string option, std::string help, SettingGro
     Setting s = head(std::move(key), std::move(option), "", std::move(help), group, SettingKind::Switch);
     s.get = [field](const G& o) { return json(field(const_cast<G&>(o))); };
     s.set = [field](G& o, const json& j, const std::string& where) {
-        if (!j.is_boolean()) throw Error(where, "expected true or false, got " + printable(j.dump()));
+        if (!j.is_boolean()) throw Error(where, "expected true or false, got " + printable(json_excerpt(j)));
         field(o) = j.get<bool>();
     };
     s.switch_value = switch_value;
@@ -135,7 +136,7 @@ Setting image_size() {
     s.set = [](G& o, const json& j, const std::string& where) {
         const json wh = j.is_array() ? j : json::array({j, j});
         if (wh.size() != 2)
-            throw Error(where, "expected a side or [width, height], got " + printable(j.dump()));
+            throw Error(where, "expected a side or [width, height], got " + printable(json_excerpt(j)));
         int side[2];
         for (int i = 0; i < 2; ++i) {
             const double v = check_range(json_number(wh[i], where), limits::kImageSide, where);
@@ -165,7 +166,7 @@ Setting background() {
     };
     s.set = [](G& o, const json& j, const std::string& where) {
         if (!j.is_array() || j.size() != 3)
-            throw Error(where, "expected [r, g, b], got " + printable(j.dump()));
+            throw Error(where, "expected [r, g, b], got " + printable(json_excerpt(j)));
         glm::vec3 c;
         for (int i = 0; i < 3; ++i)
             c[i] = float(check_range(json_number(j[i], where), {0, 255, "(a colour channel)"}, where));

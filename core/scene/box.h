@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace sg {
 
@@ -23,8 +24,11 @@ struct Box {
     }
 };
 
-// Axis-aligned 3D intersection over union; 0 for degenerate boxes.
+// Axis-aligned 3D intersection over union; 0 for degenerate boxes and for a box holding a NaN or an
+// infinity (glm::max passes NaN through one way only, and a NaN box scored 1.0 against its neighbour).
 inline float iou(const Box& a, const Box& b) {
+    const glm::vec3 s = a.center + a.size + b.center + b.size;
+    if (!(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z))) return 0.0f;
     const glm::vec3 lo = glm::max(a.min(), b.min());
     const glm::vec3 hi = glm::min(a.max(), b.max());
     const glm::vec3 d = glm::max(hi - lo, glm::vec3(0.0f));

@@ -4,6 +4,7 @@
 #include "scene/scene_assembly.h"
 #include "scene/scene_limits.h"
 #include "util/error.h"
+#include "util/input_file.h"
 #include "util/json_file.h"
 
 #include <algorithm>
@@ -11,8 +12,10 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace sg {
 
@@ -29,16 +32,25 @@ std::string_view trim(std::string_view s) {
 }
 
 // Row-major 4x4 from "axisAlignment = m00 m01 ... m33"; none when the scan has no such line (ScanNet v1
-// scans and some test scans are released unaligned). A matrix that would flatten the scan is an error.
+// scans and some test scans are released unaligned). A matrix that is not a rotation plus a translation
+// in effect (it flattens, mirrors or projects the scan), or a second axisAlignment line, is an error: a
+// mirrored scan swaps left and right in every view-dependent description without a word.
 std::optional<glm::mat4> read_axis_alignment(const fs::path& txt) {
     require_exists(txt, "scan metadata");
+    require_size_at_most(txt, size_t(16) << 20, "ScanNet scan metadata");
     std::ifstream f(txt);
     if (!f) throw Error(txt.string(), "cannot open");
     std::string line;
+    std::optional<glm::mat4> found;
+    size_t found_line = 0;
     for (size_t n = 1; std::getline(f, line); ++n) {
         const size_t eq = line.find('=');
         if (eq == std::string::npos || trim(std::string_view(line).substr(0, eq)) != "axisAlignment")
             continue;
+        if (found)
+            throw Error(txt.string() + ": line " + std::to_string(n),
+                        "a second axisAlignment (the first is on line " + std::to_string(found_line) +
+                            "): which one aligns the scan is unclear");
         const std::string ctx = txt.string() + ": line " + std::to_string(n) + ": axisAlignment";
         std::string_view rest = std::string_view(line).substr(eq + 1);
         std::vector<float> values;
@@ -47,7 +59,8 @@ std::optional<glm::mat4> read_axis_alignment(const fs::path& txt) {
             float v = 0.0f;
             const auto [end, ec] = std::from_chars(rest.data(), rest.data() + len, v);
             if (ec != std::errc() || end != rest.data() + len || !std::isfinite(v))
-                throw Error(ctx, "'" + std::string(rest.substr(0, len)) + "' is not a finite number");
+                throw Error(ctx, "'" + std::string(rest.substr(0, std::min<size_t>(len, 40))) +
+                                     "' is not a finite number");
             values.push_back(v);
             rest.remove_prefix(len);
         }
@@ -62,12 +75,20 @@ std::optional<glm::mat4> read_axis_alignment(const fs::path& txt) {
             for (int col = 0; col < 4; ++col)
                 m[col][row] = values[row * 4 + col]; // glm is column-major
         // A rotation has determinant 1; near 0 the scan would be flattened onto a plane or a line.
-        if (const float det = glm::determinant(glm::mat3(m)); !(std::fabs(det) > 1e-6f))
+        const float det = glm::determinant(glm::mat3(m));
+        if (!(std::fabs(det) > 1e-6f))
             throw Error(ctx, "is singular (determinant of its rotation part " + std::to_string(det) +
                                  "): it would flatten the scan");
-        return m;
+        if (det < 0.0f)
+            throw Error(ctx, "mirrors the scan (determinant of its rotation part " + std::to_string(det) +
+                                 "): left and right would swap");
+        if (values[12] != 0.0f || values[13] != 0.0f || values[14] != 0.0f || values[15] != 1.0f)
+            throw Error(ctx, "is projective (its last row is not 0 0 0 1): an alignment only rotates "
+                             "and moves the scan");
+        found = m;
+        found_line = n;
     }
-    return std::nullopt;
+    return found;
 }
 
 std::vector<int64_t> read_segment_indices(const fs::path& path, size_t vertex_count) {
@@ -113,7 +134,8 @@ Aggregation read_aggregation(const fs::path& path) {
         const auto& segments = require_field(groups[i], "segments", ctx);
         if (!segments.is_array()) throw Error(ctx + ".segments", "expected a list of integers");
         for (const auto& s : segments) {
-            if (!s.is_number_integer()) throw Error(ctx + ".segments", "expected integers, got " + s.dump());
+            if (!s.is_number_integer())
+                throw Error(ctx + ".segments", "expected integers, got " + json_excerpt(s));
             g.segments.push_back(s.get<int64_t>());
         }
         for (const auto& earlier : out)
@@ -138,6 +160,34 @@ fs::path find_aggregation(const fs::path& dir, const std::string& scan) {
 void warn(Scene& scene, std::string message) {
     std::cerr << "warning: " << message << "\n";
     scene.load_warnings.push_back(std::move(message));
+}
+
+// Said, not silently absorbed: an object annotated on segments the segmentation does not have (a
+// different mesh's annotation), and two objects claiming the same segments (their points and boxes
+// would overlap, and either could be "the" answer).
+void check_segments(Scene& scene, const fs::path& aggregation, const std::string& segs_name,
+                    const std::vector<SegGroup>& groups,
+                    const std::unordered_map<int64_t, std::vector<size_t>>& groups_of_segment,
+                    const std::vector<int64_t>& segment_of_vertex) {
+    const std::unordered_set<int64_t> present(segment_of_vertex.begin(), segment_of_vertex.end());
+    for (const auto& g : groups) {
+        const auto missing =
+            std::count_if(g.segments.begin(), g.segments.end(), [&](int64_t s) { return !present.count(s); });
+        // All missing is reported below as "no vertices"; some missing would otherwise pass unsaid.
+        if (missing > 0 && size_t(missing) < g.segments.size())
+            warn(scene, aggregation.string() + ": object " + std::to_string(g.object_id) + " (" + g.label +
+                            "): " + std::to_string(missing) + " of its " + std::to_string(g.segments.size()) +
+                            " segments are not in " + segs_name + "; its box covers the rest only");
+    }
+    std::map<std::pair<size_t, size_t>, size_t> shared; // (group, group) -> segments, in order
+    for (const auto& [segment, owners] : groups_of_segment)
+        for (size_t i = 1; i < owners.size(); ++i)
+            if (owners[i] != owners[0]) ++shared[{owners[0], owners[i]}];
+    for (const auto& [pair, n] : shared)
+        warn(scene, aggregation.string() + ": objects " + std::to_string(groups[pair.first].object_id) +
+                        " (" + groups[pair.first].label + ") and " +
+                        std::to_string(groups[pair.second].object_id) + " (" + groups[pair.second].label +
+                        ") share " + std::to_string(n) + " segments: both boxes hold those points");
 }
 
 } // namespace
@@ -197,6 +247,7 @@ Scene read_scannet_folder(const fs::path& dir, const LoadOptions& options) {
     for (size_t g = 0; g < groups.size(); ++g)
         for (int64_t s : groups[g].segments)
             groups_of_segment[s].push_back(g);
+    check_segments(scene, aggregation_path, segs_name, groups, groups_of_segment, segment_of_vertex);
     std::vector<std::vector<uint32_t>> members(groups.size());
     for (size_t v = 0; v < segment_of_vertex.size(); ++v)
         if (auto it = groups_of_segment.find(segment_of_vertex[v]); it != groups_of_segment.end())

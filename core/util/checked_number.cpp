@@ -12,7 +12,11 @@ namespace sg {
 
 namespace {
 [[noreturn]] void not_a_number(std::string_view text, const std::string& field, const char* what) {
-    throw Error(field, std::string("expected ") + what + ", got '" + printable(text) + "'");
+    // Bounded: the text may be a whole file's worth of a JSON string.
+    constexpr size_t kShown = 60;
+    const std::string shown =
+        text.size() <= kShown ? printable(text) : printable(text.substr(0, kShown)) + "...";
+    throw Error(field, std::string("expected ") + what + ", got '" + shown + "'");
 }
 
 std::string range_text(const NumberRange& r) {
@@ -62,6 +66,14 @@ int64_t check_range(int64_t value, const NumberRange& range, const std::string& 
     if (!(double(value) >= range.lo && double(value) <= range.hi))
         throw Error(field, "expected a whole number " + range_text(range) + ", got " + std::to_string(value));
     return value;
+}
+
+int parse_whole_number(std::string_view text, const NumberRange& range, const std::string& field) {
+    const double v = parse_number(text, field);
+    if (v != std::floor(v)) throw Error(field, "expected a whole number, got " + number_text(v));
+    if (!(v >= range.lo && v <= range.hi))
+        throw Error(field, "expected a whole number " + range_text(range) + ", got " + number_text(v));
+    return checked_int(v, field);
 }
 
 int checked_int(double value, const std::string& field) {

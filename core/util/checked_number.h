@@ -27,6 +27,11 @@ double check_range(double value, const NumberRange& range, const std::string& fi
 // The same for a whole number (the message says "a whole number").
 int64_t check_range(int64_t value, const NumberRange& range, const std::string& field);
 
+// The one parser of a whole-number option or field: the text as parse_number reads it ("1e3" is 1000;
+// hex, "1.5" and trailing characters are refused), inside range, as an int. Every count a user types
+// goes through it, so "-1", "1e9" and "0x10" get the same answer from every option.
+int parse_whole_number(std::string_view text, const NumberRange& range, const std::string& field);
+
 // value as an int: sg::Error "<field>: expected a whole number that fits 32 bits, got <value>" (checked
 // before the cast: int(1e20) is undefined behaviour) or "... expected a whole number, got 1.5".
 int checked_int(double value, const std::string& field);

@@ -26,10 +26,20 @@ std::string holder_pid(int fd) {
 FolderLock::FolderLock(const std::filesystem::path& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
+    // Said about the folder, not the lock file: "No such file or directory" for a folder that could not
+    // be made read as if the run's own file were missing.
+    if (ec)
+        throw Error(dir.string(), "cannot create the output folder: " + ec.message() +
+                                      " (is the folder above it writable?)");
     const std::filesystem::path path = dir / kFileName;
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-        throw Error(path.string(), std::string("cannot create the run's lock file: ") + std::strerror(errno));
+    if (fd_ < 0) {
+        const int e = errno;
+        if (e == EACCES || e == EROFS || e == EPERM)
+            throw Error(dir.string(), std::string("the output folder is not writable (") + std::strerror(e) +
+                                          "): choose another --out");
+        throw Error(path.string(), std::string("cannot create the run's lock file: ") + std::strerror(e));
+    }
     while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
         if (errno == EINTR) continue;
         const int err = errno;

@@ -18,4 +18,14 @@ void require_regular_file(const std::filesystem::path& path) {
     throw Error(path.string(), std::string("is ") + kind + ", not a regular file");
 }
 
+void require_size_at_most(const std::filesystem::path& path, uintmax_t max_bytes, const char* what) {
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec || size <= max_bytes) return; // not sized (a FIFO was refused before): the reader's own error
+    auto mib = [](uintmax_t b) {
+        return b >= (uintmax_t(1) << 20) ? std::to_string(b >> 20) + " MiB" : std::to_string(b) + " bytes";
+    };
+    throw Error(path.string(), "is " + mib(size) + ", over the limit of " + mib(max_bytes) + " for " + what);
+}
+
 } // namespace sg

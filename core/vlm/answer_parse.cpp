@@ -1,5 +1,7 @@
 #include "vlm/answer_parse.h"
 
+#include "util/json_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <regex>
@@ -45,7 +47,7 @@ std::string bare_word_json(const std::string& word) {
     if (word == "None" || word == "null") return "null";
     if (word == "True" || word == "true") return "true";
     if (word == "False" || word == "false") return "false";
-    const auto as_number = nlohmann::json::parse(word, nullptr, false);
+    const auto as_number = try_parse_json(word);
     if (!as_number.is_discarded() && as_number.is_number()) return word;
     // Replace, not throw: model output is not always valid UTF-8 (a token cut mid-character), and the
     // default dump() throws on it (found by fuzzing).
@@ -208,9 +210,9 @@ std::optional<TargetAnchor> read_target_anchor(const nlohmann::json& obj) {
 } // namespace
 
 std::optional<nlohmann::json> parse_lenient_json(std::string_view text) {
-    auto j = nlohmann::json::parse(text, nullptr, false);
+    auto j = try_parse_json(text);
     if (!j.is_discarded()) return j;
-    j = nlohmann::json::parse(repair_json(text), nullptr, false);
+    j = try_parse_json(repair_json(text));
     if (!j.is_discarded()) return j;
     return std::nullopt;
 }
@@ -260,10 +262,11 @@ PredictedId parse_predicted_id(const std::string& text) {
     // Repetitions are bounded: libstdc++ std::regex recurses once per repeated character, and an
     // answer may be megabytes of whitespace.
     static const std::regex predicted_re(
-        R"(predicted[\s_-]{0,3}(?:object[\s_-]{0,3})?id[\s*_"'`]{0,8}(?:[:=]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12}))",
+        R"(predicted[\s_-]{0,3}(?:object[\s_-]{0,3})?id[\s*_"'`]{0,8}(?:[:=]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12})(\d|\.\d|e[+-]?\d)?)",
         std::regex::icase);
-    static const std::regex plain_re(R"(\bid[\s*_"'`]{0,8}(?:[:=#]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12}))",
-                                     std::regex::icase);
+    static const std::regex plain_re(
+        R"(\bid[\s*_"'`]{0,8}(?:[:=#]|is\b)?[\s*_"'`#\[(]{0,8}(\d{1,12})(\d|\.\d|e[+-]?\d)?)",
+        std::regex::icase);
     static const std::regex reason_re(R"(reason(?:ing)?[\s*_]{0,8}[:=-])", std::regex::icase);
 
     PredictedId r;
@@ -274,7 +277,9 @@ PredictedId parse_predicted_id(const std::string& text) {
          ++it)
         found = *it;
     if (found.empty()) std::regex_search(text, found, plain_re);
-    if (!found.empty()) {
+    // Group 2 is the rest of a longer number ("1e99", "12.5", 13 digits): no id, rather than its first
+    // digits read as one.
+    if (!found.empty() && !found[2].matched) {
         try {
             r.id = std::stoi(found[1].str());
         } catch (const std::exception&) { // out of int range: no usable id

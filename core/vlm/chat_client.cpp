@@ -1,5 +1,6 @@
 #include "vlm/chat_client.h"
 
+#include "util/json_file.h"
 #include "util/stopwatch.h"
 #include "vlm/retry.h"
 
@@ -64,8 +65,10 @@ size_t on_header(char* data, size_t size, size_t count, void* user) {
 // The server's own words for a failed status, short enough for an error message.
 std::string server_message(const std::string& body) {
     try {
-        if (std::string m = error_body_message(nlohmann::json::parse(body)); !m.empty()) return m;
-    } catch (const nlohmann::json::exception&) {
+        if (std::string m = error_body_message(parse_json_text(body, "response body", body.size()));
+            !m.empty())
+            return m;
+    } catch (const std::exception&) { // not JSON (sg::Error) or not the expected shape
     }
     std::string text = body.substr(0, 300);
     for (char& c : text)

@@ -2,6 +2,7 @@
 
 #include "util/base64.h"
 #include "util/error.h"
+#include "util/json_file.h"
 #include "util/sha256.h"
 
 #include <algorithm>
@@ -178,12 +179,8 @@ int64_t usage_field(const nlohmann::json& usage, const char* name) {
 } // namespace
 
 ChatResponse parse_completion_body(const std::string& body) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(body);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw Error("response body", std::string("not JSON: ") + e.what());
-    }
+    // The client bounds the body's size; a server's 200,000 nested brackets are refused here.
+    const nlohmann::json j = parse_json_text(body, "response body", body.size());
     if (j.is_object() && j.contains("error") && !j["error"].is_null() &&
         (!j.contains("choices") || !j["choices"].is_array() || j["choices"].empty()))
         throw Error("response body", "the server answered with an error: " + error_body_message(j));

@@ -2,6 +2,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 #include "util/sha256.h"
 
 #include <chrono>
@@ -53,7 +54,7 @@ std::optional<ChatResponse> ResponseCache::load(const std::string& key) const {
     std::stringstream text;
     text << f.rdbuf();
     try {
-        const auto entry = nlohmann::json::parse(text.str());
+        const auto entry = parse_json_text(text.str(), entry_path(key).string());
         if (!entry.is_object() || entry.value("key", "") != key || entry.value("format", 0) != kFormat)
             return std::nullopt;
         return chat_response_from_json(entry.at("response"));

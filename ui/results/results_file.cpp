@@ -1,6 +1,7 @@
 #include "results/results_file.h"
 
 #include "util/error.h"
+#include "util/json_file.h"
 
 #include <algorithm>
 #include <fstream>
@@ -62,7 +63,8 @@ ResultRow parse_result_row(const nlohmann::json& j, int line) {
     if (j.contains("parse") && j["parse"].is_object()) r.parse = j["parse"];
     if (const auto c = j.find("ceiling"); c != j.end() && c->is_object()) {
         r.target_marked = flag(*c, "target_marked");
-        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer()) r.markers = m->get<int>();
+        if (const auto m = c->find("markers"); m != c->end() && m->is_number_integer())
+            r.markers = m->get<int>();
     }
     return r;
 }
@@ -76,9 +78,9 @@ RecordedRoots recorded_scene_roots(const std::filesystem::path& results_file) {
     if (!in) return out;
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        out.error = config.string() + ": not valid JSON (" + e.what() + ")";
+        j = read_json_file(config);
+    } catch (const Error& e) {
+        out.error = e.what();
         return out;
     }
     std::error_code ec;
@@ -129,10 +131,10 @@ std::vector<ResultRow> read_results_jsonl(const std::filesystem::path& path) {
         if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
         nlohmann::json j;
         try {
-            j = nlohmann::json::parse(lines[i]);
-        } catch (const nlohmann::json::parse_error&) {
+            j = parse_json_text(lines[i], path.string() + ": line " + std::to_string(i + 1));
+        } catch (const Error&) {
             if (i + 1 == lines.size() && !rows.empty()) break; // killed mid-write: keep what is complete
-            throw Error(path.string(), "line " + std::to_string(i + 1) + ": not valid JSON");
+            throw;
         }
         try {
             rows.push_back(parse_result_row(j, int(i + 1)));

@@ -1,6 +1,7 @@
 #include "results/tags.h"
 
 #include "util/error.h"
+#include "util/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -67,10 +68,9 @@ void insert_sorted(std::vector<ErrorTag>& tags, ErrorTag t) {
 } // namespace
 
 TagStore::TagStore(std::filesystem::path path) : path_(std::move(path)) {
-    std::ifstream in(path_);
-    if (!in) return;
+    if (!std::ifstream(path_)) return;
+    const auto j = read_json_file(path_);
     try {
-        const auto j = nlohmann::json::parse(in);
         if (j.value("version", 1) == 1) {
             for (const auto& [id, name] : j.at("tags").items())
                 cases_[id].tags = {tag_named(name, "tags." + id)};

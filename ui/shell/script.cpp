@@ -5,6 +5,7 @@
 #include "shell/actions.h"
 #include "shell/theme.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -41,12 +42,8 @@ ScriptRunner::ScriptRunner(const fs::path& script, fs::path shots)
     : base_(fs::absolute(script).parent_path()), shots_(std::move(shots)) {
     std::ifstream in(script);
     if (!in) throw Error(script.string(), "cannot open the script");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw Error(script.string(), std::string("not valid JSON: ") + e.what());
-    }
+    in.close();
+    const nlohmann::json j = read_json_file(script);
     if (!j.contains("steps") || !j["steps"].is_array())
         throw Error(script.string(), "expected {\"steps\": [...]}");
     for (size_t i = 0; i < j["steps"].size(); ++i) {

@@ -3,6 +3,7 @@
 #include "scene/io.h"
 #include "scene/procedural.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,9 +44,8 @@ std::string default_scene_path(const fs::path& data_dir) {
     std::error_code ec;
     if (data_dir.empty()) return kProceduralPath;
     try {
-        std::ifstream in(scenes / "index.json");
-        if (in) {
-            const auto index = nlohmann::json::parse(in);
+        if (std::ifstream(scenes / "index.json")) {
+            const auto index = read_json_file(scenes / "index.json");
             const fs::path first = scenes / index.at("scenes").at(0).at("path").get<std::string>();
             if (fs::is_directory(first, ec)) return first.string();
         }
