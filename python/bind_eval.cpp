@@ -9,6 +9,7 @@
 #include "options.h"
 #include "pipeline/grounding_settings.h"
 #include "util/atomic_file.h"
+#include "util/json_file.h"
 
 #include <atomic>
 #include <fstream>
@@ -60,11 +61,15 @@ class ResultsReader {
             ++line_number_;
             if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
             const bool last = in_.peek() == std::char_traits<char>::eof();
-            nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-            if (j.is_discarded() || !j.is_object()) {
+            const std::string where = path_.string() + ":" + std::to_string(line_number_);
+            nlohmann::json j;
+            try {
+                j = parse_json_text(line, where); // bounded depth: json_to_python recurses
+                if (!j.is_object()) throw Error(where, "not a JSON record");
+            } catch (const Error&) {
                 if (last && in_.eof())
                     throw py::stop_iteration(); // no newline: the partial tail of a killed run
-                throw Error(path_.string() + ":" + std::to_string(line_number_), "not a JSON record");
+                throw;
             }
             return json_to_python(j);
         }
@@ -111,6 +116,11 @@ EvalResult evaluate(const std::string& queries_path, const std::string& olt,
                     std::optional<std::string> out, bool resume, int limit, const std::string& match,
                     std::optional<std::string> gt_olt, bool ranked_olt, py::object progress,
                     py::kwargs kwargs) {
+    path_arg(queries_path, "queries");
+    path_arg(olt, "olt");
+    for (const auto& p : {scenes, out, gt_olt})
+        if (p) path_arg(*p, "path");
+    if (limit < 0) throw py::value_error("limit: expected 0 (every query) or a positive count");
     if (jobs < 1 || jobs > 256) throw py::value_error("jobs: expected 1..256");
     if (workers < 0 || workers > 512) throw py::value_error("workers: expected 0..512");
     if (match != "id" && match != "iou") throw py::value_error("match: expected 'id' or 'iou'");
@@ -244,7 +254,8 @@ void bind_eval(py::module_& m) {
         .def("__iter__", [](py::object self) { return self; })
         .def("__next__", &ResultsReader::next);
     m.def(
-        "read_results", [](const std::string& path) { return ResultsReader(results_file(path)); },
+        "read_results",
+        [](const std::string& path) { return ResultsReader(results_file(path_arg(path, "path"))); },
         py::arg("path"),
         R"(Iterate over the records of an evaluation: path is its folder (results.jsonl inside) or the file.
 

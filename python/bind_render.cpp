@@ -116,14 +116,15 @@ void bind_render(py::module_& m) {
     m.def(
         "write_png",
         [](const std::string& path, const py::array& image) {
+            path_arg(path, "path");
             const ImageRgb img = image_from_array(image);
             py::gil_scoped_release release;
             write_png(path, img);
         },
         py::arg("path"), py::arg("image"), "Write a (H, W, 3) uint8 array as a PNG file.");
     m.def(
-        "read_png", [](const std::string& path) { return take_image(read_png(path)); }, py::arg("path"),
-        "Read a PNG file as a (H, W, 3) uint8 array.");
+        "read_png", [](const std::string& path) { return take_image(read_png(path_arg(path, "path"))); },
+        py::arg("path"), "Read a PNG file as a (H, W, 3) uint8 array.");
 }
 
 } // namespace sg::py_bind

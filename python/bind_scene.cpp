@@ -6,12 +6,22 @@
 #include "pipeline/pipeline.h"
 #include "scene/io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 namespace sg::py_bind {
 
 namespace {
+// A Box built or changed from Python holds finite numbers: NaN reached the IoU and the camera.
+glm::vec3 finite_vec(const glm::vec3& v, const char* what) {
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
+        throw py::value_error(std::string("Box.") + what + ": expected finite numbers, got (" +
+                              std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) +
+                              ")");
+    return v;
+}
+
 std::string box_repr(const Box& b) {
     char s[160];
     std::snprintf(s, sizeof s, "Box(center=(%.3f, %.3f, %.3f), size=(%.3f, %.3f, %.3f))", b.center.x,
@@ -32,11 +42,15 @@ template <typename V, typename T> py::object rows_view(const std::vector<V>& row
 void bind_scene(py::module_& m) {
     py::class_<Box>(m, "Box", "Axis-aligned box: centre and full size in metres, +z up (the OLT convention).")
         .def(py::init([](glm::vec3 center, glm::vec3 size) {
-                 return Box{center, size};
+                 return Box{finite_vec(center, "center"), finite_vec(size, "size")};
              }),
              py::arg("center"), py::arg("size"))
-        .def_readwrite("center", &Box::center, "(x, y, z) of the centre")
-        .def_readwrite("size", &Box::size, "full extent along x, y, z")
+        .def_property(
+            "center", [](const Box& b) { return b.center; },
+            [](Box& b, glm::vec3 v) { b.center = finite_vec(v, "center"); }, "(x, y, z) of the centre")
+        .def_property(
+            "size", [](const Box& b) { return b.size; },
+            [](Box& b, glm::vec3 v) { b.size = finite_vec(v, "size"); }, "full extent along x, y, z")
         .def_property_readonly("min", &Box::min)
         .def_property_readonly("max", &Box::max)
         .def_property_readonly("volume", &Box::volume)
@@ -56,7 +70,10 @@ void bind_scene(py::module_& m) {
     py::class_<Object>(m, "Object", "One entry of the Object Lookup Table.")
         .def_readonly("id", &Object::id)
         .def_readonly("label", &Object::label)
-        .def_readonly("box", &Object::box)
+        // A copy: the scene's own box is shared with ground() running without the GIL, and
+        // `obj.box.center = ...` on a reference changed it behind every check.
+        .def_property_readonly(
+            "box", [](const Object& o) { return o.box; }, "the object's box (a copy: scenes are read-only)")
         .def_readonly("score", &Object::score, "a detector's confidence, or None for annotated boxes")
         .def_property_readonly(
             "point_count", [](const Object& o) { return o.point_indices.size(); },
@@ -137,6 +154,7 @@ void bind_scene(py::module_& m) {
     m.def(
         "load_scene",
         [](const std::string& path, bool ranked_olt) {
+            path_arg(path, "path");
             auto scene = std::make_shared<Scene>(load_scene(path));
             if (ranked_olt) score_by_listing_order(scene->objects);
             return scene;

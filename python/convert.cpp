@@ -1,5 +1,7 @@
 #include "convert.h"
 
+#include "util/terminal_text.h"
+
 #include <cmath>
 #include <string>
 
@@ -36,7 +38,38 @@ py::object json_to_python(const nlohmann::json& j) {
     }
 }
 
+const std::string& path_arg(const std::string& path, const char* what) {
+    if (path.find('\0') != std::string::npos)
+        throw py::value_error(std::string(what) + ": the path holds a NUL character ('" +
+                              printable(path.substr(0, 80)) + "')");
+    return path;
+}
+
+py::object plain_scalar(py::handle value) {
+    const py::handle type = value.get_type();
+    if (py::hasattr(type, "__module__") && py::str(type.attr("__module__")).cast<std::string>() == "numpy" &&
+        py::hasattr(value, "item") && py::hasattr(value, "ndim") && value.attr("ndim").cast<int>() == 0)
+        return value.attr("item")();
+    return py::reinterpret_borrow<py::object>(value);
+}
+
+namespace {
+// Deep enough for any JSON the engine reads (kMaxJsonDepth); a list that contains itself, or a dict
+// nested 200,000 deep, ended the interpreter with a stack overflow.
+constexpr int kMaxPythonDepth = 256;
+
+nlohmann::json to_json(py::handle value, const std::string& what, int depth);
+} // namespace
+
 nlohmann::json python_to_json(py::handle value, const std::string& what) {
+    return to_json(value, what, 0);
+}
+
+namespace {
+nlohmann::json to_json(py::handle value, const std::string& what, int depth) {
+    if (depth > kMaxPythonDepth)
+        throw py::value_error(what + ": nested deeper than " + std::to_string(kMaxPythonDepth) +
+                              " levels (a list or dict that contains itself?)");
     if (value.is_none()) return nullptr;
     if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
     if (py::isinstance<py::int_>(value)) return value.cast<int64_t>();
@@ -51,7 +84,7 @@ nlohmann::json python_to_json(py::handle value, const std::string& what) {
         for (const auto& [k, v] : value.cast<py::dict>()) {
             if (!py::isinstance<py::str>(k)) throw py::type_error(what + ": dict keys must be str");
             const std::string key = k.cast<std::string>();
-            out[key] = python_to_json(v, what + "[" + key + "]");
+            out[key] = to_json(v, what + "[" + printable(key.substr(0, 40)) + "]", depth + 1);
         }
         return out;
     }
@@ -59,14 +92,15 @@ nlohmann::json python_to_json(py::handle value, const std::string& what) {
         nlohmann::json out = nlohmann::json::array();
         size_t i = 0;
         for (const auto& v : value)
-            out.push_back(python_to_json(v, what + "[" + std::to_string(i++) + "]"));
+            out.push_back(to_json(v, what + "[" + std::to_string(i++) + "]", depth + 1));
         return out;
     }
     // numpy scalars and the like: whatever converts to a plain number.
-    if (py::hasattr(value, "item")) return python_to_json(value.attr("item")(), what);
+    if (py::hasattr(value, "item")) return to_json(value.attr("item")(), what, depth + 1);
     throw py::type_error(what + ": " + std::string(py::str(value.get_type().attr("__name__"))) +
                          " is not JSON (dict, list, str, int, float, bool or None)");
 }
+} // namespace
 
 namespace {
 template <typename T> py::array_t<T> take(std::vector<T>&& data, std::vector<py::ssize_t> shape) {

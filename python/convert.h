@@ -14,8 +14,15 @@ namespace sg::py_bind {
 namespace py = pybind11;
 
 py::object json_to_python(const nlohmann::json& j);
+// A numpy scalar (np.int64, np.float32, np.bool_) as the Python int, float or bool it holds, so that
+// options taken from numpy arithmetic read as typed numbers; any other value unchanged.
+py::object plain_scalar(py::handle value);
 // dict / list / tuple / str / int / float / bool / None; anything else is a TypeError naming `what`.
 nlohmann::json python_to_json(py::handle value, const std::string& what = "value");
+
+// A path given from Python, refused when it holds a NUL: the operating system reads it only up to
+// the NUL, so load_scene('x\0y') loaded 'x'. Returns the path unchanged.
+const std::string& path_arg(const std::string& path, const char* what);
 
 // Arrays that own the image: the pixel vector moves into a capsule, nothing is copied.
 py::array_t<uint8_t> take_image(ImageRgb&& image);

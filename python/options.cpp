@@ -10,7 +10,8 @@ namespace {
 
 // A keyword's value in the form the settings table reads; a value of the wrong form is a TypeError
 // (bool first: Python's True is also an int).
-nlohmann::json to_json_value(py::handle v, const Setting& s) {
+nlohmann::json to_json_value(py::handle given, const Setting& s) {
+    const py::object v = plain_scalar(given);
     const bool is_bool = py::isinstance<py::bool_>(v);
     const bool is_number = !is_bool && (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v));
     auto number = [&](py::handle x) -> nlohmann::json {
@@ -31,7 +32,8 @@ nlohmann::json to_json_value(py::handle v, const Setting& s) {
         if (is_number) return number(v);
         if (py::isinstance<py::tuple>(v) || py::isinstance<py::list>(v)) {
             nlohmann::json out = nlohmann::json::array();
-            for (const auto& item : v) {
+            for (const auto& element : v) {
+                const py::object item = plain_scalar(element);
                 if (py::isinstance<py::bool_>(item) ||
                     !(py::isinstance<py::int_>(item) || py::isinstance<py::float_>(item)))
                     throw py::type_error(s.key + ": " + std::string(py::repr(v)) + " holds a non-number");

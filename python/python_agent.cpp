@@ -33,24 +33,42 @@ ParsedQuery to_parsed(py::handle r, const std::string& where) {
                    "; expected a ParsedQuery, a dict {target, anchors, details}, (target, anchors) or a str");
 }
 
+// Python's bool or numpy's bool_ (whose __index__ some numpy versions still offer).
+bool is_bool(py::handle v) {
+    return py::isinstance<py::bool_>(plain_scalar(v));
+}
+
+// An object id from choose(): an int (or numpy integer) that fits int; True is not id 1.
+std::optional<int> choice_id(py::handle given, const std::string& where) {
+    const py::object v = plain_scalar(given);
+    if (v.is_none()) return std::nullopt;
+    if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
+        throw Error(where, "returned " + std::string(py::str(v.get_type().attr("__name__"))) +
+                               " as the object id; expected an int or None");
+    try {
+        return v.cast<int>();
+    } catch (const py::cast_error&) {
+        throw Error(where, "returned the object id " + std::string(py::str(v)).substr(0, 40) +
+                               ", which does not fit 32 bits");
+    }
+}
+
 // choose() may return a Choice, an id, None, (id, reason) or a dict {id, reason}.
 Choice to_choice(py::handle r, const std::string& where) {
     if (py::isinstance<Choice>(r)) return r.cast<Choice>();
     if (r.is_none()) return {};
-    if (py::isinstance<py::int_>(r) && !py::isinstance<py::bool_>(r)) return Choice{r.cast<int>(), ""};
     if (py::isinstance<py::dict>(r)) {
         const auto d = r.cast<py::dict>();
         Choice c;
-        if (d.contains("id") && !d["id"].is_none()) c.id = d["id"].cast<int>();
+        if (d.contains("id")) c.id = choice_id(d["id"], where);
         if (d.contains("reason")) c.reason = d["reason"].cast<std::string>();
         return c;
     }
     if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
         const auto t = r.cast<py::tuple>();
-        return Choice{t[0].is_none() ? std::nullopt : std::optional<int>(t[0].cast<int>()),
-                      t[1].cast<std::string>()};
+        return Choice{choice_id(t[0], where), t[1].cast<std::string>()};
     }
-    if (py::hasattr(r, "__index__")) return Choice{r.cast<int>(), ""}; // numpy integers
+    if (is_bool(r) || py::hasattr(r, "__index__")) return Choice{choice_id(r, where), ""}; // numpy integers
     throw Error(where, "returned " + std::string(py::str(r.get_type().attr("__name__"))) +
                            "; expected a Choice, an object id, None, (id, reason) or a dict {id, reason}");
 }
@@ -121,6 +139,8 @@ template <class Call> auto PythonAgent::guarded(const std::string& where, Call&&
         throw Error(where, message);
     } catch (const py::cast_error& e) {
         throw Error(where, std::string("returned a value of the wrong type: ") + e.what());
+    } catch (const py::builtin_exception& e) { // python_to_json's refusals: too deep, NaN, not JSON
+        throw Error(where, std::string("returned ") + e.what());
     }
 }
 

@@ -27,7 +27,8 @@ const VlmSetting* find_row(const std::string& keyword) {
 
 // A keyword's value as the command line would give it: None is not given, True gives a switch, a number
 // its Python text ("1e-05"), a dict its JSON (extra_body). bool first: Python's True is also an int.
-GivenValues given_values(py::handle v, const VlmSetting& s) {
+GivenValues given_values(py::handle given, const VlmSetting& s) {
+    const py::object v = plain_scalar(given);
     if (v.is_none()) return {};
     const bool is_bool = py::isinstance<py::bool_>(v);
     if (s.is_switch()) {
