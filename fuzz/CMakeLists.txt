@@ -23,6 +23,10 @@ add_library(seeground_parsers STATIC
   ${CMAKE_SOURCE_DIR}/core/scene/scene_limits.cpp
   ${CMAKE_SOURCE_DIR}/core/eval/query.cpp
   ${CMAKE_SOURCE_DIR}/core/eval/dataset_readers.cpp
+  ${CMAKE_SOURCE_DIR}/core/eval/record_check.cpp
+  ${CMAKE_SOURCE_DIR}/core/eval/release_import.cpp
+  ${CMAKE_SOURCE_DIR}/core/eval/results_log.cpp
+  ${CMAKE_SOURCE_DIR}/core/util/base64.cpp
   ${CMAKE_SOURCE_DIR}/core/vlm/answer_parse.cpp)
 target_include_directories(seeground_parsers PUBLIC ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(seeground_parsers PUBLIC GLM_FORCE_XYZW_ONLY)
@@ -44,7 +48,8 @@ target_include_directories(seeground_view_options PUBLIC ${CMAKE_SOURCE_DIR}/app
 target_link_libraries(seeground_view_options PUBLIC seeground_parsers)
 
 set(SG_FUZZ_TARGETS fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse
-                    fuzz_lenient_json fuzz_view_options)
+                    fuzz_lenient_json fuzz_view_options fuzz_json_entry fuzz_release_room_log
+                    fuzz_release_pred fuzz_results_resume fuzz_settings_table)
 foreach(t ${SG_FUZZ_TARGETS})
   add_executable(${t} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
   target_link_libraries(${t} PRIVATE seeground_parsers seeground_view_options)

@@ -14,7 +14,8 @@ JOBS=${JOBS:-2}
 # run of a few milliseconds was once reported at 10 s (it reran in 1 ms), and a real hang takes forever.
 TIMEOUT=${FUZZ_TIMEOUT:-30}
 all_targets=(fuzz_ply fuzz_olt fuzz_queries fuzz_scanrefer fuzz_nr3d fuzz_answer_parse fuzz_lenient_json
-             fuzz_view_options)
+             fuzz_view_options fuzz_json_entry fuzz_release_room_log fuzz_release_pred fuzz_results_resume
+             fuzz_settings_table)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 
@@ -50,13 +51,19 @@ seed() {
       ;;
     fuzz_lenient_json) cp fuzz/corpus/json/* "$corpus/" ;;
     fuzz_view_options) cp fuzz/corpus/view/* "$corpus/" ;;
+    fuzz_json_entry) cp fuzz/corpus/json/* fuzz/corpus/olt/* "$corpus/" ;;
+    fuzz_release_room_log) cp fuzz/corpus/room_log/* "$corpus/" ;;
+    fuzz_release_pred) cp fuzz/corpus/release_pred/* "$corpus/" ;;
+    fuzz_results_resume) cp fuzz/corpus/results/* "$corpus/" ;;
+    fuzz_settings_table) cp fuzz/corpus/settings/* "$corpus/" ;;
   esac
 }
 dict_for() {
   case "$1" in
     fuzz_ply) echo fuzz/ply.dict ;;
     fuzz_nr3d) echo fuzz/csv.dict ;;
-    fuzz_view_options) echo fuzz/view.dict ;;
+    fuzz_view_options | fuzz_settings_table) echo fuzz/view.dict ;;
+    fuzz_release_room_log) echo fuzz/room_log.dict ;;
     *) echo fuzz/json.dict ;;
   esac
 }
