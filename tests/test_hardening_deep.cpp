@@ -41,7 +41,10 @@ std::string deep_json(size_t depth) {
 }
 
 std::string q(const fs::path& p) {
-    return "'" + p.string() + "'";
+    std::string quoted = "'"; // appended, not "'" + ...: GCC 12 warns (-Wrestrict) on that form
+    quoted += p.string();
+    quoted += '\'';
+    return quoted;
 }
 
 // The shipped bedroom's OLT and its first `n` queries.

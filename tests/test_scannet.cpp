@@ -93,9 +93,10 @@ TEST_CASE("an all-zero or singular axisAlignment is an error, not a flattened sc
     write_file(scan / "scene0999_00.txt",
                "sceneType = Office\naxisAlignment = 1 0 0 5 0 1 0 0 0 1 0 0 0 0 0 1\n");
     CHECK_THROWS_WITH(read_scannet_folder(scan), Contains("line 2: axisAlignment") && Contains("singular"));
-    // A mirror (determinant -1) is odd but not singular: it loads.
+    // A mirror (determinant -1) is not singular, but it swaps left and right in every view-dependent
+    // description: refused too (issue 31), see test_hardening_deep.cpp.
     write_file(scan / "scene0999_00.txt", "axisAlignment = -1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n");
-    CHECK(read_scannet_folder(scan).points.positions[5] == glm::vec3(-4, 3, 0.5f));
+    CHECK_THROWS_WITH(read_scannet_folder(scan), Contains("line 1: axisAlignment") && Contains("mirrors"));
 }
 
 TEST_CASE("the _vh_clean aggregation is read when the scan has no .aggregation.json", "[scene][scannet]") {
