@@ -211,6 +211,24 @@ TEST_CASE("--extra-body @file nested 200,000 deep is an error naming the file", 
                Contains("--extra-body") && Contains("not valid JSON"));
 }
 
+TEST_CASE("--extra-body refuses the fields the program or an option sets", "[hardening2][vlm]") {
+    const auto apply = [&](const std::string& value) {
+        VlmAgentConfig c;
+        apply_vlm_settings(c, [&](const VlmSetting& s) {
+            if (s.option == "model") return GivenValues{"m"};
+            return s.option == "extra-body" ? GivenValues{value} : GivenValues{};
+        });
+        return c;
+    };
+    CHECK(error_of([&] { (void)apply(R"({"max_tokens": 64})"); }) ==
+          "--extra-body: 'max_tokens' is set by the program; use --max-tokens");
+    CHECK_THAT(error_of([&] { (void)apply(R"({"model": "x"})"); }),
+               Contains("'model'") && Contains("--model"));
+    CHECK_THAT(error_of([&] { (void)apply(R"({"stream": true})"); }), Contains("'stream'"));
+    CHECK_THAT(error_of([&] { (void)apply(R"({"messages": []})"); }), Contains("'messages'"));
+    CHECK(apply(R"({"max_completion_tokens": 64, "top_p": 0.9})").chat.extra_params["top_p"] == 0.9);
+}
+
 TEST_CASE("a model's answer nested 200,000 deep is no JSON, not a crash", "[hardening2][json][vlm]") {
     CHECK_FALSE(parse_lenient_json(deep_json(200000)).has_value());
     CHECK_NOTHROW(parse_target_anchor(R"({"Target": )" + deep_json(200000) + "}"));

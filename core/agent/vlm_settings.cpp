@@ -86,6 +86,18 @@ json extra_body(const std::string& value, const std::string& option) {
             throw Error(where, "not valid JSON (quote it for the shell: '{\"top_p\": 0.9}')");
     }
     if (!j.is_object()) throw Error(where, "expected a JSON object, e.g. {\"top_p\": 0.9}");
+    // Fields the program or an option sets: silently dropped (model, messages, stream) or silently
+    // winning over the option (an extra max_tokens defeated the longer-answer retry, whose error then
+    // named the option's budget).
+    static const std::pair<const char*, const char*> kOwned[] = {{"model", "--model"},
+                                                                 {"messages", "the prompt templates"},
+                                                                 {"stream", "nothing (always false)"},
+                                                                 {"max_tokens", "--max-tokens"},
+                                                                 {"temperature", "--temperature"},
+                                                                 {"seed", "--seed"}};
+    for (const auto& [field, instead] : kOwned)
+        if (j.contains(field))
+            throw Error(where, std::string("'") + field + "' is set by the program; use " + instead);
     return j;
 }
 
