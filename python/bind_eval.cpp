@@ -10,6 +10,7 @@
 #include "options.h"
 #include "pipeline/grounding_settings.h"
 #include "util/atomic_file.h"
+#include "util/json_file.h"
 
 #include <atomic>
 #include <fstream>
@@ -95,6 +96,11 @@ EvalResult evaluate(const std::string& queries_path, const std::string& olt,
                     std::optional<std::string> out, bool resume, int limit, const std::string& match,
                     std::optional<std::string> gt_olt, bool ranked_olt, py::object progress,
                     py::kwargs kwargs) {
+    path_arg(queries_path, "queries");
+    path_arg(olt, "olt");
+    for (const auto& p : {scenes, out, gt_olt})
+        if (p) path_arg(*p, "path");
+    if (limit < 0) throw py::value_error("limit: expected 0 (every query) or a positive count");
     if (jobs < 1 || jobs > 256) throw py::value_error("jobs: expected 1..256");
     if (workers < 0 || workers > 512) throw py::value_error("workers: expected 0..512");
     if (match != "id" && match != "iou") throw py::value_error("match: expected 'id' or 'iou'");
@@ -229,7 +235,8 @@ void bind_eval(py::module_& m) {
         .def("__iter__", [](py::object self) { return self; })
         .def("__next__", &ResultsReader::next);
     m.def(
-        "read_results", [](const std::string& path) { return ResultsReader(results_file(path)); },
+        "read_results",
+        [](const std::string& path) { return ResultsReader(results_file(path_arg(path, "path"))); },
         py::arg("path"),
         R"(Iterate over the records of an evaluation: path is its folder (results.jsonl inside) or the file.
 

@@ -9,6 +9,7 @@ sg_module(eval
     metrics.cpp
     prompt_ceiling.cpp
     query.cpp
+    record_check.cpp
     record_splits.cpp
     release_import.cpp
     replay.cpp

@@ -1,5 +1,6 @@
 #include "eval/merge.h"
 
+#include "eval/record_check.h"
 #include "eval/report.h"
 #include "eval/results_log.h"
 #include "eval/run_config.h"

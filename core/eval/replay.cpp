@@ -173,7 +173,7 @@ size_t cache_from_transcript(const fs::path& transcript, const std::string& id, 
     const ResponseCache cache(dir, CacheMode::Normal);
     for (std::string line; std::getline(in, line);) {
         if (line.find(id) == std::string::npos) continue;
-        const json j = json::parse(line, nullptr, false);
+        const json j = try_parse_json(line);
         if (j.is_discarded() || !j.is_object() || j.value("query_id", std::string()) != id) continue;
         const json response = j.value("response", json());
         const json request = j.value("request", json());
@@ -250,7 +250,7 @@ json final_record(const fs::path& results_file, const std::string& id) {
     for (std::string line; std::getline(in, line);) {
         ++line_no;
         if (plain && line.find(id) == std::string::npos) continue; // a number id is not quoted
-        const json j = json::parse(line, nullptr, false);
+        const json j = try_parse_json(line);
         if (j.is_discarded() || !j.is_object()) continue; // a torn last line: the others still count
         const auto it = j.find("id");
         if (it == j.end() || (it->is_string() ? it->get<std::string>() : it->dump()) != id) continue;

@@ -3,6 +3,7 @@
 #include "eval/failure_stage.h"
 #include "eval/results_log.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 #include <algorithm>
 #include <fstream>
@@ -82,9 +83,9 @@ RecordedRoots recorded_scene_roots(const std::filesystem::path& results_file) {
     if (!in) return out;
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        out.error = config.string() + ": not valid JSON (" + e.what() + ")";
+        j = read_json_file(config);
+    } catch (const Error& e) {
+        out.error = e.what();
         return out;
     }
     std::error_code ec;

@@ -1,7 +1,10 @@
 #include "eval/results_log.h"
 
 #include "util/atomic_file.h"
+#include "eval/record_check.h"
 #include "util/error.h"
+#include "util/input_file.h"
+#include "util/json_file.h"
 
 #include <cerrno>
 #include <cstring>
@@ -51,18 +54,26 @@ ResultsFile read_results_file(const std::filesystem::path& path, BadResultLine b
         const std::string line = text.substr(begin, terminated ? newline - begin : std::string::npos);
         begin = terminated ? newline + 1 : text.size();
         if (blank(line)) continue;
-        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        const std::string where = path.string() + ":" + std::to_string(n);
+        // Bounded depth and size (util/json_file.h): a hand-edited line nested 200k deep is a bad line,
+        // not a stack overflow.
+        nlohmann::json j = try_parse_json(line);
         std::string why;
         if (j.is_discarded())
-            why = "not valid JSON";
+            why = "not valid JSON, or nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
         else if (!j.is_object() || !j.contains("id") || j["id"].is_null())
             why = "no \"id\"";
+        else
+            try {
+                check_result_record(j, where); // a field of the wrong type, named
+            } catch (const Error& e) {
+                why = e.what();
+            }
         if (!why.empty()) {
             if (!terminated) { // the last write of a killed run
                 out.partial_tail = true;
                 break;
             }
-            const std::string where = path.string() + ":" + std::to_string(n);
             if (bad == BadResultLine::Throw)
                 throw Error(where, "not a result record (line " + std::to_string(n) + ": " + why +
                                        "); resume that run (--resume) to repair the file");
@@ -95,6 +106,7 @@ ResultsLog::ResultsLog(std::filesystem::path path, bool resume) : path_(std::mov
         throw Error(ctx,
                     "already holds results; pass --resume to continue that run, or choose another --out");
     if (exists && resume) {
+        require_size_at_most(path_, kMaxJsonLinesFileBytes, "a results file");
         const std::string text = read_all(path_);
         const size_t end = text.empty() || text.back() == '\n' ? text.size() : text.rfind('\n') + 1;
         if (end != text.size()) {
