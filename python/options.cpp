@@ -69,8 +69,17 @@ std::string options_doc(OptionGroup group) {
     std::string out;
     for (const Setting& s : grounding_settings()) {
         if (!in_group(s, group)) continue;
-        const std::string shown = s.is_switch() ? s.get(GroundingOptions{}).dump() : default_text(s);
-        out += "    " + s.key + ": " + s.help + " (" + shown + ")\n";
+        if (!s.is_switch()) {
+            out += "    " + s.key + ": " + s.help + " (default " + default_text(s) + ")\n";
+            continue;
+        }
+        // A switch reads as its key: "fam: Fusion Alignment ... (default True; False: --no-fam, ...)".
+        const bool on = s.get(GroundingOptions{}).get<bool>();
+        out += "    " + s.key + ": " + s.help_for_key() + " (default " + (on ? "True" : "False");
+        if (!s.key_help.empty())
+            out +=
+                std::string("; ") + (s.switch_value ? "True" : "False") + " is --" + s.option + ": " + s.help;
+        out += ")\n";
     }
     return out;
 }

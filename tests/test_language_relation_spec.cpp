@@ -81,6 +81,15 @@ TEST_CASE("relation specs: along an object is its own kind, along a wall a place
     CHECK(w.relations[0].kind == RelationKind::NearWall);
 }
 
+TEST_CASE("relation scorers: every row has the functions its measure calls", "[agent][spec]") {
+    using relation_detail::AnchorMeasure;
+    for (const auto& row : relation_detail::relation_scorers()) {
+        INFO(to_string(row.kind));
+        CHECK((row.with_anchor == AnchorMeasure::Fit) == (row.fit != nullptr));
+        if (row.with_anchor == AnchorMeasure::None) CHECK(row.without_anchor != nullptr);
+    }
+}
+
 TEST_CASE("relation scorers: each row's measures are the ones the agent uses", "[agent][spec]") {
     using relation_detail::AnchorMeasure;
     const Object table = test::box_object(1, "table", {0.0f, 0.0f, 0.4f}, {1.6f, 0.8f, 0.8f});

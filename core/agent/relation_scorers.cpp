@@ -39,18 +39,18 @@ constexpr std::array<RelationScorer, kRelationKindCount> kScorers{{
     {K::Along, 1.33f, M::Fit, along_fit, nullptr},
 }};
 
-// A kind added to SG_RELATION_KINDS without its row, a row out of order, or a fit missing from a row
-// that measures by one does not compile.
+// A kind added to SG_RELATION_KINDS without its row, or a row out of order, does not compile. Whether
+// each row has the fit or ranking its measure needs is checked by the test "relation scorers: every row
+// has the functions its measure calls": comparing an extern function's address with nullptr is not a
+// constant expression where null-pointer checks are kept (GCC under -fsanitize).
 constexpr bool rows_complete() {
     for (size_t i = 0; i < kScorers.size(); ++i) {
         const RelationScorer& s = kScorers[i];
         if (s.kind != RelationKind(i) || s.weight <= 0.0f) return false;
-        if ((s.with_anchor == M::Fit) != (s.fit != nullptr)) return false;
-        if (s.with_anchor == M::None && s.without_anchor == nullptr) return false;
     }
     return true;
 }
-static_assert(rows_complete(), "every RelationKind needs its scorer row, in enum order, with its fit");
+static_assert(rows_complete(), "every RelationKind needs its scorer row, in enum order");
 
 } // namespace
 

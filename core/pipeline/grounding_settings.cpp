@@ -78,10 +78,13 @@ Setting number(std::string key, std::string option, std::string value, std::stri
     return s;
 }
 
-// A switch: `option` sets `field` to switch_value; the key holds the field itself.
+// A switch: `option` sets `field` to switch_value; the key holds the field itself. A switch that turns
+// its key off (switch_value false) says what the key means in key_help, so that help under the key's
+// own name never reads as its opposite.
 Setting toggle(std::string key, std::string option, std::string help, SettingGroup group, Field<bool> field,
-               bool switch_value) {
+               bool switch_value, std::string key_help = "") {
     Setting s = head(std::move(key), std::move(option), "", std::move(help), group, SettingKind::Switch);
+    s.key_help = std::move(key_help);
     s.get = [field](const G& o) { return json(field(const_cast<G&>(o))); };
     s.set = [field](G& o, const json& j, const std::string& where) {
         if (!j.is_boolean()) throw Error(where, "expected true or false, got " + printable(j.dump()));
@@ -149,9 +152,11 @@ Setting image_size() {
     s.parse = [](const std::string& text, const std::string& where) {
         const size_t x = text.find('x');
         const json w = parse_integer(std::string_view(text).substr(0, x), where);
-        return x == std::string::npos
-                   ? json::array({w, w})
-                   : json::array({w, parse_integer(std::string_view(text).substr(x + 1), where)});
+        // Not a conditional expression: GCC 12 ends the lifetime of an initializer list's array inside one
+        // branch of ?: before the json is built from it (ASan: stack-use-after-scope).
+        if (x == std::string::npos) return json::array({w, w});
+        const json h = parse_integer(std::string_view(text).substr(x + 1), where);
+        return json::array({w, h});
     };
     return s;
 }
@@ -180,7 +185,8 @@ Setting background() {
 Setting texture() {
     Setting s = toggle(
         "texture", "no-texture", "draw geometry in flat grey (the texture ablation, Table 3)",
-        SettingGroup::Render, [](G& o) -> bool& { return o.texture; }, false);
+        SettingGroup::Render, [](G& o) -> bool& { return o.texture; }, false,
+        "draw geometry in its own colours");
     s.get = [](const G& o) { return json(o.texture && o.render_options.texture); };
     const auto set = s.set;
     s.set = [set](G& o, const json& j, const std::string& where) {
@@ -226,7 +232,8 @@ std::vector<Setting> make_settings() {
         [](G& o) -> float& { return o.render_options.ceiling_cut_m; }, limits::kCeilingCut));
     s.push_back(toggle(
         "ceiling_cut", "no-ceiling-cut", "keep the ceiling", Render,
-        [](G& o) -> bool& { return o.render_options.ceiling_cut; }, false));
+        [](G& o) -> bool& { return o.render_options.ceiling_cut; }, false,
+        "remove everything above top - ceiling_cut_m metres"));
     s.push_back(background());
     s.push_back(texture());
     s.push_back(choice<ViewStrategy>(
@@ -243,7 +250,8 @@ std::vector<Setting> make_settings() {
     s.push_back(toggle(
         "free_space", "no-free-space",
         "static strategies keep their eye where the bounding box puts it, even in a wall", Grounding,
-        [](G& o) -> bool& { return o.free_space; }, false));
+        [](G& o) -> bool& { return o.free_space; }, false,
+        "static strategies move their eye out of walls into the room's free space"));
     s.push_back(number<float>(
         "back_m", "back", "M", "paper placement: step back from the scene centre", Grounding,
         [](G& o) -> float& { return o.view_options.back_m; }, limits::kCameraOffset));
@@ -264,19 +272,21 @@ std::vector<Setting> make_settings() {
         [](G& o) -> Scope& { return o.text; }, parse_scope, scope_name));
     s.push_back(toggle(
         "render", "no-render", "skip rendering and markers (offline agent only)", Grounding,
-        [](G& o) -> bool& { return o.render; }, false));
+        [](G& o) -> bool& { return o.render; }, false, "render the view and draw its markers"));
     s.push_back(toggle(
         "positions_in_text", "no-positions", "no 3D positions in the spatial text (ablation, Table 3)",
-        Grounding, [](G& o) -> bool& { return o.positions_in_text; }, false));
+        Grounding, [](G& o) -> bool& { return o.positions_in_text; }, false,
+        "3D positions (centre and size) of each object in the spatial text"));
     s.push_back(toggle(
         "layout", "layout", "render the object boxes instead of the geometry (ablation, Table 3)", Grounding,
         [](G& o) -> bool& { return o.layout; }, true));
     s.push_back(toggle(
         "fam", "no-fam", "no Fusion Alignment: markers at box centres, no depth test (ablation, Table 3)",
-        Grounding, [](G& o) -> bool& { return o.fam; }, false));
+        Grounding, [](G& o) -> bool& { return o.fam; }, false,
+        "Fusion Alignment: depth-tested markers at the visible part of each object"));
     s.push_back(toggle(
         "pam", "no-pam", "no Perspective Adaptation: a bird's-eye view (ablation, Table 3)", Grounding,
-        [](G& o) -> bool& { return o.pam; }, false));
+        [](G& o) -> bool& { return o.pam; }, false, "Perspective Adaptation: a camera facing the anchor"));
     s.push_back(number<float>(
         "depth_tolerance_m", "depth-tolerance", "M", "visibility depth test tolerance", Grounding,
         [](G& o) -> float& { return o.depth_tolerance_m; }, limits::kDepthTolerance));

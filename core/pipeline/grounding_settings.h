@@ -24,6 +24,9 @@ struct Setting {
     std::string option; // the command line's name, without "--": "fov"
     std::string value;  // its placeholder in --help ("DEG"); empty for a switch
     std::string help;   // what it does; --help adds "(default X)"
+    // What the key itself means, where the option turns it off ("fam": "Fusion Alignment: ..." while
+    // --no-fam's help says what switching it off does); empty where help already reads for the key.
+    std::string key_help;
     SettingGroup group = SettingGroup::Grounding;
     SettingKind kind = SettingKind::Switch;
     // The value as config.json records it: a bool, a number, a string or an array.
@@ -34,6 +37,8 @@ struct Setting {
     // "--no-texture" sets `texture` to false, "--layout" sets `layout` to true.
     std::function<nlohmann::json(const std::string& text, const std::string& where)> parse;
     bool switch_value = true; // what a switch sets
+    // The key's meaning, as Python's keywords and the README's table read it.
+    [[nodiscard]] const std::string& help_for_key() const { return key_help.empty() ? help : key_help; }
     [[nodiscard]] bool is_switch() const { return value.empty(); }
 };
 

@@ -85,3 +85,26 @@ def test_help_documents_every_argument(sg):
         assert f"{name}:" in doc, name
     for name in ["queries", "olt", "scenes", "jobs", "out", "resume", "limit", "progress"]:
         assert f"{name}:" in sg.evaluate.__doc__, name
+
+
+def test_switch_help_reads_as_its_keyword(sg):
+    # A keyword that the command line turns off with --no-X documents what the keyword itself means,
+    # states its default, and names the option whose help (the CLI's own line) says what False does.
+    import re
+    import subprocess
+
+    from conftest import SEEGROUND_EXE
+
+    cli_help = subprocess.run([SEEGROUND_EXE, "ground", "--help"], capture_output=True, text=True).stdout
+    checked = 0
+    for fn in (sg.ground, sg.evaluate, sg.render):
+        for name, text, default, rest in re.findall(r"^    (\w+): (.*?) \(default (True|False)(.*)\)$",
+                                                    fn.__doc__, re.M):
+            assert not re.match(r"(no|skip|keep)\b", text), f"{name}: reads as its opposite: {text}"
+            off = re.match(r"; (True|False) is --([\w-]+): (.*)", rest)
+            if not off:
+                continue
+            assert off.group(1) != default, name
+            assert re.search(rf"--{off.group(2)}\s+{re.escape(off.group(3)[:30])}", cli_help), name
+            checked += 1
+    assert checked >= 7
