@@ -112,13 +112,15 @@ if(SG_BUILD_TESTS)
   add_test(NAME gui_real_input
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/gui_input/real_input_test.sh $<TARGET_FILE:seeground>
                    $<TARGET_FILE:sg_slow_vlm_server> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gui_real_input)
-  set_tests_properties(gui_real_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(gui_real_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK real_gui_input)
   # Single-key shortcuts stay out of text fields, Ctrl+Shift+Enter in the query field compares, Esc
   # closes Export, another scene drops the case's truth (tests/gui_input/keyboard_focus_test.sh).
+  # The two real-input tests lose keys and clicks to each other when they run at once (each on its own
+  # Xvfb display, yet one waits 20 s for a window the other's input raced): one at a time.
   add_test(NAME gui_keyboard_focus
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/gui_input/keyboard_focus_test.sh $<TARGET_FILE:seeground>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gui_keyboard_focus)
-  set_tests_properties(gui_keyboard_focus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(gui_keyboard_focus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK real_gui_input)
   # --profile release against the release's own message building (tests/conformance, Python standard
   # library only); exit 77 (skipped) where ../shared/reference is missing.
   find_program(SG_PYTHON3 NAMES python3)

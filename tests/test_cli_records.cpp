@@ -15,7 +15,7 @@ using namespace sg;
 using namespace sgtest::eval_cli;
 using Catch::Matchers::Contains;
 
-TEST_CASE("eval: after a flaky server and --resume, one line per query; figure --wrong draws the summary's "
+TEST_CASE("eval: after a flaky server and --resume, one line per query - figure --wrong draws the summary's "
           "wrong cases",
           "[cli][eval][vlm][records]") {
     sgtest::TempDir dir("cli-records");

@@ -88,7 +88,10 @@ TEST_CASE("the JSON entry point refuses input nested deeper than kMaxJsonDepth, 
     write_file(dir / "deep.json", deep);
     CHECK_THAT(error_of([&] { (void)read_json_file(dir / "deep.json"); }),
                Contains("deep.json") && Contains("nested deeper"));
-    write_file(dir / "big.json", "[" + std::string(4096, ' ') + "]");
+    std::string big(4096, ' '); // built in place: GCC 12's -Wrestrict misreads "[" + std::string(...)
+    big.front() = '[';
+    big.back() = ']';
+    write_file(dir / "big.json", big);
     CHECK_THAT(error_of([&] { (void)read_json_file(dir / "big.json", 1024); }),
                Contains("big.json") && Contains("over the limit"));
     CHECK_THAT(error_of([&] { (void)parse_json_text(std::string(2048, ' '), "line 3", 1024); }),
@@ -144,7 +147,7 @@ TEST_CASE("a query line nested 200,000 deep is reported and the other queries ru
     CHECK(lines_of(dir / "run" / "results.jsonl").size() == 2);
 }
 
-TEST_CASE("--resume over a hand-edited results.jsonl names the file and line and runs those queries again",
+TEST_CASE("eval --resume over a hand-edited results.jsonl names the file and line and runs those queries again",
           "[hardening2][json][cli]") {
     TempDir dir("deep_resume");
     const fs::path queries = bedroom(dir, 3);
@@ -189,13 +192,16 @@ TEST_CASE("check_result_record names the field of the wrong type", "[hardening2]
     r["predicted_box"] = {1, 2, "x", 4, 5, 6};
     CHECK_THAT(error_of([&] { check_result_record(r, "r:1"); }), Contains("r:1.predicted_box"));
     r.erase("predicted_box");
+    // A ceiling may leave its flags out (hand-made and older records: the summary counts them as not
+    // known); one of the wrong type is named.
     r["ceiling"] = {{"markers", 3}};
-    CHECK_THAT(error_of([&] { check_result_record(r, "r:1"); }),
-               Contains("r:1.ceiling.target_marked: missing"));
+    CHECK_NOTHROW(check_result_record(r, "r:1"));
+    r["ceiling"]["target_marked"] = "yes";
+    CHECK_THAT(error_of([&] { check_result_record(r, "r:1"); }), Contains("r:1.ceiling.target_marked"));
     CHECK_THAT(error_of([&] { check_result_record(nlohmann::json::array(), "r:1"); }), Contains("r:1"));
 }
 
-TEST_CASE("--extra-body @file nested 200,000 deep is an error naming the file", "[hardening2][json][vlm]") {
+TEST_CASE("VLM option --extra-body @file nested 200,000 deep is an error naming the file", "[hardening2][json][vlm]") {
     TempDir dir("deep_extra_body");
     write_file(dir / "deep.json", R"({"a": )" + deep_json(200000) + "}");
     const auto apply = [&](const std::string& value) {
@@ -205,13 +211,15 @@ TEST_CASE("--extra-body @file nested 200,000 deep is an error naming the file", 
             return s.option == "extra-body" ? GivenValues{value} : GivenValues{};
         });
     };
-    CHECK_THAT(error_of([&] { apply("@" + (dir / "deep.json").string()); }),
+    std::string at_file = "@"; // appended, not "@" + string: GCC 12's -Wrestrict misreads that
+    at_file += (dir / "deep.json").string();
+    CHECK_THAT(error_of([&] { apply(at_file); }),
                Contains("deep.json") && Contains("nested deeper"));
     CHECK_THAT(error_of([&] { apply(R"({"a": )" + deep_json(200000) + "}"); }),
                Contains("--extra-body") && Contains("not valid JSON"));
 }
 
-TEST_CASE("--extra-body refuses the fields the program or an option sets", "[hardening2][vlm]") {
+TEST_CASE("VLM option --extra-body refuses the fields the program or an option sets", "[hardening2][vlm]") {
     const auto apply = [&](const std::string& value) {
         VlmAgentConfig c;
         apply_vlm_settings(c, [&](const VlmSetting& s) {

@@ -183,7 +183,7 @@ TEST_CASE("replay: a run over ../shared/scans with the points' OLT replays with 
     }
 }
 
-TEST_CASE("replay: a VLM run replays from its response cache without a request; --live asks again",
+TEST_CASE("replay: a VLM run replays from its response cache without a request - --live asks again",
           "[cli][replay][vlm]") {
     sgtest::TestServer server([](const httplib::Request& req, httplib::Response& res, int) {
         res.set_content(sgtest::completion(sgtest::eval_cli::stand_in_answer(req)), "application/json");
@@ -225,7 +225,7 @@ TEST_CASE("replay: a VLM run replays from its response cache without a request; 
 }
 
 TEST_CASE("inspector: a Results case of a run is replayed with the run's settings and scene, its image the "
-          "one `replay` draws; a changed setting is said to differ from the run",
+          "one `replay` draws - a changed setting is said to differ from the run",
           "[gui][replay]") {
     test::TempDir dir("replay_gui");
     const fs::path run = shipped_run(dir, 2);
@@ -268,7 +268,7 @@ TEST_CASE("inspector: a Results case of a run is replayed with the run's setting
           std::vector<std::string>{"placement"});
 }
 
-TEST_CASE("inspector (a real window under xvfb): a run's case shows the recorded view; a changed setting "
+TEST_CASE("inspector (a real window under xvfb): a run's case shows the recorded view - a changed setting "
           "differs from the run",
           "[gui][replay][xvfb]") {
     if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)

@@ -39,14 +39,15 @@ struct CeilingCount {
 
     void add(const nlohmann::json& c) {
         ++queries;
-        if (c["target_marked"].is_boolean()) {
+        // A hand-made or older record may leave either out: it then counts as not known, not as false.
+        if (const auto t = c.find("target_marked"); t != c.end() && t->is_boolean()) {
             ++with_target;
-            target_marked += c["target_marked"].get<bool>();
+            target_marked += t->get<bool>();
         }
         all_candidates += c.value("all_candidates_marked", false);
-        if (c["anchor_marked"].is_boolean()) {
+        if (const auto a = c.find("anchor_marked"); a != c.end() && a->is_boolean()) {
             ++with_anchor;
-            anchor_marked += c["anchor_marked"].get<bool>();
+            anchor_marked += a->get<bool>();
         }
         markers += c.value("markers", 0);
         overlapping += c.value("overlapping_markers", 0);

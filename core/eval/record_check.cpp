@@ -94,9 +94,6 @@ void check_result_record(const json& r, const std::string& ctx) {
             }
     }
     if (const auto it = r.find("ceiling"); it != r.end()) {
-        // The ceiling summary indexes these two without a default.
-        for (const char* k : {"target_marked", "anchor_marked"})
-            if (!it->contains(k)) throw Error(ctx + ".ceiling." + k, "missing");
         check_fields(*it,
                      {{"target_marked", kBool | kNull},
                       {"anchor_marked", kBool | kNull},

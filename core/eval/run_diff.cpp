@@ -172,8 +172,23 @@ RunDiff diff_runs(const RunFolder& a, const RunFolder& b, const std::vector<std:
     if (a.has_config && b.has_config) {
         // The fields that make two runs different experiments, as --resume and merge judge them
         // (the server's URL and key are deployment, not a difference).
-        for (const std::string& k : config_differences(a.config, b.config))
-            d.config.push_back({k, value_at(a.config, k), value_at(b.config, k), covered(k, expected)});
+        for (const std::string& k : config_differences(a.config, b.config)) {
+            // A section only one run has ("agent_options") is listed by its fields, with their values.
+            const nlohmann::json va = value_at(a.config, k), vb = value_at(b.config, k);
+            const nlohmann::json& whole = va.is_object() ? va : vb;
+            if (whole.is_object() && va.is_object() != vb.is_object() && !whole.empty()) {
+                const nlohmann::json leaves = whole.flatten(); // items() must not outlive it
+                for (const auto& [leaf, v] : leaves.items()) {
+                    std::string field = k;
+                    for (char ch : leaf)
+                        field += ch == '/' ? '.' : ch;
+                    d.config.push_back({field, value_at(a.config, field), value_at(b.config, field),
+                                        covered(field, expected)});
+                }
+                continue;
+            }
+            d.config.push_back({k, va, vb, covered(k, expected)});
+        }
     }
     return d;
 }

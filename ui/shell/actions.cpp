@@ -364,6 +364,9 @@ bool open_results(AppState& app, const std::filesystem::path& given) {
     try {
         const RunFallback fallback{app.form.options, {}, {}, app.options.ranked_olt};
         RecordedRun run = load_run(path, &fallback);
+        // A run without --render (the offline agent's default) is drawn all the same, as `figure
+        // --results` draws it: an inspector with no image to show is no help with a case.
+        run.options.render = true;
         if (run.complete) s.run = std::make_shared<const RecordedRun>(std::move(run));
     } catch (const Error& e) {
         s.error = e.what(); // the cases then run with the Query panel's settings
