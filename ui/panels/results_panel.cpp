@@ -9,8 +9,8 @@
 #include "shell/actions.h"
 #include "shell/layout.h"
 #include "shell/probe.h"
-#include "shell/shortcuts.h"
 #include "shell/run_settings.h"
+#include "shell/shortcuts.h"
 #include "shell/theme.h"
 
 #include <imgui_stdlib.h>
@@ -42,6 +42,7 @@ struct ResultsPanelState {
     std::string note_loaded;     // the stored note the field last showed
     bool note_editing = false;
     SortMemo sort;
+    std::string against; // the "Compare runs" path field
 };
 
 ResultsPanelState& state() {
@@ -113,7 +114,132 @@ void charts(const ResultsSession& rs) {
     ImGui::EndTable();
 }
 
+// "Compare runs": the run to set this one against (an eval --out folder), and the way back out.
+void compare_runs_bar(AppState& app, ResultsPanelState& st) {
+    RunComparison& c = app.results.compare;
+    if (st.against.empty() && !c.against.empty()) st.against = c.against.string();
+    const char* leave = "Leave compare";
+    const float buttons =
+        ImGui::CalcTextSize("Compare runs").x + (c.active() ? ImGui::CalcTextSize(leave).x + 16 : 0.0f) + 24;
+    ImGui::SetNextItemWidth(-buttons);
+    const bool enter =
+        ImGui::InputTextWithHint("##against", "another run to compare against (eval --out folder)",
+                                 &st.against, kPathFieldFlags | ImGuiInputTextFlags_EnterReturnsTrue);
+    probe_item(app, "results.compare_path");
+    ImGui::SameLine();
+    if (ImGui::Button("Compare runs") || enter) compare_results_with(app, st.against);
+    probe_item(app, "results.compare");
+    if (c.active()) {
+        ImGui::SameLine();
+        if (ImGui::Button(leave)) leave_run_comparison(app);
+        probe_item(app, "results.leave_compare");
+    }
+    if (!c.error.empty()) ImGui::TextColored(to_vec4(colors::wrong), "compare: %s", c.error.c_str());
+}
+
+// The 2x2 table of A's hit against B's, and the identity that ties it to the two accuracies.
+void compare_flip_table(const RunDiff& d) {
+    const FlipTable t = flip_table(d);
+    if (ImGui::BeginTable("flip_table", 3, ImGuiTableFlags_BordersInner | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("A \\ B");
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("B right");
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("B wrong");
+        for (int a = 0; a < 2; ++a) {
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled(a == 0 ? "A right" : "A wrong");
+            for (int b = 0; b < 2; ++b) {
+                ImGui::TableNextColumn();
+                if (a != b)
+                    ImGui::TextColored(to_vec4(b == 0 ? colors::predicted : colors::wrong), "%d", t[a][b]);
+                else
+                    ImGui::Text("%d", t[a][b]);
+            }
+        }
+        ImGui::EndTable();
+    }
+    ImGui::Text("hits: A %d, B %d (%+d = wrong->right %d - right->wrong %d) over %zu common queries",
+                d.hits_a(), d.hits_b(), d.hits_b() - d.hits_a(), d.wrong_right, d.right_wrong, d.common);
+    if (d.only_a || d.only_b) ImGui::TextDisabled("only in A: %zu, only in B: %zu", d.only_a, d.only_b);
+}
+
+// The configuration fields that differ between the two runs' config.json.
+void compare_config(const RunDiff& d) {
+    if (d.config.empty()) return ImGui::TextDisabled("the two configs are the same");
+    ImGui::TextDisabled("config differs:");
+    for (const auto& f : d.config)
+        ImGui::BulletText("%s: %s -> %s", f.field.c_str(), f.a.is_null() ? "(absent)" : f.a.dump().c_str(),
+                          f.b.is_null() ? "(absent)" : f.b.dump().c_str());
+}
+
+// Each split's accuracy in both runs and the change in points.
+void compare_splits(const RunDiff& d) {
+    if (d.splits.empty() ||
+        !ImGui::BeginTable("split_deltas", 4, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit))
+        return;
+    for (const char* h : {"split", "A", "B", "delta"})
+        ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const auto& s : d.splits) {
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.name.c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f%% (%d/%d)", s.a.percent(), s.a.hits, s.a.total);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f%% (%d/%d)", s.b.percent(), s.b.hits, s.b.total);
+        ImGui::TableNextColumn();
+        const double p = s.delta_points();
+        ImGui::TextColored(to_vec4(p > 0   ? colors::predicted
+                                   : p < 0 ? colors::wrong
+                                           : colors::candidate),
+                           "%+.1f", p);
+    }
+    ImGui::EndTable();
+}
+
+void compare_summary(const RunComparison& c) {
+    if (!c.active()) return;
+    ImGui::TextDisabled("comparing with %s", c.against.string().c_str());
+    if (!ImGui::BeginTable("compare", 2, ImGuiTableFlags_SizingStretchSame)) return;
+    ImGui::TableNextColumn();
+    compare_flip_table(*c.diff);
+    compare_config(*c.diff);
+    ImGui::TableNextColumn();
+    compare_splits(*c.diff);
+    ImGui::EndTable();
+}
+
+// "flipped only", and which way: shown while comparing.
+void flip_filter(RunComparison& c) {
+    if (!c.active()) return;
+    const auto label = [](FlipFilter f) {
+        return f == FlipFilter::Off            ? "all rows"
+               : f == FlipFilter::Any          ? "flipped only"
+               : f == FlipFilter::WrongToRight ? "wrong->right"
+                                               : "right->wrong";
+    };
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::BeginCombo("flipped", label(c.flipped_only))) {
+        for (FlipFilter f : kAllFlipFilters)
+            if (ImGui::Selectable(label(f), c.flipped_only == f)) c.flipped_only = f;
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+}
+
+// A row's answer in the other run: its predicted id and stage when the case flipped.
+void other_run_cell(const RunComparison& c, const ResultRow& r) {
+    const FlippedCase* f = c.flipped(r.id);
+    if (!f) return ImGui::TextDisabled("same");
+    const std::string id = f->predicted_b ? std::to_string(*f->predicted_b) : "none";
+    ImGui::TextColored(to_vec4(f->right_in_b ? colors::predicted : colors::wrong), "%s %s", id.c_str(),
+                       f->right_in_b ? "right" : f->failure_b.c_str());
+}
+
 void filters(ResultsSession& rs, ResultsPanelState& st) {
+    flip_filter(rs.compare);
     ImGui::Checkbox("wrong only (W)", &st.filter.wrong_only);
     ImGui::SameLine();
     if (ceiling_share(rs.rows).rendered > 0) {
@@ -139,7 +265,7 @@ void filters(ResultsSession& rs, ResultsPanelState& st) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##label", "label or words in the utterance", &st.filter.label);
-    st.visible = filter_rows(rs.rows, rs.tags, st.filter);
+    st.visible = keep_flipped(filter_rows(rs.rows, rs.tags, st.filter), rs.rows, rs.compare);
 }
 
 // The key a header sorts by; the columns that show no ceiling figure keep the file's order.
@@ -158,7 +284,8 @@ void table(AppState& app, ResultsPanelState& st, float height) {
                                   ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable |
                                   ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Sortable |
                                   ImGuiTableFlags_SortTristate;
-    const int columns = 5 + int(scenes) + 3 * int(ceiling) + int(stages);
+    const bool comparing = rs.compare.active(); // the other run's answer beside each row
+    const int columns = 5 + int(scenes) + 3 * int(ceiling) + int(stages) + int(comparing);
     if (!ImGui::BeginTable("rows", columns, flags, ImVec2(0, height))) return;
     const float em = ImGui::GetFontSize();
     const ImGuiTableColumnFlags fixed = ImGuiTableColumnFlags_WidthFixed,
@@ -176,6 +303,7 @@ void table(AppState& app, ResultsPanelState& st, float height) {
         ImGui::TableSetupColumn("markers", fixed, em * 4.6f, ImGuiID(ResultSortKey::Markers));
     }
     if (stages) ImGui::TableSetupColumn("stage", fixed, em * 5.0f, ImGuiID(ResultSortKey::Failure));
+    if (comparing) ImGui::TableSetupColumn("other run", fixed | no_sort, em * 6.0f, other);
     ImGui::TableSetupColumn("tags", fixed | no_sort, em * 4.5f, other);
     ImGui::TableHeadersRow();
     // The filter rebuilds the visible rows every frame in the file's order; the sort is redone only when
@@ -244,6 +372,10 @@ void table(AppState& app, ResultsPanelState& st, float height) {
             if (stages) {
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(r.failure.c_str());
+            }
+            if (comparing) {
+                ImGui::TableNextColumn();
+                other_run_cell(rs.compare, r);
             }
             ImGui::TableNextColumn();
             std::string tags;
@@ -400,7 +532,11 @@ void results_panel(AppState& app) {
         ImGui::TextDisabled("Open a results file, or drop one on the window.");
         return ImGui::End();
     }
-    charts(rs);
+    compare_runs_bar(app, st);
+    if (rs.compare.active())
+        compare_summary(rs.compare);
+    else
+        charts(rs);
     ImGui::Separator();
     filters(rs, st);
     if (st.seen_current != rs.current) {

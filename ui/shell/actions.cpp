@@ -484,6 +484,30 @@ void export_tags_csv(AppState& app) {
     }
 }
 
+bool compare_results_with(AppState& app, const std::filesystem::path& other) {
+    ResultsSession& rs = app.results;
+    if (rs.path.empty()) {
+        rs.compare = {};
+        rs.compare.error = "open a run's results first, then compare it against another";
+        return false;
+    }
+    const FlipFilter kept = rs.compare.flipped_only; // comparing again keeps the filter's choice
+    rs.compare = compare_runs(rs.path, other);
+    rs.compare.flipped_only = kept;
+    if (!rs.compare.active()) {
+        set_status(app, rs.compare.error);
+        return false;
+    }
+    const RunDiff& d = *rs.compare.diff;
+    set_status(app, "compared with " + other.filename().string() + ": " + std::to_string(d.flipped.size()) +
+                        " of " + std::to_string(d.common) + " common queries flipped");
+    return true;
+}
+
+void leave_run_comparison(AppState& app) {
+    app.results.compare = {};
+}
+
 void toggle_theme(AppState& app) {
     app.light_theme = !app.light_theme;
     apply_theme(app.light_theme);

@@ -36,6 +36,10 @@ void toggle_tag(AppState& app, ErrorTag tag); // on the current case
 void clear_tags(AppState& app);               // the current case's tags and note
 void set_note(AppState& app, const std::string& note);
 void export_tags_csv(AppState& app); // <results>.tags.csv
+// "Compare runs": diffs the open run against `other` once (false: see app.results.compare.error, the
+// rows stay as they were); leaving drops the comparison and its "flipped only" filter.
+bool compare_results_with(AppState& app, const std::filesystem::path& other);
+void leave_run_comparison(AppState& app);
 
 void set_workspace(AppState& app, Workspace workspace);
 void toggle_theme(AppState& app);

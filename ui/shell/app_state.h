@@ -8,6 +8,7 @@
 #include "jobs/wakeup.h"
 #include "render/gl_table.h"
 #include "results/results_file.h"
+#include "results/run_compare.h"
 #include "results/tags.h"
 #include "shell/key_taps.h"
 #include "shell/window_log.h"
@@ -58,6 +59,8 @@ struct ResultsSession {
     // settings, OLT and scenes (eval/replay.h). Null for a results file without eval's config.json.
     std::shared_ptr<const RecordedRun> run;
     bool replay_on_load = false; // the case waits for the run's scene, then is replayed
+    // "Compare runs": this run against a second one (results/run_compare.h); opening results ends it.
+    RunComparison compare;
 };
 
 struct Fonts {

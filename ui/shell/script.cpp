@@ -23,7 +23,7 @@ const std::vector<std::string> kOps = {
     "open_scene", "select",       "workspace",    "query",        "agent",        "run",
     "compare",    "pick_compare", "image_mode",   "hover_marker", "open_results", "select_case",
     "tag",        "reset_view",   "theme",        "help",         "export",       "screenshot",
-    "wait",       "measure_fps",  "enlarge_tile", "views",        "cancel"};
+    "wait",       "measure_fps",  "enlarge_tile", "views",        "cancel",       "compare_runs"};
 
 std::optional<RecordedAnswer> fallback_from(const nlohmann::json& args) {
     if (!args.contains("replay_if_unavailable")) return std::nullopt;
@@ -175,6 +175,20 @@ void ScriptRunner::start(AppState& app, const Step& st) {
         }
         open_results(app, p);
         if (!app.results.error.empty()) fail(app, app.results.error);
+    } else if (op == "compare_runs") {
+        // {"path": RUN_B} compares the open run against RUN_B; {"leave": true} ends the comparison;
+        // "flipped": off | any | wrong_to_right | right_to_wrong restricts the rows.
+        if (a.value("leave", false)) {
+            leave_run_comparison(app);
+        } else {
+            if (a.contains("path") && !compare_results_with(app, resolve(a.value("path", ""))))
+                return fail(app, app.results.compare.error);
+            if (a.contains("flipped")) {
+                const auto f = parse_flip_filter(a.value("flipped", ""));
+                if (!f) return fail(app, "unknown flipped filter '" + a.value("flipped", "") + "'");
+                app.results.compare.flipped_only = *f;
+            }
+        }
     } else if (op == "select_case") {
         int row = a.value("index", 0);
         if (a.value("first_wrong", false))

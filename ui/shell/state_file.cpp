@@ -2,8 +2,8 @@
 
 #include "panels/panels.h"
 #include "shell/layout.h"
-#include "shell/shortcuts.h"
 #include "shell/run_settings.h"
+#include "shell/shortcuts.h"
 #include "util/error.h"
 
 #include <fstream>
@@ -14,6 +14,31 @@ namespace sg::ui {
 namespace {
 nlohmann::json optional_int(const std::optional<int>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+// "Compare runs": the table, hits and flipped ids the panel shows, from the same RunDiff.
+nlohmann::json compare_state(const RunComparison& c) {
+    nlohmann::json j = {{"against", c.against.string()},
+                        {"error", c.error},
+                        {"active", c.active()},
+                        {"flipped_only", to_string(c.flipped_only)}};
+    if (!c.active()) return j;
+    const FlipTable t = flip_table(*c.diff);
+    j["table"] = {{"right_right", t[0][0]},
+                  {"right_wrong", t[0][1]},
+                  {"wrong_right", t[1][0]},
+                  {"wrong_wrong", t[1][1]}};
+    j["hits"] = {{"a", c.diff->hits_a()}, {"b", c.diff->hits_b()}};
+    nlohmann::json flipped = nlohmann::json::array();
+    for (const auto& f : c.diff->flipped)
+        flipped.push_back(f.id);
+    j["flipped"] = flipped;
+    nlohmann::json fields = nlohmann::json::array();
+    for (const auto& f : c.diff->config)
+        fields.push_back(f.field);
+    j["config_differs"] = fields;
+    j["splits"] = c.diff->splits.size();
+    return j;
 }
 
 nlohmann::json results_state(const AppState& app) {
@@ -37,6 +62,7 @@ nlohmann::json results_state(const AppState& app) {
     j["run"] = rs.run ? rs.run->config_path.string() : "";
     j["settings_differ_from_run"] =
         rs.run ? settings_differing_from_run(app.form.options, *rs.run) : std::vector<std::string>{};
+    j["compare"] = compare_state(rs.compare);
     j["tagged_cases"] = rs.tags.all().size();
     j["tags_csv"] = rs.exported_csv.string();
     return j;

@@ -1,0 +1,64 @@
+#include "results/run_compare.h"
+
+#include "util/error.h"
+
+namespace sg::ui {
+
+const char* to_string(FlipFilter f) {
+    switch (f) {
+    case FlipFilter::Off:
+        return "off";
+    case FlipFilter::Any:
+        return "any";
+    case FlipFilter::WrongToRight:
+        return "wrong_to_right";
+    case FlipFilter::RightToWrong:
+        return "right_to_wrong";
+    }
+    return "off";
+}
+
+std::optional<FlipFilter> parse_flip_filter(const std::string& name) {
+    for (FlipFilter f : kAllFlipFilters)
+        if (name == to_string(f)) return f;
+    return std::nullopt;
+}
+
+const FlippedCase* RunComparison::flipped(const std::string& id) const {
+    if (!diff) return nullptr;
+    for (const auto& f : diff->flipped)
+        if (f.id == id) return &f;
+    return nullptr;
+}
+
+RunComparison compare_runs(const std::filesystem::path& run_a, const std::filesystem::path& run_b) {
+    RunComparison c;
+    c.against = run_b;
+    try {
+        if (run_b.empty()) throw Error("compare runs", "name the run to compare against");
+        c.diff = diff_runs(read_run_folder(run_a), read_run_folder(run_b));
+    } catch (const Error& e) {
+        c.error = e.what();
+    }
+    return c;
+}
+
+FlipTable flip_table(const RunDiff& d) {
+    return {{{d.right_right, d.right_wrong}, {d.wrong_right, d.wrong_wrong}}};
+}
+
+std::vector<size_t> keep_flipped(const std::vector<size_t>& visible, const std::vector<ResultRow>& rows,
+                                 const RunComparison& c) {
+    if (!c.active() || c.flipped_only == FlipFilter::Off) return visible;
+    std::vector<size_t> out;
+    for (size_t i : visible) {
+        const FlippedCase* f = c.flipped(rows[i].id);
+        if (!f) continue;
+        if (c.flipped_only == FlipFilter::Any ||
+            f->right_in_b == (c.flipped_only == FlipFilter::WrongToRight))
+            out.push_back(i);
+    }
+    return out;
+}
+
+} // namespace sg::ui
