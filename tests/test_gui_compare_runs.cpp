@@ -5,9 +5,11 @@
 #include "cli_runner.h"
 #include "eval/run_diff.h"
 #include "eval_cli_fixture.h"
+#include "panels/panels.h"
 #include "results/run_compare.h"
 #include "scene_test_files.h"
 #include "shell/actions.h"
+#include "shell/layout.h"
 #include "shell/state_file.h"
 
 #include <catch2/catch.hpp>
@@ -26,6 +28,33 @@ std::vector<size_t> all_rows(const ResultsSession& rs) {
     for (size_t i = 0; i < v.size(); ++i)
         v[i] = i;
     return v;
+}
+
+// Dear ImGui with no window: frames are built (and their asserts checked) but drawn nowhere.
+struct HeadlessImGui {
+    HeadlessImGui() {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(1600, 1000);
+        io.DeltaTime = 1.0f / 60.0f;
+        io.IniFilename = nullptr;
+        unsigned char* pixels = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    }
+    ~HeadlessImGui() { ImGui::DestroyContext(); }
+    HeadlessImGui(const HeadlessImGui&) = delete;
+    HeadlessImGui& operator=(const HeadlessImGui&) = delete;
+};
+
+// One frame of the Results panel: what it shows lands in the probes and visible_result_rows().
+void draw_results(AppState& app) {
+    app.workspace = Workspace::Results;
+    app.open[kResultsWindow] = true;
+    app.probes.clear();
+    ImGui::NewFrame();
+    results_panel(app);
+    ImGui::Render();
 }
 
 std::set<std::string> ids_of(const ResultsSession& rs, const std::vector<size_t>& rows) {
@@ -82,20 +111,33 @@ TEST_CASE("compare runs: the panel's table is diff_runs', flipped only keeps the
     CHECK(shown["flipped"].size() == flipped.size());
     app.results.compare.flipped_only = FlipFilter::Any;
     CHECK(ids_of(rs, keep_flipped(all_rows(rs), rs.rows, rs.compare)) == flipped);
+    {
+        // The panel itself: drawn with the mode on, its rows are the flipped ones, and it offers a way out.
+        const HeadlessImGui imgui;
+        for (int frame = 0; frame < 3; ++frame) // a window sizes itself in its first frames
+            draw_results(app);
+        CHECK(ids_of(rs, visible_result_rows()) == flipped);
+        CHECK(app.probes.count("results.compare") == 1);
+        CHECK(app.probes.count("results.leave_compare") == 1);
+        app.results.compare.flipped_only = FlipFilter::Off;
+        draw_results(app);
+        CHECK(visible_result_rows().size() == rs.rows.size());
+        app.results.compare.flipped_only = FlipFilter::Any;
+    }
     app.results.compare.flipped_only = FlipFilter::WrongToRight;
     const auto w2r = keep_flipped(all_rows(rs), rs.rows, rs.compare);
     CHECK(ids_of(rs, w2r) == to_right);
     CHECK(w2r.size() == size_t(wr));
-    for (size_t i : w2r) {
+    for (size_t i : w2r)
         CHECK_FALSE(rs.rows[i].correct); // wrong in A, the open run
-        REQUIRE(rs.compare.flipped(rs.rows[i].id));
-        CHECK(rs.compare.flipped(rs.rows[i].id)->failure_b == "-");
-    }
     app.results.compare.flipped_only = FlipFilter::RightToWrong;
     const auto r2w = keep_flipped(all_rows(rs), rs.rows, rs.compare);
     CHECK(ids_of(rs, r2w) == to_wrong);
-    for (size_t i : r2w)
+    CHECK(r2w.size() == size_t(rw));
+    for (size_t i : r2w) {
         CHECK(rs.rows[i].correct);
+        CHECK(rs.compare.flipped(rs.rows[i].id)->failure_b != "-"); // B's stage, for the other run column
+    }
     CHECK(describe_state(app)["results"]["compare"]["flipped_only"] == "right_to_wrong");
 
     // A missing folder is an error in the panel; the rows stay, unfiltered.
@@ -124,4 +166,19 @@ TEST_CASE("compare runs: the panel's table is diff_runs', flipped only keeps the
     REQUIRE(compare_results_with(app, b));
     REQUIRE(open_results(app, b));
     CHECK_FALSE(rs.compare.active());
+
+    // The other way round (B open, compared against A): the flips reverse, and each wrong->right row
+    // carries A's answer, right there.
+    REQUIRE(compare_results_with(app, a));
+    app.results.compare.flipped_only = FlipFilter::WrongToRight;
+    const auto back = keep_flipped(all_rows(rs), rs.rows, rs.compare);
+    CHECK(ids_of(rs, back) == to_wrong);
+    for (size_t i : back) {
+        CHECK_FALSE(rs.rows[i].correct);
+        REQUIRE(rs.compare.flipped(rs.rows[i].id));
+        CHECK(rs.compare.flipped(rs.rows[i].id)->failure_b == "-");
+        CHECK(rs.compare.flipped(rs.rows[i].id)->predicted_b == rs.rows[i].target_id);
+    }
+    app.results.compare.flipped_only = FlipFilter::RightToWrong;
+    CHECK(ids_of(rs, keep_flipped(all_rows(rs), rs.rows, rs.compare)) == to_right);
 }
