@@ -137,10 +137,11 @@ void compare_runs_bar(AppState& app, ResultsPanelState& st) {
     if (!c.error.empty()) ImGui::TextColored(to_vec4(colors::wrong), "compare: %s", c.error.c_str());
 }
 
-// The 2x2 table of A's hit against B's, and the identity that ties it to the two accuracies.
+// The 2x2 table of A's hit against B's.
 void compare_flip_table(const RunDiff& d) {
     const FlipTable t = flip_table(d);
-    if (ImGui::BeginTable("flip_table", 3, ImGuiTableFlags_BordersInner | ImGuiTableFlags_SizingFixedFit)) {
+    if (ImGui::BeginTable("flip_table", 3, ImGuiTableFlags_BordersInner | ImGuiTableFlags_SizingFixedFit,
+                          ImVec2(ImGui::GetFontSize() * 12.0f, 0.0f))) {
         ImGui::TableNextColumn();
         ImGui::TextDisabled("A \\ B");
         ImGui::TableNextColumn();
@@ -160,6 +161,10 @@ void compare_flip_table(const RunDiff& d) {
         }
         ImGui::EndTable();
     }
+}
+
+// The identity that ties the table to the two runs' accuracies.
+void compare_hits(const RunDiff& d) {
     ImGui::Text("hits: A %d, B %d (%+d = wrong->right %d - right->wrong %d) over %zu common queries",
                 d.hits_a(), d.hits_b(), d.hits_b() - d.hits_a(), d.wrong_right, d.right_wrong, d.common);
     if (d.only_a || d.only_b) ImGui::TextDisabled("only in A: %zu, only in B: %zu", d.only_a, d.only_b);
@@ -202,13 +207,11 @@ void compare_splits(const RunDiff& d) {
 void compare_summary(const RunComparison& c) {
     if (!c.active()) return;
     ImGui::TextDisabled("comparing with %s", c.against.string().c_str());
-    if (!ImGui::BeginTable("compare", 2, ImGuiTableFlags_SizingStretchSame)) return;
-    ImGui::TableNextColumn();
     compare_flip_table(*c.diff);
-    compare_config(*c.diff);
-    ImGui::TableNextColumn();
+    ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
     compare_splits(*c.diff);
-    ImGui::EndTable();
+    compare_hits(*c.diff);
+    compare_config(*c.diff);
 }
 
 // "flipped only", and which way: shown while comparing.
@@ -220,7 +223,7 @@ void flip_filter(RunComparison& c) {
                : f == FlipFilter::WrongToRight ? "wrong->right"
                                                : "right->wrong";
     };
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.5f);
     if (ImGui::BeginCombo("flipped", label(c.flipped_only))) {
         for (FlipFilter f : kAllFlipFilters)
             if (ImGui::Selectable(label(f), c.flipped_only == f)) c.flipped_only = f;
