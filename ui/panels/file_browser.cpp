@@ -116,7 +116,12 @@ bool open_path(AppState& app, BrowserState& st, const fs::path& p) {
         enter(st, p);
         return false;
     }
-    if (results) {
+    if (results && st.what == BrowseFor::CompareRun) {
+        if (!compare_results_with(app, p)) {
+            st.error = app.results.compare.error;
+            return true;
+        }
+    } else if (results) {
         if (!open_results(app, p)) {
             st.error = app.results.error;
             return true;
@@ -218,7 +223,7 @@ void open_file_browser(AppState& app, BrowseFor what) {
         const fs::path scene = app.scene.path.empty() || app.scene.path == kProceduralPath
                                    ? fs::path()
                                    : fs::path(app.scene.path);
-        if (what == BrowseFor::Results && !app.results.path.empty())
+        if (what != BrowseFor::Scene && !app.results.path.empty())
             enter(st, app.results.path.parent_path().parent_path());
         else if (!scene.empty() && fs::exists(scene, ec))
             enter(st, scene.parent_path());
@@ -256,7 +261,9 @@ void file_browser(AppState& app) {
         ImVec2(std::min(760.0f, io.DisplaySize.x - 40), std::min(560.0f, io.DisplaySize.y - 80)),
         ImGuiCond_Appearing);
     if (app.focus_browser) ImGui::SetNextWindowFocus();
-    const char* title = st.what == BrowseFor::Scene ? "Open scene###browser" : "Open results###browser";
+    const char* title = st.what == BrowseFor::Scene        ? "Open scene###browser"
+                        : st.what == BrowseFor::CompareRun ? "Compare against run###browser"
+                                                           : "Open results###browser";
     if (!ImGui::Begin(title, &app.show_browser,
                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings))
         return ImGui::End();

@@ -17,7 +17,7 @@ void file_browser(AppState& app); // File > Open, while app.show_browser
 // Drawn by the Query panel and the Grounding view when the shown result no longer matches the form.
 void stale_banner(AppState& app, const char* id);
 
-enum class BrowseFor { Scene, Results };
+enum class BrowseFor { Scene, Results, CompareRun }; // CompareRun: a run to set the open results against
 void open_file_browser(AppState& app, BrowseFor what);
 
 // The 3D view's current camera rendered at another size, with its highlights, for Export.

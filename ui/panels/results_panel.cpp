@@ -42,7 +42,8 @@ struct ResultsPanelState {
     std::string note_loaded;     // the stored note the field last showed
     bool note_editing = false;
     SortMemo sort;
-    std::string against; // the "Compare runs" path field
+    std::string against;                // the "Compare runs" path field
+    std::filesystem::path against_seen; // the comparison the field last followed
 };
 
 ResultsPanelState& state() {
@@ -117,15 +118,24 @@ void charts(const ResultsSession& rs) {
 // "Compare runs": the run to set this one against (an eval --out folder), and the way back out.
 void compare_runs_bar(AppState& app, ResultsPanelState& st) {
     RunComparison& c = app.results.compare;
-    if (st.against.empty() && !c.against.empty()) st.against = c.against.string();
+    if (c.against != st.against_seen) { // compared from the browser or a script: the field follows
+        st.against_seen = c.against;
+        if (!c.against.empty()) st.against = c.against.string();
+    }
     const char* leave = "Leave compare";
-    const float buttons =
-        ImGui::CalcTextSize("Compare runs").x + (c.active() ? ImGui::CalcTextSize(leave).x + 16 : 0.0f) + 24;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const auto button_w = [&](const char* text) {
+        return ImGui::CalcTextSize(text).x + 2 * style.FramePadding.x + style.ItemSpacing.x;
+    };
+    const float buttons = button_w("...") + button_w("Compare runs") + (c.active() ? button_w(leave) : 0.0f);
     ImGui::SetNextItemWidth(-buttons);
     const bool enter =
         ImGui::InputTextWithHint("##against", "another run to compare against (eval --out folder)",
                                  &st.against, kPathFieldFlags | ImGuiInputTextFlags_EnterReturnsTrue);
     probe_item(app, "results.compare_path");
+    ImGui::SameLine();
+    if (ImGui::Button("...")) open_file_browser(app, BrowseFor::CompareRun);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("pick the run to compare against");
     ImGui::SameLine();
     if (ImGui::Button("Compare runs") || enter) compare_results_with(app, st.against);
     probe_item(app, "results.compare");
