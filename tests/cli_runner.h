@@ -2,6 +2,7 @@
 // Runs the real `seeground` executable, as users and their CI do, capturing exit code and output.
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <sys/wait.h>
 
@@ -13,6 +14,19 @@ struct CliResult {
 };
 
 // env: "NAME=value ..." assignments placed before the command.
+// Under `make test-asan` an inspector child under xvfb keeps ASan's memory checks but not its leak
+// report: Mesa's GLX/DRI driver leaks a few hundred bytes that LeakSanitizer reports after GLFW has
+// unloaded the driver, as "<unknown module>" frames that no suppression can match. The engine and the
+// inspector's logic run in-process in the other tests, with leak checks on.
+inline std::string gui_child_sanitizer_env() {
+#if defined(__SANITIZE_ADDRESS__)
+    const char* given = std::getenv("ASAN_OPTIONS");
+    return "ASAN_OPTIONS='" + std::string(given ? given : "") + ":detect_leaks=0' ";
+#else
+    return "";
+#endif
+}
+
 inline CliResult run_cli_env(const std::string& env, const std::string& arguments) {
     const std::string cmd = env + " " + std::string(SG_SEEGROUND_EXE) + " " + arguments + " 2>&1";
     CliResult r;

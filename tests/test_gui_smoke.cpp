@@ -3,6 +3,7 @@
 // through the real binary. It checks that the screenshots are not blank (pixel variance, overall and in
 // the panel that matters) and that the expected windows were submitted, from the app's window log.
 // Skips cleanly where xvfb-run is missing.
+#include "cli_runner.h"
 #include "image/image.h"
 #include "test_skip.h"
 
@@ -53,32 +54,17 @@ std::set<std::string> windows_of(const nlohmann::json& log, const std::string& f
 }
 } // namespace
 
-namespace {
-// Under `make test-asan` the inspector child keeps ASan's memory checks but not its leak report:
-// Mesa's GLX/DRI driver leaks 112 bytes that LeakSanitizer reports after GLFW has unloaded the driver,
-// as "<unknown module>" frames that no suppression can match. The engine and the inspector's results
-// and source code under the GUI run in-process in the other tests, with leak checks on.
-std::string sanitizer_env() {
-#if defined(__SANITIZE_ADDRESS__)
-    const char* given = std::getenv("ASAN_OPTIONS");
-    return "ASAN_OPTIONS='" + std::string(given ? given : "") + ":detect_leaks=0' ";
-#else
-    return "";
-#endif
-}
-} // namespace
-
 TEST_CASE("gui smoke: the scripted tour draws every panel and non-blank screenshots", "[gui][smoke]") {
     if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
         SG_SKIP_TEST("xvfb-run is not installed (apt-get install xvfb xauth)");
     const fs::path out = fs::path(SG_BINARY_DIR) / "gui_smoke";
     fs::remove_all(out);
     fs::create_directories(out);
-    const std::string cmd = sanitizer_env() + "timeout 120 xvfb-run -a -s '-screen 0 1600x1000x24' '" +
-                            std::string(SG_SEEGROUND_EXE) + "' gui --timeout 100 --script '" +
-                            std::string(SG_SOURCE_DIR) + "/scripts/gui-tour.json' --screenshots '" +
-                            out.string() + "' --window-log '" + (out / "windows.json").string() + "' > '" +
-                            (out / "output.txt").string() + "' 2>&1";
+    const std::string cmd =
+        test::gui_child_sanitizer_env() + "timeout 120 xvfb-run -a -s '-screen 0 1600x1000x24' '" +
+        std::string(SG_SEEGROUND_EXE) + "' gui --timeout 100 --script '" + std::string(SG_SOURCE_DIR) +
+        "/scripts/gui-tour.json' --screenshots '" + out.string() + "' --window-log '" +
+        (out / "windows.json").string() + "' > '" + (out / "output.txt").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     INFO("command: " << cmd << "\n(see " << (out / "output.txt").string() << ")");
     REQUIRE(rc == 0);

@@ -286,7 +286,8 @@ TEST_CASE("inspector (a real window under xvfb): a run's case shows the recorded
           {{"do", "wait"}, {"frames", 3}}}}};
     test::write_file(dir / "script.json", script.dump());
     const fs::path state = dir / "state.json";
-    const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' " + q(SG_SEEGROUND_EXE) +
+    const std::string cmd = test::gui_child_sanitizer_env() +
+                            "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' " + q(SG_SEEGROUND_EXE) +
                             " gui --timeout 100 --script " + q(dir / "script.json") + " --state-file " +
                             q(state) + " > " + q(dir / "out.txt") + " 2>&1";
     const int rc = std::system(cmd.c_str());
