@@ -1,6 +1,19 @@
 #include "args.h"
 
+#include <sstream>
+
 namespace sg::app {
+
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names) {
     for (size_t i = 0; i < argv.size(); ++i) {

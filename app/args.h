@@ -12,6 +12,9 @@
 
 namespace sg::app {
 
+// "a, b,,c" -> {"a", "b", "c"}: a comma-separated option value (--ids, --expect), items trimmed.
+std::vector<std::string> split_list(const std::string& text);
+
 class Args {
   public:
     Args(const std::vector<std::string>& argv, const std::set<std::string>& flag_names);

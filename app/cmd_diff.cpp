@@ -24,17 +24,6 @@ split's accuracy in both runs, and the config.json fields that differ.
 Exit status: 0 compared, 2 error (a missing folder, an unreadable or malformed file: named with its line).
 )";
 
-std::vector<std::string> split_list(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-        item.erase(0, item.find_first_not_of(" \t"));
-        item.erase(item.find_last_not_of(" \t") + 1);
-        if (!item.empty()) out.push_back(item);
-    }
-    return out;
-}
-
 int run_diff(const Argv& argv) {
     std::set<std::string> flags = kFlagNames;
     flags.insert("json");

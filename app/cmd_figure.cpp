@@ -76,17 +76,6 @@ queries (`--queries FILE`, e.g. a shipped scene's queries.jsonl), each grounded 
 
 const std::set<std::string> kFigureFlags = {"raw", "overview", "dark-overview", "no-legend", "strategies"};
 
-std::vector<std::string> split_list(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-        item.erase(0, item.find_first_not_of(" \t"));
-        item.erase(item.find_last_not_of(" \t") + 1);
-        if (!item.empty()) out.push_back(item);
-    }
-    return out;
-}
-
 fs::path data_dir() {
     const char* env = std::getenv("SG_DATA_DIR");
     return env ? env : SG_DATA_DIR;

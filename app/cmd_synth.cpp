@@ -40,20 +40,6 @@ constexpr double kShippedDensity = 0.03;
 constexpr double kShippedShellScale = 0.4; // bare floor and walls need fewer points than furniture
 constexpr float kShippedClusterCm = 1.5f;
 
-std::vector<std::string> split_list(const std::string& s) {
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (start <= s.size()) {
-        const size_t comma = s.find(',', start);
-        const std::string item =
-            s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        if (!item.empty()) out.push_back(item);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
-}
-
 void report(const fs::path& dir, const SynthScene& s) {
     std::cout << dir.string() << ": " << s.scene.objects.size() << " objects, " << s.scene.points.size()
               << " points, " << (s.scene.mesh ? s.scene.mesh->faces.size() : 0) << " faces, "
