@@ -8,6 +8,7 @@
 #include "eval/scene_source.h"
 #include "irregular_rooms.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/view_trim.h"
 #include "render/renderer.h"
 #include "test_skip.h"
 #include "view/free_space.h"
@@ -147,6 +148,75 @@ TEST_CASE("the framed view looks from inside the room, with little empty backgro
     }
 }
 
+TEST_CASE("a view short of height is cropped toward the floor, not the empty band above it", "[view][framing]") {
+    // A floor plate 10 m deep ahead of a level eye: the upper part of the image shows nothing, and what
+    // does show (the floor, two boxes far left and right on it) is a window wider than 2:1.
+    SceneBuilder b(60.0f, 3);
+    b.add_box(-2, Box{{0.0f, 5.0f, -0.05f}, {20.0f, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
+    test::add_piece(b, 1, "box", {-2.2f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(200, 60, 50));
+    test::add_piece(b, 2, "box", {2.2f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(60, 90, 160));
+    const Scene floor = b.build("floor_ahead", true);
+    RenderOptions render;
+    render.ceiling_cut = false;
+    const Probe probe = make_probe(floor, render);
+    std::vector<ProbeTarget> targets;
+    for (const Object& o : floor.objects)
+        targets.push_back(probe_target(floor, o, true, false));
+    Camera level;
+    level.eye = {0.0f, -0.5f, 1.2f};
+    level.target = {0.0f, 7.0f, 1.2f};
+    level.fov_y_deg = 60.0f;
+    level.width = level.height = 300;
+    auto renderer = make_renderer("cpu");
+
+    const TrimResult trimmed = trim_background(probe, targets, level, *renderer);
+    INFO("background " << trimmed.background_before << " -> " << trimmed.background_after << ", forward z "
+                       << trimmed.camera.forward().z << ", " << trimmed.camera.width << " x "
+                       << trimmed.camera.height);
+    CHECK(trimmed.background_before > 0.4f);
+    // Growing the window to 2:1 inside the image would take back the empty rows above the floor's far
+    // edge; growing it toward the floor turns the camera down and keeps the picture full.
+    CHECK(trimmed.background_after <= 0.08f);
+    CHECK(trimmed.camera.forward().z < -0.1f);
+    CHECK(trimmed.camera.width <= 2 * trimmed.camera.height + 1);
+    const ProbeLook look = probe_look(probe, targets, trimmed.camera, *renderer);
+    CHECK(look.seen[0] > 0);
+    CHECK(look.seen[1] > 0);
+}
+
+TEST_CASE("a view from above that its crop leaves nearly full keeps its own aim", "[view][framing]") {
+    // A 10 m square room split into four by walls as tall as its own, a chair in each quarter: no eye
+    // below the cut ceiling sees more than its own quarter, so the view comes from above the walls, where
+    // its crop cuts the rest; the steep re-aim (a real scan's, below) is only for what a crop cannot fix.
+    SceneBuilder b(200.0f, 5);
+    b.add_box(-2, Box{{5.0f, 5.0f, -0.05f}, {10.0f, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
+    test::add_wall(b, {0.0f, 0.0f}, {10.0f, 0.0f});
+    test::add_wall(b, {10.0f, 0.0f}, {10.0f, 10.0f});
+    test::add_wall(b, {10.0f, 10.0f}, {0.0f, 10.0f});
+    test::add_wall(b, {0.0f, 10.0f}, {0.0f, 0.0f});
+    test::add_wall(b, {5.0f, 0.0f}, {5.0f, 10.0f});
+    test::add_wall(b, {0.0f, 5.0f}, {10.0f, 5.0f});
+    const glm::vec2 quarters[4] = {{2.5f, 2.5f}, {7.5f, 2.5f}, {7.5f, 7.5f}, {2.5f, 7.5f}};
+    for (int i = 0; i < 4; ++i)
+        test::add_piece(b, i + 1, "chair", {quarters[i].x, quarters[i].y, 0.45f}, {0.45f, 0.45f, 0.9f},
+                        Rgb8(200, 60, 50));
+    const Scene room = b.build("four_corners", true);
+    OfflineAgent agent;
+    auto renderer = make_renderer("cpu");
+    GroundingOptions o;
+    o.view_options.width = o.view_options.height = 300;
+    const auto t = ground(room, query("the chair"), agent, o, renderer.get());
+    const auto& chosen = t.view_search["chosen"][0];
+    INFO("family " << t.view_family << ", chosen " << chosen["name"] << ", background "
+                   << chosen["background"] << ", empty " << empty_share(t.depth));
+    CHECK(t.view_family == "above");
+    CHECK(chosen["background"].get<float>() <= kTrimmedBackground);
+    CHECK(chosen["name"].get<std::string>().find("re-aimed") == std::string::npos);
+    CHECK(empty_share(t.depth) <= 0.08f);
+    for (int id = 1; id <= 4; ++id)
+        CHECK(target_marked(t, id));
+}
+
 TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mark their targets",
           "[view][free-space][scans]") {
     const fs::path scans = shared_scans();
@@ -179,8 +249,8 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
 
     // The ceiling of issue #32's goals over the scan's queries.
     std::map<ViewStrategy, int> marked;
-    int total = 0, query_all = 0, query_anchor = 0, with_anchor = 0, inside = 0;
-    std::vector<float> inside_background, background;
+    int total = 0, query_all = 0, query_anchor = 0, with_anchor = 0, inside = 0, reaimed = 0;
+    std::vector<float> inside_background, above_background, background;
     for (const auto& q : read_queries_jsonl(dataset / "queries.jsonl")) {
         ++total;
         for (ViewStrategy v : all_view_strategies()) {
@@ -194,24 +264,31 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
             query_all += c->all_candidates_marked();
             if (c->anchor_marked) ++with_anchor, query_anchor += *c->anchor_marked;
             inside += t.view_family == "inside";
+            reaimed += t.view_search["chosen"][0]["name"].get<std::string>().find("re-aimed top") !=
+                       std::string::npos;
             background.push_back(empty_share(t.depth));
-            if (t.view_family == "inside") inside_background.push_back(background.back());
+            (t.view_family == "inside" ? inside_background : above_background).push_back(background.back());
         }
     }
     REQUIRE(total > 0);
     REQUIRE(!inside_background.empty());
     std::sort(inside_background.begin(), inside_background.end());
     const float inside_median = inside_background[inside_background.size() / 2];
-    float mean_background = 0.0f;
-    for (float b : background)
-        mean_background += b / float(background.size());
+    auto mean = [](const std::vector<float>& v) {
+        float m = 0.0f;
+        for (float b : v)
+            m += b / float(std::max<size_t>(1, v.size()));
+        return m;
+    };
+    const float mean_background = mean(background), mean_above = mean(above_background);
     auto pct = [&](int n, int of) { return 100.0 * n / std::max(1, of); };
     INFO("query " << pct(marked[ViewStrategy::QueryAligned], total) << " / " << pct(query_all, total) << " / "
                   << pct(query_anchor, with_anchor) << " %, inside " << inside << " of " << total
                   << ", edge2center " << pct(marked[ViewStrategy::Edge2Center], total) << " %, corner2center "
                   << pct(marked[ViewStrategy::Corner2Center], total) << " %, bev "
                   << pct(marked[ViewStrategy::BirdsEye], total) << " %, empty background: mean "
-                  << mean_background << ", inside views' median " << inside_median);
+                  << mean_background << ", inside views' median " << inside_median << ", above views' mean "
+                  << mean_above);
     CHECK(pct(marked[ViewStrategy::QueryAligned], total) >= 96.0);
     CHECK(pct(query_all, total) >= 90.0);
     CHECK(pct(query_anchor, with_anchor) >= 97.0);
@@ -225,7 +302,11 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
     CHECK(pct(marked[ViewStrategy::BirdsEye], total) >= 60.0);
     // Empty background: half of every framed view before (the room seen from 4.5-7 m up).
     CHECK(inside_median <= 0.05f);
-    CHECK(mean_background <= 0.2f); // measured 0.15
+    // Views from above re-aimed steeply along a room axis when their crop still holds much background:
+    // mean 0.15 -> 0.10, above-family views 0.29 -> 0.21 (their room outline is not a rectangle).
+    CHECK(mean_background <= 0.12f);
+    CHECK(mean_above <= 0.25f);
+    CHECK(reaimed >= 1); // all 7 views from above, measured
 }
 
 TEST_CASE("the ceiling summary splits the framed views by family", "[ceiling][framing]") {

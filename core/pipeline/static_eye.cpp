@@ -67,14 +67,15 @@ int objects_seen(const ProbeLook& look) {
 } // namespace
 
 Camera free_space_camera(const Scene& scene, Camera cam, const RenderOptions& render, Renderer& renderer) {
-    return move_into_room(scene, make_probe(scene, render), cam, renderer);
+    return move_into_room(scene, *shared_probe(scene, render), cam, renderer);
 }
 
 StaticPose static_pose(const Scene& scene, ViewStrategy strategy, ViewOptions view,
                        const RenderOptions& render, bool free_space, Renderer& renderer) {
-    const Box bounds = scene.bounds();
+    const auto shared = shared_probe(scene, render);
+    const Probe& probe = *shared;
+    const Box& bounds = probe.scene_bounds;
     const bool pick = view.corner < 0;
-    const Probe probe = make_probe(scene, render);
     auto pose_at = [&](int corner) {
         view.corner = corner;
         const Camera cam = static_camera(strategy, bounds, view);

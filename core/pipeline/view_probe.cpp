@@ -67,6 +67,7 @@ Camera probe_camera(const Camera& full) {
 
 Probe make_probe(const Scene& scene, const RenderOptions& final_render) {
     Probe p;
+    p.scene_bounds = scene.bounds();
     p.render = final_render;
     p.render.texture = false;
     p.render.box_wireframe = false;
@@ -87,14 +88,14 @@ Probe make_probe(const Scene& scene, const RenderOptions& final_render) {
     p.render.mode = RenderMode::Points;
     // Splats wide enough that the thinned surfaces stay closed.
     const float spacing =
-        std::sqrt(surface_area_estimate(scene.bounds()) / float(std::max<size_t>(1, pts.size())));
+        std::sqrt(surface_area_estimate(p.scene_bounds) / float(std::max<size_t>(1, pts.size())));
     p.render.point_radius_m = std::clamp(0.9f * spacing, 0.01f, 0.2f);
     p.tolerance_m = std::max(0.1f, 2.0f * p.render.point_radius_m);
     // The thinned copy must be cut where the real render is cut.
     if (final_render.ceiling_cut) {
         p.render.ceiling_cut = true;
-        p.scene.points.positions.push_back(
-            glm::vec3(scene.bounds().center.x, scene.bounds().center.y, scene.bounds().max().z));
+        const Box& b = p.scene_bounds;
+        p.scene.points.positions.push_back(glm::vec3(b.center.x, b.center.y, b.max().z));
         p.scene.points.colors.push_back(Rgb8(128));
     }
     return p;
@@ -121,6 +122,21 @@ GeometryKey geometry_key(const Scene& s, const RenderOptions& r) {
     return k;
 }
 } // namespace
+
+std::shared_ptr<const Probe> shared_probe(const Scene& scene, const RenderOptions& final_render) {
+    // A layout's probe is a copy of the objects, which a caller may change between queries: made anew.
+    if (resolve_render_mode(scene, final_render.mode) == RenderMode::Boxes || scene.boxes_only())
+        return std::make_shared<const Probe>(make_probe(scene, final_render));
+    thread_local GeometryKey cached_key;
+    thread_local RenderOptions cached_render;
+    thread_local std::shared_ptr<const Probe> cached;
+    const GeometryKey key = geometry_key(scene, final_render);
+    if (!cached || !(key == cached_key) || !(final_render == cached_render)) {
+        cached = std::make_shared<const Probe>(make_probe(scene, final_render));
+        cached_key = key, cached_render = final_render;
+    }
+    return cached;
+}
 
 std::shared_ptr<const FreeSpace> probe_free_space(const Scene& scene, const Probe& probe) {
     if (probe.boxes) return std::make_shared<const FreeSpace>(Scene{}, 0.0f);

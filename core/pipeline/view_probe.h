@@ -16,9 +16,15 @@ struct Probe {
     RenderOptions render;
     bool boxes = false;
     float tolerance_m = 0.15f;
+    Box scene_bounds; // the full scene's (one pass over all of its points, so worked out once here)
 };
 
 Probe make_probe(const Scene& scene, const RenderOptions& final_render);
+
+// make_probe's result, kept per thread: the last geometry probe a thread made serves the next query on
+// the same scene with the same render options. An evaluation asks dozens in a row, and thinning the
+// points or sampling a mesh's faces again for each query was a third of the view stage.
+std::shared_ptr<const Probe> shared_probe(const Scene& scene, const RenderOptions& final_render);
 
 // The surfaces an eye must keep away from, as the probe draws them: none for a layout (its boxes are
 // checked one by one), the geometry below the ceiling cut otherwise. The last grid a thread built is

@@ -34,6 +34,9 @@ constexpr PoseWeights kWeights;
 constexpr int kAzimuths[] = {0, -35, 35, -70, 70, -110, 110, 180};
 constexpr float kInsidePitches[] = {20.0f, 35.0f};
 constexpr float kAbovePitches[] = {30.0f, 55.0f};
+// A view over the walls that keeps much empty background after its crop is re-aimed from this far down,
+// along the room axis nearest its azimuth: the room's rectangle then stays a rectangle in the image.
+constexpr float kAboveTopPitch = 80.0f;
 constexpr float kLayoutRoomHeightM = 2.7f;
 
 const Object* find_object(const Scene& s, int id) {
@@ -91,12 +94,13 @@ float clamp_to_footprint(const Box& room, const glm::vec3& centre, const glm::ve
 // Everything the search needs about one query, worked out once.
 struct SearchContext {
     explicit SearchContext(const ViewSearchInput& input)
-        : in(input), scene(input.scene), bounds(scene.bounds()), probe(make_probe(scene, input.render)),
-          free_space(probe_free_space(scene, probe)), space(*free_space) {}
+        : in(input), scene(input.scene), shared(shared_probe(scene, input.render)), probe(*shared),
+          bounds(probe.scene_bounds), free_space(probe_free_space(scene, probe)), space(*free_space) {}
     const ViewSearchInput& in;
     const Scene& scene;
+    std::shared_ptr<const Probe> shared;
+    const Probe& probe;
     Box bounds;
-    Probe probe;
     std::shared_ptr<const FreeSpace> free_space;
     const FreeSpace& space;
     std::vector<ProbeTarget> targets;
@@ -239,6 +243,20 @@ std::vector<Pose> family_poses(const SearchContext& c, ViewFamily family, float 
     return poses;
 }
 
+// The steep, axis-aligned look at the same centre that an above pose falls back to (kAboveTopPitch).
+std::optional<Pose> top_pose(const SearchContext& c, const Camera& above) {
+    const glm::vec3 f0 = above.forward();
+    const float quarter = std::numbers::pi_v<float> / 2;
+    const float az = std::round(std::atan2(f0.y, f0.x) / quarter) * quarter;
+    const glm::vec3 f = direction(az, glm::radians(kAboveTopPitch));
+    const float d = fit_distance(c.corners, c.centre, f, above.fov_y_deg, c.aspect);
+    const auto eye = settle_eye(c, c.centre - f * d, c.centre);
+    if (!eye || family_of(c, *eye) != ViewFamily::Above) return std::nullopt;
+    const int deg = int(std::lround(glm::degrees(az)));
+    return Pose{"above top az" + std::to_string(deg),
+                look_at(*eye, c.centre, above.fov_y_deg, c.in.view, c.bounds), 0.0f};
+}
+
 ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& renderer) {
     const ProbeLook look = probe_look(c.probe, c.targets, pose.camera, renderer);
     const int n = int(c.in.candidate_ids.size());
@@ -265,6 +283,24 @@ ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& render
               pose.penalty;
     s.size_share = n ? size_term / n : 1.0;
     return s;
+}
+
+// An above pose whose crop left much empty background, looked at again from kAboveTopPitch: taken when
+// it shows every candidate and anchor the pose showed with less empty background after its own crop.
+std::optional<std::pair<ScoredPose, TrimResult>> top_instead(const SearchContext& c, const ScoredPose& pose,
+                                                             const TrimResult& trimmed, Renderer& renderer) {
+    if (pose.family != ViewFamily::Above || trimmed.background_after <= kTrimmedBackground)
+        return std::nullopt;
+    const auto top = top_pose(c, pose.camera);
+    if (!top) return std::nullopt;
+    ScoredPose scored = score_pose(c, *top, renderer);
+    const std::set<int> seen(scored.seen_ids.begin(), scored.seen_ids.end());
+    for (int id : pose.seen_ids)
+        if (!seen.count(id)) return std::nullopt;
+    TrimResult top_trimmed = trim_background(c.probe, c.targets, top->camera, renderer);
+    if (top_trimmed.background_after >= trimmed.background_after) return std::nullopt;
+    scored.name = pose.name + ", re-aimed " + top->name.substr(std::string("above ").size());
+    return std::pair{scored, top_trimmed};
 }
 
 // Every candidate and (when the query has one) an anchor in view.
@@ -349,8 +385,10 @@ nlohmann::json ViewSearchResult::to_json() const {
                         {"family", to_string(family)},
                         {"chosen", nlohmann::json::array()},
                         {"tried", nlohmann::json::array()}};
-    for (const auto& p : chosen)
+    for (const auto& p : chosen) {
         j["chosen"].push_back(pose(p));
+        j["chosen"].back()["background_in_targets"] = p.background_in_targets;
+    }
     for (const auto& p : tried)
         j["tried"].push_back(pose(p));
     return j;
@@ -407,14 +445,27 @@ ViewSearchResult search_query_views(const ViewSearchInput& in, int views, Render
         for (const Pose& pose : family_poses(c, family, az0))
             result.tried.push_back(score_pose(c, pose, renderer));
     }
+    std::vector<ScoredPose> reaimed; // joins `tried` once choose() is done with it
     result.chosen = choose(result.tried, views, has_anchor, [&](ScoredPose& pose, const auto& chosen) {
-        const TrimResult trimmed = trim_background(c.probe, c.targets, pose.camera, renderer);
         // A further view cropped into a near twin of an earlier one keeps its own aim.
-        for (const auto& earlier : chosen)
-            if (glm::dot(trimmed.camera.forward(), earlier.camera.forward()) > 0.85f) return;
+        auto twin = [&](const Camera& camera) {
+            return std::any_of(chosen.begin(), chosen.end(), [&](const ScoredPose& earlier) {
+                return glm::dot(camera.forward(), earlier.camera.forward()) > 0.85f;
+            });
+        };
+        TrimResult trimmed = trim_background(c.probe, c.targets, pose.camera, renderer);
+        // Only the first view: a further one was picked for the direction it adds.
+        if (auto top = chosen.empty() ? top_instead(c, pose, trimmed, renderer) : std::nullopt) {
+            reaimed.push_back(top->first);
+            pose = top->first;
+            trimmed = top->second;
+        }
+        if (twin(trimmed.camera)) return;
         pose.camera = trimmed.camera;
         pose.background = trimmed.background_after;
+        pose.background_in_targets = trimmed.background_in_targets;
     });
+    result.tried.insert(result.tried.end(), reaimed.begin(), reaimed.end());
     if (!result.chosen.empty()) result.family = result.chosen[0].family;
     result.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return result;

@@ -38,6 +38,7 @@ struct ScoredPose {
     ViewFamily family = ViewFamily::Inside;
     Camera camera;
     float background = 0.0f; // share of the probe image with nothing drawn (after re-aiming, when chosen)
+    float background_in_targets = 0.0f; // when chosen: TrimResult's, the least any crop keeping them holds
     double score = 0.0;
     int candidates_seen = 0;
     int candidates = 0;

@@ -49,17 +49,32 @@ Window keep_targets(const ProbeLook& l, Window w, bool targets_only) {
             std::max(w.bottom, t.bottom)};
 }
 
-// A window no thinner than 1:2 either way, grown about its centre within the image where it is.
-Window within_aspect(Window w, int width, int height) {
-    auto grow = [](int& lo, int& hi, int want, int limit) {
-        const int extra = want - (hi - lo);
-        if (extra <= 0) return;
-        lo -= extra / 2, hi += extra - extra / 2;
-        if (lo < 0) hi = std::min(limit, hi - lo), lo = 0;
-        if (hi > limit) lo = std::max(0, lo - (hi - limit)), hi = limit;
-    };
-    grow(w.left, w.right, (w.bottom - w.top + 1) / 2, width);
-    grow(w.top, w.bottom, (w.right - w.left + 1) / 2, height);
+// The empty share of probe row (or column) `line` across [from, to) of the other axis; a line past the
+// image's edge reads as the edge line itself: the scene goes on beyond the frame as it ends there (the
+// floor before an inside eye), and the re-aimed camera will show it.
+float line_empty(const ProbeLook& l, bool row, int line, int from, int to) {
+    line = std::clamp(line, 0, (row ? l.height : l.width) - 1);
+    return row ? empty_share(l, from, to, line, line + 1) : empty_share(l, line, line + 1, from, to);
+}
+
+// Grows [lo, hi) to `want` lines, a line at a time on the side whose next line holds more of the scene,
+// so a view short of height takes in more floor instead of the empty band above its cut walls.
+void grow_toward_scene(const ProbeLook& l, bool rows, int& lo, int& hi, int want, int from, int to) {
+    float lo_next = line_empty(l, rows, lo - 1, from, to), hi_next = line_empty(l, rows, hi, from, to);
+    while (hi - lo < want) {
+        if (lo_next <= hi_next)
+            lo_next = line_empty(l, rows, --lo - 1, from, to);
+        else
+            hi_next = line_empty(l, rows, ++hi, from, to);
+    }
+}
+
+// A window no thinner than 1:2 either way; it may reach past the probe image (aim_at_window turns the
+// camera to it).
+Window within_aspect(const ProbeLook& l, Window w) {
+    grow_toward_scene(l, true, w.top, w.bottom, (w.right - w.left + 1) / 2, w.left, w.right);
+    grow_toward_scene(l, false, w.left, w.right, (w.bottom - w.top + 1) / 2, std::max(0, w.top),
+                      std::min(l.height, w.bottom));
     return w;
 }
 
@@ -105,8 +120,7 @@ TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& t
     out.background_before = out.background_after = look.background;
     bool targets_only = false;
     for (int round = 0; round < kRounds && look.background > max_background; ++round) {
-        const Window w =
-            within_aspect(keep_targets(look, content_window(look), targets_only), look.width, look.height);
+        const Window w = within_aspect(look, keep_targets(look, content_window(look), targets_only));
         const bool whole = w.left == 0 && w.top == 0 && w.right == look.width && w.bottom == look.height;
         const Camera next = aim_at_window(out.camera, w, look.width, look.height);
         const ProbeLook again = whole ? look : probe_look(probe, targets, next, renderer);
@@ -119,6 +133,7 @@ TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& t
         look = again;
         out.background_after = look.background;
     }
+    if (look.x0 < look.x1) out.background_in_targets = empty_share(look, look.x0, look.x1, look.y0, look.y1);
     return at_asked_size(out, camera);
 }
 

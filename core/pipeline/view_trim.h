@@ -12,11 +12,17 @@ struct TrimResult {
     Camera camera;
     float background_before = 0.0f;
     float background_after = 0.0f;
+    // The empty share of the smallest window holding every seen target: what no crop that keeps them
+    // all can go below (the candidates of a query may span a room whose outline is not a rectangle).
+    float background_in_targets = 0.0f;
 };
+
+// The share of empty probe pixels a view is cropped down to, when its targets allow.
+inline constexpr float kTrimmedBackground = 0.04f;
 
 // max_background: the share of empty probe pixels the view may keep. The pose's seen targets (probe
 // pixels > 0) must stay seen, or the last camera that kept them is returned.
 TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,
-                           Renderer& renderer, float max_background = 0.04f);
+                           Renderer& renderer, float max_background = kTrimmedBackground);
 
 } // namespace sg

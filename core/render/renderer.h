@@ -39,6 +39,7 @@ struct RenderOptions {
     Rgb8 background{255, 255, 255};
     bool texture = true;       // false: draw geometry in one flat grey (the "texture" ablation)
     bool box_wireframe = true; // edges drawn over solid boxes
+    bool operator==(const RenderOptions&) const = default;
 };
 
 struct RenderResult {
