@@ -520,3 +520,27 @@ TEST_CASE("parser: placed on the side of the wall is against the wall", "[langua
     CHECK(has_relation(parse_query("the chair is on the side of the table", kLabels), RelationKind::Near,
                        "table"));
 }
+
+TEST_CASE("parser: the last noun of a compound is its head", "[language][parser]") {
+    // "the nightstand lamp" is a lamp, "the bed pillow" a pillow: the first noun only says which one.
+    for (const auto& [u, head] : std::vector<std::pair<const char*, const char*>>{
+             {"this is a nightstand lamp . it is on the nightstand", "lamp"},
+             {"the object is a bed pillow on the bed", "pillow"},
+             {"the kitchen table chair is under the table", "chair"},
+             {"a small towel shelf next to the sink", "shelf"}}) {
+        INFO(u);
+        const auto q = parse_query(u, kLabels);
+        CHECK(label_of(q.target.phrase) == head);
+        CHECK(q.target_reason.find("the last noun of") != std::string::npos);
+    }
+    // The annotators' "box" / "object" for the marked box and an object's door are no heads.
+    CHECK(label_of(parse_query("the pillow box that is by itself", kLabels).target.phrase) == "pillow");
+    CHECK(label_of(parse_query("the grey monitor object on the desk", kLabels).target.phrase) == "monitor");
+    CHECK(label_of(parse_query("the cabinet door is open", kLabels).target.phrase) == "cabinet");
+    // Words apart are two mentions still, and the compound is only the target's: an anchor's words stay
+    // as they were.
+    CHECK(label_of(parse_query("the desk , lamp on it", kLabels).target.phrase) == "desk");
+    const auto anchored = parse_query("the chair next to the nightstand lamp", kLabels);
+    CHECK(label_of(anchored.target.phrase) == "chair");
+    CHECK(has_relation(anchored, RelationKind::Near, "nightstand"));
+}

@@ -218,6 +218,10 @@ bool is_can_noun_context(const std::string& prev) {
     return kBefore.count(prev) > 0 || is_color_word(prev);
 }
 
+bool is_compound_tail_word(const std::string& w) {
+    return among({"box", "object", "thing", "item", "door"}, w);
+}
+
 bool is_shape_word(const std::string& w) {
     return among({"round", "circular", "square", "rectangular", "rectangle", "oval", "cylindrical", "l"}, w);
 }

@@ -117,6 +117,9 @@ bool is_color_word(const std::string& word);
 // Before "can", words that make it the trash can ("the small can", "a metal can"), not the verb ("you
 // can see"): articles, demonstratives, sizes, materials, shapes, "trash" words and colours.
 bool is_can_noun_context(const std::string& previous_word);
+// Nouns that do not head a noun compound: the annotators' word for the marked box ("the shoe box", "the
+// microwave object") and the parts of an object ("the oven door", "the kitchen cabinet doors").
+bool is_compound_tail_word(const std::string& stem);
 // Shapes of the target: "the round table", "the l shaped couch".
 bool is_shape_word(const std::string& word);
 // What an object is made of, used before its noun: "the wooden chair", "the metal cabinet".

@@ -141,9 +141,26 @@ int pick_target(ParseState& st) {
                                                           : "first object named";
     return fallback;
 }
-} // namespace
 
-void choose_target(ParseState& st) {
+// "the desk fan", "a guitar case", "the kitchen table chair": English puts the head of a noun compound
+// last, so an object word right after the target's only says which one. Only the target's compound:
+// "next to the oven hood" and "facing the coffee table ottoman" keep their words as the anchor and
+// the viewpoint they were.
+void take_compound_head(ParseState& st) {
+    const int t = st.target_mention;
+    if (t < 0 || size_t(t) + 1 >= st.mentions.size()) return;
+    const Mention& head = st.mentions[size_t(t) + 1];
+    const Mention& modifier = st.mentions[size_t(t)];
+    if (head.begin != modifier.end || !st.is_object(head) || !st.is_object(modifier) || st.is_viewpoint(t) ||
+        st.is_viewpoint(t + 1) || is_compound_tail_word(st.tokens[head.end - 1].stem))
+        return;
+    st.target_reason += "; the last noun of '" + join_text(st.tokens, modifier.begin, head.end) + "'";
+    st.mentions.erase(st.mentions.begin() + t);
+    for (int* m : {&st.viewpoint_mention, &st.standing_mention})
+        if (*m > t) --*m;
+}
+
+void choose_target_mention(ParseState& st) {
     st.target_mention = pick_target(st);
     // "the object is a lone chair", "the object referenced here is a couch": a generic word, then
     // the name. A detector may label things "object" too, so leaving the generic word as the target
@@ -173,6 +190,12 @@ void choose_target(ParseState& st) {
             st.target_mention = int(k);
             return;
         }
+}
+} // namespace
+
+void choose_target(ParseState& st) {
+    choose_target_mention(st);
+    take_compound_head(st);
 }
 
 } // namespace sg
