@@ -92,3 +92,15 @@ TEST_CASE("no label names the phrase: its siblings or a label ending in it, neve
     // Nothing near: still nothing (every object is then a candidate).
     CHECK(match_labels("the spaceship", {"whiteboard", "trash can"}).empty());
 }
+
+TEST_CASE("holders and cases are named by what they hold", "[language][labels]") {
+    // ScanRefer's "tissue holder" is the raw category's toilet paper dispenser, its "guitar case" an
+    // instrument case; the guitar itself stays a guitar.
+    const Labels raw = {"toilet paper dispenser", "paper towel dispenser", "instrument case", "guitar",
+                        "toilet"};
+    CHECK(best("a double tissue holder", raw) == "toilet paper dispenser");
+    CHECK(best("the toilet roll holder", raw) == "toilet paper dispenser");
+    CHECK(best("the black guitar case", raw) == "instrument case");
+    CHECK(best("a guitar bag", raw) == "instrument case");
+    CHECK(best("the green guitar", raw) == "guitar");
+}

@@ -209,7 +209,9 @@ std::vector<Concept> builtin_concepts() {
         c("paper towel dispenser", {"paper towel dispenser", "towel dispenser", "paper towel holder"},
           "dispenser"),
         c("soap dispenser", {"soap dispenser", "soap pump"}, "dispenser"),
-        c("toilet paper dispenser", {"toilet paper dispenser", "toilet paper holder", "tp dispenser"},
+        c("toilet paper dispenser",
+          {"toilet paper dispenser", "toilet paper holder", "tp dispenser", "tissue holder",
+           "tissue dispenser", "toilet roll holder"},
           "dispenser"),
         c("dispenser", {"dispenser"}),
         c("bar", {"bar", "metal bar"}, "", {"rail"}),
@@ -270,6 +272,7 @@ std::vector<Concept> builtin_concepts() {
         c("vacuum cleaner", {"vacuum cleaner", "vacuum"}),
         c("bicycle", {"bicycle", "bike"}),
         c("guitar", {"guitar"}),
+        c("instrument case", {"instrument case", "guitar case", "violin case", "guitar bag"}, "", {"guitar"}),
         c("object", {"object"}),
         // Parts of the room: anchors of place relations, never targets.
         place("wall", {"wall", "walls"}),
