@@ -192,6 +192,47 @@ TEST_CASE("a pillow on a bed below its headboard is on the bed", "[agent][relati
     CHECK(s[2] < 0.1f * s[0]);
 }
 
+TEST_CASE("second from the left among many counts within each row", "[agent][relations]") {
+    // Two rows of four chairs seen from y = -3: the front row at y = 0, the back row at y = 2, shifted
+    // left. Across the room the second from the left by bearing is the back row's first (5); within
+    // the rows it is each row's second (2 and 6).
+    std::vector<Object> chairs;
+    for (int i = 0; i < 4; ++i)
+        chairs.push_back(box_object(1 + i, "chair", {-1.5f + float(i), 0.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    for (int i = 0; i < 4; ++i)
+        chairs.push_back(box_object(5 + i, "chair", {-2.0f + float(i), 2.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    std::vector<const Object*> candidates;
+    for (const auto& c : chairs)
+        candidates.push_back(&c);
+    const std::vector<const Object*> none;
+    Relation second;
+    second.kind = RelationKind::Left;
+    second.ordinal = 2;
+    const ViewerFrame viewer = ViewerFrame::standing_at({0.0f, -3.0f, 1.5f}, {0.0f, 0.0f, 0.5f}, "test");
+    const Box room{{0.0f, 0.0f, 1.5f}, {6.0f, 6.0f, 3.0f}};
+    ScoringParams params;
+    const auto rows = score_relation(second, {candidates, none, viewer, room, params});
+    REQUIRE(rows.size() == 8);
+    CHECK(rows[1] == Approx(1.0f));
+    CHECK(rows[5] == Approx(1.0f));
+    CHECK(rows[4] < 0.5f);
+    // "The second from the right" in the same rows: each row's third.
+    second.kind = RelationKind::Right;
+    const auto right = score_relation(second, {candidates, none, viewer, room, params});
+    CHECK(right[2] == Approx(1.0f));
+    CHECK(right[6] == Approx(1.0f));
+    // Few candidates, or the rows turned off: counted across all of them.
+    params.row_pick_min = 0.0f;
+    second.kind = RelationKind::Left;
+    const auto across = score_relation(second, {candidates, none, viewer, room, params});
+    CHECK(across[4] == Approx(1.0f));
+    CHECK(across[1] < 0.5f);
+    params.row_pick_min = 4.0f;
+    const std::vector<const Object*> three{&chairs[0], &chairs[4], &chairs[5]};
+    const auto few = score_relation(second, {three, none, viewer, room, params});
+    CHECK(few[1] == Approx(1.0f)); // chair 5: second by bearing of the three
+}
+
 TEST_CASE("across from a door near a corner is the wall facing it and not the diagonal",
           "[agent][relations]") {
     Scene s = test::room_scene();

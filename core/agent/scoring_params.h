@@ -39,6 +39,10 @@ namespace sg {
     X(negation_weight, 1.0f)    /* "not the one by the door" counts this much more than the relation */    \
     X(pick_pool_margin, 0.5f)   /* picks ("leftmost") are judged among candidates within this of the best */ \
     X(pool_label_share, 1.0f)   /* how much of the label score counts towards that pool */                  \
+    /* "Second from the left" among at least row_pick_min candidates counts within rows: bands of depth */ \
+    /* split by gaps of row_gap_m metres. 0 counts across all of them.                                  */ \
+    X(row_pick_min, 4.0f)                                                                                  \
+    X(row_gap_m, 0.6f)                                                                                     \
     /* "The table between the chairs" when only one box carries the best label: the detector likely     */ \
     /* named the other tables differently, so related labels (score >= the floor) keep this share of    */ \
     /* their gap to the best. 1 turns it off.                                                            */ \

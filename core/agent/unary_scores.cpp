@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 namespace sg::relation_detail {
@@ -73,15 +74,47 @@ float log_volume(const Box& b) {
     return std::log(std::max(b.volume(), 1e-6f));
 }
 
+// "the second chair from the left" among many: counted along the row the target stands in, not
+// across the room (ScanRefer's classrooms: over all their chairs such picks were right about as often
+// as chance). Rows are bands of depth for the viewer, split where the candidates' depths leave a gap;
+// the Nth from that side of every row long enough is a match, and the other relations choose the row.
+std::vector<float> side_rank(const std::vector<float>& side, const RelationInput& in, int ordinal,
+                             float tau) {
+    const size_t n = side.size();
+    if (ordinal <= 0 || in.params.row_pick_min <= 0.0f || float(n) < in.params.row_pick_min)
+        return low_or_rank(side, ordinal, tau);
+    std::vector<size_t> by_depth(n);
+    std::iota(by_depth.begin(), by_depth.end(), 0);
+    const auto depth = each(in, [&](const Box& b) { return in.viewer.depth(b.center); });
+    std::stable_sort(by_depth.begin(), by_depth.end(),
+                     [&](size_t a, size_t b) { return depth[a] < depth[b]; });
+    std::vector<float> out(n, 0.0f);
+    for (size_t begin = 0; begin < n;) {
+        size_t end = begin + 1;
+        while (end < n && depth[by_depth[end]] - depth[by_depth[end - 1]] < in.params.row_gap_m)
+            ++end;
+        if (end - begin >= size_t(ordinal)) {
+            std::vector<float> row;
+            for (size_t k = begin; k < end; ++k)
+                row.push_back(side[by_depth[k]]);
+            const auto ranked = pick_rank(row, ordinal);
+            for (size_t k = begin; k < end; ++k)
+                out[by_depth[k]] = ranked[k - begin];
+        }
+        begin = end;
+    }
+    return out;
+}
+
 } // namespace
 
 std::vector<float> leftmost(const Relation& r, const RelationInput& in) {
-    return low_or_rank(each(in, [&](const Box& b) { return in.viewer.bearing(b.center); }), r.ordinal,
-                       in.params.bearing_tau);
+    return side_rank(each(in, [&](const Box& b) { return in.viewer.bearing(b.center); }), in, r.ordinal,
+                     in.params.bearing_tau);
 }
 std::vector<float> rightmost(const Relation& r, const RelationInput& in) {
-    return low_or_rank(each(in, [&](const Box& b) { return -in.viewer.bearing(b.center); }), r.ordinal,
-                       in.params.bearing_tau);
+    return side_rank(each(in, [&](const Box& b) { return -in.viewer.bearing(b.center); }), in, r.ordinal,
+                     in.params.bearing_tau);
 }
 std::vector<float> frontmost(const Relation& r, const RelationInput& in) {
     return low_or_rank(each(in, [&](const Box& b) { return in.viewer.depth(b.center); }), r.ordinal,
