@@ -302,10 +302,11 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
     CHECK(pct(marked[ViewStrategy::BirdsEye], total) >= 60.0);
     // Empty background: half of every framed view before (the room seen from 4.5-7 m up).
     CHECK(inside_median <= 0.05f);
-    // Views from above re-aimed steeply along a room axis when their crop still holds much background:
-    // mean 0.15 -> 0.10, above-family views 0.29 -> 0.21 (their room outline is not a rectangle).
-    CHECK(mean_background <= 0.12f);
-    CHECK(mean_above <= 0.25f);
+    // Views from above re-aimed steeply along a room axis when their crop still holds much background,
+    // and crops that take no margin into empty space: mean 0.15 -> 0.06, above-family views 0.29 -> 0.12
+    // (a room outline that is not a rectangle keeps the rest).
+    CHECK(mean_background <= 0.08f);
+    CHECK(mean_above <= 0.15f);
     CHECK(reaimed >= 1); // all 7 views from above, measured
 }
 

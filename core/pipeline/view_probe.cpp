@@ -181,6 +181,7 @@ ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets
     const PointProjector project(cam);
     look.seen.assign(targets.size(), 0);
     look.x0 = cam.width, look.y0 = cam.height;
+    look.rects.assign(targets.size(), {cam.width, cam.height, 0, 0});
     std::vector<int> stamp(n, -1);
     for (size_t k = 0; k < targets.size(); ++k)
         for (const auto& p : targets[k].samples) {
@@ -194,9 +195,15 @@ ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets
             if (d > 0.0f && std::fabs(d - q.z) <= probe.tolerance_m && stamp[idx] != int(k)) {
                 stamp[idx] = int(k);
                 ++look.seen[k];
-                look.x0 = std::min(look.x0, int(q.x)), look.x1 = std::max(look.x1, int(q.x) + 1);
-                look.y0 = std::min(look.y0, int(q.y)), look.y1 = std::max(look.y1, int(q.y) + 1);
+                ProbeLook::Rect& t = look.rects[k];
+                t.x0 = std::min(t.x0, int(q.x)), t.x1 = std::max(t.x1, int(q.x) + 1);
+                t.y0 = std::min(t.y0, int(q.y)), t.y1 = std::max(t.y1, int(q.y) + 1);
             }
+        }
+    for (const ProbeLook::Rect& t : look.rects)
+        if (t.x0 < t.x1) {
+            look.x0 = std::min(look.x0, t.x0), look.x1 = std::max(look.x1, t.x1);
+            look.y0 = std::min(look.y0, t.y0), look.y1 = std::max(look.y1, t.y1);
         }
     return look;
 }

@@ -48,6 +48,10 @@ struct ProbeLook {
     // The probe pixels' rectangle [x0, x1) x [y0, y1) that holds every seen target sample; x0 >= x1 when
     // none was seen.
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    struct Rect {
+        int x0, y0, x1, y1;
+    };
+    std::vector<Rect> rects; // the same, per target (empty where seen is 0)
 };
 
 ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,

@@ -8,6 +8,8 @@ namespace sg {
 namespace {
 // A row or column this empty at the image's edge is background to cut off.
 constexpr float kEmptyEdge = 0.15f;
+// A seen target with fewer probe pixels than this keeps its margin on every side.
+constexpr int kSmallTargetPx = 8;
 // Rounds of re-aiming: each removes most of what is left, and costs one probe.
 constexpr int kRounds = 6;
 
@@ -42,11 +44,26 @@ Window content_window(const ProbeLook& l) {
 Window keep_targets(const ProbeLook& l, Window w, bool targets_only) {
     if (l.x0 >= l.x1) return w;
     const int m = std::max(2, l.width / 16);
-    const Window t{std::max(0, l.x0 - m), std::max(0, l.y0 - m), std::min(l.width, l.x1 + m),
-                   std::min(l.height, l.y1 + m)};
-    if (targets_only) return t;
-    return {std::min(w.left, t.left), std::min(w.top, t.top), std::max(w.right, t.right),
-            std::max(w.bottom, t.bottom)};
+    auto grown = [&](const ProbeLook::Rect& r) {
+        return Window{std::max(0, r.x0 - m), std::max(0, r.y0 - m), std::min(l.width, r.x1 + m),
+                      std::min(l.height, r.y1 + m)};
+    };
+    auto unite = [](const Window& a, const Window& b) {
+        return Window{std::min(a.left, b.left), std::min(a.top, b.top), std::max(a.right, b.right),
+                      std::max(a.bottom, b.bottom)};
+    };
+    // The targets' rectangle with a margin, but none into what is empty anyway (the band above the
+    // walls over a tall target's top).
+    const ProbeLook::Rect all{l.x0, l.y0, l.x1, l.y1};
+    Window t = grown(all);
+    if (empty_share(l, t.left, t.right, t.top, all.y0) > kEmptyEdge) t.top = all.y0;
+    if (empty_share(l, t.left, t.right, all.y1, t.bottom) > kEmptyEdge) t.bottom = all.y1;
+    if (empty_share(l, t.left, all.x0, t.top, t.bottom) > kEmptyEdge) t.left = all.x0;
+    if (empty_share(l, all.x1, t.right, t.top, t.bottom) > kEmptyEdge) t.right = all.x1;
+    // ...except around a target that shows so little that its marker needs the room.
+    for (size_t k = 0; k < l.rects.size(); ++k)
+        if (l.seen[k] > 0 && l.seen[k] < kSmallTargetPx) t = unite(t, grown(l.rects[k]));
+    return targets_only ? t : unite(w, t);
 }
 
 // The empty share of probe row (or column) `line` across [from, to) of the other axis; a line past the
@@ -106,9 +123,11 @@ TrimResult at_asked_size(TrimResult trimmed, const Camera& asked) {
     return trimmed; // fov_y_deg is the window's: unchanged by the scale
 }
 
+// Every target seen before still seen, by at least half its pixels up to 4 (2 of 4: a probe pixel or
+// two come and go with the re-aim at a target's edge).
 bool keeps_seen(const std::vector<int>& before, const std::vector<int>& after) {
     for (size_t k = 0; k < before.size(); ++k)
-        if (before[k] > 0 && after[k] < std::min(before[k], 4)) return false;
+        if (before[k] > 0 && after[k] < (std::min(before[k], 4) + 1) / 2) return false;
     return true;
 }
 } // namespace

@@ -3,7 +3,8 @@
 // not empty background (above a room's cut walls, past the scan's edge) becomes the view, by turning the
 // camera toward the window's centre and cutting its image to the window's size at the same focal
 // length (so a view may come out wider than tall, 2:1 at most), while everything the pose showed stays
-// in view; the window is then drawn with its longer side at the asked image size.
+// in view, with a margin except where the margin would be empty (a target that shows only a few probe
+// pixels keeps its margin all round); the window is then drawn with its longer side at the asked size.
 #include "pipeline/view_probe.h"
 
 namespace sg {

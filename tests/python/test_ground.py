@@ -68,7 +68,10 @@ def test_several_views_and_no_render(sg, bedroom, bedroom_queries):
     t = sg.ground(bedroom, u, views=2, size=200)
     assert len(t.extra_views) == 1
     v = t.extra_views[0]
-    assert v.prompted_image.shape == (200, 200, 3) and isinstance(v.camera, sg.Camera)
+    # Each view is cropped to what shows something: its longer side is the size, 2:1 at most.
+    h, w, channels = v.prompted_image.shape
+    assert channels == 3 and max(h, w) == 200 and 2 * min(h, w) >= max(h, w)
+    assert isinstance(v.camera, sg.Camera)
     assert len(t.to_json()["more_views"]) == 1
     blind = sg.ground(bedroom, u, render=False)
     assert blind.prompted_image is None and blind.render_mode == "none" and blind.markers == []
