@@ -520,3 +520,25 @@ TEST_CASE("parser: placed on the side of the wall is against the wall", "[langua
     CHECK(has_relation(parse_query("the chair is on the side of the table", kLabels), RelationKind::Near,
                        "table"));
 }
+
+TEST_CASE("parser: an object named but bound by no relation word is a weak near", "[language][parser]") {
+    const auto weak_near = [](const char* utterance, const char* anchor_label) {
+        const auto q = parse_query(utterance, kLabels);
+        return q.relations.size() == 1 && has_relation(q, RelationKind::Near, anchor_label) &&
+               q.relations.front().strength < 1.0f;
+    };
+    CHECK(weak_near("the cabinet holds the sink", "sink"));
+    CHECK(weak_near("the couch where the lamp is", "lamp"));
+    CHECK(label_of(parse_query("the cabinet holds the sink", kLabels).target.phrase) == "cabinet");
+    // A source ("pulled out from its desk"), a negated object and the target's own kind are not by it.
+    CHECK(parse_query("this chair is pulled out from its desk", kLabels).relations.empty());
+    CHECK(parse_query("choose the round chair do not choose the couch", kLabels).relations.empty());
+    CHECK(parse_query("the chair that looks like the other chairs", kLabels).relations.empty());
+    // Only in the target's sentence, and only when no relation word bound anything.
+    CHECK(parse_query("this is a chair . a bed is white", kLabels).relations.empty());
+    CHECK(parse_query("the chair left of the desk where the lamp is", kLabels).relations.size() == 1);
+    CHECK(parse_query("the chair next to it and the box is blue", kLabels).relations.empty());
+    // Another name of the target itself.
+    CHECK(parse_query("the object is a fully closed door", {"object", "door"}).relations.empty());
+    CHECK(parse_query("this is the massive lamp type shelf", kLabels).relations.empty());
+}
