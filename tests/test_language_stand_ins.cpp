@@ -54,3 +54,21 @@ TEST_CASE("a target the scene lacks is looked for under its stand-in", "[agent][
     CHECK(t.candidate_ids == std::vector<int>{1, 2});
     CHECK(t.predicted_id == 2);
 }
+
+TEST_CASE("curtains hang at a window: a table without curtains finds the box by the window",
+          "[agent][stand_ins]") {
+    const auto alternatives = stand_ins("curtains");
+    REQUIRE(!alternatives.empty());
+    CHECK(alternatives.front() == "blinds");
+    const auto window = labels_or_stand_in("curtains", {"window", "box"}, kMinLabelScore);
+    REQUIRE(window.size() == 1);
+    CHECK(window.front().label == "window");
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "window", {-2.9f, 0.0f, 1.5f}, {0.1f, 1.2f, 1.2f}));
+    s.objects.push_back(box_object(2, "box", {2.5f, 1.0f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    s.objects.push_back(box_object(3, "box", {-2.5f, 0.2f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    OfflineAgent agent;
+    const auto t =
+        sg::test::ground_no_render(s, QueryText{"q", s.name, "the box next to the curtains"}, agent);
+    CHECK(t.predicted_id == 3);
+}

@@ -22,6 +22,7 @@ const std::map<std::string, std::vector<std::string>>& table() {
         {"blinds", {"window", "curtain"}},
         {"bucket", {"trash can", "bin", "basket"}},
         {"poster", {"picture", "bulletin board"}},
+        {"curtain", {"blinds", "window"}},
     };
     return t;
 }
