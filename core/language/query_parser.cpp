@@ -100,7 +100,7 @@ void near_named_objects(const ParseState& st, std::vector<Relation>& relations) 
             (m.end <= target.begin && m.end + 1 >= target.begin))
             continue;
         if (std::any_of(relations.begin(), relations.end(),
-                        [&](const Relation& r) { return r.anchors.front() == m.text; }))
+                        [&](const Relation& r) { return !r.anchors.empty() && r.anchors.front() == m.text; }))
             continue;
         relations.push_back({.kind = RelationKind::Near,
                              .anchors = {m.text},
