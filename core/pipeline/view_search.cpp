@@ -253,8 +253,8 @@ std::optional<Pose> top_pose(const SearchContext& c, const Camera& above) {
     const auto eye = settle_eye(c, c.centre - f * d, c.centre);
     if (!eye || family_of(c, *eye) != ViewFamily::Above) return std::nullopt;
     const int deg = int(std::lround(glm::degrees(az)));
-    return Pose{"above top az" + std::to_string(deg),
-                look_at(*eye, c.centre, above.fov_y_deg, c.in.view, c.bounds), 0.0f};
+    return Pose{"top az" + std::to_string(deg), look_at(*eye, c.centre, above.fov_y_deg, c.in.view, c.bounds),
+                0.0f};
 }
 
 ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& renderer) {
@@ -299,7 +299,7 @@ std::optional<std::pair<ScoredPose, TrimResult>> top_instead(const SearchContext
         if (!seen.count(id)) return std::nullopt;
     TrimResult top_trimmed = trim_background(c.probe, c.targets, top->camera, renderer);
     if (top_trimmed.background_after >= trimmed.background_after) return std::nullopt;
-    scored.name = pose.name + ", re-aimed " + top->name.substr(std::string("above ").size());
+    scored.name = pose.name + ", re-aimed " + top->name;
     return std::pair{scored, top_trimmed};
 }
 
@@ -447,12 +447,6 @@ ViewSearchResult search_query_views(const ViewSearchInput& in, int views, Render
     }
     std::vector<ScoredPose> reaimed; // joins `tried` once choose() is done with it
     result.chosen = choose(result.tried, views, has_anchor, [&](ScoredPose& pose, const auto& chosen) {
-        // A further view cropped into a near twin of an earlier one keeps its own aim.
-        auto twin = [&](const Camera& camera) {
-            return std::any_of(chosen.begin(), chosen.end(), [&](const ScoredPose& earlier) {
-                return glm::dot(camera.forward(), earlier.camera.forward()) > 0.85f;
-            });
-        };
         TrimResult trimmed = trim_background(c.probe, c.targets, pose.camera, renderer);
         // Only the first view: a further one was picked for the direction it adds.
         if (auto top = chosen.empty() ? top_instead(c, pose, trimmed, renderer) : std::nullopt) {
@@ -460,7 +454,9 @@ ViewSearchResult search_query_views(const ViewSearchInput& in, int views, Render
             pose = top->first;
             trimmed = top->second;
         }
-        if (twin(trimmed.camera)) return;
+        // A further view cropped into a near twin of an earlier one keeps its own aim.
+        for (const auto& earlier : chosen)
+            if (glm::dot(trimmed.camera.forward(), earlier.camera.forward()) > 0.85f) return;
         pose.camera = trimmed.camera;
         pose.background = trimmed.background_after;
         pose.background_in_targets = trimmed.background_in_targets;
