@@ -148,7 +148,8 @@ TEST_CASE("the framed view looks from inside the room, with little empty backgro
     }
 }
 
-TEST_CASE("a view short of height is cropped toward the floor, not the empty band above it", "[view][framing]") {
+TEST_CASE("a view short of height is cropped toward the floor, not the empty band above it",
+          "[view][framing]") {
     // A floor plate 10 m deep ahead of a level eye: the upper part of the image shows nothing, and what
     // does show (the floor, two boxes far left and right on it) is a window wider than 2:1.
     SceneBuilder b(60.0f, 3);
@@ -281,6 +282,8 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
         return m;
     };
     const float mean_background = mean(background), mean_above = mean(above_background);
+    const float max_above =
+        above_background.empty() ? 0.0f : *std::max_element(above_background.begin(), above_background.end());
     auto pct = [&](int n, int of) { return 100.0 * n / std::max(1, of); };
     INFO("query " << pct(marked[ViewStrategy::QueryAligned], total) << " / " << pct(query_all, total) << " / "
                   << pct(query_anchor, with_anchor) << " %, inside " << inside << " of " << total
@@ -288,7 +291,7 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
                   << pct(marked[ViewStrategy::Corner2Center], total) << " %, bev "
                   << pct(marked[ViewStrategy::BirdsEye], total) << " %, empty background: mean "
                   << mean_background << ", inside views' median " << inside_median << ", above views' mean "
-                  << mean_above);
+                  << mean_above << ", max " << max_above);
     CHECK(pct(marked[ViewStrategy::QueryAligned], total) >= 96.0);
     CHECK(pct(query_all, total) >= 90.0);
     CHECK(pct(query_anchor, with_anchor) >= 97.0);
@@ -303,10 +306,12 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
     // Empty background: half of every framed view before (the room seen from 4.5-7 m up).
     CHECK(inside_median <= 0.05f);
     // Views from above re-aimed steeply along a room axis when their crop still holds much background,
-    // and crops that take no margin into empty space: mean 0.15 -> 0.06, above-family views 0.29 -> 0.12
-    // (a room outline that is not a rectangle keeps the rest).
-    CHECK(mean_background <= 0.08f);
-    CHECK(mean_above <= 0.15f);
+    // at the pitch and side that leave least, and crops that take no margin into empty space: mean 0.15
+    // -> 0.05, above-family views' mean 0.29 -> 0.08 (0.12 and worst 0.19 with one 80-degree look along
+    // the nearest axis; worst now 0.11). A room outline that is not a rectangle keeps the rest.
+    CHECK(mean_background <= 0.06f);
+    CHECK(mean_above <= 0.09f);
+    CHECK(max_above <= 0.12f);
     CHECK(reaimed >= 1); // all 7 views from above, measured
 }
 

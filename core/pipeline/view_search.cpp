@@ -34,9 +34,10 @@ constexpr PoseWeights kWeights;
 constexpr int kAzimuths[] = {0, -35, 35, -70, 70, -110, 110, 180};
 constexpr float kInsidePitches[] = {20.0f, 35.0f};
 constexpr float kAbovePitches[] = {30.0f, 55.0f};
-// A view over the walls that keeps much empty background after its crop is re-aimed from this far down,
-// along the room axis nearest its azimuth: the room's rectangle then stays a rectangle in the image.
-constexpr float kAboveTopPitch = 80.0f;
+// A view over the walls that keeps much empty background after its crop is re-aimed steeply along one of
+// the room's axes, where the room's rectangle stays a rectangle in the image. Which pitch and which side
+// leave least outside the walls depends on the room's outline and the walls' height, so each is tried.
+constexpr float kAboveTopPitches[] = {60.0f, 70.0f, 80.0f, 88.0f};
 constexpr float kLayoutRoomHeightM = 2.7f;
 
 const Object* find_object(const Scene& s, int id) {
@@ -243,22 +244,20 @@ std::vector<Pose> family_poses(const SearchContext& c, ViewFamily family, float 
     return poses;
 }
 
-// The steep, axis-aligned look at the same centre that an above pose falls back to (kAboveTopPitch).
-std::optional<Pose> top_pose(const SearchContext& c, const Camera& above) {
-    const glm::vec3 f0 = above.forward();
-    const float quarter = std::numbers::pi_v<float> / 2;
-    const float az = std::round(std::atan2(f0.y, f0.x) / quarter) * quarter;
-    const glm::vec3 f = direction(az, glm::radians(kAboveTopPitch));
+// A steep look at the same centre along room axis `quarter` (0..3, a quarter turn each) from `pitch_deg`
+// down, with the field of view of the pose it stands in for.
+std::optional<Pose> top_pose(const SearchContext& c, const Camera& above, int quarter, float pitch_deg) {
+    const float az = float(quarter) * std::numbers::pi_v<float> / 2;
+    const glm::vec3 f = direction(az, glm::radians(pitch_deg));
     const float d = fit_distance(c.corners, c.centre, f, above.fov_y_deg, c.aspect);
     const auto eye = settle_eye(c, c.centre - f * d, c.centre);
     if (!eye || family_of(c, *eye) != ViewFamily::Above) return std::nullopt;
-    const int deg = int(std::lround(glm::degrees(az)));
-    return Pose{"top az" + std::to_string(deg), look_at(*eye, c.centre, above.fov_y_deg, c.in.view, c.bounds),
-                0.0f};
+    const int deg = quarter == 3 ? -90 : 90 * quarter;
+    return Pose{"top az" + std::to_string(deg) + " " + std::to_string(int(pitch_deg)) + "deg",
+                look_at(*eye, c.centre, above.fov_y_deg, c.in.view, c.bounds), 0.0f};
 }
 
-ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& renderer) {
-    const ProbeLook look = probe_look(c.probe, c.targets, pose.camera, renderer);
+ScoredPose score_look(const SearchContext& c, const Pose& pose, const ProbeLook& look) {
     const int n = int(c.in.candidate_ids.size());
     ScoredPose s;
     s.name = pose.name;
@@ -285,22 +284,35 @@ ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& render
     return s;
 }
 
-// An above pose whose crop left much empty background, looked at again from kAboveTopPitch: taken when
-// it shows every candidate and anchor the pose showed with less empty background after its own crop.
+ScoredPose score_pose(const SearchContext& c, const Pose& pose, Renderer& renderer) {
+    return score_look(c, pose, probe_look(c.probe, c.targets, pose.camera, renderer));
+}
+
+// An above pose whose crop left much empty background, looked at again steeply (kAboveTopPitches, each
+// room axis): the look that shows every candidate and anchor the pose showed with the least empty
+// background after its own crop, when that is less than the pose's.
 std::optional<std::pair<ScoredPose, TrimResult>> top_instead(const SearchContext& c, const ScoredPose& pose,
                                                              const TrimResult& trimmed, Renderer& renderer) {
     if (pose.family != ViewFamily::Above || trimmed.background_after <= kTrimmedBackground)
         return std::nullopt;
-    const auto top = top_pose(c, pose.camera);
-    if (!top) return std::nullopt;
-    ScoredPose scored = score_pose(c, *top, renderer);
-    const std::set<int> seen(scored.seen_ids.begin(), scored.seen_ids.end());
-    for (int id : pose.seen_ids)
-        if (!seen.count(id)) return std::nullopt;
-    TrimResult top_trimmed = trim_background(c.probe, c.targets, top->camera, renderer);
-    if (top_trimmed.background_after >= trimmed.background_after) return std::nullopt;
-    scored.name = pose.name + ", re-aimed " + top->name;
-    return std::pair{scored, top_trimmed};
+    std::optional<std::pair<ScoredPose, TrimResult>> best;
+    auto background = [&] { return best ? best->second.background_after : trimmed.background_after; };
+    for (float pitch : kAboveTopPitches)
+        for (int quarter = 0; quarter < 4 && background() > kTrimmedBackground; ++quarter) {
+            const auto top = top_pose(c, pose.camera, quarter, pitch);
+            if (!top) continue;
+            const ProbeLook look = probe_look(c.probe, c.targets, top->camera, renderer);
+            ScoredPose scored = score_look(c, *top, look);
+            const std::set<int> seen(scored.seen_ids.begin(), scored.seen_ids.end());
+            if (!std::all_of(pose.seen_ids.begin(), pose.seen_ids.end(),
+                             [&](int id) { return seen.count(id) > 0; }))
+                continue;
+            TrimResult top_trimmed = trim_background(c.probe, c.targets, top->camera, look, renderer);
+            if (top_trimmed.background_after >= background()) continue;
+            scored.name = pose.name + ", re-aimed " + top->name;
+            best = std::pair{scored, top_trimmed};
+        }
+    return best;
 }
 
 // Every candidate and (when the query has one) an anchor in view.

@@ -134,8 +134,13 @@ bool keeps_seen(const std::vector<int>& before, const std::vector<int>& after) {
 
 TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,
                            Renderer& renderer, float max_background) {
+    return trim_background(probe, targets, camera, probe_look(probe, targets, camera, renderer), renderer,
+                           max_background);
+}
+
+TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,
+                           ProbeLook look, Renderer& renderer, float max_background) {
     TrimResult out{camera, 0.0f, 0.0f};
-    ProbeLook look = probe_look(probe, targets, camera, renderer);
     out.background_before = out.background_after = look.background;
     bool targets_only = false;
     for (int round = 0; round < kRounds && look.background > max_background; ++round) {

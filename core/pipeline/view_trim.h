@@ -25,5 +25,8 @@ inline constexpr float kTrimmedBackground = 0.04f;
 // pixels > 0) must stay seen, or the last camera that kept them is returned.
 TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,
                            Renderer& renderer, float max_background = kTrimmedBackground);
+// The same, from the camera's probe look when the caller has it already.
+TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,
+                           ProbeLook look, Renderer& renderer, float max_background = kTrimmedBackground);
 
 } // namespace sg
