@@ -545,6 +545,19 @@ TEST_CASE("parser: the last noun of a compound is its head", "[language][parser]
     CHECK(has_relation(anchored, RelationKind::Near, "nightstand"));
 }
 
+TEST_CASE("parser: a plural noun is no compound's modifier", "[language][parser]") {
+    // "the kitchen cabinets sink and counter" lists three things; its first is the target.
+    const auto listed = parse_query("the cabinets sink and counter", kLabels);
+    CHECK(label_of(listed.target.phrase) == "cabinet");
+    CHECK(listed.target_reason.find("the last noun of") == std::string::npos);
+    // A noun that has only a plural modifies as it is: "the clothes basket" is a basket.
+    const auto clothes = parse_query("the clothes basket by the door", kLabels);
+    CHECK(clothes.target.phrase == "basket");
+    CHECK(clothes.target_reason.find("the last noun of 'clothes basket'") != std::string::npos);
+    // and a singular modifier still does.
+    CHECK(label_of(parse_query("the cabinet sink and counter", kLabels).target.phrase) == "sink");
+}
+
 TEST_CASE("parser: an object named but bound by no relation word is a weak near", "[language][parser]") {
     const auto weak_near = [](const char* utterance, const char* anchor_label) {
         const auto q = parse_query(utterance, kLabels);

@@ -222,6 +222,10 @@ bool is_compound_tail_word(const std::string& w) {
     return among({"box", "object", "thing", "item", "door"}, w);
 }
 
+bool is_plural_only_noun(const std::string& w) {
+    return among({"clothes", "glasses", "pants", "scissors", "jeans", "sports", "shorts", "trousers"}, w);
+}
+
 bool is_shape_word(const std::string& w) {
     return among({"round", "circular", "square", "rectangular", "rectangle", "oval", "cylindrical", "l"}, w);
 }

@@ -120,6 +120,9 @@ bool is_can_noun_context(const std::string& previous_word);
 // Nouns that do not head a noun compound: the annotators' word for the marked box ("the shoe box", "the
 // microwave object") and the parts of an object ("the oven door", "the kitchen cabinet doors").
 bool is_compound_tail_word(const std::string& stem);
+// Nouns used only in the plural ("clothes", "glasses"): they modify a compound as they are ("the clothes
+// dryer"), where any other plural ends a phrase ("the kitchen cabinets sink and counter").
+bool is_plural_only_noun(const std::string& word);
 // Shapes of the target: "the round table", "the l shaped couch".
 bool is_shape_word(const std::string& word);
 // What an object is made of, used before its noun: "the wooden chair", "the metal cabinet".

@@ -154,6 +154,9 @@ void take_compound_head(ParseState& st) {
     if (head.begin != modifier.end || !st.is_object(head) || !st.is_object(modifier) || st.is_viewpoint(t) ||
         st.is_viewpoint(t + 1) || is_compound_tail_word(st.tokens[head.end - 1].stem))
         return;
+    // A compound's modifier is singular: a plural one ends its own phrase, and the next noun starts a list.
+    const Token& last = st.tokens[modifier.end - 1];
+    if (last.text != last.stem && last.text.back() == 's' && !is_plural_only_noun(last.text)) return;
     st.target_reason += "; the last noun of '" + join_text(st.tokens, modifier.begin, head.end) + "'";
     st.mentions.erase(st.mentions.begin() + t);
     for (int* m : {&st.viewpoint_mention, &st.standing_mention})
