@@ -38,6 +38,24 @@ TEST_CASE("left and right are judged from the query-aligned viewer", "[agent][re
     CHECK(ask(s, "with your back to the bed the lamp on the left") == 3);
 }
 
+TEST_CASE("left of a door with no viewpoint is judged facing that door from the room centre",
+          "[agent][relations]") {
+    Scene s = test::room_scene();
+    // Doors on the -y and +y walls: the engine looks from the centre at their centroid, along +x.
+    s.objects.push_back(box_object(1, "door", {-2.0f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "door", {2.5f, 2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    // Trash can 3 is left of door 2 for someone facing door 2, but on the engine's right; trash can 4
+    // is right of door 1 for someone facing door 1, but on the engine's left.
+    s.objects.push_back(box_object(3, "trash can", {1.75f, 2.7f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    s.objects.push_back(box_object(4, "trash can", {-2.75f, -2.7f, 0.2f}, {0.4f, 0.4f, 0.4f}));
+    CHECK(ask(s, "the trash can to the left of the door") == 3);
+    CHECK(ask(s, "the trash can to the right of the door") == 4);
+    // A named viewpoint is one frame for every anchor: facing the window on the +x wall, +y is left.
+    s.objects.push_back(box_object(5, "window", {2.95f, 0.0f, 1.5f}, {0.1f, 1.2f, 1.0f}));
+    CHECK(ask(s, "facing the window, the trash can to the left of the door") == 4);
+    CHECK(ask(s, "the trash can to the left of the door") == 3);
+}
+
 TEST_CASE("the viewer frame follows the camera: looking along +y, +x is right", "[agent][relations]") {
     Camera c;
     c.eye = {0.0f, -3.0f, 1.5f};

@@ -54,10 +54,14 @@ float side_fit(float offset, const Box& s, const Box& ref, const ScoringParams& 
 
 } // namespace
 
-float left_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+// Left and right turn to face the anchor (ViewerFrame::facing_anchor); in front and behind keep the
+// engine's pose, as turning measured no better for them.
+float left_of_fit(const Box& s, const Box& ref, const ViewerFrame& viewer, const ScoringParams& p) {
+    const ViewerFrame v = viewer.facing_anchor(ref.center);
     return side_fit(-(v.lateral(s.center) - v.lateral(ref.center)), s, ref, p);
 }
-float right_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {
+float right_of_fit(const Box& s, const Box& ref, const ViewerFrame& viewer, const ScoringParams& p) {
+    const ViewerFrame v = viewer.facing_anchor(ref.center);
     return side_fit(v.lateral(s.center) - v.lateral(ref.center), s, ref, p);
 }
 float in_front_of_fit(const Box& s, const Box& ref, const ViewerFrame& v, const ScoringParams& p) {

@@ -32,6 +32,13 @@ ViewerFrame ViewerFrame::standing_at(const glm::vec3& position, const glm::vec3&
     return from_camera(c, std::move(source));
 }
 
+ViewerFrame ViewerFrame::facing_anchor(const glm::vec3& anchor) const {
+    // Closer than this to the anchor the direction to it means little.
+    constexpr float kMinReach = 0.3f;
+    if (!turns_at || glm::length(glm::vec2(anchor - *turns_at)) < kMinReach) return *this;
+    return standing_at(*turns_at, anchor, {}); // only its axes are read
+}
+
 float ViewerFrame::bearing(const glm::vec3& p) const {
     const float z = depth(p);
     const float x = lateral(p);
@@ -60,7 +67,9 @@ ViewerFrame viewer_for(const QueryStructure& q, const Scene& scene, const std::v
         const Camera cam = query_aligned_camera(room, room.center, mean_centre(faced), ViewOptions{});
         return ViewerFrame::from_camera(cam, "facing " + q.viewpoint.facing);
     }
-    return ViewerFrame::from_camera(engine_camera, "engine camera");
+    ViewerFrame engine = ViewerFrame::from_camera(engine_camera, "engine camera");
+    engine.turns_at = room.center;
+    return engine;
 }
 
 } // namespace sg
