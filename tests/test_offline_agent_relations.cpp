@@ -300,3 +300,29 @@ TEST_CASE("in front of an object against a wall is its room side, whatever the v
         sg::test::ground_no_render(s, QueryText{"q", s.name, "the chair in front of the desk"}, agent);
     CHECK(t.predicted_id == 3);
 }
+
+TEST_CASE("next to the door among doors leans away from a box much smaller than its label's others",
+          "[agent][relations]") {
+    Scene s = test::room_scene();
+    s.objects.push_back(box_object(1, "door", {-1.5f, -2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    s.objects.push_back(box_object(2, "door", {1.5f, 2.95f, 1.0f}, {0.9f, 0.1f, 2.0f}));
+    // A scrap of a door on the +x wall, a thirtieth of the others' volume.
+    s.objects.push_back(box_object(3, "door", {2.9f, 0.0f, 1.0f}, {0.05f, 0.3f, 0.4f}));
+    // Chair 10 stands 0.3 m off a whole door; chair 11 0.2 m off the scrap, a little nearer.
+    s.objects.push_back(box_object(10, "chair", {-1.5f, -2.35f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(11, "chair", {2.425f, 0.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    s.objects.push_back(box_object(12, "chair", {-1.0f, 1.0f, 0.45f}, {0.5f, 0.5f, 0.9f}));
+    CHECK(ask(s, "the chair next to the door") == 10);
+    CHECK(ask(s, "the chair closest to the door") == 10);
+    // Without the lean the scrap's neighbour wins: the scene does test it.
+    ScoringParams plain;
+    plain.small_anchor_m = 0.0f;
+    OfflineAgent agent(plain);
+    const GroundingTrace t =
+        sg::test::ground_no_render(s, QueryText{"q", s.name, "the chair next to the door"}, agent);
+    CHECK(t.predicted_id == 11);
+    // The lean is capped: a scrap still beats a whole door that is much farther.
+    for (auto& o : s.objects)
+        if (o.id == 10) o.box.center.y = -1.5f; // now 1.15 m off door 1
+    CHECK(ask(s, "the chair next to the door") == 11);
+}

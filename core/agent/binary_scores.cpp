@@ -23,6 +23,31 @@ float proximity_distance(const Box& a, const Box& b, float centre_share) {
     return gap(a, b) + centre_share * glm::length(a.center - b.center);
 }
 
+// "next to the door" with several doors: a box of the anchor's label smaller than is usual for that
+// label among the anchors (a fragment, a small door beside two big ones) is the less likely
+// reference. It seems farther away: `per_efold` metres for each e-fold its volume falls short of the
+// label's median, at most `cap` metres, so a fragment still counts when it is all there is nearby.
+// The median, not the largest, so that one oversized (merged) detection does not demote the rest.
+// "next to the other picture" names the candidates' own kind: no picture is the likelier reference.
+std::vector<float> smaller_anchor_distance(const RelationInput& in, float per_efold, float cap) {
+    const std::vector<const Object*>& anchors = in.anchors;
+    std::vector<float> out(anchors.size(), 0.0f);
+    if (per_efold <= 0.0f || cap <= 0.0f) return out;
+    for (const Object* a : anchors)
+        if (std::find(in.candidates.begin(), in.candidates.end(), a) != in.candidates.end()) return out;
+    for (size_t i = 0; i < anchors.size(); ++i) {
+        std::vector<float> volumes;
+        for (const Object* b : anchors)
+            if (b->label == anchors[i]->label) volumes.push_back(b->box.volume());
+        std::sort(volumes.begin(), volumes.end());
+        const size_t n = volumes.size();
+        const float median = n % 2 ? volumes[n / 2] : 0.5f * (volumes[n / 2 - 1] + volumes[n / 2]);
+        const float efolds = std::log(std::max(median, 1e-4f) / std::max(anchors[i]->box.volume(), 1e-4f));
+        out[i] = std::min(cap, per_efold * std::max(0.0f, efolds));
+    }
+    return out;
+}
+
 // A doubted detection is a weaker reference: its fits count for less ...
 float trusted_fit(float fit, const Object& anchor, const ScoringParams& p) {
     return fit * (1.0f - p.anchor_doubt_share * doubt(anchor));
@@ -263,18 +288,25 @@ std::vector<float> score_binary(const Relation& r, const RelationInput& in) {
         });
     const AnchorMeasure measure = measure_of(r.kind);
     const bool by_distance = measure == AnchorMeasure::Gap || measure == AnchorMeasure::CentreDistance;
+    // "next to", "closest to": the distance family measured by the gap.
+    const bool near_family =
+        measure == AnchorMeasure::Gap && relation_spec(r.kind).family == RelationFamily::Distance;
+    const std::vector<float> smaller = smaller_anchor_distance(
+        in, near_family ? in.params.small_anchor_m : 0.0f, in.params.small_anchor_cap_m);
     std::vector<float> values;
     bool any = false;
     for (const Object* c : in.candidates) {
         float v = by_distance ? inf : 0.0f;
-        for (const Object* a : in.anchors) {
+        for (size_t k = 0; k < in.anchors.size(); ++k) {
+            const Object* a = in.anchors[k];
             if (a == c) continue;
             any = true;
             if (measure == AnchorMeasure::CentreDistance)
                 v = std::min(v, horizontal_centre_distance(c->box, a->box));
             else if (by_distance)
                 v = std::min(v, trusted_distance(proximity_distance(c->box, a->box, in.params.centre_share),
-                                                 *a, in.params));
+                                                 *a, in.params) +
+                                    smaller[k]);
             else if (r.reversed)
                 v = std::max(
                     v, trusted_fit(pair_fit(r.kind, a->box, c->box, in.viewer, in.params), *a, in.params));

@@ -19,6 +19,10 @@ namespace sg {
     X(default_weight, 0.7f)     /* kinds missing from `weights` */                                          \
     X(near_tau, 0.8f)           /* metres: how fast "next to" fades with the gap */                         \
     X(centre_share, 0.19f)      /* share of centre distance added to the gap for "next to" */               \
+    /* "next to the door" among doors: a door smaller than its label's median among the anchors seems   */ \
+    /* this many metres farther per e-fold of volume it falls short, at most small_anchor_cap_m.        */ \
+    X(small_anchor_m, 0.1f)                                                                                \
+    X(small_anchor_cap_m, 0.15f)                                                                           \
     X(far_tau, 1.0f)            /* metres, "farthest" */                                                    \
     X(side_tau, 0.45f)          /* metres of sideways / depth offset for "left of X", "in front of X" */    \
     X(side_near_tau, 0.3f)      /* metres: "left of X" also wants to be near X */                           \
