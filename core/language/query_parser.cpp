@@ -5,16 +5,9 @@
 #include "language/mentions.h"
 #include "language/parse_state.h"
 
-#include <algorithm>
-
 namespace sg {
 
 namespace {
-// How much a named-but-unbound object counts as "near", against 1 for a relation word (dev split:
-// 0.3, 0.6 and 1 score within one hit of each other), and how many words back a negation reaches.
-constexpr float kNamedNearStrength = 0.6f;
-constexpr size_t kNamedNegationReach = 3;
-
 // "next to a blue and black backpack": the "and" is inside one object's description, not a new clause.
 bool joins_colours(const ParseState& st, size_t i) {
     return i > 0 && st.word(i) == "and" && is_color_word(st.word(i - 1)) && is_color_word(st.word(i + 1));
@@ -59,55 +52,6 @@ void split_side_before_object(ParseState& st) {
     }
     st.triggers = std::move(out);
 }
-// The word before token `i`, past articles and possessives ("from [its] desk").
-const std::string& word_before(const ParseState& st, size_t i) {
-    static const std::string none;
-    while (i > 0) {
-        const std::string& w = st.word(--i);
-        if (!is_article(w) && !is_possessive(w)) return w;
-    }
-    return none;
-}
-
-bool negated_before(const ParseState& st, size_t i) {
-    for (size_t k = 1; k <= kNamedNegationReach && k <= i; ++k)
-        if (is_negation_word(st.word(i - k))) return true;
-    return false;
-}
-
-// A description that names another object but no relation word binds it ("the kitchen cabinet holds
-// the sink", "the couch that a woman is sitting on"): the target is most likely by that object, so it
-// counts as a weak "near". Not an object named as a source ("pulled out from its desk", "the end of the
-// room from the bookshelves") or after a negation ("do not choose the sofas"), nor the viewpoint's.
-void near_named_objects(const ParseState& st, std::vector<Relation>& relations) {
-    if (!relations.empty() || st.target_mention < 0) return;
-    // A relation word whose anchor was not an object ("next to it"): the named objects are not its.
-    if (std::any_of(st.triggers.begin(), st.triggers.end(),
-                    [](const Trigger& t) { return t.arity == Arity::Binary; }))
-        return;
-    const Mention& target = st.mentions[size_t(st.target_mention)];
-    for (size_t k = 0; k < st.mentions.size(); ++k) {
-        const Mention& m = st.mentions[k];
-        if (int(k) == st.target_mention || !st.is_object(m) || st.is_viewpoint(int(k)) ||
-            (m.begin < st.in_viewpoint.size() && st.in_viewpoint[m.begin]) || m.key == target.key ||
-            !st.same_sentence(m.begin, target.begin) || !st.names_scene_object(m))
-            continue;
-        if (word_before(st, m.begin) == "from" || negated_before(st, m.begin)) continue;
-        // Another name of the target itself: "the object is a door", "a sink basin", "the wardrobe
-        // type cabinet" (one word or none between the two names).
-        if (m.begin < target.begin && is_copula(st.word(m.end))) continue;
-        if ((m.begin >= target.end && m.begin <= target.end + 1) ||
-            (m.end <= target.begin && m.end + 1 >= target.begin))
-            continue;
-        if (std::any_of(relations.begin(), relations.end(),
-                        [&](const Relation& r) { return !r.anchors.empty() && r.anchors.front() == m.text; }))
-            continue;
-        relations.push_back({.kind = RelationKind::Near,
-                             .anchors = {m.text},
-                             .strength = kNamedNearStrength,
-                             .text = "(named: " + m.text + ")"});
-    }
-}
 } // namespace
 
 bool ParseState::names_scene_object(const Mention& m) const {
@@ -149,7 +93,6 @@ QueryStructure parse_query(const std::string& utterance, const std::vector<std::
     q.target_reason = st.target_reason;
     q.viewpoint = st.viewpoint;
     q.relations = bind_relations(st, q.target);
-    near_named_objects(st, q.relations);
     return q;
 }
 

@@ -33,7 +33,54 @@ std::vector<Relation> RelationBinder::run() {
         dup->at_end = dup->at_end || r.at_end;
         dup->at_corner = dup->at_corner || r.at_corner;
     }
+    if (unique.empty()) bind_named_objects(unique);
     return unique;
+}
+
+namespace {
+// How much a named-but-unbound object counts as "near", against 1 for a relation word (dev split:
+// 0.3, 0.6 and 1 score within one hit of each other).
+constexpr float kNamedNearStrength = 0.6f;
+
+// The word before token `i`, past articles and possessives ("from [its] desk").
+const std::string& word_before(const ParseState& st, size_t i) {
+    static const std::string none;
+    while (i > 0) {
+        const std::string& w = st.word(--i);
+        if (!is_article(w) && !is_possessive(w)) return w;
+    }
+    return none;
+}
+} // namespace
+
+void RelationBinder::bind_named_objects(std::vector<Relation>& relations) const {
+    if (!target_) return;
+    // A relation word whose anchor was not an object ("next to it"): the named objects are not its.
+    if (std::any_of(st_.triggers.begin(), st_.triggers.end(),
+                    [](const Trigger& t) { return t.arity == Arity::Binary; }))
+        return;
+    const Mention& target = *target_;
+    for (size_t k = 0; k < st_.mentions.size(); ++k) {
+        const Mention& m = st_.mentions[k];
+        if (is_target(int(k)) || !st_.is_object(m) || st_.is_viewpoint(int(k)) ||
+            (m.begin < st_.in_viewpoint.size() && st_.in_viewpoint[m.begin]) || m.key == target.key ||
+            !st_.same_sentence(m.begin, target.begin) || !st_.names_scene_object(m))
+            continue;
+        if (word_before(st_, m.begin) == "from" || negated_before(m.begin, true)) continue;
+        // Another name of the target itself: "the object is a door", "a sink basin", "the wardrobe
+        // type cabinet" (one word or none between the two names).
+        if (m.begin < target.begin && is_copula(st_.word(m.end))) continue;
+        if ((m.begin >= target.end && m.begin <= target.end + 1) ||
+            (m.end <= target.begin && m.end + 1 >= target.begin))
+            continue;
+        if (std::any_of(relations.begin(), relations.end(),
+                        [&](const Relation& r) { return !r.anchors.empty() && r.anchors.front() == m.text; }))
+            continue;
+        relations.push_back({.kind = RelationKind::Near,
+                             .anchors = {m.text},
+                             .strength = kNamedNearStrength,
+                             .text = "(named: " + m.text + ")"});
+    }
 }
 
 // side words already used by a corner

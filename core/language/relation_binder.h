@@ -90,6 +90,11 @@ class RelationBinder {
     void bind_ordinal_from_anchor();
     void bind_isolation();
     void bind_room_of_target();
+    // A description that names another object but no relation word binds it ("the kitchen cabinet holds
+    // the sink", "the couch that a woman is sitting on"): the target is most likely by that object, a
+    // weak "near". Not an object named as a source ("pulled out from its desk"), after a negation ("do
+    // not choose the sofas"), or the viewpoint's. Only when no other relation was found.
+    void bind_named_objects(std::vector<Relation>& relations) const;
 };
 
 } // namespace sg
