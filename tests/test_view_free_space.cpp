@@ -8,6 +8,7 @@
 #include "eval/scene_source.h"
 #include "irregular_rooms.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/view_probe.h"
 #include "pipeline/view_trim.h"
 #include "render/renderer.h"
 #include "test_skip.h"
@@ -99,6 +100,25 @@ TEST_CASE("free space: an eye just behind a wall is not free, one inside the roo
     CHECK(space.sight_clear({3.0f, 1.0f, 1.5f}, {3.0f, 4.0f, 1.5f}, 1.0f));
     // The ceiling cut: nothing above it counts, so a high eye is clear of the walls' tops.
     CHECK(space.clear_around({3.0f, 0.1f, 3.2f}, 0.3f));
+}
+
+TEST_CASE("the probe and the free-space grid are made once per scene and render options in a thread",
+          "[view][free-space]") {
+    const Scene room = room_with_floor_past_the_walls();
+    RenderOptions cut;
+    cut.ceiling_cut = true;
+    const auto probe = shared_probe(room, cut);
+    CHECK(shared_probe(room, cut) == probe); // the next query on the same scene
+    CHECK(probe_free_space(room, *probe) == probe_free_space(room, *probe));
+    RenderOptions no_cut = cut;
+    no_cut.ceiling_cut = false;
+    const auto other = shared_probe(room, no_cut);
+    CHECK(other != probe); // other options: another probe, and another grid for its other cut
+    CHECK(probe_free_space(room, *other) != probe_free_space(room, *probe));
+    // A layout's probe copies objects a caller may change between queries: never kept.
+    RenderOptions boxes = cut;
+    boxes.mode = RenderMode::Boxes;
+    CHECK(shared_probe(room, boxes) != shared_probe(room, boxes));
 }
 
 TEST_CASE("a mesh room whose bounding-box edge lies just behind a wall: static eyes stand in its free space",

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace sg {
 
@@ -102,7 +104,7 @@ Probe make_probe(const Scene& scene, const RenderOptions& final_render) {
 }
 
 namespace {
-// What identifies a scene's geometry for the free-space cache: its address and enough of its contents
+// What identifies a scene's geometry for the per-thread caches: its address and enough of its contents
 // that a scene freed and another read into the same memory does not pass for it.
 struct GeometryKey {
     const Scene* scene = nullptr;
@@ -121,34 +123,34 @@ GeometryKey geometry_key(const Scene& s, const RenderOptions& r) {
     k.cut = r.ceiling_cut, k.cut_m = r.ceiling_cut_m;
     return k;
 }
+
+// The value this thread made last for `key`, made anew when the key changes (each call site keeps its
+// own: `make`'s type is its lambda's).
+template <class Key, class Make> auto last_for_thread(const Key& key, Make make) {
+    using T = decltype(make());
+    thread_local std::optional<Key> cached_key;
+    thread_local std::shared_ptr<const T> cached;
+    if (!cached || !(*cached_key == key)) {
+        cached = std::make_shared<const T>(make());
+        cached_key = key;
+    }
+    return cached;
+}
 } // namespace
 
 std::shared_ptr<const Probe> shared_probe(const Scene& scene, const RenderOptions& final_render) {
     // A layout's probe is a copy of the objects, which a caller may change between queries: made anew.
     if (resolve_render_mode(scene, final_render.mode) == RenderMode::Boxes || scene.boxes_only())
         return std::make_shared<const Probe>(make_probe(scene, final_render));
-    thread_local GeometryKey cached_key;
-    thread_local RenderOptions cached_render;
-    thread_local std::shared_ptr<const Probe> cached;
-    const GeometryKey key = geometry_key(scene, final_render);
-    if (!cached || !(key == cached_key) || !(final_render == cached_render)) {
-        cached = std::make_shared<const Probe>(make_probe(scene, final_render));
-        cached_key = key, cached_render = final_render;
-    }
-    return cached;
+    return last_for_thread(std::pair{geometry_key(scene, final_render), final_render},
+                           [&] { return make_probe(scene, final_render); });
 }
 
 std::shared_ptr<const FreeSpace> probe_free_space(const Scene& scene, const Probe& probe) {
     if (probe.boxes) return std::make_shared<const FreeSpace>(Scene{}, 0.0f);
-    thread_local GeometryKey cached_key;
-    thread_local std::shared_ptr<const FreeSpace> cached;
-    const GeometryKey key = geometry_key(scene, probe.render);
-    if (!cached || !(key == cached_key)) {
-        cached = std::make_shared<const FreeSpace>(
-            scene, ceiling_clip_z(scene, probe.render.ceiling_cut, probe.render.ceiling_cut_m));
-        cached_key = key;
-    }
-    return cached;
+    return last_for_thread(geometry_key(scene, probe.render), [&] {
+        return FreeSpace(scene, ceiling_clip_z(scene, probe.render.ceiling_cut, probe.render.ceiling_cut_m));
+    });
 }
 
 // What the depth test would see of one object: its points (as Fusion Alignment uses them) or its box.
