@@ -205,6 +205,49 @@ TEST_CASE("a view short of height is cropped toward the floor, not the empty ban
     CHECK(look.seen[1] > 0);
 }
 
+TEST_CASE("a crop cuts into a tall target, keeping most of it, when the targets' window is half empty",
+          "[view][framing]") {
+    // A level eye over a floor plate: a pole 4 m tall on the left rises far into the empty band above the
+    // floor's far edge, a low box sits on the right. The window that holds both whole is about half
+    // empty (the band right of the pole's top); cutting off part of the pole's top leaves less.
+    SceneBuilder b(60.0f, 3);
+    b.add_box(-2, Box{{0.0f, 5.0f, -0.05f}, {8.0f, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
+    test::add_piece(b, 1, "pole", {-1.5f, 4.0f, 2.0f}, {0.4f, 0.4f, 4.0f}, Rgb8(200, 60, 50));
+    test::add_piece(b, 2, "box", {1.5f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(60, 90, 160));
+    const Scene scene = b.build("tall_pole", true);
+    RenderOptions render;
+    render.ceiling_cut = false;
+    const Probe probe = make_probe(scene, render);
+    std::vector<ProbeTarget> targets;
+    for (const Object& o : scene.objects)
+        targets.push_back(probe_target(scene, o, true, false));
+    Camera level;
+    level.eye = {0.0f, -0.5f, 1.2f};
+    level.target = {0.0f, 7.0f, 1.2f};
+    level.fov_y_deg = 70.0f;
+    level.width = level.height = 300;
+    auto renderer = make_renderer("cpu");
+    const ProbeLook before = probe_look(probe, targets, level, *renderer);
+    REQUIRE(before.seen[0] > 0);
+    REQUIRE(before.seen[1] > 0);
+
+    const TrimResult trimmed = trim_background(probe, targets, level, *renderer);
+    const ProbeLook after = probe_look(probe, targets, trimmed.camera, *renderer);
+    INFO("background " << trimmed.background_before << " -> " << trimmed.background_after
+                       << ", in the targets' window " << trimmed.background_in_targets << ", "
+                       << trimmed.camera.width << " x " << trimmed.camera.height << ", pole rows "
+                       << before.rects[0].y1 - before.rects[0].y0 << " of " << before.height << " -> "
+                       << after.rects[0].y1 - after.rects[0].y0 << " of " << after.height);
+    CHECK(trimmed.background_before > 0.4f);
+    // Measured 0.31; the crop that keeps the pole whole (the one before this rule) leaves 0.50.
+    CHECK(trimmed.background_after <= 0.4f);
+    CHECK(after.seen[0] > 0);
+    CHECK(after.seen[1] > 0);
+    // The pole is cut, not dropped: what is left of it spans about half the picture's height (measured
+    // 65 of 118 probe rows; 63 of 92 whole).
+    CHECK(float(after.rects[0].y1 - after.rects[0].y0) >= 0.45f * float(after.height));
+}
+
 TEST_CASE("a view from above that its crop leaves nearly full keeps its own aim", "[view][framing]") {
     // A 10 m square room split into four by walls as tall as its own, a chair in each quarter: no eye
     // below the cut ceiling sees more than its own quarter, so the view comes from above the walls, where
@@ -328,10 +371,13 @@ TEST_CASE("on the real scan, edge2center's eye leaves the wall and the views mar
     // Views from above re-aimed steeply along a room axis when their crop still holds much background,
     // at the pitch and side that leave least, and crops that take no margin into empty space: mean 0.15
     // -> 0.05, above-family views' mean 0.29 -> 0.08 (0.12 and worst 0.19 with one 80-degree look along
-    // the nearest axis; worst now 0.11). A room outline that is not a rectangle keeps the rest.
-    CHECK(mean_background <= 0.06f);
-    CHECK(mean_above <= 0.09f);
-    CHECK(max_above <= 0.12f);
+    // the nearest axis; 0.08 and worst 0.11 with the best of 16 steep looks). Crops that may cut into a
+    // target when the window that holds them all is too empty (a room outline that is not a rectangle, a
+    // curtain's top against the band above its wall): mean 0.05 -> 0.03, above mean 0.04, worst 0.06, of
+    // which holes in the scan about 0.02.
+    CHECK(mean_background <= 0.04f);
+    CHECK(mean_above <= 0.06f);
+    CHECK(max_above <= 0.08f);
     CHECK(reaimed >= 1); // all 7 views from above, measured
 }
 

@@ -184,6 +184,7 @@ ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets
     look.seen.assign(targets.size(), 0);
     look.x0 = cam.width, look.y0 = cam.height;
     look.rects.assign(targets.size(), {cam.width, cam.height, 0, 0});
+    look.seen_pixels.assign(targets.size(), {});
     std::vector<int> stamp(n, -1);
     for (size_t k = 0; k < targets.size(); ++k)
         for (const auto& p : targets[k].samples) {
@@ -197,6 +198,7 @@ ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets
             if (d > 0.0f && std::fabs(d - q.z) <= probe.tolerance_m && stamp[idx] != int(k)) {
                 stamp[idx] = int(k);
                 ++look.seen[k];
+                look.seen_pixels[k].push_back(int(idx));
                 ProbeLook::Rect& t = look.rects[k];
                 t.x0 = std::min(t.x0, int(q.x)), t.x1 = std::max(t.x1, int(q.x) + 1);
                 t.y0 = std::min(t.y0, int(q.y)), t.y1 = std::max(t.y1, int(q.y) + 1);

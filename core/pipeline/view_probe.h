@@ -52,6 +52,8 @@ struct ProbeLook {
         int x0, y0, x1, y1;
     };
     std::vector<Rect> rects; // the same, per target (empty where seen is 0)
+    // Per target, the probe pixels (row-major indices) its `seen` counts: what a crop keeps of it.
+    std::vector<std::vector<int>> seen_pixels;
 };
 
 ProbeLook probe_look(const Probe& probe, const std::vector<ProbeTarget>& targets, const Camera& camera,

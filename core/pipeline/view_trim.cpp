@@ -12,6 +12,11 @@ constexpr float kEmptyEdge = 0.15f;
 constexpr int kSmallTargetPx = 8;
 // Rounds of re-aiming: each removes most of what is left, and costs one probe.
 constexpr int kRounds = 6;
+// When even the targets' window is too empty (a tall curtain's top meets the empty band above its cut
+// wall; a room's cabinets spread over an outline that is not a rectangle), the crop may cut into a target
+// as long as it keeps this share of the target's probe pixels: enough for its shape and its marker.
+constexpr float kKeptOfTarget = 0.75f;
+constexpr int kPeelRounds = 2;
 
 struct Window {
     int left, top, right, bottom; // [left, right) x [top, bottom) in probe pixels
@@ -123,6 +128,61 @@ TrimResult at_asked_size(TrimResult trimmed, const Camera& asked) {
     return trimmed; // fov_y_deg is the window's: unchanged by the scale
 }
 
+// Whether the window keeps kKeptOfTarget of every seen target's probe pixels, a pixel in from each cut
+// edge (a probe pixel on the edge may fall outside the full-size image), and a small target whole with
+// its margin, as the targets' window does.
+bool keeps_enough(const ProbeLook& l, const Window& w) {
+    const int m = std::max(2, l.width / 16);
+    const int left = w.left + (w.left > 0), top = w.top + (w.top > 0);
+    const int right = w.right - (w.right < l.width), bottom = w.bottom - (w.bottom < l.height);
+    for (size_t k = 0; k < l.seen.size(); ++k) {
+        if (l.seen[k] == 0) continue;
+        if (l.seen[k] < kSmallTargetPx) {
+            const ProbeLook::Rect& r = l.rects[k];
+            if (std::max(0, r.x0 - m) < w.left || std::max(0, r.y0 - m) < w.top ||
+                std::min(l.width, r.x1 + m) > w.right || std::min(l.height, r.y1 + m) > w.bottom)
+                return false;
+            continue;
+        }
+        int inside = 0;
+        for (int idx : l.seen_pixels[k]) {
+            const int x = idx % l.width, y = idx / l.width;
+            inside += x >= left && x < right && y >= top && y < bottom;
+        }
+        if (float(inside) < kKeptOfTarget * float(l.seen[k])) return false;
+    }
+    return true;
+}
+
+// The probe's window with edge lines peeled off, the emptiest first, while the one peeled is emptier than
+// the window (so its empty share falls), the window stays within 1:2 and keeps enough of every seen
+// target, until the share is max_background.
+Window peel_empty_edges(const ProbeLook& l, float max_background) {
+    Window w{0, 0, l.width, l.height};
+    while (empty_share(l, w.left, w.right, w.top, w.bottom) > max_background) {
+        const float share = empty_share(l, w.left, w.right, w.top, w.bottom);
+        const Window peeled[4] = {{w.left, w.top + 1, w.right, w.bottom},
+                                  {w.left, w.top, w.right, w.bottom - 1},
+                                  {w.left + 1, w.top, w.right, w.bottom},
+                                  {w.left, w.top, w.right - 1, w.bottom}};
+        const float line[4] = {empty_share(l, w.left, w.right, w.top, w.top + 1),
+                               empty_share(l, w.left, w.right, w.bottom - 1, w.bottom),
+                               empty_share(l, w.left, w.left + 1, w.top, w.bottom),
+                               empty_share(l, w.right - 1, w.right, w.top, w.bottom)};
+        int best = -1;
+        for (int side = 0; side < 4; ++side) {
+            const Window& p = peeled[side];
+            const int width = p.right - p.left, height = p.bottom - p.top;
+            if (line[side] <= share || width < 1 || height < 1 || width > 2 * height || height > 2 * width)
+                continue;
+            if ((best < 0 || line[side] > line[best]) && keeps_enough(l, p)) best = side;
+        }
+        if (best < 0) break;
+        w = peeled[best];
+    }
+    return w;
+}
+
 // Every target seen before still seen, by at least half its pixels up to 4 (2 of 4: a probe pixel or
 // two come and go with the re-aim at a target's edge).
 bool keeps_seen(const std::vector<int>& before, const std::vector<int>& after) {
@@ -153,6 +213,16 @@ TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& t
             targets_only = true; // the edges alone gave nothing: zoom to the targets
             continue;
         }
+        out.camera = next;
+        look = again;
+        out.background_after = look.background;
+    }
+    for (int round = 0; round < kPeelRounds && look.background > max_background; ++round) {
+        const Window w = peel_empty_edges(look, max_background);
+        if (w.left == 0 && w.top == 0 && w.right == look.width && w.bottom == look.height) break;
+        const Camera next = aim_at_window(out.camera, w, look.width, look.height);
+        const ProbeLook again = probe_look(probe, targets, next, renderer);
+        if (!keeps_seen(look.seen, again.seen) || again.background >= look.background) break;
         out.camera = next;
         look = again;
         out.background_after = look.background;

@@ -4,7 +4,9 @@
 // camera toward the window's centre and cutting its image to the window's size at the same focal
 // length (so a view may come out wider than tall, 2:1 at most), while everything the pose showed stays
 // in view, with a margin except where the margin would be empty (a target that shows only a few probe
-// pixels keeps its margin all round); the window is then drawn with its longer side at the asked size.
+// pixels keeps its margin all round); when even the window that holds every target whole stays too
+// empty, edge lines emptier than the window are cut off as long as every target keeps three quarters of
+// its probe pixels. The window is then drawn with its longer side at the asked size.
 #include "pipeline/view_probe.h"
 
 namespace sg {
@@ -14,7 +16,8 @@ struct TrimResult {
     float background_before = 0.0f;
     float background_after = 0.0f;
     // The empty share of the smallest window holding every seen target: what no crop that keeps them
-    // all can go below (the candidates of a query may span a room whose outline is not a rectangle).
+    // all whole can go below (the candidates of a query may span a room whose outline is not a
+    // rectangle).
     float background_in_targets = 0.0f;
 };
 
