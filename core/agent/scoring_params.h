@@ -25,7 +25,7 @@ namespace sg {
     X(small_anchor_cap_m, 0.15f)                                                                           \
     X(far_tau, 1.0f)            /* metres, "farthest" */                                                    \
     X(side_tau, 0.45f)          /* metres of sideways / depth offset for "left of X", "in front of X" */    \
-    X(side_near_tau, 0.3f)      /* metres: "left of X" also wants to be near X */                           \
+    X(side_near_tau, 0.45f)     /* metres: "left of X" also wants to be near X */                           \
     X(front_wall_m, 1.0f)       /* metres: "in front of X" for X this close to a wall is X's room side */  \
     X(bearing_tau, 0.3f)        /* radians, "the one on the left" */                                        \
     X(depth_tau, 0.67f)         /* metres, "the front one" */                                               \
@@ -50,7 +50,7 @@ namespace sg {
     /* "The table between the chairs" when only one box carries the best label: the detector likely     */ \
     /* named the other tables differently, so related labels (score >= the floor) keep this share of    */ \
     /* their gap to the best. 1 turns it off.                                                            */ \
-    X(lone_label_gap, 0.4f)                                                                                \
+    X(lone_label_gap, 0.2f)                                                                                \
     X(lone_label_floor, 0.5f)                                                                              \
     /* Detector fragments: per factor e a box is smaller than fragment_ratio x its label's median volume. */ \
     X(fragment_weight, 0.3f)                                                                               \
