@@ -29,6 +29,31 @@ QueryText query(const std::string& utterance) {
     return {"q", "test", utterance};
 }
 
+// A floor plate `width` wide and 10 m deep ahead of a level eye at 1.2 m, the pieces standing on it,
+// with every piece a probe target, as trim_background sees them (no ceiling cut).
+struct FloorAhead {
+    Scene scene;
+    Probe probe;
+    std::vector<ProbeTarget> targets;
+    Camera level;
+};
+
+FloorAhead floor_ahead(SceneBuilder& b, float width, float fov_y_deg) {
+    b.add_box(-2, Box{{0.0f, 5.0f, -0.05f}, {width, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
+    FloorAhead f;
+    f.scene = b.build("floor_ahead", true);
+    RenderOptions render;
+    render.ceiling_cut = false;
+    f.probe = make_probe(f.scene, render);
+    for (const Object& o : f.scene.objects)
+        f.targets.push_back(probe_target(f.scene, o, true, false));
+    f.level.eye = {0.0f, -0.5f, 1.2f};
+    f.level.target = {0.0f, 7.0f, 1.2f};
+    f.level.fov_y_deg = fov_y_deg;
+    f.level.width = f.level.height = 300;
+    return f;
+}
+
 // A 6 x 4 m mesh room with walls 1 cm thick on x = 0, x = 6, y = 0, y = 4 and a floor that reaches 4 cm
 // past them, as a scan's floor runs under its walls: the bounding box's edges lie 3.5-4.5 cm behind the
 // walls, inside the 5 cm near plane. A table in the middle, a chair and a cabinet by the walls.
@@ -173,21 +198,9 @@ TEST_CASE("a view short of height is cropped toward the floor, not the empty ban
     // A floor plate 10 m deep ahead of a level eye: the upper part of the image shows nothing, and what
     // does show (the floor, two boxes far left and right on it) is a window wider than 2:1.
     SceneBuilder b(60.0f, 3);
-    b.add_box(-2, Box{{0.0f, 5.0f, -0.05f}, {20.0f, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
     test::add_piece(b, 1, "box", {-2.2f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(200, 60, 50));
     test::add_piece(b, 2, "box", {2.2f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(60, 90, 160));
-    const Scene floor = b.build("floor_ahead", true);
-    RenderOptions render;
-    render.ceiling_cut = false;
-    const Probe probe = make_probe(floor, render);
-    std::vector<ProbeTarget> targets;
-    for (const Object& o : floor.objects)
-        targets.push_back(probe_target(floor, o, true, false));
-    Camera level;
-    level.eye = {0.0f, -0.5f, 1.2f};
-    level.target = {0.0f, 7.0f, 1.2f};
-    level.fov_y_deg = 60.0f;
-    level.width = level.height = 300;
+    const auto [floor, probe, targets, level] = floor_ahead(b, 20.0f, 60.0f);
     auto renderer = make_renderer("cpu");
 
     const TrimResult trimmed = trim_background(probe, targets, level, *renderer);
@@ -211,21 +224,9 @@ TEST_CASE("a crop cuts into a tall target, keeping most of it, when the targets'
     // floor's far edge, a low box sits on the right. The window that holds both whole is about half
     // empty (the band right of the pole's top); cutting off part of the pole's top leaves less.
     SceneBuilder b(60.0f, 3);
-    b.add_box(-2, Box{{0.0f, 5.0f, -0.05f}, {8.0f, 10.0f, 0.1f}}, Rgb8(150, 130, 110));
     test::add_piece(b, 1, "pole", {-1.5f, 4.0f, 2.0f}, {0.4f, 0.4f, 4.0f}, Rgb8(200, 60, 50));
     test::add_piece(b, 2, "box", {1.5f, 4.0f, 0.2f}, {0.4f, 0.4f, 0.4f}, Rgb8(60, 90, 160));
-    const Scene scene = b.build("tall_pole", true);
-    RenderOptions render;
-    render.ceiling_cut = false;
-    const Probe probe = make_probe(scene, render);
-    std::vector<ProbeTarget> targets;
-    for (const Object& o : scene.objects)
-        targets.push_back(probe_target(scene, o, true, false));
-    Camera level;
-    level.eye = {0.0f, -0.5f, 1.2f};
-    level.target = {0.0f, 7.0f, 1.2f};
-    level.fov_y_deg = 70.0f;
-    level.width = level.height = 300;
+    const auto [scene, probe, targets, level] = floor_ahead(b, 8.0f, 70.0f);
     auto renderer = make_renderer("cpu");
     const ProbeLook before = probe_look(probe, targets, level, *renderer);
     REQUIRE(before.seen[0] > 0);
