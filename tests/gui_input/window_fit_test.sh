@@ -88,11 +88,12 @@ click query.text
 key ctrl+a
 # xdotool types a character outside the keymap by remapping a spare key for it, and now and then the
 # app reads a key before the remap reached it: a lost character is xdotool's, so typing is retried
-# (a character turned into another, or U+FFFD, would still fail every try).
-for try in 1 2 3; do
+# (a character turned into another, or U+FFFD, would still fail every try). Each try types slower: on a
+# loaded machine (the whole suite under ASan beside another job) three tries at 100 ms each lost one.
+for try in 1 2 3 4 5; do
   key ctrl+a BackSpace
   wait_for '.query.text == ""' 5
-  xdotool type --delay 100 "$query"
+  xdotool type --delay $((100 * try)) "$query"
   sleep 1
   jq -e ".query.text == \"$query\"" "$state" > /dev/null && break
   echo "try $try typed: $(jq -r .query.text "$state")"
