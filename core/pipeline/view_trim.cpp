@@ -16,6 +16,7 @@ constexpr int kRounds = 6;
 // wall; a room's cabinets spread over an outline that is not a rectangle), the crop may cut into a target
 // as long as it keeps this share of the target's probe pixels: enough for its shape and its marker.
 constexpr float kKeptOfTarget = 0.75f;
+// Rounds of that cutting, a probe each: the second reads the magnified look the first one made.
 constexpr int kPeelRounds = 2;
 
 struct Window {
@@ -159,8 +160,7 @@ bool keeps_enough(const ProbeLook& l, const Window& w) {
 // target, until the share is max_background.
 Window peel_empty_edges(const ProbeLook& l, float max_background) {
     Window w{0, 0, l.width, l.height};
-    while (empty_share(l, w.left, w.right, w.top, w.bottom) > max_background) {
-        const float share = empty_share(l, w.left, w.right, w.top, w.bottom);
+    for (float share; (share = empty_share(l, w.left, w.right, w.top, w.bottom)) > max_background;) {
         const Window peeled[4] = {{w.left, w.top + 1, w.right, w.bottom},
                                   {w.left, w.top, w.right, w.bottom - 1},
                                   {w.left + 1, w.top, w.right, w.bottom},
