@@ -45,15 +45,21 @@ Window content_window(const ProbeLook& l) {
     return w;
 }
 
+// A target's rectangle with the margin a crop keeps around it, inside the probe image.
+Window with_margin(const ProbeLook& l, const ProbeLook::Rect& r) {
+    const int m = std::max(2, l.width / 16);
+    return Window{std::max(0, r.x0 - m), std::max(0, r.y0 - m), std::min(l.width, r.x1 + m),
+                  std::min(l.height, r.y1 + m)};
+}
+
+bool is_whole(const ProbeLook& l, const Window& w) {
+    return w.left == 0 && w.top == 0 && w.right == l.width && w.bottom == l.height;
+}
+
 // The content window grown to hold every seen target with a margin (they are what the view is for), or,
 // when even that leaves too much background, the targets' window alone.
 Window keep_targets(const ProbeLook& l, Window w, bool targets_only) {
     if (l.x0 >= l.x1) return w;
-    const int m = std::max(2, l.width / 16);
-    auto grown = [&](const ProbeLook::Rect& r) {
-        return Window{std::max(0, r.x0 - m), std::max(0, r.y0 - m), std::min(l.width, r.x1 + m),
-                      std::min(l.height, r.y1 + m)};
-    };
     auto unite = [](const Window& a, const Window& b) {
         return Window{std::min(a.left, b.left), std::min(a.top, b.top), std::max(a.right, b.right),
                       std::max(a.bottom, b.bottom)};
@@ -61,14 +67,14 @@ Window keep_targets(const ProbeLook& l, Window w, bool targets_only) {
     // The targets' rectangle with a margin, but none into what is empty anyway (the band above the
     // walls over a tall target's top).
     const ProbeLook::Rect all{l.x0, l.y0, l.x1, l.y1};
-    Window t = grown(all);
+    Window t = with_margin(l, all);
     if (empty_share(l, t.left, t.right, t.top, all.y0) > kEmptyEdge) t.top = all.y0;
     if (empty_share(l, t.left, t.right, all.y1, t.bottom) > kEmptyEdge) t.bottom = all.y1;
     if (empty_share(l, t.left, all.x0, t.top, t.bottom) > kEmptyEdge) t.left = all.x0;
     if (empty_share(l, all.x1, t.right, t.top, t.bottom) > kEmptyEdge) t.right = all.x1;
     // ...except around a target that shows so little that its marker needs the room.
     for (size_t k = 0; k < l.rects.size(); ++k)
-        if (l.seen[k] > 0 && l.seen[k] < kSmallTargetPx) t = unite(t, grown(l.rects[k]));
+        if (l.seen[k] > 0 && l.seen[k] < kSmallTargetPx) t = unite(t, with_margin(l, l.rects[k]));
     return targets_only ? t : unite(w, t);
 }
 
@@ -133,15 +139,13 @@ TrimResult at_asked_size(TrimResult trimmed, const Camera& asked) {
 // edge (a probe pixel on the edge may fall outside the full-size image), and a small target whole with
 // its margin, as the targets' window does.
 bool keeps_enough(const ProbeLook& l, const Window& w) {
-    const int m = std::max(2, l.width / 16);
     const int left = w.left + (w.left > 0), top = w.top + (w.top > 0);
     const int right = w.right - (w.right < l.width), bottom = w.bottom - (w.bottom < l.height);
     for (size_t k = 0; k < l.seen.size(); ++k) {
         if (l.seen[k] == 0) continue;
         if (l.seen[k] < kSmallTargetPx) {
-            const ProbeLook::Rect& r = l.rects[k];
-            if (std::max(0, r.x0 - m) < w.left || std::max(0, r.y0 - m) < w.top ||
-                std::min(l.width, r.x1 + m) > w.right || std::min(l.height, r.y1 + m) > w.bottom)
+            const Window need = with_margin(l, l.rects[k]);
+            if (need.left < w.left || need.top < w.top || need.right > w.right || need.bottom > w.bottom)
                 return false;
             continue;
         }
@@ -205,7 +209,7 @@ TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& t
     bool targets_only = false;
     for (int round = 0; round < kRounds && look.background > max_background; ++round) {
         const Window w = within_aspect(look, keep_targets(look, content_window(look), targets_only));
-        const bool whole = w.left == 0 && w.top == 0 && w.right == look.width && w.bottom == look.height;
+        const bool whole = is_whole(look, w);
         const Camera next = aim_at_window(out.camera, w, look.width, look.height);
         const ProbeLook again = whole ? look : probe_look(probe, targets, next, renderer);
         if (whole || !keeps_seen(look.seen, again.seen) || again.background >= look.background) {
@@ -219,7 +223,7 @@ TrimResult trim_background(const Probe& probe, const std::vector<ProbeTarget>& t
     }
     for (int round = 0; round < kPeelRounds && look.background > max_background; ++round) {
         const Window w = peel_empty_edges(look, max_background);
-        if (w.left == 0 && w.top == 0 && w.right == look.width && w.bottom == look.height) break;
+        if (is_whole(look, w)) break;
         const Camera next = aim_at_window(out.camera, w, look.width, look.height);
         const ProbeLook again = probe_look(probe, targets, next, renderer);
         if (!keeps_seen(look.seen, again.seen) || again.background >= look.background) break;
